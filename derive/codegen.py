@@ -1,0 +1,130 @@
+"""Print derived contract functions as a readable Python module of CasADi functions.
+
+The output is deterministic: the same model file and sympy version give byte-identical text.
+"""
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.str import StrPrinter
+
+from derive.mechanics import Derived
+
+_CASADI_FUNCTIONS = {
+    "sin": "ca.sin", "cos": "ca.cos", "tan": "ca.tan", "asin": "ca.asin", "acos": "ca.acos",
+    "atan": "ca.atan", "atan2": "ca.atan2", "exp": "ca.exp", "log": "ca.log", "sqrt": "ca.sqrt",
+    "Abs": "ca.fabs", "sinh": "ca.sinh", "cosh": "ca.cosh", "tanh": "ca.tanh",
+}
+
+
+class CasadiPrinter(StrPrinter):
+    """sympy → Python source using ``casadi as ca`` for elementary functions."""
+
+    def _print_Function(self, expr):
+        name = type(expr).__name__
+        if name not in _CASADI_FUNCTIONS:
+            raise ValueError(f"no CasADi equivalent for sympy function {name}")
+        return f"{_CASADI_FUNCTIONS[name]}({', '.join(self._print(a) for a in expr.args)})"
+
+    _print_Abs = _print_Function
+
+    def _print_Pi(self, expr):
+        return "ca.pi"
+
+    def _print_Rational(self, expr):
+        return f"({expr.p}/{expr.q})"
+
+    def _print_Pow(self, expr, rational=False):
+        if expr.exp == sp.Rational(1, 2):
+            return f"ca.sqrt({self._print(expr.base)})"
+        return super()._print_Pow(expr, rational)
+
+
+def _code(expr) -> str:
+    return CasadiPrinter({"order": "none"}).doprint(expr)
+
+
+def _matrix(m: sp.Matrix) -> str:
+    if m.cols == 1:
+        return "ca.vertcat(" + ", ".join(_code(e) for e in m) + ")"
+    rows = ["ca.horzcat(" + ", ".join(_code(m[i, j]) for j in range(m.cols)) + ")" for i in range(m.rows)]
+    return "ca.vertcat(" + ", ".join(rows) + ")"
+
+
+def _function_source(fn) -> str:
+    lines = [f"def _{fn.name}({', '.join(n for n, _ in fn.inputs)}):", f'    """{fn.doc}"""']
+    for name, syms in fn.inputs:
+        if len(syms) == 1 and syms[0].name == name:
+            continue
+        lines.append(f"    {', '.join(s.name for s in syms)}, = ca.vertsplit({name})")
+    exprs = [e for _, mat in fn.outputs for e in mat]
+    subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("w"), order="canonical")
+    for sym, e in subs:
+        lines.append(f"    {sym} = {_code(e)}")
+    k = 0
+    outs = []
+    for name, mat in fn.outputs:
+        red = sp.Matrix(mat.rows, mat.cols, reduced[k:k + len(mat)])
+        k += len(mat)
+        lines.append(f"    {name} = {_matrix(red)}")
+        outs.append(name)
+    lines.append(f"    return [{', '.join(outs)}]")
+    ins = ", ".join(f'("{n}", {len(s)})' for n, s in fn.inputs)
+    outn = ", ".join(f'"{n}"' for n, _ in fn.outputs)
+    lines += ["", "", f"{fn.name} = _build(\"{fn.name}\", [{ins}], [{outn}], _{fn.name})"]
+    return "\n".join(lines)
+
+
+def _table(rows) -> str:
+    return "\n".join(f"    {i:2d}  {q.name:<10s} [{q.unit}]  {q.description}" for i, q in enumerate(rows))
+
+
+def module_source(derived: Derived, source: Path, root: Path) -> str:
+    """The text of ``generated/<name>.py`` for one derived model."""
+    model = derived.model
+    rel = source.relative_to(root).as_posix()
+    digest = hashlib.sha256(source.read_bytes()).hexdigest()
+    states = model.coordinates + model.rates
+    sigs = "\n".join(
+        f"    {fn.name}({', '.join(n for n, _ in fn.inputs)}) -> {', '.join(n for n, _ in fn.outputs)}: {fn.doc}"
+        for fn in derived.functions)
+    guards = "\n".join(f"    {i:2d}  {g.description}" for i, g in enumerate(model.leg_guards))
+    doc = (
+        f"{model.doc.strip()}\n\n"
+        f"State vector x (STATE_NAMES):\n{_table(states)}\n\n"
+        f"Parameter vector p (PARAM_NAMES):\n{_table(model.params)}\n\n"
+        f"Leg guards (positive while the leg carries load):\n{guards}\n\n"
+        f"Functions (casadi.Function, named inputs and outputs):\n{sigs}\n"
+    )
+    head = [
+        f"# generated from {rel} by `python -m derive` (sympy {sp.__version__}) -- do not edit;",
+        f"# regenerate with `python -m derive`. Source sha256: {digest}",
+        f'"""{doc}"""',
+        "import casadi as ca",
+        "",
+        f'NAME = "{model.name}"',
+        f"STATE_NAMES = {tuple(q.name for q in states)!r}",
+        f"STATE_UNITS = {tuple(q.unit for q in states)!r}",
+        f"PARAM_NAMES = {tuple(q.name for q in model.params)!r}",
+        f"PARAM_UNITS = {tuple(q.unit for q in model.params)!r}",
+        f"LEG_GUARDS = {tuple(g.description for g in model.leg_guards)!r}",
+        f"FUNCTIONS = {tuple(fn.name for fn in derived.functions)!r}",
+        "",
+        "",
+        "def _build(name, inputs, outputs, body):",
+        "    syms = [ca.SX.sym(n, k) for n, k in inputs]",
+        "    return ca.Function(name, syms, body(*syms), [n for n, _ in inputs], outputs)",
+    ]
+    body = "\n\n\n".join(_function_source(fn) for fn in derived.functions)
+    return "\n".join(head) + "\n\n\n" + body + "\n"
+
+
+def package_init(names: list[str]) -> str:
+    """The text of ``generated/__init__.py``."""
+    return (
+        "# generated by `python -m derive` -- do not edit.\n"
+        '"""CasADi functions generated from derive/models/ (one module per model)."""\n'
+        f"MODELS = {tuple(names)!r}\n"
+    )
