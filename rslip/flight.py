@@ -1,0 +1,42 @@
+"""Ballistic flight (eq. 12) from lift-off to the next touchdown, and the lift-off checks.
+
+Model-independent and vectorised: every argument may be a numpy array of the same shape.
+Units: any consistent system (g in length/time²); angles in rad.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+#: failure reasons of a stride, in the order they are checked
+SINGULAR_LEG = "singular_leg"
+NO_LIFTOFF = "no_liftoff"
+BACKWARD_LIFTOFF = "backward_liftoff"
+APEX_TOO_LOW = "apex_too_low"
+SPRING_TENSION = "spring_tension"
+OK = "ok"
+REASONS = (OK, SPRING_TENSION, SINGULAR_LEG, NO_LIFTOFF, BACKWARD_LIFTOFF, APEX_TOO_LOW)
+
+
+def apex_height(z, zd, g):
+    """Highest mass height of the flight after lift-off at height z with vertical speed zd."""
+    zd = np.asarray(zd, dtype=float)
+    return np.asarray(z) + np.maximum(zd, 0.0) ** 2 / (2 * g)
+
+
+def flight(z, xd, zd, g, h_td):
+    """Flight from lift-off (height z, velocity (xd, zd)) down to the touchdown height h_td.
+
+    Returns (flight_time, alpha_next, status): the time to the descending crossing of h_td
+    (eq. 12), the next touchdown angle below the horizontal (eq. 17), and ``"ok"``,
+    ``"backward_liftoff"`` (xd ≤ 0, eq. 15) or ``"apex_too_low"`` (eq. 16) per element.
+    """
+    z, xd, zd = (np.asarray(a, dtype=float) for a in (z, xd, zd))
+    apex = apex_height(z, zd, g)
+    ok_apex = apex > h_td
+    disc = np.where(ok_apex, zd**2 + 2 * g * (z - h_td), 0.0)
+    zd_td = -np.sqrt(np.maximum(disc, 0.0))
+    t_f = np.where(ok_apex, (zd - zd_td) / g, np.nan)
+    alpha = np.where(ok_apex, np.arctan2(-zd_td, xd), np.nan)
+    status = np.where(xd <= 0, BACKWARD_LIFTOFF, np.where(ok_apex, OK, APEX_TOO_LOW))
+    bad = status != OK
+    return np.where(bad, np.nan, t_f), np.where(bad, np.nan, alpha), status

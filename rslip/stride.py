@@ -1,0 +1,266 @@
+"""The accurate stride map: touchdown → stance (event-located lift-off) → flight → touchdown.
+
+One initial condition at a time, integrated with an 8th-order Dormand–Prince method (scipy's
+DOP853) on the generated ``stance_ode``; lift-off is the root of the generated
+``liftoff_guard`` found on the dense output (never the nearest step). This is the reference
+that the batched engines are checked against.
+
+Units are those of the parameters (dimensionless: m = g = l0 = 1; robot: SI); angles in rad.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from rslip import flight as fl
+from rslip.model import Model, load
+from rslip.params import Params, check_angle, time_scale
+
+#: a leg guard at or below this value is the singular-leg failure (DESIGN.md, Numerics)
+LEG_GUARD_EPS = 1e-7
+#: a stance longer than this many time units sqrt(l0/g) is the no-lift-off failure
+MAX_STANCE_TIME = 10.0
+#: default number of strides in steps-to-fall (section 5)
+STRIDE_CAP = 24
+
+
+@dataclass(frozen=True)
+class MassState:
+    """Mass position (x from the stride's touchdown contact point, z above ground) and velocity."""
+
+    x: float
+    z: float
+    xd: float
+    zd: float
+
+
+@dataclass(frozen=True)
+class StrideResult:
+    """The outcome of one stride from a touchdown state.
+
+    Attributes:
+        status: ``"ok"`` or the failure reason (see :data:`rslip.flight.REASONS`).
+        alpha_next: next touchdown angle, rad (NaN unless ok).
+        stance_time, flight_time: durations in the parameters' time unit (NaN where undefined).
+        touchdown_state: stance state x at touchdown, shape (nx,).
+        liftoff_state: stance state x at lift-off, shape (nx,), or None.
+        liftoff: mass state at lift-off, or None.
+        apex_height: highest mass height in flight (NaN without lift-off).
+        energy_rel_error: |E(lift-off) − E(touchdown)| / |E(touchdown)| (NaN without lift-off).
+        liftoff_guard: the lift-off guard at the located lift-off (≈ 0).
+    """
+
+    status: str
+    alpha_next: float
+    stance_time: float
+    flight_time: float
+    touchdown_state: np.ndarray = field(repr=False)
+    liftoff_state: np.ndarray | None = field(repr=False)
+    liftoff: MassState | None
+    apex_height: float
+    energy_rel_error: float
+    liftoff_guard: float = math.nan
+
+    @property
+    def ok(self) -> bool:
+        return self.status == fl.OK
+
+    @property
+    def period(self) -> float:
+        return self.stance_time + self.flight_time
+
+
+def _model_and_p(model: Model | str, params: Params):
+    model = load(model) if isinstance(model, str) else model
+    if params.model != model.name:
+        raise ValueError(f"parameters are for the {params.model!r} model, not {model.name!r}")
+    return model, params.vector(model.param_names)
+
+
+def _f(fn, *args) -> np.ndarray:
+    return np.asarray(fn(*args), dtype=float).ravel()
+
+
+def _touchdown(model: Model, p, v: float, alpha: float, beta: float) -> np.ndarray:
+    check_angle("alpha", alpha)
+    check_angle("beta", beta)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"touchdown speed v must be positive, got {v!r}")
+    return _f(model.touchdown, v, alpha, beta, p)
+
+
+def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, rtol=1e-12, atol=1e-12,
+                     dense: bool = False):
+    """Integrate one stance from x_td until lift-off, a leg guard, or t_max.
+
+    Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
+    or ``"no_liftoff"``; sol is scipy's OdeResult (with ``sol.sol`` when ``dense``).
+    """
+    ode, guard, leg = model.stance_ode, model.liftoff_guard, model.leg_guard
+
+    def rhs(t, x):
+        return _f(ode, x, p)
+
+    def liftoff(t, x):
+        return float(guard(x, p)[0])
+
+    liftoff.terminal, liftoff.direction = True, 1.0
+    n_leg = model.leg_guard.size1_out(0)
+    events = [liftoff]
+    for i in range(n_leg):
+        def leg_event(t, x, i=i):
+            return float(leg(x, p)[i]) - LEG_GUARD_EPS
+        leg_event.terminal, leg_event.direction = True, -1.0
+        events.append(leg_event)
+    sol = solve_ivp(rhs, (0.0, t_max), x_td, method="DOP853", rtol=rtol, atol=atol, events=events,
+                    dense_output=dense)
+    if sol.status == 1 and len(sol.t_events[0]):
+        return fl.OK, float(sol.t_events[0][0]), np.asarray(sol.y_events[0][0]), sol
+    if sol.status == 1 or sol.status == -1:
+        # a leg guard fired, or the integrator stalled approaching a singular configuration
+        return fl.SINGULAR_LEG, math.nan, None, sol
+    return fl.NO_LIFTOFF, math.nan, None, sol
+
+
+def stride(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+           rtol: float = 1e-12, atol: float = 1e-12) -> StrideResult:
+    """One stride of ``model`` from touchdown speed v, touchdown angle alpha, landing angle beta.
+
+    Args:
+        model: a loaded model or its name.
+        params: parameters of that model (dimensionless or SI).
+        v: touchdown speed (parameters' units).
+        alpha, beta: touchdown and landing angles, rad, in [0, π/2].
+        rtol, atol: DOP853 tolerances.
+    """
+    model, p = _model_and_p(model, params)
+    x_td = _touchdown(model, p, v, alpha, beta)
+    nan = math.nan
+    guard_rate = float(model.liftoff_guard(x_td, p)[1])
+    if guard_rate > 0:
+        return StrideResult(fl.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
+    if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
+        return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
+    status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * time_scale(params),
+                                             rtol=rtol, atol=atol)
+    if status != fl.OK:
+        return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan)
+    pos, vel = (np.asarray(a, dtype=float).ravel() for a in model.com(x_lo, p))
+    x0 = float(model.contact(x_td, p))
+    lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
+    e_td, e_lo = float(model.energy(x_td, p)[0]), float(model.energy(x_lo, p)[0])
+    h_td = float(model.touchdown_height(beta, p))
+    t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.g, h_td)
+    return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
+                        float(fl.apex_height(lo.z, lo.zd, params.g)), abs(e_lo - e_td) / abs(e_td),
+                        float(model.liftoff_guard(x_lo, p)[0]))
+
+
+@dataclass(frozen=True)
+class StepsToFall:
+    """Steps-to-fall from one initial condition (section 5).
+
+    Attributes:
+        steps: successful strides before the fall (≤ the cap).
+        reason: why the last stride failed, or None when the cap was reached.
+        alphas: touchdown angles visited, rad (the first is the initial one), length steps + 1.
+    """
+
+    steps: int
+    reason: str | None
+    alphas: tuple[float, ...]
+
+
+def steps_to_fall(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+                  strides: int = STRIDE_CAP) -> StepsToFall:
+    """Count successful strides from (v, alpha, beta) at fixed beta, up to ``strides``."""
+    if int(strides) != strides or strides < 1:
+        raise ValueError(f"strides must be a positive integer, got {strides!r}")
+    alphas = [alpha]
+    for _ in range(int(strides)):
+        res = stride(model, params, v, alphas[-1], beta)
+        if not res.ok:
+            return StepsToFall(len(alphas) - 1, res.status, tuple(alphas))
+        if not 0 <= res.alpha_next <= math.pi / 2:
+            return StepsToFall(len(alphas) - 1, fl.BACKWARD_LIFTOFF, tuple(alphas))
+        alphas.append(res.alpha_next)
+    return StepsToFall(len(alphas) - 1, None, tuple(alphas))
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Time series of one or more strides (for plotting and export).
+
+    All arrays have shape (N,); ``state`` has shape (N, nx) (NaN in flight). x is measured from
+    the first touchdown contact point. ``phase`` is 0 in stance and 1 in flight; ``stride`` the
+    stride index. ``fx``, ``fz`` is the ground reaction force on the leg (zero in flight).
+    """
+
+    t: np.ndarray
+    phase: np.ndarray
+    stride: np.ndarray
+    state: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    xd: np.ndarray
+    zd: np.ndarray
+    fx: np.ndarray
+    fz: np.ndarray
+    state_names: tuple[str, ...]
+    results: tuple[StrideResult, ...]
+
+
+def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+               strides: int = 1, samples: int = 200) -> Trajectory:
+    """Simulate up to ``strides`` strides, sampling each phase at ``samples`` points.
+
+    Stops early at a failed stride (the failed stride's stance, if any, is included).
+    """
+    model, p = _model_and_p(model, params)
+    nx = model.nx
+    com = model.com.map(samples)
+    grf = model.grf.map(samples)
+    parts, results = [], []
+    t0 = x_off = 0.0
+    for k in range(int(strides)):
+        res = stride(model, params, v, alpha, beta)
+        results.append(res)
+        if res.status == fl.SPRING_TENSION:
+            break
+        x_td = res.touchdown_state
+        t_end = res.stance_time if res.liftoff_state is not None else None
+        if t_end is None:
+            _, _, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * time_scale(params), dense=True)
+            t_end = float(sol.t[-1])
+        else:
+            _, _, _, sol = integrate_stance(model, p, x_td, t_max=t_end * (1 + 1e-9), dense=True)
+        ts = np.linspace(0.0, t_end, samples)
+        X = sol.sol(ts)
+        pos, vel = (np.asarray(a) for a in com(X, p))
+        f = np.asarray(grf(X, p))
+        xc0 = float(model.contact(x_td, p))
+        parts.append(dict(t=t0 + ts, phase=np.zeros(samples), stride=np.full(samples, k), state=X.T,
+                          x=x_off + pos[0] - xc0, z=pos[1], xd=vel[0], zd=vel[1], fx=f[0], fz=f[1]))
+        if not res.ok:
+            break
+        lo = res.liftoff
+        tf = np.linspace(0.0, res.flight_time, samples)
+        xf = x_off + lo.x + lo.xd * tf
+        zf = lo.z + lo.zd * tf - 0.5 * params.g * tf**2
+        parts.append(dict(t=t0 + res.stance_time + tf, phase=np.ones(samples), stride=np.full(samples, k),
+                          state=np.full((samples, nx), np.nan), x=xf, z=zf, xd=np.full(samples, lo.xd),
+                          zd=lo.zd - params.g * tf, fx=np.zeros(samples), fz=np.zeros(samples)))
+        # next touchdown: the new contact point lies where the model's geometry puts it
+        alpha = res.alpha_next
+        x_next = _touchdown(model, p, v, alpha, beta)
+        rel = float(np.asarray(model.com(x_next, p)[0])[0]) - float(model.contact(x_next, p))
+        x_off = xf[-1] - rel
+        t0 += res.period
+    cat = {key: np.concatenate([d[key] for d in parts]) for key in parts[0]} if parts else None
+    if cat is None:
+        e = np.zeros(0)
+        return Trajectory(e, e, e, np.zeros((0, nx)), e, e, e, e, e, e, model.state_names, tuple(results))
+    return Trajectory(**cat, state_names=model.state_names, results=tuple(results))
