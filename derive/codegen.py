@@ -101,7 +101,7 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
     head = [
         f"# generated from {rel} by `python -m derive` (sympy {sp.__version__}) -- do not edit;",
         f"# regenerate with `python -m derive`. Source sha256: {digest}",
-        f'"""{doc}"""',
+        f'r"""{doc}"""',
         "import casadi as ca",
         "",
         f'NAME = "{model.name}"',

@@ -1,6 +1,6 @@
 # generated from derive/models/rslip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
 # regenerate with `python -m derive`. Source sha256: 4b0878838cfaca15a2fd192aaa79d88951cda78aa9f36b116a9a7617957cb5cd
-"""R-SLIP: rolling spring-loaded inverted pendulum (Huang et al. 2014, section 3).
+r"""R-SLIP: rolling spring-loaded inverted pendulum (Huang et al. 2014, section 3).
 
 A point mass m sits on a rigid bar of length l. The bar's other end is a torsion spring P_T
 (stiffness k_t) fixed on the rim of a rigid circular foot of radius r, which rolls on the

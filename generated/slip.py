@@ -1,6 +1,6 @@
 # generated from derive/models/slip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
 # regenerate with `python -m derive`. Source sha256: 5332888535d0455749a659f122134db43f61d23a812aa54b6e2a29b39bc8f095
-"""SLIP: spring-loaded inverted pendulum with a point foot (Huang et al. 2014, figure 1(b)).
+r"""SLIP: spring-loaded inverted pendulum with a point foot (Huang et al. 2014, figure 1(b)).
 
 A point mass m on a massless linear leg spring of rest length l0 and stiffness k, pivoting on a
 fixed point foot::

@@ -52,11 +52,21 @@ class Model:
         except KeyError:
             raise AttributeError(item) from None
 
+    def native(self, name: str):
+        """The contract function ``name`` compiled to native code (see :mod:`rslip.compiled`)."""
+        return _native(self.name, name)
+
     def __hash__(self):
         return hash(self.name)
 
     def __eq__(self, other):
         return isinstance(other, Model) and other.name == self.name
+
+
+@functools.cache
+def _native(model: str, fn: str):
+    from rslip.compiled import native
+    return native(load(model).functions[fn])
 
 
 def available() -> tuple[str, ...]:

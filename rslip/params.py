@@ -84,7 +84,7 @@ class RSlipParams:
         r = 0.5
         l = l_over_r * r
         if (kt_tilde is None) == (k10_tilde is None):
-            raise ValueError("give exactly one of kt_tilde and k10_tilde")
+            raise ValueError("give exactly one stiffness: k10_tilde (k) or kt_tilde")
         if kt_tilde is not None:
             kt = _positive("kt_tilde", kt_tilde)
         else:
@@ -92,9 +92,12 @@ class RSlipParams:
         return cls(m=1.0, g=1.0, r=r, l=l, k_t=kt)
 
     @classmethod
-    def from_figure_k(cls, k: float, **kw) -> "RSlipParams":
-        """Dimensionless parameters from the stiffness on the paper's figure axes (k̃10%)."""
-        return cls.dimensionless(k10_tilde=k, **kw)
+    def from_figure_k(cls, k: float | None, *, kt_tilde: float | None = None,
+                      l_over_r: float | None = None) -> "RSlipParams":
+        """Dimensionless parameters from the stiffness on the paper's figure axes (k̃10%), or
+        from k̃_t directly."""
+        kw = {} if l_over_r is None else {"l_over_r": l_over_r}
+        return cls.dimensionless(k10_tilde=k, kt_tilde=kt_tilde, **kw)
 
     @property
     def l0(self) -> float:
@@ -152,9 +155,13 @@ class SlipParams:
         return cls(m=1.0, g=1.0, l0=1.0, k=_positive("k_tilde", k_tilde))
 
     @classmethod
-    def from_figure_k(cls, k: float, **kw) -> "SlipParams":
-        if kw:
-            raise ValueError(f"the SLIP takes no {', '.join(kw)}")
+    def from_figure_k(cls, k: float | None, **kw) -> "SlipParams":
+        """Dimensionless parameters from the stiffness on the paper's figure axes (k̃)."""
+        extra = [name for name, v in kw.items() if v is not None]
+        if extra:
+            raise ValueError(f"the SLIP has no parameter {', '.join(extra)}; give its stiffness k")
+        if k is None:
+            raise ValueError("the SLIP needs its stiffness k (k̃)")
         return cls.dimensionless(k_tilde=k)
 
     @property
@@ -180,8 +187,9 @@ def _vector(params, names) -> np.ndarray:
         raise ValueError(f"{type(params).__name__} has no parameter {e.name!r} that the model needs") from None
 
 
-def params_for(model: str, k: float, **kw) -> Params:
-    """Dimensionless parameters of ``model`` from the figure-axis stiffness k (k̃10% or k̃)."""
+def params_for(model: str, k: float | None, **kw) -> Params:
+    """Dimensionless parameters of ``model`` from the figure-axis stiffness k (k̃10% or k̃);
+    model-specific keywords (R-SLIP: ``kt_tilde``, ``l_over_r``) are passed on."""
     if model not in PARAMS:
         raise ValueError(f"unknown model {model!r}; available: {', '.join(PARAMS)}")
     return PARAMS[model].from_figure_k(k, **kw)

@@ -13,7 +13,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import DOP853, OdeSolution
+from scipy.optimize import brentq
 
 from rslip import flight as fl
 from rslip.model import Model, load
@@ -23,6 +24,12 @@ from rslip.params import Params, check_angle, time_scale
 LEG_GUARD_EPS = 1e-7
 #: a stance longer than this many time units sqrt(l0/g) is the no-lift-off failure
 MAX_STANCE_TIME = 10.0
+#: a step below this many time units sqrt(l0/g) is a stall at a singular leg: approaching
+#: figure 3(d) the rates grow without bound while the guards stay ~1e-4 (measured: steps of
+#: 1e-13 there, against >1e-5 for a stance that grazes figure 3(c) and lifts off normally)
+MIN_STEP = 1e-9
+
+
 #: default number of strides in steps-to-fall (section 5)
 STRIDE_CAP = 24
 
@@ -92,37 +99,50 @@ def _touchdown(model: Model, p, v: float, alpha: float, beta: float) -> np.ndarr
     return _f(model.touchdown, v, alpha, beta, p)
 
 
-def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, rtol=1e-12, atol=1e-12,
-                     dense: bool = False):
-    """Integrate one stance from x_td until lift-off, a leg guard, or t_max.
+def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_unit: float = 1.0,
+                     rtol=1e-12, atol=1e-12, dense: bool = False):
+    """Integrate one stance from x_td until lift-off, a leg guard, a stall, or t_max.
+
+    DOP853 steps; after each step the guards are checked, and the lift-off time is the root of
+    the lift-off guard on the step's dense output (Brent's method).
 
     Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
-    or ``"no_liftoff"``; sol is scipy's OdeResult (with ``sol.sol`` when ``dense``).
+    or ``"no_liftoff"``; sol is a scipy OdeSolution over the integrated span when ``dense``.
     """
-    ode, guard, leg = model.stance_ode, model.liftoff_guard, model.leg_guard
+    ode, guard, leg = model.native("stance_ode"), model.native("liftoff_guard"), model.native("leg_guard")
 
     def rhs(t, x):
-        return _f(ode, x, p)
+        return ode(x, p)[0].ravel()
 
-    def liftoff(t, x):
-        return float(guard(x, p)[0])
+    def g(x):
+        return float(guard(x, p)[0][0, 0])
 
-    liftoff.terminal, liftoff.direction = True, 1.0
-    n_leg = model.leg_guard.size1_out(0)
-    events = [liftoff]
-    for i in range(n_leg):
-        def leg_event(t, x, i=i):
-            return float(leg(x, p)[i]) - LEG_GUARD_EPS
-        leg_event.terminal, leg_event.direction = True, -1.0
-        events.append(leg_event)
-    sol = solve_ivp(rhs, (0.0, t_max), x_td, method="DOP853", rtol=rtol, atol=atol, events=events,
-                    dense_output=dense)
-    if sol.status == 1 and len(sol.t_events[0]):
-        return fl.OK, float(sol.t_events[0][0]), np.asarray(sol.y_events[0][0]), sol
-    if sol.status == 1 or sol.status == -1:
-        # a leg guard fired, or the integrator stalled approaching a singular configuration
-        return fl.SINGULAR_LEG, math.nan, None, sol
-    return fl.NO_LIFTOFF, math.nan, None, sol
+    solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
+    ts, pieces = [0.0], []
+    g_prev = g(x_td)
+    status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
+    while solver.status == "running":
+        solver.step()
+        if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
+            status = fl.SINGULAR_LEG
+            break
+        x = solver.y
+        if dense:
+            ts.append(solver.t)
+            pieces.append(solver.dense_output())
+        g_new = g(x)
+        if g_prev < 0 <= g_new:
+            interp = pieces[-1] if dense else solver.dense_output()
+            t_lo = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            x_lo = interp(t_lo)
+            status = fl.OK
+            break
+        if np.min(leg(x, p)[0]) <= LEG_GUARD_EPS:
+            status = fl.SINGULAR_LEG
+            break
+        g_prev = g_new
+    sol = OdeSolution(ts, pieces) if dense and pieces else None
+    return status, t_lo, x_lo, sol
 
 
 def stride(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
@@ -140,11 +160,12 @@ def stride(model: Model | str, params: Params, v: float, alpha: float, beta: flo
     x_td = _touchdown(model, p, v, alpha, beta)
     nan = math.nan
     guard_rate = float(model.liftoff_guard(x_td, p)[1])
-    if guard_rate > 0:
+    if guard_rate > 1e-12 * max(1.0, float(np.abs(x_td[model.nq:]).max())):  # round-off is not tension
         return StrideResult(fl.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
     if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
         return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
-    status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * time_scale(params),
+    tu = time_scale(params)
+    status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                              rtol=rtol, atol=atol)
     if status != fl.OK:
         return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan)
@@ -231,14 +252,13 @@ def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta:
         if res.status == fl.SPRING_TENSION:
             break
         x_td = res.touchdown_state
-        t_end = res.stance_time if res.liftoff_state is not None else None
-        if t_end is None:
-            _, _, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * time_scale(params), dense=True)
-            t_end = float(sol.t[-1])
-        else:
-            _, _, _, sol = integrate_stance(model, p, x_td, t_max=t_end * (1 + 1e-9), dense=True)
+        tu = time_scale(params)
+        _, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
+        if sol is None:
+            break
+        t_end = t_lo if res.ok else float(sol.t_max)
         ts = np.linspace(0.0, t_end, samples)
-        X = sol.sol(ts)
+        X = sol(ts)
         pos, vel = (np.asarray(a) for a in com(X, p))
         f = np.asarray(grf(X, p))
         xc0 = float(model.contact(x_td, p))
@@ -256,7 +276,7 @@ def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta:
         # next touchdown: the new contact point lies where the model's geometry puts it
         alpha = res.alpha_next
         x_next = _touchdown(model, p, v, alpha, beta)
-        rel = float(np.asarray(model.com(x_next, p)[0])[0]) - float(model.contact(x_next, p))
+        rel = float(np.asarray(model.com(x_next, p)[0]).ravel()[0]) - float(model.contact(x_next, p))
         x_off = xf[-1] - rel
         t0 += res.period
     cat = {key: np.concatenate([d[key] for d in parts]) for key in parts[0]} if parts else None

@@ -1,0 +1,313 @@
+"""The ``rslip`` command line. Angles are in degrees here (radians in the library).
+
+Every command that reports numbers takes ``--json``. Dimensionless runs (``--k``, ``--v``) use
+m = g = l0 = 1 and report times in units of sqrt(l0/g); robot runs (``--robot NAME --speed V``)
+use SI and report seconds.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from rslip import __version__
+from rslip import params as P
+from rslip.model import available
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (no usage dump) and exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _finite(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    return v
+
+
+def _positive(text: str) -> float:
+    v = _finite(text)
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text!r}")
+    return v
+
+
+def _angle(text: str) -> float:
+    v = _finite(text)
+    if not 0 <= v <= 90:
+        raise argparse.ArgumentTypeError(f"must lie in [0, 90] degrees, got {text!r}")
+    return v
+
+
+def _count(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return v
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, (np.floating, float)):
+        return None if not math.isfinite(obj) else float(obj)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.ndarray):
+        return _jsonable(obj.tolist())
+    return obj
+
+
+def emit(args, data: dict, text: str) -> None:
+    """Print ``data`` as JSON with ``--json``, else the human-readable ``text``."""
+    if getattr(args, "json", False):
+        print(json.dumps(_jsonable(data), indent=2))
+    else:
+        print(text)
+
+
+# --- settings: model, parameters, speed -------------------------------------------------
+
+@dataclass(frozen=True)
+class Setting:
+    """A resolved model setting: parameters, touchdown speed and the units of results."""
+
+    model: str
+    params: P.Params
+    v: float
+    si: bool
+
+    @property
+    def time_unit(self) -> str:
+        return "s" if self.si else "sqrt(l0/g)"
+
+    @property
+    def length_unit(self) -> str:
+        return "m" if self.si else "l0"
+
+    def units(self) -> dict:
+        return {"time": self.time_unit, "length": self.length_unit,
+                "speed": "m/s" if self.si else "sqrt(g l0)", "angle": "deg"}
+
+
+def add_setting_args(ap, *, speed: bool = True) -> None:
+    g = ap.add_argument_group("model and parameters")
+    g.add_argument("--model", default="rslip", help=f"model: {', '.join(available())} (default rslip)")
+    g.add_argument("--k", type=_positive, metavar="K",
+                   help="dimensionless stiffness as on the paper's figure axes: k̃10%% = k10%% l0/(m g) "
+                        "for the R-SLIP (eq. 18-20), k̃ = k l0/(m g) for the SLIP")
+    g.add_argument("--kt-tilde", type=_positive, metavar="KT",
+                   help="R-SLIP torsion stiffness k̃_t = k_t/(m g l0) instead of --k")
+    g.add_argument("--l-over-r", type=_positive, metavar="X", default=None,
+                   help=f"R-SLIP bar length over rim radius l/r, below 2 (default {P.DEFAULT_L_OVER_R:.4f}, the robot's)")
+    g.add_argument("--robot", metavar="NAME",
+                   help=f"use a robot preset in SI units instead of --k/--v: {', '.join(P.ROBOTS)}")
+    if speed:
+        g.add_argument("--v", type=_positive, metavar="V", help="dimensionless touchdown speed ṽ = v/sqrt(g l0)")
+        g.add_argument("--speed", type=_positive, metavar="M_PER_S", help="touchdown speed in m/s (with --robot)")
+
+
+def resolve(args, *, need_speed: bool = True) -> Setting:
+    """Turn the setting arguments into parameters; ValueError naming the bad argument."""
+    if args.model not in available():
+        raise ValueError(f"--model: unknown model {args.model!r}; available: {', '.join(available())}")
+    if args.robot is not None:
+        for flag, val in (("--k", args.k), ("--kt-tilde", args.kt_tilde), ("--l-over-r", args.l_over_r),
+                          ("--v", getattr(args, "v", None))):
+            if val is not None:
+                raise ValueError(f"{flag} cannot be combined with --robot (the robot fixes it; use --speed)")
+        try:
+            rob = P.robot(args.robot)
+        except ValueError as e:
+            raise ValueError(f"--robot: {e}") from None
+        params = rob.params(args.model)
+        v = getattr(args, "speed", None)
+        if need_speed and v is None:
+            raise ValueError("--speed (m/s) is required with --robot")
+        return Setting(args.model, params, v if v is not None else math.nan, True)
+    if getattr(args, "speed", None) is not None:
+        raise ValueError("--speed needs --robot; use --v for a dimensionless speed")
+    if args.l_over_r is not None and args.l_over_r >= 2:
+        raise ValueError(f"--l-over-r must be below 2 (no natural configuration otherwise), got {args.l_over_r:g}")
+    if args.k is None and args.kt_tilde is None:
+        raise ValueError("--k (dimensionless stiffness) is required, or --robot")
+    try:
+        params = P.params_for(args.model, args.k, kt_tilde=args.kt_tilde, l_over_r=args.l_over_r)
+    except ValueError as e:
+        raise ValueError(f"--k/--kt-tilde/--l-over-r: {e}") from None
+    v = getattr(args, "v", None)
+    if need_speed and v is None:
+        raise ValueError("--v (dimensionless touchdown speed) is required")
+    return Setting(args.model, params, v if v is not None else math.nan, False)
+
+
+def params_summary(setting: Setting) -> dict:
+    """Parameter report: dimensionless groups, plus SI values for a robot."""
+    p = setting.params
+    out = {"model": setting.model}
+    if isinstance(p, P.RSlipParams):
+        out.update(kt_tilde=p.kt_tilde, k10_tilde=p.k10_tilde, l_over_r=p.l_over_r, phi0_deg=math.degrees(p.phi0))
+        if setting.si:
+            out.update(mass=p.m, radius=p.r, bar=p.l, kt=p.k_t, k10=p.k10, g=p.g,
+                       units={"mass": "kg", "radius": "m", "bar": "m", "kt": "N m/rad", "k10": "N/m", "g": "m/s^2"})
+    else:
+        out.update(k_tilde=p.k_tilde)
+        if setting.si:
+            out.update(mass=p.m, l0=p.l0, k=p.k, g=p.g, units={"mass": "kg", "l0": "m", "k": "N/m", "g": "m/s^2"})
+    return out
+
+
+# --- commands ------------------------------------------------------------------------------
+
+def cmd_params(args):
+    s = resolve(args, need_speed=False)
+    d = params_summary(s)
+    emit(args, d, "\n".join(f"{k:10s} {v}" for k, v in d.items() if k != "units"))
+
+
+def _ic(args):
+    return math.radians(args.alpha), math.radians(args.beta)
+
+
+def stride_dict(s: Setting, res, alpha_deg, beta_deg) -> dict:
+    lo = res.liftoff
+    return {
+        "model": s.model, "status": res.status, "alpha_deg": alpha_deg, "beta_deg": beta_deg,
+        "v": s.v, "alpha_next_deg": math.degrees(res.alpha_next), "stance_time": res.stance_time,
+        "flight_time": res.flight_time, "period": res.period, "apex_height": res.apex_height,
+        "energy_rel_error": res.energy_rel_error,
+        "liftoff": None if lo is None else {"x": lo.x, "z": lo.z, "xd": lo.xd, "zd": lo.zd},
+        "units": s.units(), "params": params_summary(s),
+    }
+
+
+def cmd_stride(args):
+    from rslip.stride import stride
+    s = resolve(args)
+    a, b = _ic(args)
+    res = stride(s.model, s.params, s.v, a, b)
+    d = stride_dict(s, res, args.alpha, args.beta)
+    if res.ok:
+        text = (f"{s.model}: ok, alpha {args.alpha:g}° -> {d['alpha_next_deg']:.6f}° at beta {args.beta:g}°\n"
+                f"stance {res.stance_time:.6g} {s.time_unit}, flight {res.flight_time:.6g} {s.time_unit}, "
+                f"energy error {res.energy_rel_error:.2e}")
+    else:
+        text = f"{s.model}: {res.status} (alpha {args.alpha:g}°, beta {args.beta:g}°)"
+    emit(args, d, text)
+
+
+def cmd_steps(args):
+    from rslip.stride import steps_to_fall
+    s = resolve(args)
+    a, b = _ic(args)
+    r = steps_to_fall(s.model, s.params, s.v, a, b, strides=args.strides)
+    d = {"model": s.model, "steps": r.steps, "reason": r.reason, "strides": args.strides,
+         "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
+    emit(args, d, f"{r.steps} of {args.strides} strides" + (f", fell: {r.reason}" if r.reason else ", no fall"))
+
+
+def cmd_trajectory(args):
+    from rslip.plots import stride_figure, save
+    from rslip.stride import trajectory
+    s = resolve(args)
+    a, b = _ic(args)
+    tr = trajectory(s.model, s.params, s.v, a, b, strides=args.strides, samples=args.samples)
+    force_unit = "N" if s.si else "mg"
+    cols = ["t", "stride", "phase", *tr.state_names, "x", "z", "xd", "zd", "fx", "fz"]
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    with open(args.out, "w", newline="") as fh:
+        fh.write(f"# rslip {__version__} trajectory: model {s.model}, v {s.v}, alpha {args.alpha} deg, beta {args.beta} deg; "
+                 f"time [{s.time_unit}], length [{s.length_unit}], force [{force_unit}], phase 0 stance 1 flight\n")
+        w = csv.writer(fh)
+        w.writerow(cols)
+        data = np.column_stack([tr.t, tr.stride, tr.phase, tr.state, tr.x, tr.z, tr.xd, tr.zd, tr.fx, tr.fz])
+        for row in data:
+            w.writerow([f"{v:.10g}" for v in row])
+    written = [args.out]
+    if args.plot:
+        fig = stride_figure(tr, title=f"{s.model}, alpha {args.alpha:g}°, beta {args.beta:g}°",
+                            length_unit=s.length_unit, time_unit=s.time_unit, force_unit=force_unit)
+        fig.savefig(args.plot, dpi=150)
+        written.append(args.plot)
+    statuses = [r.status for r in tr.results]
+    emit(args, {"files": written, "samples": len(tr.t), "strides": statuses},
+         f"wrote {', '.join(written)} ({len(tr.t)} samples; strides: {', '.join(statuses)})")
+
+
+def cmd_reproduce(args):
+    from rslip.reproduce import reproduce
+    report = reproduce(Path(args.out), quick=args.quick)
+    emit(args, report, f"wrote {report['report']}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="rslip", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", action="version", version=f"rslip {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def command(name, fn, help_, *, speed=True, ic=True):
+        p = sub.add_parser(name, help=help_, description=help_)
+        add_setting_args(p, speed=speed)
+        if ic:
+            g = p.add_argument_group("touchdown")
+            g.add_argument("--alpha", type=_angle, required=True, metavar="DEG",
+                           help="touchdown angle α: the touchdown velocity's angle below the horizontal, degrees")
+            g.add_argument("--beta", type=_angle, required=True, metavar="DEG",
+                           help="landing angle β, degrees (R-SLIP: the mass on the rim β above the horizontal "
+                                "behind the rim center; SLIP: the leg's angle from the horizontal)")
+        p.add_argument("--json", action="store_true", help="print the result as JSON")
+        p.set_defaults(fn=fn)
+        return p
+
+    command("params", cmd_params, "print the model's dimensionless groups (and SI values of a robot)",
+            speed=False, ic=False)
+    command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown")
+    p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5)")
+    p.add_argument("--strides", type=_count, default=24, help="stride cap (default 24, as in the paper)")
+    p = command("trajectory", cmd_trajectory, "write the time series of one or more strides (CSV) and a figure "
+                                              "like the paper's figure 3(e)(f)")
+    p.add_argument("--out", required=True, metavar="FILE.csv", help="CSV output file")
+    p.add_argument("--plot", metavar="FILE.png", help="also draw the mass path and ground force")
+    p.add_argument("--strides", type=_count, default=1, help="number of strides (default 1)")
+    p.add_argument("--samples", type=_count, default=200, help="samples per phase (default 200)")
+
+    p = sub.add_parser("reproduce", help="reproduce the paper's numbers and figures into a folder",
+                       description="Write a Markdown report with the paper's numbers beside ours, and the figures.")
+    p.add_argument("--out", default="reproduce", metavar="DIR", help="output folder (default ./reproduce)")
+    p.add_argument("--quick", action="store_true", help="coarser grids for a fast check")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(fn=cmd_reproduce)
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    try:
+        args.fn(args)
+    except ValueError as e:
+        print(f"rslip {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

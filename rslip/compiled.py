@@ -1,0 +1,136 @@
+"""Compile CasADi functions to native code with the system C compiler, cached by content hash.
+
+``native(f)`` returns a callable with the same inputs and outputs as the casadi.Function ``f``
+(dense float64 numpy arrays in, dense arrays out, in CasADi's column-major layout), backed by
+CasADi's generated C compiled with ``cc``/``gcc`` and loaded with ctypes. The shared object is
+cached under ``$RSLIP_CACHE`` (default ``~/.cache/rslip``) by the SHA-256 of the C source and
+flags, so a changed model recompiles and an unchanged one loads in milliseconds. When no
+compiler is found, or ``RSLIP_NO_COMPILE=1``, the interpreted casadi.Function is used instead
+(same results, slower).
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import logging
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+log = logging.getLogger(__name__)
+CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-fast-math")
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("RSLIP_CACHE", Path.home() / ".cache" / "rslip"))
+
+
+def compiler() -> str | None:
+    """The C compiler to use, or None (then functions run interpreted)."""
+    if os.environ.get("RSLIP_NO_COMPILE", "") not in ("", "0"):
+        return None
+    return os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+
+
+def _dense(f: ca.Function) -> ca.Function:
+    """The same function with dense inputs and outputs (codegen keeps structural zeros out)."""
+    ins = [ca.SX.sym(f.name_in(i), f.size_in(i)) for i in range(f.n_in())] if f.is_a("SXFunction") else \
+        [ca.MX.sym(f.name_in(i), f.size_in(i)) for i in range(f.n_in())]
+    outs = f(*ins)
+    outs = outs if isinstance(outs, (list, tuple)) else [outs]
+    return ca.Function(f.name(), ins, [ca.densify(o) for o in outs], f.name_in(), f.name_out())
+
+
+class _Interpreted:
+    """Fallback: the casadi.Function itself, with numpy outputs."""
+
+    def __init__(self, f: ca.Function):
+        self.f = f
+        self.shapes = [f.size_out(i) for i in range(f.n_out())]
+        self.native = False
+
+    def __call__(self, *args):
+        out = self.f.call([np.asarray(a, dtype=float) for a in args])
+        return [np.asarray(o, dtype=float).reshape(s, order="F") for o, s in zip(out, self.shapes)]
+
+
+class Native:
+    """A casadi.Function compiled to a shared object and called through ctypes.
+
+    Call with one array per input (any shape with the right number of elements, column-major
+    as CasADi); returns a list of float64 arrays shaped like the outputs.
+    """
+
+    native = True
+
+    def __init__(self, f: ca.Function, lib_path: Path):
+        self.f = f
+        self.lib = ctypes.CDLL(str(lib_path))
+        self.fn = getattr(self.lib, f.name())
+        self.fn.restype = ctypes.c_int
+        self.n_in, self.n_out = f.n_in(), f.n_out()
+        self.in_sizes = [f.nnz_in(i) for i in range(self.n_in)]
+        self.shapes = [f.size_out(i) for i in range(self.n_out)]
+        self.iw = np.zeros(max(f.sz_iw(), 1), dtype=np.int64)
+        self.w = np.zeros(max(f.sz_w(), 1), dtype=float)
+        self.arg = (ctypes.c_void_p * max(f.sz_arg(), 1))()
+        self.res = (ctypes.c_void_p * max(f.sz_res(), 1))()
+        self._iw, self._w = ctypes.c_void_p(self.iw.ctypes.data), ctypes.c_void_p(self.w.ctypes.data)
+
+    def __call__(self, *args):
+        if len(args) != self.n_in:
+            raise ValueError(f"{self.f.name()} takes {self.n_in} inputs, got {len(args)}")
+        arg, res = self.arg, self.res
+        keep = []
+        for i, a in enumerate(args):
+            a = np.asarray(a, dtype=float).ravel(order="F")  # no copy for vectors and (n, N).T views
+            if a.size != self.in_sizes[i]:
+                raise ValueError(f"{self.f.name()}: input {self.f.name_in(i)} needs {self.in_sizes[i]} values, "
+                                 f"got {a.size}")
+            keep.append(a)
+            arg[i] = a.ctypes.data
+        outs = [np.empty(s[0] * s[1]) for s in self.shapes]
+        for i, o in enumerate(outs):
+            res[i] = o.ctypes.data
+        if self.fn(arg, res, self._iw, self._w, 0) != 0:
+            raise RuntimeError(f"native {self.f.name()} failed")
+        return [o.reshape(s, order="F") for o, s in zip(outs, self.shapes)]
+
+
+def _build(f: ca.Function, cc: str) -> Path:
+    with tempfile.TemporaryDirectory() as tmp:
+        cg = ca.CodeGenerator(f"{f.name()}.c", {"with_header": False, "casadi_int": "long long int"})
+        cg.add(f)
+        src_path = Path(cg.generate(tmp + os.sep))
+        src = src_path.read_bytes()
+        key = hashlib.sha256(src + " ".join((cc, *CFLAGS)).encode()).hexdigest()[:24]
+        out = cache_dir() / f"{f.name()}-{key}.so"
+        if out.exists():
+            return out
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp_so = Path(tmp) / "lib.so"
+        subprocess.run([cc, *CFLAGS, str(src_path), "-o", str(tmp_so), "-lm"], check=True,
+                       capture_output=True, timeout=600)
+        fd, part = tempfile.mkstemp(dir=out.parent, suffix=".part")
+        os.close(fd)
+        shutil.copyfile(tmp_so, part)
+        os.replace(part, out)  # atomic: concurrent builders never see a half-written file
+        return out
+
+
+def native(f: ca.Function):
+    """``f`` compiled and loaded (cached), or interpreted when no compiler is available."""
+    f = _dense(f)
+    cc = compiler()
+    if cc is None:
+        return _Interpreted(f)
+    try:
+        return Native(f, _build(f, cc))
+    except (OSError, subprocess.SubprocessError) as e:
+        log.warning("compiling %s failed (%s); running it interpreted", f.name(), e)
+        return _Interpreted(f)

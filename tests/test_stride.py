@@ -1,0 +1,195 @@
+"""The accurate stride: conservation, event location, geometry, failure reasons, the paper's examples."""
+import math
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from rslip import flight as fl
+from rslip.model import load
+from rslip.params import RSlipParams, SlipParams, params_for
+from rslip.stride import steps_to_fall, stride, trajectory
+
+d = math.radians
+SETTINGS = [("rslip", 20.0), ("rslip", 10.0), ("slip", 10.0), ("slip", 20.0)]
+
+
+def _random_ok_strides(model, k, rng, n):
+    p = params_for(model, k)
+    out = []
+    while len(out) < n:
+        a, b = rng.uniform(0, d(90), 2)
+        res = stride(model, p, rng.uniform(1.0, 3.0), a, b)
+        if res.ok:
+            out.append(res)
+    return out
+
+
+@pytest.mark.parametrize("model, k", SETTINGS)
+def test_energy_is_conserved_over_a_stance_and_liftoff_is_on_the_guard(model, k, rng):
+    for res in _random_ok_strides(model, k, rng, 15):
+        assert res.energy_rel_error < 1e-9
+        assert abs(res.liftoff_guard) < 1e-10
+        assert res.liftoff.zd > -1e-9 or res.apex_height > 0
+
+
+@pytest.mark.parametrize("name", ["rslip", "slip"])
+def test_velocity_jacobian_matches_finite_differences_of_the_mass_position(name, rng):
+    m = load(name)
+    p = params_for(name, 15.0).vector(m.param_names)
+    for _ in range(20):
+        x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
+        J = np.asarray(m.velocity_jacobian(x, p))
+        h = 1e-6
+        for j in range(2):
+            e = np.zeros(4)
+            e[j] = h
+            fd = (np.asarray(m.com(x + e, p)[0]) - np.asarray(m.com(x - e, p)[0])).ravel() / (2 * h)
+            np.testing.assert_allclose(J[:, j], fd, atol=1e-8)
+        vel = np.asarray(m.com(x, p)[1]).ravel()
+        np.testing.assert_allclose(vel, J @ x[2:], atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["rslip", "slip"])
+def test_ground_force_is_mass_times_acceleration_plus_weight(name, rng):
+    """grf = m (d/dt velocity + g e_z), the acceleration taken by AD along the stance ODE."""
+    m = load(name)
+    prm = params_for(name, 15.0)
+    p = prm.vector(m.param_names)
+    X = ca.SX.sym("x", 4)
+    acc = ca.Function("acc", [X], [ca.jtimes(m.com(X, p)[1], X, m.stance_ode(X, p))])
+    for _ in range(20):
+        x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
+        want = prm.m * (np.asarray(acc(x)).ravel() + [0, prm.g])
+        np.testing.assert_allclose(np.asarray(m.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
+
+
+def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng):
+    """DESIGN.md: |f| = spring torque / distance of the spring point to the contact→mass line."""
+    m = load("rslip")
+    prm = params_for("rslip", 20.0)
+    p = prm.vector(m.param_names)
+    for _ in range(20):
+        th, ph = rng.uniform(0.8, 1.6), rng.uniform(prm.phi0 - 0.5, prm.phi0)
+        x = np.array([th, ph, *rng.normal(size=2)])
+        mass = np.asarray(m.com(x, p)[0]).ravel()
+        contact = np.array([float(m.contact(x, p)), 0.0])
+        spring = mass - prm.l * np.array([math.cos(th), math.sin(th)])
+        u = (mass - contact) / np.linalg.norm(mass - contact)
+        w = spring - contact
+        arm = abs(w[0] * u[1] - w[1] * u[0])
+        f = np.asarray(m.grf(x, p)).ravel()
+        torque = prm.k_t * (prm.phi0 - ph)
+        np.testing.assert_allclose(f, torque / arm * u, rtol=1e-9, atol=1e-12)
+
+
+def test_slip_ground_force_is_the_leg_spring():
+    m = load("slip")
+    prm = params_for("slip", 12.0)
+    x = np.array([0.8, 1.2, 0.3, -0.7])
+    f = np.asarray(m.grf(x, prm.vector(m.param_names))).ravel()
+    u = np.array([math.cos(1.2), -math.sin(1.2)]) * -1  # foot -> mass
+    np.testing.assert_allclose(f, prm.k * (1 - 0.8) * u, rtol=1e-12)
+
+
+@pytest.mark.parametrize("model, k", SETTINGS)
+def test_stride_agrees_with_a_tighter_reference_integration(model, k, rng):
+    for res in _random_ok_strides(model, k, rng, 5):
+        pass
+    p = params_for(model, k)
+    for _ in range(5):
+        while True:
+            v, a, b = rng.uniform(1.0, 3.0), *rng.uniform(0, d(90), 2)
+            r1 = stride(model, p, v, a, b)
+            if r1.ok:
+                break
+        r2 = stride(model, p, v, a, b, rtol=1e-13, atol=1e-14)
+        assert abs(r1.alpha_next - r2.alpha_next) < 1e-9
+        assert abs(r1.stance_time - r2.stance_time) < 1e-9
+
+
+def _fixed_beta(model, k, alpha, lo, hi):
+    """β in [lo, hi] with α_next(α) = α, by bisection on the accurate stride."""
+    p = params_for(model, k)
+
+    def g(b):
+        return stride(model, p, 2.0, alpha, b).alpha_next - alpha
+
+    a, b = d(lo), d(hi)
+    ga, gb = g(a), g(b)
+    assert ga * gb < 0
+    for _ in range(40):
+        c = 0.5 * (a + b)
+        gc = g(c)
+        if ga * gc <= 0:
+            b, gb = c, gc
+        else:
+            a, ga = c, gc
+    return math.degrees(0.5 * (a + b))
+
+
+def test_section6_slip_fixed_point_near_alpha10_beta50():
+    res = stride("slip", SlipParams.dimensionless(k_tilde=10), 2.0, d(10), d(50))
+    assert res.ok and abs(math.degrees(res.alpha_next) - 10) < 1.5
+    assert abs(_fixed_beta("slip", 10, d(10), 45, 51) - 50) < 1.0
+
+
+def test_section6_rslip_fixed_point_near_alpha10_beta55():
+    res = stride("rslip", RSlipParams.dimensionless(k10_tilde=20), 2.0, d(10), d(55))
+    assert res.ok and abs(math.degrees(res.alpha_next) - 10) < 1.5
+    assert abs(_fixed_beta("rslip", 20, d(10), 50, 58) - 55) < 1.0
+
+
+def test_failure_reasons_each_have_a_case():
+    d20 = params_for("rslip", 20)
+    assert stride("rslip", d20, 2.0, d(0), d(70)).status == fl.APEX_TOO_LOW
+    assert stride("rslip", d20, 2.0, d(70), d(30)).status == fl.BACKWARD_LIFTOFF
+    assert stride("rslip", d20, 2.0, d(10), d(0)).status == fl.SINGULAR_LEG
+    long_bar = RSlipParams.dimensionless(kt_tilde=3, l_over_r=1.5)
+    assert stride("rslip", long_bar, 2.0, d(30), d(0)).status == fl.SPRING_TENSION
+    assert stride("slip", params_for("slip", 10), 2.0, d(0), d(0)).status == fl.SINGULAR_LEG
+    soft = params_for("slip", 0.5)
+    assert stride("slip", soft, 0.3, d(80), d(85)).status in (fl.NO_LIFTOFF, fl.SINGULAR_LEG)
+
+
+def test_a_grazing_stance_lifts_off_normally():
+    """DESIGN.md: at ṽ = 2, k̃10% = 20, β = 15°, α = 50° the spring point grazes the ground."""
+    res = stride("rslip", params_for("rslip", 20), 2.0, d(50), d(15))
+    assert res.ok
+
+
+def test_steps_to_fall_at_a_stable_gait_and_an_unstable_one():
+    p = params_for("rslip", 20)
+    s = steps_to_fall("rslip", p, 2.0, d(10), d(55))
+    assert s.steps == 24 and s.reason is None and len(s.alphas) == 25
+    u = steps_to_fall("rslip", p, 2.0, d(10), d(65))
+    assert u.steps < 24 and u.reason in fl.REASONS
+    assert steps_to_fall("rslip", p, 2.0, d(10), d(55), strides=3).steps == 3
+    with pytest.raises(ValueError, match="strides"):
+        steps_to_fall("rslip", p, 2.0, d(10), d(55), strides=0)
+
+
+def test_bad_touchdown_input_names_the_argument():
+    p = params_for("rslip", 20)
+    with pytest.raises(ValueError, match="alpha"):
+        stride("rslip", p, 2.0, d(95), d(55))
+    with pytest.raises(ValueError, match="beta"):
+        stride("rslip", p, 2.0, d(5), float("nan"))
+    with pytest.raises(ValueError, match="speed"):
+        stride("rslip", p, -1.0, d(5), d(55))
+    with pytest.raises(ValueError, match="slip"):
+        stride("slip", p, 2.0, d(5), d(55))
+
+
+def test_trajectory_is_continuous_across_phases():
+    p = params_for("rslip", 20)
+    tr = trajectory("rslip", p, 2.0, d(10), d(55), strides=3, samples=400)
+    assert [r.status for r in tr.results] == ["ok"] * 3
+    switch = np.flatnonzero(np.diff(tr.phase) != 0)
+    assert len(switch) == 5
+    for i in switch:
+        assert abs(tr.x[i + 1] - tr.x[i]) < 1e-9 and abs(tr.z[i + 1] - tr.z[i]) < 1e-9
+        assert abs(tr.xd[i + 1] - tr.xd[i]) < 1e-9 and abs(tr.zd[i + 1] - tr.zd[i]) < 1e-9
+    stance = tr.phase == 0
+    assert np.all(tr.fz[stance][1:-1] > 0)
+    assert np.all(np.diff(tr.t) >= 0)
