@@ -23,7 +23,7 @@ import casadi as ca
 import numpy as np
 
 log = logging.getLogger(__name__)
-CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-fast-math")
+CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno")
 
 
 def cache_dir() -> Path:
@@ -102,14 +102,16 @@ class Native:
         return [o.reshape(s, order="F") for o, s in zip(outs, self.shapes)]
 
 
-def _build(f: ca.Function, cc: str) -> Path:
+def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
     with tempfile.TemporaryDirectory() as tmp:
         cg = ca.CodeGenerator(f"{f.name()}.c", {"with_header": False, "casadi_int": "long long int"})
         cg.add(f)
         src_path = Path(cg.generate(tmp + os.sep))
+        if extra:
+            src_path.write_text(src_path.read_text() + extra)
         src = src_path.read_bytes()
         key = hashlib.sha256(src + " ".join((cc, *CFLAGS)).encode()).hexdigest()[:24]
-        out = cache_dir() / f"{f.name()}-{key}.so"
+        out = cache_dir() / f"{f.name()}{'-batch' if extra else ''}-{key}.so"
         if out.exists():
             return out
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -134,3 +136,106 @@ def native(f: ca.Function):
     except (OSError, subprocess.SubprocessError) as e:
         log.warning("compiling %s failed (%s); running it interpreted", f.name(), e)
         return _Interpreted(f)
+
+
+_DRIVER = r"""
+/* rslip batch driver: evaluate the CasADi function {name} for n lanes. Input i of lane k is
+   in[i] + k * in_stride[i] (stride 0: shared by all lanes); output j of lane k is
+   out[j] + k * out_stride[j]. */
+int {name}_batch(long long n, const double** in, const long long* in_stride,
+                 double** out, const long long* out_stride, long long* iw, double* w) {{
+  const double* arg[{sz_arg}] = {{0}};
+  double* res[{sz_res}] = {{0}};
+  long long k;
+  int i;
+  for (k = 0; k < n; ++k) {{
+    for (i = 0; i < {n_in}; ++i) arg[i] = in[i] + k * in_stride[i];
+    for (i = 0; i < {n_out}; ++i) res[i] = out[i] + k * out_stride[i];
+    if ({name}(arg, res, iw, w, 0)) return 1;
+  }}
+  return 0;
+}}
+"""
+
+
+class _InterpretedBatch:
+    """Fallback for :func:`batched`: the casadi.Function evaluated on column-stacked inputs."""
+
+    native = False
+
+    def __init__(self, f: ca.Function):
+        self.f = f
+        self.in_sizes = [f.nnz_in(i) for i in range(f.n_in())]
+        self.out_sizes = [f.nnz_out(i) for i in range(f.n_out())]
+
+    def __call__(self, n, *args):
+        cols = []
+        for a, m in zip(args, self.in_sizes):
+            a = np.asarray(a, dtype=float)
+            cols.append(np.tile(a.reshape(m, 1), (1, n)) if a.ndim == 1 else a.reshape(n, m).T)
+        fm = self.f.map(n) if n > 1 else self.f
+        out = fm.call(cols)
+        return [np.asarray(o, dtype=float).reshape(m, n).T.copy() for o, m in zip(out, self.out_sizes)]
+
+
+class NativeBatch:
+    """A casadi.Function evaluated over n lanes by a compiled C loop (no Python per lane).
+
+    Call as ``fb(n, *inputs)``: each input is either an (n, nnz) C-contiguous array (one row per
+    lane) or a 1-D array of nnz values shared by every lane. Returns one (n, nnz) array per
+    output. Matrices are flattened column-major, as in CasADi.
+    """
+
+    native = True
+
+    def __init__(self, f: ca.Function, lib_path: Path):
+        self.f = f
+        self.lib = ctypes.CDLL(str(lib_path))
+        self.fn = getattr(self.lib, f.name() + "_batch")
+        self.fn.restype = ctypes.c_int
+        self.n_in, self.n_out = f.n_in(), f.n_out()
+        self.in_sizes = [f.nnz_in(i) for i in range(self.n_in)]
+        self.out_sizes = [f.nnz_out(i) for i in range(self.n_out)]
+        self.iw = np.zeros(max(f.sz_iw(), 1), dtype=np.int64)
+        self.w = np.zeros(max(f.sz_w(), 1), dtype=float)
+        self._in = (ctypes.c_void_p * self.n_in)()
+        self._out = (ctypes.c_void_p * self.n_out)()
+        self._in_stride = np.zeros(self.n_in, dtype=np.int64)
+        self._out_stride = np.array(self.out_sizes, dtype=np.int64)
+
+    def __call__(self, n: int, *args):
+        keep = []
+        for i, (a, m) in enumerate(zip(args, self.in_sizes)):
+            a = np.ascontiguousarray(a, dtype=float)
+            if a.ndim == 1 and a.size == m:
+                self._in_stride[i] = 0
+            elif a.size == n * m:
+                self._in_stride[i] = m
+            else:
+                raise ValueError(f"{self.f.name()}: input {self.f.name_in(i)} needs {m} or {n}x{m} values, "
+                                 f"got shape {a.shape}")
+            keep.append(a)
+            self._in[i] = a.ctypes.data
+        outs = [np.empty((n, m)) for m in self.out_sizes]
+        for j, o in enumerate(outs):
+            self._out[j] = o.ctypes.data
+        if n and self.fn(ctypes.c_longlong(n), self._in, self._in_stride.ctypes.data_as(ctypes.c_void_p),
+                         self._out, self._out_stride.ctypes.data_as(ctypes.c_void_p),
+                         self.iw.ctypes.data_as(ctypes.c_void_p), self.w.ctypes.data_as(ctypes.c_void_p)):
+            raise RuntimeError(f"native {self.f.name()} failed")
+        return outs
+
+
+def batched(f: ca.Function):
+    """``f`` evaluated over many lanes per call: compiled C loop (cached) or interpreted map."""
+    f = _dense(f)
+    cc = compiler()
+    if cc is None:
+        return _InterpretedBatch(f)
+    driver = _DRIVER.format(name=f.name(), sz_arg=max(f.sz_arg(), 1), sz_res=max(f.sz_res(), 1),
+                            n_in=f.n_in(), n_out=f.n_out())
+    try:
+        return NativeBatch(f, _build(f, cc, extra=driver))
+    except (OSError, subprocess.SubprocessError) as e:
+        log.warning("compiling %s failed (%s); running it interpreted", f.name(), e)
+        return _InterpretedBatch(f)

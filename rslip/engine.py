@@ -1,0 +1,290 @@
+"""The batched stride engine: thousands of initial conditions advanced at once.
+
+Every lane integrates its own stance with the 8th-order Dormand–Prince pair (the coefficients
+of scipy's DOP853, error estimate and step-size control as there), built as one CasADi
+function from the generated ``stance_ode`` and guards, and evaluated for all active lanes per
+call by a compiled C loop (:func:`rslip.compiled.batched`; interpreted when no compiler).
+Lift-off is located inside the step by re-stepping: Newton on the step length τ with the
+generated guard rate dg/dt, safeguarded by the bracket. Finished lanes drop out and are
+refilled from the queue; a lane that survives a stride starts its next stride in place.
+
+The failure rules are those of :mod:`rslip.stride` (same guards, thresholds and order of
+checks), so the two agree on the outcome and, for a successful stride, on α' to ~1e-10 rad.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+from scipy.integrate._ivp import dop853_coefficients as _dop
+
+from rslip import flight as fl
+from rslip.compiled import batched
+from rslip.model import Model, load
+from rslip.params import Params, time_scale
+from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, MIN_STEP
+
+CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
+_SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
+
+
+@functools.cache
+def _step_function(model_name: str) -> ca.Function:
+    """One DOP853 step of the stance ODE with its error norm and the guards at the new state.
+
+    Inputs: x (nx), f0 = f(x) (nx), p, h (step length), tol = (rtol, atol).
+    Outputs: x_new, f_new = f(x_new), err (scipy's DOP853 error norm; accept when ≤ 1),
+    g (lift-off guard at x_new), gd (its rate dg/dt), leg (leg guards at x_new, min).
+    """
+    m = load(model_name)
+    nx, npar = m.nx, len(m.param_names)
+    x, f0 = ca.SX.sym("x", nx), ca.SX.sym("f0", nx)
+    p, h, tol = ca.SX.sym("p", npar), ca.SX.sym("h"), ca.SX.sym("tol", 2)
+    A, B, E3, E5 = _dop.A, _dop.B, _dop.E3, _dop.E5
+    K = [f0]
+    for s in range(1, _dop.N_STAGES):
+        dy = sum((A[s, j] * K[j] for j in range(s) if A[s, j] != 0), ca.SX.zeros(nx))
+        K.append(m.stance_ode(x + h * dy, p))
+    x_new = x + h * sum((B[i] * K[i] for i in range(_dop.N_STAGES)), ca.SX.zeros(nx))
+    f_new = m.stance_ode(x_new, p)
+    K.append(f_new)
+    scale = tol[1] + tol[0] * ca.fmax(ca.fabs(x), ca.fabs(x_new))
+    e5 = sum((E5[i] * K[i] for i in range(len(K)) if E5[i] != 0), ca.SX.zeros(nx)) / scale
+    e3 = sum((E3[i] * K[i] for i in range(len(K)) if E3[i] != 0), ca.SX.zeros(nx)) / scale
+    n5, n3 = ca.sumsqr(e5), ca.sumsqr(e3)
+    denom = n5 + 0.01 * n3
+    err = ca.if_else(denom > 0, ca.fabs(h) * n5 / ca.sqrt(denom * nx + 1e-300), 0.0)
+    g, gd = m.liftoff_guard(x_new, p)
+    leg = ca.mmin(m.leg_guard(x_new, p))
+    return ca.Function(f"{model_name}_dop853_step", [x, f0, p, h, tol], [x_new, f_new, err, g, gd, leg],
+                       ["x", "f0", "p", "h", "tol"], ["x_new", "f_new", "err", "g", "gd", "leg"])
+
+
+@functools.cache
+def _kernels(model_name: str):
+    m = load(model_name)
+    return dict(step=batched(_step_function(model_name)), ode=batched(m.stance_ode),
+                touchdown=batched(m.touchdown), guard=batched(m.liftoff_guard), leg=batched(m.leg_guard),
+                com=batched(m.com), contact=batched(m.contact), energy=batched(m.energy),
+                h_td=batched(m.touchdown_height))
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Per-initial-condition results, arrays of shape (n,).
+
+    steps: successful strides (steps-to-fall); status: code of the failure that ended the run
+    (``CODES``; ``CODES['ok']`` when the cap was reached); alpha_next, stance_time,
+    flight_time, liftoff (n, 4: x, z, xd, zd), energy_rel_error: of the first stride (NaN
+    where it failed); alpha_last: the last touchdown angle reached; stances: stance
+    integrations done in total.
+    """
+
+    steps: np.ndarray
+    status: np.ndarray
+    alpha_next: np.ndarray
+    stance_time: np.ndarray
+    flight_time: np.ndarray
+    liftoff: np.ndarray
+    energy_rel_error: np.ndarray
+    alpha_last: np.ndarray
+    stances: int
+
+    def reason(self, i: int) -> str:
+        return fl.REASONS[int(self.status[i])]
+
+
+class BatchEngine:
+    """Advance many strides of one model and parameter set at once.
+
+    Args:
+        model: model or name; params: its parameters.
+        rtol, atol: DOP853 tolerances (default 1e-10: α' within ~1e-10 rad of the accurate
+            stride at 1e-12).
+        lanes: number of stances advanced together per call.
+    """
+
+    def __init__(self, model: Model | str, params: Params, *, rtol: float = 1e-10, atol: float = 1e-10,
+                 lanes: int = 2048):
+        self.model = load(model) if isinstance(model, str) else model
+        if params.model != self.model.name:
+            raise ValueError(f"parameters are for the {params.model!r} model, not {self.model.name!r}")
+        self.params = params
+        self.p = params.vector(self.model.param_names)
+        self.tol = np.array([rtol, atol], dtype=float)
+        self.lanes = int(lanes)
+        self.k = _kernels(self.model.name)
+        tu = time_scale(params)
+        self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
+        self.h0, self.h_max = 1e-2 * tu, 0.1 * tu
+
+    # -- public --------------------------------------------------------------------------
+    def strides(self, v, alpha, beta) -> BatchResult:
+        """One stride from each (v, alpha, beta) (arrays broadcast together; rad)."""
+        return self.run(v, alpha, beta, cap=1)
+
+    def steps_to_fall(self, v, alpha, beta, *, cap: int = 24) -> BatchResult:
+        """Steps-to-fall from each (v, alpha, beta), at most ``cap`` strides each."""
+        return self.run(v, alpha, beta, cap=cap)
+
+    # -- the lane machine ------------------------------------------------------------------
+    def run(self, v, alpha, beta, *, cap: int) -> BatchResult:
+        v, alpha, beta = (np.ravel(a).astype(float) for a in np.broadcast_arrays(v, alpha, beta))
+        n = v.size
+        nx = self.model.nx
+        out = BatchResult(steps=np.zeros(n, dtype=np.int64), status=np.full(n, CODES[fl.OK], dtype=np.int64),
+                          alpha_next=np.full(n, np.nan), stance_time=np.full(n, np.nan),
+                          flight_time=np.full(n, np.nan), liftoff=np.full((n, 4), np.nan),
+                          energy_rel_error=np.full(n, np.nan), alpha_last=alpha.copy(), stances=0)
+        h_td_all = self.k["h_td"](n, beta, self.p)[0][:, 0]
+        queue = 0
+        # lane arrays: which IC, state, f(state), step, time, guard, energy at touchdown
+        ic = np.zeros(0, dtype=np.int64)
+        X, F = np.zeros((0, nx)), np.zeros((0, nx))
+        H, T, G, E0, XC = (np.zeros(0) for _ in range(5))
+        stances = 0
+        cur_alpha = alpha.copy()
+        while True:
+            # refill with new initial conditions
+            free = self.lanes - ic.size
+            if free > 0 and queue < n:
+                new = np.arange(queue, min(n, queue + free))
+                queue = new[-1] + 1
+                started = self._touchdown(new, v, cur_alpha, beta, out)
+                if started is not None:
+                    ids, x0, f0, g0, e0, xc = started
+                    stances += ids.size
+                    ic = np.concatenate([ic, ids])
+                    X, F = np.vstack([X, x0]), np.vstack([F, f0])
+                    H = np.concatenate([H, np.full(ids.size, self.h0)])
+                    T = np.concatenate([T, np.zeros(ids.size)])
+                    G, E0, XC = np.concatenate([G, g0]), np.concatenate([E0, e0]), np.concatenate([XC, xc])
+                continue
+            if ic.size == 0:
+                break
+            m = ic.size
+            Hs = np.minimum(H, self.t_max - T + 1e-12)
+            xn, fn, err, g, gd, leg = self.k["step"](m, X, F, self.p, Hs, self.tol)
+            err, g, leg = err[:, 0], g[:, 0], leg[:, 0]
+            good = np.isfinite(err) & np.all(np.isfinite(xn), axis=1)
+            accept = good & (err <= 1.0)
+            factor = np.where(err > 0, _SAFETY * np.where(err > 0, err, 1.0) ** (-1.0 / 8.0), _MAX_FACTOR)
+            factor = np.where(good, factor, _MIN_FACTOR)
+            finished = np.zeros(m, dtype=bool)
+            # lift-off inside an accepted step: locate it by re-stepping
+            cross = accept & (G < 0) & (g >= 0)
+            if cross.any():
+                idx = np.flatnonzero(cross)
+                tau, x_lo = self._locate(X[idx], F[idx], Hs[idx], G[idx], g[idx], gd[idx, 0], xn[idx])
+                self._liftoff(ic[idx], T[idx] + tau, x_lo, E0[idx], XC[idx], v, beta, h_td_all, cur_alpha, out, cap)
+                finished[idx] = True
+            # failures, in the accurate stride's order: a leg guard, or the step collapsing
+            H_new = np.where(accept, np.minimum(Hs * np.clip(factor, _MIN_FACTOR, _MAX_FACTOR), self.h_max),
+                             Hs * np.clip(factor, _MIN_FACTOR, 1.0))
+            sing = ~finished & ((accept & ((leg <= LEG_GUARD_EPS) | (Hs < self.min_step))) |
+                                (~accept & (H_new < self.min_step)))
+            out.status[ic[sing]] = CODES[fl.SINGULAR_LEG]
+            finished |= sing
+            Tn = np.where(accept, T + Hs, T)
+            nolo = ~finished & (Tn >= self.t_max - 1e-12)
+            out.status[ic[nolo]] = CODES[fl.NO_LIFTOFF]
+            finished |= nolo
+            # advance the survivors
+            keep = ~finished
+            acc = accept & keep
+            X = np.where(acc[:, None], xn, X)
+            F = np.where(acc[:, None], fn, F)
+            G = np.where(acc, g, G)
+            T, H = Tn, H_new
+            # lanes that lifted off and continue their steps-to-fall go back to the queue head
+            again = finished & (out.status[ic] == CODES[fl.OK]) & (out.steps[ic] < cap) & cross
+            ic_again = ic[again]
+            ic, X, F, H, T, G, E0, XC = (a[keep] for a in (ic, X, F, H, T, G, E0, XC))
+            if ic_again.size:
+                started = self._touchdown(ic_again, v, cur_alpha, beta, out)
+                if started is not None:
+                    ids, x0, f0, g0, e0, xc = started
+                    stances += ids.size
+                    ic = np.concatenate([ic, ids])
+                    X, F = np.vstack([X, x0]), np.vstack([F, f0])
+                    H = np.concatenate([H, np.full(ids.size, self.h0)])
+                    T = np.concatenate([T, np.zeros(ids.size)])
+                    G, E0, XC = np.concatenate([G, g0]), np.concatenate([E0, e0]), np.concatenate([XC, xc])
+        out.alpha_last[:] = cur_alpha
+        return BatchResult(**{**out.__dict__, "stances": stances})
+
+    def _touchdown(self, ids, v, cur_alpha, beta, out):
+        """Touchdown states of the lanes ``ids``; fails spring-tension and singular starts."""
+        k = ids.size
+        x0 = self.k["touchdown"](k, v[ids], cur_alpha[ids], beta[ids], self.p)[0]
+        g0, rate = self.k["guard"](k, x0, self.p)
+        leg = self.k["leg"](k, x0, self.p)[0].min(axis=1)
+        nq = self.model.nq
+        tension = rate[:, 0] > 1e-12 * np.maximum(1.0, np.abs(x0[:, nq:]).max(axis=1))
+        singular = ~tension & (leg <= LEG_GUARD_EPS)
+        out.status[ids[tension]] = CODES[fl.SPRING_TENSION]
+        out.status[ids[singular]] = CODES[fl.SINGULAR_LEG]
+        ok = ~(tension | singular)
+        if not ok.any():
+            return None
+        ids, x0, g0 = ids[ok], x0[ok], g0[ok, 0]
+        f0 = self.k["ode"](ids.size, x0, self.p)[0]
+        e0 = self.k["energy"](ids.size, x0, self.p)[0][:, 0]
+        xc = self.k["contact"](ids.size, x0, self.p)[0][:, 0]
+        return ids, x0, f0, g0, e0, xc
+
+    def _locate(self, X, F, H, g_lo, g_hi, gd_hi, x_hi):
+        """Step length τ in (0, H] where the lift-off guard of step(X, τ) is zero, per lane.
+
+        Newton on τ with the guard rate dg/dt at step(X, τ), kept inside the bracket (bisection
+        when it leaves). Returns τ and the state step(X, τ), shape (m,) and (m, nx).
+        """
+        m = X.shape[0]
+        lo, hi = np.zeros(m), H.copy()
+        tau = np.where(gd_hi > 0, H - g_hi / np.where(gd_hi > 0, gd_hi, 1.0), H * (-g_lo) / (g_hi - g_lo))
+        tau_eval, x_best = H.copy(), x_hi.copy()
+        active = np.ones(m, dtype=bool)
+        for _ in range(60):
+            idx = np.flatnonzero(active)
+            t = tau[idx]
+            t = np.where((t > lo[idx]) & (t < hi[idx]) & np.isfinite(t), t, 0.5 * (lo[idx] + hi[idx]))
+            xn, _, _, g, gd, _ = self.k["step"](idx.size, X[idx], F[idx], self.p, t, self.tol)
+            g, gd = g[:, 0], gd[:, 0]
+            x_best[idx], tau_eval[idx] = xn, t
+            neg = g < 0
+            lo[idx] = np.where(neg, t, lo[idx])
+            hi[idx] = np.where(neg, hi[idx], t)
+            done = (np.abs(g) <= 1e-15 * (1 + np.abs(xn).max(axis=1))) | (hi[idx] - lo[idx] <= 4e-16 * (1 + t))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tau[idx] = t - g / gd
+            active[idx[done]] = False
+            if not active.any():
+                break
+        return tau_eval, x_best
+
+    def _liftoff(self, ids, t_lo, x_lo, e0, xc0, v, beta, h_td_all, cur_alpha, out, cap):
+        """Flight after lift-off for the lanes ``ids``; updates results and next α."""
+        k = ids.size
+        pos, vel = self.k["com"](k, x_lo, self.p)
+        z, xd, zd = pos[:, 1], vel[:, 0], vel[:, 1]
+        t_f, a_next, st = fl.flight(z, xd, zd, self.params.g, h_td_all[ids])
+        ok = st == fl.OK
+        ok &= (a_next >= 0) & (a_next <= math.pi / 2)
+        codes = np.array([CODES[s] for s in st], dtype=np.int64)
+        codes[(st == fl.OK) & ~ok] = CODES[fl.BACKWARD_LIFTOFF]
+        first = out.steps[ids] == 0
+        f_ids = ids[first]
+        if f_ids.size:
+            e1 = self.k["energy"](k, x_lo, self.p)[0][:, 0]
+            out.stance_time[f_ids] = t_lo[first]
+            out.flight_time[f_ids] = t_f[first]
+            out.alpha_next[f_ids] = a_next[first]
+            out.liftoff[f_ids] = np.column_stack([pos[:, 0] - xc0, z, xd, zd])[first]
+            out.energy_rel_error[f_ids] = (np.abs(e1 - e0) / np.abs(e0))[first]
+        out.status[ids] = codes
+        out.steps[ids[ok]] += 1
+        cur_alpha[ids[ok]] = a_next[ok]
+
