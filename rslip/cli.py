@@ -252,6 +252,76 @@ def cmd_trajectory(args):
          f"wrote {', '.join(written)} ({len(tr.t)} samples; strides: {', '.join(statuses)})")
 
 
+def _sweep_opts(p):
+    g = p.add_argument_group("execution")
+    g.add_argument("--workers", type=_count, default=None,
+                   help="local worker processes (default: every core)")
+    g.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run on a dask.distributed cluster at ADDRESS (e.g. tcp://host:8786) instead")
+    g.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def cmd_steps_to_fall(args):
+    import time
+    from rslip import maps
+    s = resolve(args)
+    grid = maps.grid_deg(args.step)
+    if args.resume and not args.out:
+        raise ValueError("--resume needs --out (the part files live beside it)")
+    t0 = time.perf_counter()
+    ds = maps.steps_to_fall(s.model, s.params, s.v, alpha_deg=grid, beta_deg=grid, cap=args.strides,
+                            out=Path(args.out) if args.out else None, resume=args.resume, workers=args.workers,
+                            scheduler=args.scheduler, progress=not args.no_progress, chunk=args.chunk)
+    elapsed = time.perf_counter() - t0
+    if args.out:
+        maps.save(ds, Path(args.out))
+    if args.plot:
+        from rslip.plots import steps_figure
+        steps_figure(ds).savefig(args.plot, dpi=150)
+    steps = ds.steps.values
+    d = {"model": s.model, "alpha_deg": grid.tolist(), "beta_deg": grid.tolist(), "steps": steps.tolist(),
+         "strides": args.strides, "strides_simulated": ds.attrs["strides_simulated"], "elapsed_s": elapsed,
+         "cells_at_cap": int((steps >= args.strides).sum()), "params": params_summary(s)}
+    emit(args, d, f"{steps.size} cells, {d['cells_at_cap']} reach {args.strides} strides; "
+                  f"{d['strides_simulated']} stances in {elapsed:.1f} s" + (f"; wrote {args.out}" if args.out else ""))
+
+
+def cmd_return_map(args):
+    from rslip import maps
+    s = resolve(args)
+    alphas = maps.grid_deg(args.step)
+    ds = maps.return_map(s.model, s.params, s.v, beta_deg=args.beta, alpha_deg=alphas, workers=args.workers,
+                         scheduler=args.scheduler, progress=not args.no_progress)
+    cands = maps.candidates(ds)
+    per_beta = []
+    lines = []
+    for j, b in enumerate(ds.beta.values):
+        mine = [c for c in cands if c.beta_deg == b]
+        per_beta.append({"beta_deg": float(b), "alpha_deg": alphas.tolist(),
+                         "alpha_next_deg": ds.alpha_next.values[j].tolist(),
+                         "fixed_points": [{"alpha_deg": c.alpha_deg, "slope": c.slope, "stable": c.stable}
+                                          for c in mine]})
+        lines.append(f"beta {b:g}°: " + (", ".join(f"α* ≈ {c.alpha_deg:.2f}° slope {c.slope:+.3f} "
+                                                   f"({'stable' if c.stable else 'unstable'})" for c in mine)
+                                          or "no crossing"))
+    if args.plot:
+        from rslip.plots import figure6
+        figure6([ds]).savefig(args.plot, dpi=150)
+    emit(args, {"model": s.model, "betas": per_beta, "params": params_summary(s)}, "\n".join(lines))
+
+
+def cmd_figure(args):
+    from rslip.figures import FIGURES
+    if args.number not in FIGURES:
+        raise ValueError(f"figure: no figure {args.number!r}; available: {', '.join(sorted(FIGURES))}")
+    kw = {"workers": args.workers, "scheduler": args.scheduler, "progress": not args.no_progress}
+    if args.step is not None:
+        kw["step"] = args.step
+    res = FIGURES[args.number](Path(args.out), **kw)
+    emit(args, {"figure": args.number, "files": res.files, "elapsed_s": res.seconds},
+         f"figure {args.number}: wrote {', '.join(res.files)} in {res.seconds:.1f} s")
+
+
 def cmd_reproduce(args):
     from rslip.reproduce import reproduce
     report = reproduce(Path(args.out), quick=args.quick)
@@ -289,6 +359,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--strides", type=_count, default=1, help="number of strides (default 1)")
     p.add_argument("--samples", type=_count, default=200, help="samples per phase (default 200)")
 
+    p = command("steps-to-fall", cmd_steps_to_fall, "steps-to-fall over the (α, β) grid, 0°..90° (figure 5)", ic=False)
+    p.add_argument("--step", type=_positive, default=1.0, help="grid step in degrees (default 1)")
+    p.add_argument("--strides", type=_count, default=24, help="stride cap (default 24)")
+    p.add_argument("--out", metavar="FILE.nc", help="write the labelled result (NetCDF); part files go beside it")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same --out")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the panel")
+    p.add_argument("--chunk", type=_count, default=2048, help="cells per work unit (default 2048)")
+    _sweep_opts(p)
+    p = command("return-map", cmd_return_map, "return maps α_{i+1}(α_i) for landing angles β, with the crossings "
+                                              "of the identity line (figure 6)", ic=False)
+    p.add_argument("--beta", type=_angle, nargs="+", required=True, metavar="DEG", help="landing angles, degrees")
+    p.add_argument("--step", type=_positive, default=0.5, help="α step in degrees (default 0.5)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the curves")
+    _sweep_opts(p)
+    p = sub.add_parser("figure", help="draw one of the paper's figures (PNG and PDF)",
+                       description="Compute and draw one of the paper's figures: 5 (steps-to-fall) or 6 (return maps).")
+    p.add_argument("number", help="figure number: 5 or 6")
+    p.add_argument("--out", default="figures", metavar="DIR", help="output folder (default ./figures)")
+    p.add_argument("--step", type=_positive, default=None, help="grid step in degrees (figure 5: 1; figure 6: 0.5)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    _sweep_opts(p)
+    p.set_defaults(fn=cmd_figure)
+
     p = sub.add_parser("reproduce", help="reproduce the paper's numbers and figures into a folder",
                        description="Write a Markdown report with the paper's numbers beside ours, and the figures.")
     p.add_argument("--out", default="reproduce", metavar="DIR", help="output folder (default ./reproduce)")
@@ -306,6 +399,9 @@ def main(argv=None) -> int:
     except ValueError as e:
         print(f"rslip {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:
+        print(f"rslip {args.command}: error: {e}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -17,6 +17,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import threading
 from pathlib import Path
 
 import casadi as ca
@@ -60,7 +61,7 @@ class _Interpreted:
 
 
 class Native:
-    """A casadi.Function compiled to a shared object and called through ctypes.
+    """A casadi.Function compiled to a shared object and called through ctypes (one thread).
 
     Call with one array per input (any shape with the right number of elements, column-major
     as CasADi); returns a list of float64 arrays shaped like the outputs.
@@ -125,8 +126,17 @@ def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
         return out
 
 
+#: CasADi's symbolic graph construction is not thread-safe: builds take this lock
+BUILD_LOCK = threading.RLock()
+
+
 def native(f: ca.Function):
     """``f`` compiled and loaded (cached), or interpreted when no compiler is available."""
+    with BUILD_LOCK:
+        return _native(f)
+
+
+def _native(f: ca.Function):
     f = _dense(f)
     cc = compiler()
     if cc is None:
@@ -173,8 +183,9 @@ class _InterpretedBatch:
         for a, m in zip(args, self.in_sizes):
             a = np.asarray(a, dtype=float)
             cols.append(np.tile(a.reshape(m, 1), (1, n)) if a.ndim == 1 else a.reshape(n, m).T)
-        fm = self.f.map(n) if n > 1 else self.f
-        out = fm.call(cols)
+        with BUILD_LOCK:  # casadi graph construction and evaluation here are not thread-safe
+            fm = self.f.map(n) if n > 1 else self.f
+            out = fm.call(cols)
         return [np.asarray(o, dtype=float).reshape(m, n).T.copy() for o, m in zip(out, self.out_sizes)]
 
 
@@ -196,38 +207,44 @@ class NativeBatch:
         self.n_in, self.n_out = f.n_in(), f.n_out()
         self.in_sizes = [f.nnz_in(i) for i in range(self.n_in)]
         self.out_sizes = [f.nnz_out(i) for i in range(self.n_out)]
-        self.iw = np.zeros(max(f.sz_iw(), 1), dtype=np.int64)
-        self.w = np.zeros(max(f.sz_w(), 1), dtype=float)
-        self._in = (ctypes.c_void_p * self.n_in)()
-        self._out = (ctypes.c_void_p * self.n_out)()
-        self._in_stride = np.zeros(self.n_in, dtype=np.int64)
+        self.sz_iw, self.sz_w = max(f.sz_iw(), 1), max(f.sz_w(), 1)
         self._out_stride = np.array(self.out_sizes, dtype=np.int64)
 
     def __call__(self, n: int, *args):
+        # everything a call writes is allocated here, so threads may share this object
+        c_in = (ctypes.c_void_p * self.n_in)()
+        c_out = (ctypes.c_void_p * self.n_out)()
+        in_stride = np.zeros(self.n_in, dtype=np.int64)
         keep = []
         for i, (a, m) in enumerate(zip(args, self.in_sizes)):
             a = np.ascontiguousarray(a, dtype=float)
             if a.ndim == 1 and a.size == m:
-                self._in_stride[i] = 0
+                in_stride[i] = 0
             elif a.size == n * m:
-                self._in_stride[i] = m
+                in_stride[i] = m
             else:
                 raise ValueError(f"{self.f.name()}: input {self.f.name_in(i)} needs {m} or {n}x{m} values, "
                                  f"got shape {a.shape}")
             keep.append(a)
-            self._in[i] = a.ctypes.data
+            c_in[i] = a.ctypes.data
         outs = [np.empty((n, m)) for m in self.out_sizes]
         for j, o in enumerate(outs):
-            self._out[j] = o.ctypes.data
-        if n and self.fn(ctypes.c_longlong(n), self._in, self._in_stride.ctypes.data_as(ctypes.c_void_p),
-                         self._out, self._out_stride.ctypes.data_as(ctypes.c_void_p),
-                         self.iw.ctypes.data_as(ctypes.c_void_p), self.w.ctypes.data_as(ctypes.c_void_p)):
+            c_out[j] = o.ctypes.data
+        iw, w = np.zeros(self.sz_iw, dtype=np.int64), np.zeros(self.sz_w)
+        if n and self.fn(ctypes.c_longlong(n), c_in, in_stride.ctypes.data_as(ctypes.c_void_p),
+                         c_out, self._out_stride.ctypes.data_as(ctypes.c_void_p),
+                         iw.ctypes.data_as(ctypes.c_void_p), w.ctypes.data_as(ctypes.c_void_p)):
             raise RuntimeError(f"native {self.f.name()} failed")
         return outs
 
 
 def batched(f: ca.Function):
     """``f`` evaluated over many lanes per call: compiled C loop (cached) or interpreted map."""
+    with BUILD_LOCK:
+        return _batched(f)
+
+
+def _batched(f: ca.Function):
     f = _dense(f)
     cc = compiler()
     if cc is None:

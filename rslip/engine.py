@@ -22,7 +22,7 @@ import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dop
 
 from rslip import flight as fl
-from rslip.compiled import batched
+from rslip.compiled import BUILD_LOCK, batched
 from rslip.model import Model, load
 from rslip.params import Params, time_scale
 from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, MIN_STEP
@@ -63,10 +63,61 @@ def _step_function(model_name: str) -> ca.Function:
                        ["x", "f0", "p", "h", "tol"], ["x_new", "f_new", "err", "g", "gd", "leg"])
 
 
+
+#: events of one advance: 0 running, 1 lift-off inside the step, 2 singular leg, 3 no lift-off
+RUNNING, CROSSED, SINGULAR, TIMEOUT = 0, 1, 2, 3
+
+
 @functools.cache
-def _kernels(model_name: str):
+def _advance_function(model_name: str) -> ca.Function:
+    """One controlled step for a lane: the DOP853 step, acceptance, the next step length and the
+    events, all in one compiled graph (so the Python loop only reads the event codes).
+
+    Inputs: x, f0, p, h, t, g (lift-off guard at x), cfg = (rtol, atol, h_max, t_max, min_step,
+    leg_eps). Outputs: x_out, f_out, g_out (the new state if accepted, else unchanged), h_next,
+    t_out, event (RUNNING/CROSSED/SINGULAR/TIMEOUT), h_used, g_new, gd_new (the tried step's
+    guard and its rate, for locating lift-off).
+    """
     m = load(model_name)
-    return dict(step=batched(_step_function(model_name)), ode=batched(m.stance_ode),
+    nx, npar = m.nx, len(m.param_names)
+    step = _step_function(model_name)
+    x, f0, p = ca.SX.sym("x", nx), ca.SX.sym("f0", nx), ca.SX.sym("p", npar)
+    h, t, g, cfg = ca.SX.sym("h"), ca.SX.sym("t"), ca.SX.sym("g"), ca.SX.sym("cfg", 6)
+    rtol, atol, h_max, t_max, min_step, leg_eps = (cfg[i] for i in range(6))
+    hs = ca.fmin(h, t_max - t + 1e-12)
+    x_new, f_new, err, g_new, gd_new, leg = step(x, f0, p, hs, ca.vertcat(rtol, atol))
+    finite = ca.logic_and(err == err, ca.fabs(err) < ca.inf)
+    accept = ca.logic_and(finite, err <= 1)
+    factor = ca.if_else(err > 0, _SAFETY * ca.power(ca.fmax(err, 1e-300), -1.0 / 8.0), _MAX_FACTOR)
+    factor = ca.if_else(finite, factor, _MIN_FACTOR)
+    h_next = ca.if_else(accept, ca.fmin(hs * ca.fmin(ca.fmax(factor, _MIN_FACTOR), _MAX_FACTOR), h_max),
+                        hs * ca.fmin(ca.fmax(factor, _MIN_FACTOR), 1.0))
+    cross = ca.logic_and(accept, ca.logic_and(g < 0, g_new >= 0))
+    sing = ca.logic_and(ca.logic_not(cross), ca.logic_or(
+        ca.logic_and(accept, ca.logic_or(leg <= leg_eps, hs < min_step)),
+        ca.logic_and(ca.logic_not(accept), h_next < min_step)))
+    t_out = ca.if_else(accept, t + hs, t)
+    timeout = ca.logic_and(ca.logic_not(ca.logic_or(cross, sing)), t_out >= t_max - 1e-12)
+    event = ca.if_else(cross, CROSSED, ca.if_else(sing, SINGULAR, ca.if_else(timeout, TIMEOUT, RUNNING)))
+    x_out = ca.if_else(accept, x_new, x)
+    f_out = ca.if_else(accept, f_new, f0)
+    g_out = ca.if_else(accept, g_new, g)
+    return ca.Function(f"{model_name}_dop853_advance", [x, f0, p, h, t, g, cfg],
+                       [x_out, f_out, g_out, h_next, t_out, event, hs, g_new, gd_new],
+                       ["x", "f0", "p", "h", "t", "g", "cfg"],
+                       ["x_out", "f_out", "g_out", "h_next", "t_out", "event", "h_used", "g_new", "gd_new"])
+
+
+def _kernels(model_name: str):
+    with BUILD_LOCK:
+        return _kernels_unlocked(model_name)
+
+
+@functools.cache
+def _kernels_unlocked(model_name: str):
+    m = load(model_name)
+    return dict(step=batched(_step_function(model_name)), advance=batched(_advance_function(model_name)),
+                ode=batched(m.stance_ode),
                 touchdown=batched(m.touchdown), guard=batched(m.liftoff_guard), leg=batched(m.leg_guard),
                 com=batched(m.com), contact=batched(m.contact), energy=batched(m.energy),
                 h_td=batched(m.touchdown_height))
@@ -119,7 +170,8 @@ class BatchEngine:
         self.k = _kernels(self.model.name)
         tu = time_scale(params)
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
-        self.h0, self.h_max = 1e-2 * tu, 0.1 * tu
+        self.h0, self.h_max = 1e-2 * tu, 0.25 * tu
+        self.cfg = np.array([rtol, atol, self.h_max, self.t_max, self.min_step, LEG_GUARD_EPS])
 
     # -- public --------------------------------------------------------------------------
     def strides(self, v, alpha, beta) -> BatchResult:
@@ -141,80 +193,59 @@ class BatchEngine:
                           energy_rel_error=np.full(n, np.nan), alpha_last=alpha.copy(), stances=0)
         h_td_all = self.k["h_td"](n, beta, self.p)[0][:, 0]
         queue = 0
-        # lane arrays: which IC, state, f(state), step, time, guard, energy at touchdown
-        ic = np.zeros(0, dtype=np.int64)
-        X, F = np.zeros((0, nx)), np.zeros((0, nx))
-        H, T, G, E0, XC = (np.zeros(0) for _ in range(5))
+        # lane arrays: which IC, state, f(state), step, time, guard, energy and contact at touchdown
+        lanes = (np.zeros(0, dtype=np.int64), np.zeros((0, nx)), np.zeros((0, nx)), *(np.zeros(0) for _ in range(5)))
         stances = 0
         cur_alpha = alpha.copy()
         while True:
+            ic, X, F, H, T, G, E0, XC = lanes
             # refill with new initial conditions
             free = self.lanes - ic.size
             if free > 0 and queue < n:
                 new = np.arange(queue, min(n, queue + free))
                 queue = new[-1] + 1
-                started = self._touchdown(new, v, cur_alpha, beta, out)
-                if started is not None:
-                    ids, x0, f0, g0, e0, xc = started
-                    stances += ids.size
-                    ic = np.concatenate([ic, ids])
-                    X, F = np.vstack([X, x0]), np.vstack([F, f0])
-                    H = np.concatenate([H, np.full(ids.size, self.h0)])
-                    T = np.concatenate([T, np.zeros(ids.size)])
-                    G, E0, XC = np.concatenate([G, g0]), np.concatenate([E0, e0]), np.concatenate([XC, xc])
+                lanes, started = self._start(lanes, new, v, cur_alpha, beta, out)
+                stances += started
                 continue
             if ic.size == 0:
                 break
             m = ic.size
-            Hs = np.minimum(H, self.t_max - T + 1e-12)
-            xn, fn, err, g, gd, leg = self.k["step"](m, X, F, self.p, Hs, self.tol)
-            err, g, leg = err[:, 0], g[:, 0], leg[:, 0]
-            good = np.isfinite(err) & np.all(np.isfinite(xn), axis=1)
-            accept = good & (err <= 1.0)
-            factor = np.where(err > 0, _SAFETY * np.where(err > 0, err, 1.0) ** (-1.0 / 8.0), _MAX_FACTOR)
-            factor = np.where(good, factor, _MIN_FACTOR)
-            finished = np.zeros(m, dtype=bool)
-            # lift-off inside an accepted step: locate it by re-stepping
-            cross = accept & (G < 0) & (g >= 0)
+            Xo, Fo, Go, H, T, ev, Hs, g_new, gd_new = self.k["advance"](m, X, F, self.p, H, T, G, self.cfg)
+            H, T, ev = H[:, 0], T[:, 0], ev[:, 0]
+            finished = ev != RUNNING
+            cross = ev == CROSSED
             if cross.any():
+                # lift-off inside an accepted step: locate it by re-stepping from the step's start
                 idx = np.flatnonzero(cross)
-                tau, x_lo = self._locate(X[idx], F[idx], Hs[idx], G[idx], g[idx], gd[idx, 0], xn[idx])
-                self._liftoff(ic[idx], T[idx] + tau, x_lo, E0[idx], XC[idx], v, beta, h_td_all, cur_alpha, out, cap)
-                finished[idx] = True
-            # failures, in the accurate stride's order: a leg guard, or the step collapsing
-            H_new = np.where(accept, np.minimum(Hs * np.clip(factor, _MIN_FACTOR, _MAX_FACTOR), self.h_max),
-                             Hs * np.clip(factor, _MIN_FACTOR, 1.0))
-            sing = ~finished & ((accept & ((leg <= LEG_GUARD_EPS) | (Hs < self.min_step))) |
-                                (~accept & (H_new < self.min_step)))
-            out.status[ic[sing]] = CODES[fl.SINGULAR_LEG]
-            finished |= sing
-            Tn = np.where(accept, T + Hs, T)
-            nolo = ~finished & (Tn >= self.t_max - 1e-12)
-            out.status[ic[nolo]] = CODES[fl.NO_LIFTOFF]
-            finished |= nolo
-            # advance the survivors
+                tau, x_lo = self._locate(X[idx], F[idx], Hs[idx, 0], G[idx], g_new[idx, 0], gd_new[idx, 0],
+                                         Xo[idx])
+                self._liftoff(ic[idx], T[idx] - Hs[idx, 0] + tau, x_lo, E0[idx], XC[idx], v, beta, h_td_all,
+                              cur_alpha, out, cap)
+            out.status[ic[ev == SINGULAR]] = CODES[fl.SINGULAR_LEG]
+            out.status[ic[ev == TIMEOUT]] = CODES[fl.NO_LIFTOFF]
+            X, F, G = Xo, Fo, Go[:, 0]
             keep = ~finished
-            acc = accept & keep
-            X = np.where(acc[:, None], xn, X)
-            F = np.where(acc[:, None], fn, F)
-            G = np.where(acc, g, G)
-            T, H = Tn, H_new
             # lanes that lifted off and continue their steps-to-fall go back to the queue head
             again = finished & (out.status[ic] == CODES[fl.OK]) & (out.steps[ic] < cap) & cross
             ic_again = ic[again]
             ic, X, F, H, T, G, E0, XC = (a[keep] for a in (ic, X, F, H, T, G, E0, XC))
+            lanes = (ic, X, F, H, T, G, E0, XC)
             if ic_again.size:
-                started = self._touchdown(ic_again, v, cur_alpha, beta, out)
-                if started is not None:
-                    ids, x0, f0, g0, e0, xc = started
-                    stances += ids.size
-                    ic = np.concatenate([ic, ids])
-                    X, F = np.vstack([X, x0]), np.vstack([F, f0])
-                    H = np.concatenate([H, np.full(ids.size, self.h0)])
-                    T = np.concatenate([T, np.zeros(ids.size)])
-                    G, E0, XC = np.concatenate([G, g0]), np.concatenate([E0, e0]), np.concatenate([XC, xc])
+                lanes, started = self._start(lanes, ic_again, v, cur_alpha, beta, out)
+                stances += started
         out.alpha_last[:] = cur_alpha
         return BatchResult(**{**out.__dict__, "stances": stances})
+
+    def _start(self, lanes, ids, v, cur_alpha, beta, out):
+        """Append the touchdown states of ``ids`` to the lane arrays; returns (lanes, started)."""
+        started = self._touchdown(ids, v, cur_alpha, beta, out)
+        if started is None:
+            return lanes, 0
+        ids, x0, f0, g0, e0, xc = started
+        ic, X, F, H, T, G, E0, XC = lanes
+        return (np.concatenate([ic, ids]), np.vstack([X, x0]), np.vstack([F, f0]),
+                np.concatenate([H, np.full(ids.size, self.h0)]), np.concatenate([T, np.zeros(ids.size)]),
+                np.concatenate([G, g0]), np.concatenate([E0, e0]), np.concatenate([XC, xc])), ids.size
 
     def _touchdown(self, ids, v, cur_alpha, beta, out):
         """Touchdown states of the lanes ``ids``; fails spring-tension and singular starts."""

@@ -47,3 +47,78 @@ def save(fig, path_stem, formats=("png", "pdf")) -> list[str]:
         out.append(path)
     plt.close(fig)
     return out
+
+
+_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def _label(model: str) -> str:
+    return {"rslip": "R-SLIP", "slip": "SLIP"}.get(model, model)
+
+
+def _k_label(model: str) -> str:
+    return r"$\tilde k_{10\%}$" if model == "rslip" else r"$\tilde k$"
+
+
+def figure5(datasets, *, cap: int = 24):
+    """Figure 5: steps-to-fall panels (rows: model × stiffness, columns: speed), α on x, β on y,
+    with a discrete colour bar of steps at the bottom. ``datasets``: steps-to-fall datasets in
+    panel order (row-major), each with attrs model, figure_k, v."""
+    speeds = sorted({float(d.attrs["v"]) for d in datasets})
+    ncol = len(speeds)
+    nrow = int(np.ceil(len(datasets) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(2.3 * ncol + 0.6, 2.2 * nrow + 1.0), sharex=True, sharey=True,
+                             squeeze=False, constrained_layout=True)
+    cmap = plt.get_cmap("jet", cap + 1)
+    im = None
+    for i, (ax, d) in enumerate(zip(axes.flat, datasets)):
+        a, b = d.alpha.values, d.beta.values
+        da, db = (a[1] - a[0]) / 2, (b[1] - b[0]) / 2
+        im = ax.imshow(d.steps.values, origin="lower", extent=(a[0] - da, a[-1] + da, b[0] - db, b[-1] + db),
+                       cmap=cmap, vmin=-0.5, vmax=cap + 0.5, aspect="auto", interpolation="nearest")
+        m = d.attrs["model"]
+        ax.set_title(f"({_LETTERS[i]}) {_label(m)} {_k_label(m)}={d.attrs['figure_k']:g}, "
+                     rf"$\tilde v$={d.attrs['v']:g}", fontsize=8)
+        ax.set_xticks([0, 30, 60, 90])
+        ax.set_yticks([0, 30, 60, 90])
+    for ax in axes[-1]:
+        ax.set_xlabel(r"touchdown angle $\alpha$ [deg]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel(r"landing angle $\beta$ [deg]")
+    cb = fig.colorbar(im, ax=axes, location="bottom", shrink=0.6, aspect=40, ticks=range(0, cap + 1, 4))
+    cb.set_label("steps before falling")
+    return fig
+
+
+def figure6(datasets):
+    """Figure 6: return maps α_{i+1}(α_i), one curve per landing angle β, with the identity line.
+    ``datasets``: return-map datasets in panel order (two rows: SLIP then R-SLIP)."""
+    ncol = int(np.ceil(len(datasets) / 2))
+    fig, axes = plt.subplots(2, ncol, figsize=(3.0 * ncol, 6.4), sharex=True, sharey=True, squeeze=False,
+                             constrained_layout=True)
+    betas = datasets[0].beta.values
+    cmap = plt.get_cmap("viridis")
+    norm = matplotlib.colors.Normalize(vmin=betas.min(), vmax=betas.max())
+    for i, (ax, d) in enumerate(zip(axes.flat, datasets)):
+        for j, beta in enumerate(d.beta.values):
+            ax.plot(d.alpha.values, d.alpha_next.values[j], color=cmap(norm(beta)), lw=0.9)
+        ax.plot([0, 90], [0, 90], color="red", lw=1.0)
+        m = d.attrs["model"]
+        ax.set_title(f"({_LETTERS[i]}) {_label(m)} {_k_label(m)}={d.attrs['figure_k']:g}, "
+                     rf"$\tilde v$={d.attrs['v']:g}", fontsize=9)
+        ax.set_xlim(0, 90)
+        ax.set_ylim(0, 90)
+        ax.set_aspect("equal")
+    for ax in axes[-1]:
+        ax.set_xlabel(r"$\alpha_i$ [deg]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel(r"$\alpha_{i+1}$ [deg]")
+    sm = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=axes, location="right", shrink=0.7, label=r"landing angle $\beta$ [deg]")
+    return fig
+
+
+def steps_figure(d):
+    """One steps-to-fall panel."""
+    fig = figure5([d], cap=int(d.attrs["cap"]))
+    return fig

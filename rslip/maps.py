@@ -1,0 +1,184 @@
+"""Steps-to-fall over an (α, β) grid and return maps α_{i+1} = f(α_i; β) (sections 5–6).
+
+Both run on the batched engine (:mod:`rslip.engine`), chunk by chunk on every core or a Dask
+cluster (:mod:`rslip.sweep`), and return labelled arrays (xarray) holding the grid, the
+parameters, units, the rslip version and the failure reason per cell; ``save`` writes NetCDF.
+Angles: radians in the arguments, degrees in the datasets' coordinates.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from rslip import __version__
+from rslip import flight as fl
+from rslip import sweep
+from rslip.engine import BatchEngine
+from rslip.params import Params
+
+CHUNK = 2048  # cells per chunk
+
+
+def grid_deg(step: float, lo: float = 0.0, hi: float = 90.0) -> np.ndarray:
+    """lo, lo+step, …, hi (degrees), validated."""
+    if not (math.isfinite(step) and 0 < step <= hi - lo):
+        raise ValueError(f"step must lie in (0, {hi - lo:g}] degrees, got {step!r}")
+    n = int(round((hi - lo) / step))
+    if abs(n * step - (hi - lo)) > 1e-9:
+        raise ValueError(f"step {step:g}° does not divide [{lo:g}°, {hi:g}°]")
+    return lo + step * np.arange(n + 1)
+
+
+def _attrs(model: str, params: Params, v: float) -> dict:
+    a = {"model": model, "v": v, "rslip_version": __version__,
+         "units": "dimensionless (m = g = l0 = 1, time in sqrt(l0/g))" if params.g == 1 else "SI"}
+    for f in dataclasses.fields(params):
+        a[f"param_{f.name}"] = float(getattr(params, f.name))
+    a["figure_k"] = float(params.figure_k)
+    a["figure_k_name"] = "k10_tilde" if model == "rslip" else "k_tilde"
+    return a
+
+
+def _reason_attrs() -> dict:
+    return {"long_name": "why the run ended ('ok': the stride cap was reached)",
+            "flag_values": np.arange(len(fl.REASONS), dtype=np.int8), "flag_meanings": " ".join(fl.REASONS)}
+
+
+def _steps_chunk(model, params, v, alpha, beta, cap):
+    r = BatchEngine(model, params).steps_to_fall(v, alpha, beta, cap=cap)
+    return {"steps": r.steps.astype(np.int16), "status": r.status.astype(np.int8),
+            "stances": np.array([r.stances])}
+
+
+@dataclass(frozen=True)
+class Setting:
+    """One panel of a sweep: a model, its parameters and the touchdown speed."""
+
+    model: str
+    params: Params
+    v: float
+
+
+def steps_to_fall(model: str, params: Params, v: float, **kw) -> xr.Dataset:
+    """Steps-to-fall of every (α, β) cell (dims beta × alpha); see :func:`steps_to_fall_many`."""
+    return steps_to_fall_many([Setting(model, params, v)], **kw)[0]
+
+
+def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int = 24, out: Path | None = None,
+                       resume: bool = False, workers: int | None = None, scheduler=None, progress: bool = True,
+                       chunk: int = CHUNK) -> list[xr.Dataset]:
+    """Steps-to-fall grids for several settings in one sweep (one pool of workers).
+
+    Cells are cut into chunks of ``chunk`` cells; with ``out``, part files are written beside
+    it as chunks finish, and ``resume`` reuses them. Returns one dataset per setting (dims
+    beta × alpha, degrees); save one with :func:`save`.
+    """
+    if int(cap) != cap or cap < 1:
+        raise ValueError(f"strides (the cap) must be a positive integer, got {cap!r}")
+    a, b = np.asarray(alpha_deg, dtype=float), np.asarray(beta_deg, dtype=float)
+    A, B = np.meshgrid(np.radians(a), np.radians(b))
+    fa, fb = A.ravel(), B.ravel()
+    chunks, owner = [], []
+    for k, s in enumerate(settings):
+        for start in range(0, fa.size, chunk):
+            chunks.append(sweep.Chunk(len(chunks), _steps_chunk, (s.model, s.params, s.v, fa[start:start + chunk],
+                                                                   fb[start:start + chunk], int(cap))))
+            owner.append(k)
+    store = None
+    if out is not None:
+        key = sweep.sweep_key({"kind": "steps_to_fall", "settings": [(s.model, dataclasses.asdict(s.params), s.v)
+                                                                      for s in settings],
+                               "alpha": a.tolist(), "beta": b.tolist(), "cap": cap, "chunk": chunk,
+                               "version": __version__})
+        store = sweep.PartStore(Path(out), key)
+    desc = f"{settings[0].model} steps-to-fall v={settings[0].v:g}" if len(settings) == 1 else "steps-to-fall"
+    res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
+                    desc=desc)
+    out_ds = []
+    for k, s in enumerate(settings):
+        mine = [r for r, o in zip(res, owner) if o == k]
+        steps = np.concatenate([r["steps"] for r in mine]).reshape(B.shape)
+        status = np.concatenate([r["status"] for r in mine]).reshape(B.shape)
+        stances = int(sum(int(r["stances"][0]) for r in mine))
+        ds = xr.Dataset(
+            {"steps": (("beta", "alpha"), steps, {"long_name": "steps-to-fall", "units": "strides", "cap": int(cap)}),
+             "reason": (("beta", "alpha"), status, _reason_attrs())},
+            coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α"}),
+                    "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
+            attrs={**_attrs(s.model, s.params, s.v), "cap": int(cap), "strides_simulated": stances,
+                   "title": f"steps-to-fall of the {s.model} model"})
+        if store is not None:
+            ds.attrs["parts"] = str(store.dir)
+        out_ds.append(ds)
+    return out_ds
+
+
+def save(ds: xr.Dataset, path: Path) -> None:
+    """Write NetCDF-4 (netCDF4) atomically and remove the sweep's part files."""
+    path = Path(path)
+    parts = ds.attrs.pop("parts", None)
+    tmp = path.with_name(path.name + ".tmp")
+    ds.to_netcdf(tmp, engine="netcdf4")
+    tmp.replace(path)
+    if parts:
+        sweep.PartStore(Path(parts[: -len(".parts")]), "").remove()
+
+
+def _return_chunk(model, params, v, alpha, beta):
+    r = BatchEngine(model, params).strides(v, alpha, beta)
+    return {"alpha_next": r.alpha_next, "status": r.status.astype(np.int8), "stances": np.array([r.stances])}
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A crossing of the return-map curve with the identity line: α* (deg) and the curve's slope."""
+
+    beta_deg: float
+    alpha_deg: float
+    slope: float
+
+    @property
+    def stable(self) -> bool:
+        return abs(self.slope) < 1
+
+
+def return_map(model: str, params: Params, v: float, *, beta_deg, alpha_deg, workers: int | None = None,
+               scheduler=None, progress: bool = True) -> xr.Dataset:
+    """α_{i+1} for every α of ``alpha_deg`` and β of ``beta_deg`` (dims beta × alpha, degrees)."""
+    a, b = np.asarray(alpha_deg, dtype=float), np.atleast_1d(np.asarray(beta_deg, dtype=float))
+    A, B = np.meshgrid(np.radians(a), np.radians(b))
+    fa, fb = A.ravel(), B.ravel()
+    chunks = [sweep.Chunk(i, _return_chunk, (model, params, v, fa[s:s + CHUNK], fb[s:s + CHUNK]))
+              for i, s in enumerate(range(0, fa.size, CHUNK))]
+    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc=f"{model} return map")
+    nxt = np.degrees(np.concatenate([r["alpha_next"] for r in res])).reshape(B.shape)
+    status = np.concatenate([r["status"] for r in res]).reshape(B.shape)
+    return xr.Dataset(
+        {"alpha_next": (("beta", "alpha"), nxt, {"units": "degree", "long_name": "next touchdown angle α_{i+1}"}),
+         "reason": (("beta", "alpha"), status, _reason_attrs())},
+        coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α_i"}),
+                "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
+        attrs={**_attrs(model, params, v), "strides_simulated": int(sum(int(r["stances"][0]) for r in res)),
+               "title": f"return map of the {model} model"})
+
+
+def candidates(ds: xr.Dataset) -> list[Candidate]:
+    """Crossings of each β's curve with α_{i+1} = α_i, with the curve's slope there."""
+    out = []
+    a = ds.alpha.values
+    for j, beta in enumerate(ds.beta.values):
+        f = ds.alpha_next.values[j]
+        r = f - a
+        for i in range(a.size - 1):
+            if not (np.isfinite(r[i]) and np.isfinite(r[i + 1])):
+                continue
+            if r[i] == 0 or r[i] * r[i + 1] < 0:
+                s = (f[i + 1] - f[i]) / (a[i + 1] - a[i])
+                x = a[i] - r[i] * (a[i + 1] - a[i]) / (r[i + 1] - r[i])
+                out.append(Candidate(float(beta), float(x), float(s)))
+    return out

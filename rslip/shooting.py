@@ -1,0 +1,94 @@
+"""Fixed points of the return map α_{i+1} = f(α_i; β) by shooting on the accurate stride.
+
+A coarse scan (batched engine) brackets the crossings of the identity line; Brent's method on
+the accurate stride (:func:`rslip.stride.stride`) refines each one. Slopes are central finite
+differences of the accurate stride map. Angles in rad; times in the parameters' unit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from rslip.engine import BatchEngine
+from rslip.model import Model, load
+from rslip.params import Params
+from rslip.stride import stride
+
+#: default scan grid for the free angle, rad (open interval: 0 and 90° are degenerate)
+SCAN = np.radians(np.arange(0.5, 90.0, 0.5))
+
+
+@dataclass(frozen=True)
+class FixedPoint:
+    """A periodic stride: α' = α at landing angle β.
+
+    slope is dα_{i+1}/dα_i at the fixed point; stable when |slope| < 1 (eq. 23). residual is
+    |α' − α| of the accurate stride at the reported (α, β), rad.
+    """
+
+    alpha: float
+    beta: float
+    slope: float
+    stance_time: float
+    flight_time: float
+    residual: float
+    method: str
+
+    @property
+    def stable(self) -> bool:
+        return abs(self.slope) < 1
+
+    @property
+    def period(self) -> float:
+        return self.stance_time + self.flight_time
+
+
+def alpha_next(model, params, v, alpha, beta) -> float:
+    """α' of the accurate stride, NaN when the stride fails."""
+    r = stride(model, params, v, alpha, beta)
+    return r.alpha_next if r.ok else math.nan
+
+
+def slope(model, params, v, alpha, beta, *, h: float = 1e-5) -> float:
+    """dα'/dα at (α, β) by a central difference of step h (rad)."""
+    return (alpha_next(model, params, v, alpha + h, beta) - alpha_next(model, params, v, alpha - h, beta)) / (2 * h)
+
+
+def _finish(model, params, v, alpha, beta, method) -> FixedPoint:
+    r = stride(model, params, v, alpha, beta)
+    return FixedPoint(alpha, beta, slope(model, params, v, alpha, beta), r.stance_time, r.flight_time,
+                      abs(r.alpha_next - alpha), method)
+
+
+def _brackets(values: np.ndarray) -> list[int]:
+    ok = np.isfinite(values)
+    return [i for i in range(values.size - 1) if ok[i] and ok[i + 1] and values[i] * values[i + 1] < 0]
+
+
+def fixed_points_given_alpha(model: Model | str, params: Params, v: float, alpha: float, *,
+                             scan: np.ndarray = SCAN) -> list[FixedPoint]:
+    """All β on the scan grid's brackets with f(α; β) = α (sorted by β)."""
+    model = load(model) if isinstance(model, str) else model
+    r = BatchEngine(model, params).strides(v, alpha, scan)
+    res = np.where(r.status == 0, r.alpha_next - alpha, np.nan)
+    out = []
+    for i in _brackets(res):
+        b = brentq(lambda b: alpha_next(model, params, v, alpha, b) - alpha, scan[i], scan[i + 1], xtol=1e-14)
+        out.append(_finish(model, params, v, alpha, b, "shooting"))
+    return out
+
+
+def fixed_points_given_beta(model: Model | str, params: Params, v: float, beta: float, *,
+                            scan: np.ndarray = SCAN) -> list[FixedPoint]:
+    """All α on the scan grid's brackets with f(α; β) = α (sorted by α)."""
+    model = load(model) if isinstance(model, str) else model
+    r = BatchEngine(model, params).strides(v, scan, beta)
+    res = np.where(r.status == 0, r.alpha_next - scan, np.nan)
+    out = []
+    for i in _brackets(res):
+        a = brentq(lambda a: alpha_next(model, params, v, a, beta) - a, scan[i], scan[i + 1], xtol=1e-14)
+        out.append(_finish(model, params, v, a, beta, "shooting"))
+    return out

@@ -1,0 +1,108 @@
+"""The batched engine against the accurate stride; the compiled and interpreted paths agree."""
+import math
+
+import numpy as np
+import pytest
+
+from rslip import compiled
+from rslip import flight as fl
+from rslip.engine import BatchEngine
+from rslip.model import load
+from rslip.params import params_for
+from rslip.stride import steps_to_fall, stride
+
+d = math.radians
+
+
+def _compare(model, k, n, rng):
+    prm = params_for(model, k)
+    v = rng.uniform(1.0, 3.0, n)
+    a = rng.uniform(d(1), d(89), n)
+    b = rng.uniform(d(1), d(89), n)
+    r = BatchEngine(model, prm).strides(v, a, b)
+    acc = [stride(model, prm, v[i], a[i], b[i]) for i in range(n)]
+    status = np.array([x.status for x in acc])
+    batch_status = np.array([fl.REASONS[c] for c in r.status])
+    ok = status == "ok"
+    return ok, status, batch_status, np.abs(r.alpha_next[ok] - np.array([x.alpha_next for x in acc])[ok]), r, acc
+
+
+@pytest.mark.parametrize("model, k", [("rslip", 20.0), ("slip", 10.0)])
+def test_batched_alpha_next_agrees_with_the_accurate_stride(model, k, rng):
+    ok, status, batch_status, dalpha, r, acc = _compare(model, k, 250, rng)
+    assert ok.sum() > 25
+    assert (status == batch_status).mean() >= 0.99
+    assert dalpha.max() < 1e-8
+    st = np.array([x.stance_time for x in acc])[ok]
+    assert np.abs(r.stance_time[ok] - st).max() < 1e-8
+    assert np.nanmax(r.energy_rel_error) < 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model, k", [("rslip", 10.0), ("rslip", 20.0), ("slip", 10.0), ("slip", 20.0)])
+def test_batched_agrees_on_1000_interior_initial_conditions(model, k, rng):
+    total, worst, agree = 0, 0.0, []
+    while total < 1000:
+        ok, status, batch_status, dalpha, _, _ = _compare(model, k, 500, rng)
+        total += int(ok.sum())
+        worst = max(worst, float(dalpha.max()))
+        agree.append((status == batch_status).mean())
+    assert worst < 1e-8
+    assert min(agree) >= 0.99
+
+
+def _grid_agreement(model, k, step):
+    prm = params_for(model, k)
+    grid = np.arange(step, 90, step)  # interior cells: 0° and 90° are the grid's edges
+    A, B = np.meshgrid(d(1) * grid, d(1) * grid)
+    batch = BatchEngine(model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24).steps
+    accurate = np.array([steps_to_fall(model, prm, 2.0, a, b).steps for a, b in zip(A.ravel(), B.ravel())])
+    return (batch == accurate).mean()
+
+
+def test_steps_to_fall_agrees_on_a_coarse_grid():
+    assert _grid_agreement("rslip", 20.0, 15.0) >= 0.99
+    assert _grid_agreement("slip", 10.0, 15.0) >= 0.99
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model, k", [("rslip", 10.0), ("rslip", 20.0), ("slip", 10.0), ("slip", 20.0)])
+def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
+    assert _grid_agreement(model, k, 5.0) >= 0.99
+
+
+def test_failures_keep_their_reason():
+    prm = params_for("rslip", 20.0)
+    r = BatchEngine("rslip", prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
+    assert [r.reason(i) for i in range(4)] == [fl.APEX_TOO_LOW, fl.BACKWARD_LIFTOFF, fl.SINGULAR_LEG, fl.OK]
+
+
+def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
+    prm = params_for("rslip", 20.0)
+    r = BatchEngine("rslip", prm, lanes=2).steps_to_fall(2.0, d(10), d(1) * np.array([55.0, 65.0, 60.0]), cap=24)
+    for i, beta in enumerate((55.0, 65.0, 60.0)):
+        s = steps_to_fall("rslip", prm, 2.0, d(10), d(beta))
+        assert r.steps[i] == s.steps
+        assert (s.reason or fl.OK) == r.reason(i)
+
+
+def test_interpreted_fallback_equals_compiled(monkeypatch):
+    f = load("rslip").stance_ode
+    native = compiled.batched(f)
+    monkeypatch.setattr(compiled, "compiler", lambda: None)
+    interp = compiled.batched(f)
+    assert native.native and not interp.native
+    p = params_for("rslip", 20.0).vector(load("rslip").param_names)
+    X = np.random.default_rng(1).uniform(0.5, 1.5, (7, 4))
+    np.testing.assert_allclose(native(7, X, p)[0], interp(7, X, p)[0], rtol=1e-14, atol=1e-14)
+
+
+def test_compiled_library_is_cached_by_content(tmp_path, monkeypatch):
+    monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
+    f = load("slip").energy
+    compiled.batched(f)
+    libs = sorted(tmp_path.glob("*.so"))
+    assert len(libs) == 1
+    mtime = libs[0].stat().st_mtime_ns
+    compiled.batched(f)
+    assert sorted(tmp_path.glob("*.so")) == libs and libs[0].stat().st_mtime_ns == mtime

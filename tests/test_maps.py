@@ -1,0 +1,109 @@
+"""Maps at scale: self-describing files, resume after a kill, Dask, return-map crossings."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from rslip import maps
+from rslip.params import params_for
+
+
+def test_steps_to_fall_dataset_is_self_describing(tmp_path):
+    ds = maps.steps_to_fall("slip", params_for("slip", 10.0), 2.0, alpha_deg=maps.grid_deg(10),
+                            beta_deg=[40.0, 50.0, 60.0], progress=False, workers=1)
+    path = tmp_path / "s.nc"
+    maps.save(ds, path)
+    back = xr.open_dataset(path)
+    assert back.steps.dims == ("beta", "alpha")
+    assert back.alpha.attrs["units"] == "degree"
+    assert back.attrs["model"] == "slip" and back.attrs["param_k"] == 10.0 and back.attrs["rslip_version"]
+    assert back.reason.attrs["flag_meanings"].split()[0] == "ok"
+    assert back.attrs["strides_simulated"] > 0
+    # section 6: the SLIP at k̃ = 10, ṽ = 2 runs stably at β = 50°, α = 10°, and falls at β = 60°
+    assert int(back.steps.sel(alpha=10.0, beta=50.0)) == 24
+    assert int(back.steps.sel(alpha=10.0, beta=60.0)) < 24
+
+
+def test_return_map_reports_the_section6_fixed_points():
+    ds = maps.return_map("slip", params_for("slip", 10.0), 2.0, beta_deg=[50.0], alpha_deg=maps.grid_deg(0.5),
+                         progress=False, workers=1)
+    c = [c for c in maps.candidates(ds) if c.stable]
+    assert any(abs(x.alpha_deg - 10) < 2 for x in c)
+    ds = maps.return_map("rslip", params_for("rslip", 20.0), 2.0, beta_deg=[55.0], alpha_deg=maps.grid_deg(0.5),
+                         progress=False, workers=1)
+    c = [c for c in maps.candidates(ds) if c.stable]
+    assert any(abs(x.alpha_deg - 10) < 2 for x in c)
+
+
+def _cli(*args, **kw):
+    return [sys.executable, "-m", "rslip.cli", *args]
+
+
+ARGS = ["steps-to-fall", "--model", "rslip", "--k", "20", "--v", "2", "--step", "3", "--chunk", "16",
+        "--workers", "1", "--no-progress"]
+
+
+def test_an_interrupted_run_resumes_to_the_same_file(tmp_path):
+    full, part = tmp_path / "full.nc", tmp_path / "part.nc"
+    subprocess.run(_cli(*ARGS, "--out", str(full)), check=True, timeout=600)
+    proc = subprocess.Popen(_cli(*ARGS, "--out", str(part)))
+    parts = tmp_path / "part.nc.parts"
+    t0 = time.time()
+    while len(list(parts.glob("chunk-*.npz"))) < 6 and time.time() - t0 < 300:
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = len(list(parts.glob("chunk-*.npz")))
+    assert 6 <= done < 61 and not part.exists()
+    r = subprocess.run(_cli(*ARGS, "--out", str(part), "--resume", "--json"), check=True, timeout=600,
+                       capture_output=True, text=True)
+    assert json.loads(r.stdout)["strides_simulated"] > 0
+    assert part.read_bytes() == full.read_bytes()
+    assert not parts.exists()
+
+
+def test_resume_refuses_parts_of_another_sweep(tmp_path):
+    out = tmp_path / "x.nc"
+    (tmp_path / "x.nc.parts").mkdir()
+    (tmp_path / "x.nc.parts" / "sweep.json").write_text('{"key": "other"}')
+    r = subprocess.run(_cli(*ARGS, "--out", str(out), "--resume"), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "different sweep" in r.stderr
+
+
+def test_dask_local_cluster_gives_the_local_result():
+    distributed = pytest.importorskip("distributed")
+    grid = maps.grid_deg(6)
+    kw = dict(alpha_deg=grid, beta_deg=grid, progress=False, chunk=64)
+    local = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, workers=1, **kw)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        remote = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, scheduler=client, **kw)
+        addr = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, scheduler=cluster.scheduler_address,
+                                  **kw)
+    xr.testing.assert_identical(local, remote)
+    xr.testing.assert_identical(local, addr)
+
+
+def test_steps_to_fall_cli_json(tmp_path):
+    r = subprocess.run(_cli("steps-to-fall", "--model", "slip", "--k", "10", "--v", "2", "--step", "10", "--json",
+                            "--workers", "1", "--plot", str(tmp_path / "p.png")), capture_output=True, text=True,
+                       timeout=300, check=True)
+    d = json.loads(r.stdout)
+    assert d["alpha_deg"] == list(np.arange(0, 91, 10.0)) and len(d["steps"]) == 10 and len(d["steps"][0]) == 10
+    assert d["strides_simulated"] > 0 and d["elapsed_s"] > 0
+    assert (tmp_path / "p.png").stat().st_size > 5000
+
+
+def test_return_map_cli_json():
+    r = subprocess.run(_cli("return-map", "--model", "rslip", "--k", "20", "--v", "2", "--beta", "55", "60",
+                            "--json", "--workers", "1"), capture_output=True, text=True, timeout=300, check=True)
+    d = json.loads(r.stdout)
+    assert [b["beta_deg"] for b in d["betas"]] == [55.0, 60.0]
+    fp = d["betas"][0]["fixed_points"]
+    assert fp and set(fp[0]) == {"alpha_deg", "slope", "stable"}
