@@ -382,6 +382,9 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_opts(p)
     p.set_defaults(fn=cmd_figure)
 
+    from rslip import leg
+    leg.register_cli(sub, emit, _positive)
+
     p = sub.add_parser("reproduce", help="reproduce the paper's numbers and figures into a folder",
                        description="Write a Markdown report with the paper's numbers beside ours, and the figures.")
     p.add_argument("--out", default="reproduce", metavar="DIR", help="output folder (default ./reproduce)")

@@ -69,6 +69,14 @@ def _native(model: str, fn: str):
     return native(load(model).functions[fn])
 
 
+@functools.cache
+def generated_module(name: str):
+    """A generated module that is not a stance model (e.g. ``"arc"``, the half-circular leg)."""
+    if name in generated.MODELS:
+        raise ValueError(f"{name!r} is a stance model: use rslip.model.load({name!r})")
+    return importlib.import_module(f"generated.{name}")
+
+
 def available() -> tuple[str, ...]:
     """Names of the generated models."""
     return tuple(generated.MODELS)

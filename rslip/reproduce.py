@@ -82,7 +82,89 @@ def section6_strides(out: Path, quick: bool) -> Section:
     return s
 
 
-SECTIONS = (table3, section6_strides)
+def _stable_cells(d) -> int:
+    return int((d.steps.values >= int(d.attrs["cap"])).sum())
+
+
+def figure5_section(out: Path, quick: bool) -> Section:
+    """Figure 5 and section 5's statements, checked on our steps-to-fall grids."""
+    import numpy as np
+
+    from rslip.figures import FIG5_K, FIG5_V, figure5
+    step = 5.0 if quick else 1.0
+    res = figure5(out, step=step, progress=False)
+    s = Section(f"Figure 5: steps-to-fall ({step:g}° grid)", f"rslip figure 5 --step {step:g}")
+    s.figures += res.files
+    panels = {(st.model, st.params.figure_k, st.v): d for st, d in zip(res.settings, res.data)}
+    # (v) the R-SLIP's region is larger than the SLIP's at the same settings
+    bigger = [(k, v) for k in FIG5_K for v in FIG5_V
+              if _stable_cells(panels[("rslip", k, v)]) > _stable_cells(panels[("slip", k, v)])]
+    s.rows.append(Row("(v) R-SLIP stable region larger than SLIP's, same (k̃, ṽ)", "all 12 settings",
+                      f"{len(bigger)} of 12", "", len(bigger) == 12))
+    # (i) the stable region grows with the touchdown speed
+    grows = []
+    for m in ("slip", "rslip"):
+        for k in FIG5_K:
+            n = [_stable_cells(panels[(m, k, v)]) for v in FIG5_V]
+            grows.append(all(b >= a for a, b in zip(n, n[1:])))
+            s.rows.append(Row(f"(i) {m} k̃ = {k:g}: cells with 24 strides at ṽ = {', '.join(f'{v:g}' for v in FIG5_V)}",
+                              "grows with ṽ", " / ".join(map(str, n)), "cells", grows[-1]))
+    # (ii) the suitable landing angle decreases with ṽ (at the highest stiffness, where all speeds run)
+    for m in ("slip", "rslip"):
+        mb = []
+        for v in FIG5_V[1:]:
+            d = panels[(m, FIG5_K[-1], v)]
+            stable = d.steps.values >= int(d.attrs["cap"])
+            bb = np.broadcast_to(d.beta.values[:, None], stable.shape)
+            mb.append(float(bb[stable].mean()) if stable.any() else float("nan"))
+        s.rows.append(Row(f"(ii) {m} k̃ = {FIG5_K[-1]:g}: mean β of 24-stride cells at ṽ = "
+                          f"{', '.join(f'{v:g}' for v in FIG5_V[1:])}", "decreases with ṽ",
+                          " / ".join(f"{x:.1f}" for x in mb), "deg", all(b < a for a, b in zip(mb, mb[1:]))))
+    # large touchdown angles: the R-SLIP runs there, the SLIP does not
+    big_alpha = {m: sum(int((d.steps.values[:, d.alpha.values >= 60] >= 24).sum())
+                        for (mm, _, _), d in panels.items() if mm == m) for m in ("slip", "rslip")}
+    s.rows.append(Row("R-SLIP has stable cells with α ≥ 60°, SLIP not", "yes / no",
+                      f"R-SLIP {big_alpha['rslip']}, SLIP {big_alpha['slip']} cells", "",
+                      big_alpha["rslip"] > 0 and big_alpha["slip"] == 0))
+    stances = sum(d.attrs["strides_simulated"] for d in res.data)
+    s.text = (f"{len(res.data)} panels, {sum(d.steps.size for d in res.data)} cells, {stances} stance integrations "
+              f"in {res.seconds:.1f} s.")
+    return s
+
+
+def figure6_section(out: Path, quick: bool) -> Section:
+    """Figure 6 and section 6's return-map statements."""
+    from rslip import maps
+    from rslip.figures import figure6
+    step = 1.0 if quick else 0.5
+    res = figure6(out, step=step, progress=False)
+    s = Section(f"Figure 6: return maps (α step {step:g}°)", f"rslip figure 6 --step {step:g}")
+    s.figures += res.files
+    panels = {(st.model, st.params.figure_k, st.v): d for st, d in zip(res.settings, res.data)}
+
+    def near(model, k, beta, alpha=10.0, tol=3.0):
+        c = [c for c in maps.candidates(panels[(model, k, 2.0)].sel(beta=[beta]))]
+        return [c for c in c if abs(c.alpha_deg - alpha) < tol]
+
+    for model, k, beta in (("slip", 10.0, 50.0), ("rslip", 20.0, 55.0)):
+        c = near(model, k, beta)
+        ours = ", ".join(f"α* = {x.alpha_deg:.2f}°, slope {x.slope:+.2f}" for x in c) or "none"
+        s.rows.append(Row(f"{model} k̃ = {k:g}, ṽ = 2, β = {beta:g}°: stable fixed point near α = 10°",
+                          "yes", ours, "", any(x.stable for x in c)))
+    c = [x for x in maps.candidates(panels[("rslip", 20.0, 2.0)].sel(beta=[65.0])) if x.alpha_deg < 30]
+    s.rows.append(Row("rslip k̃ = 20, ṽ = 2, β = 65°: unstable (no stable fixed point at small α)", "unstable",
+                      ", ".join(f"α* = {x.alpha_deg:.2f}°, slope {x.slope:+.2f}" for x in c) or "no crossing",
+                      "", not any(x.stable for x in c)))
+    s.text = f"{len(res.data)} panels in {res.seconds:.1f} s."
+    return s
+
+
+def _leg_sections():
+    from rslip.leg import reproduce_sections
+    return tuple(reproduce_sections())
+
+
+SECTIONS = (table3, section6_strides, figure5_section, figure6_section, *_leg_sections())
 
 
 def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:

@@ -47,9 +47,11 @@ def test_generated_modules_carry_the_banner_and_the_contract():
 
 
 def test_no_sympy_and_no_hand_written_dynamics_in_the_runtime():
+    import re
     from pathlib import Path
     root = Path(__file__).resolve().parent.parent / "rslip"
     for f in root.rglob("*.py"):
         text = f.read_text()
-        assert "import sympy" not in text and "from sympy" not in text, f
-        assert "import generated" not in text or f.name == "model.py", f
+        assert not re.search(r"^\s*(import|from) sympy\b", text, re.M), f
+        if f.name != "model.py":  # the one door to generated/
+            assert not re.search(r"^\s*(import generated\b|from generated\b)|import_module\(.generated", text, re.M), f
