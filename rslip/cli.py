@@ -322,6 +322,70 @@ def cmd_figure(args):
          f"figure {args.number}: wrote {', '.join(res.files)} in {res.seconds:.1f} s")
 
 
+def _fp_dict(fp, eig=()) -> dict:
+    return {"alpha_deg": math.degrees(fp.alpha), "beta_deg": math.degrees(fp.beta), "slope": fp.slope,
+            "stable": fp.stable, "stance_time": fp.stance_time, "flight_time": fp.flight_time, "period": fp.period,
+            "residual": fp.residual, "eigenvalues": [[e.real, e.imag] for e in eig]}
+
+
+def cmd_fixed_points(args):
+    from rslip import collocation, shooting
+    s = resolve(args)
+    if (args.alpha is None) == (args.beta is None):
+        raise ValueError("give exactly one of --alpha (find β) and --beta (find α)")
+    a = None if args.alpha is None else math.radians(args.alpha)
+    b = None if args.beta is None else math.radians(args.beta)
+    failed = []
+    if args.method == "collocation":
+        sols = collocation.fixed_points(s.model, s.params, s.v, alpha=a, beta=b)
+        fps = [_fp_dict(x.point, x.eigenvalues) for x in sols if x.success]
+        failed = [x.status for x in sols if not x.success]
+    else:
+        found = (shooting.fixed_points_given_alpha(s.model, s.params, s.v, a) if a is not None else
+                 shooting.fixed_points_given_beta(s.model, s.params, s.v, b))
+        fps = [_fp_dict(x) for x in found]
+    lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  slope {f['slope']:+.5f} "
+             f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
+             f"flight {f['flight_time']:.5g} {s.time_unit}, residual {f['residual']:.1e}" for f in fps]
+    lines += [f"failed solve: {st}" for st in failed]
+    emit(args, {"model": s.model, "method": args.method, "v": s.v, "fixed_points": fps, "failed_solves": failed,
+                "units": s.units(), "params": params_summary(s)},
+         "\n".join(["alpha       beta"] + lines) if fps or failed else "no fixed point found")
+
+
+def cmd_continue(args):
+    from rslip import collocation
+    s = resolve(args)
+    start = collocation.solve(s.model, s.params, s.v, beta=math.radians(args.beta),
+                              guess_alpha=math.radians(args.alpha))
+    if not start.success:
+        raise ValueError(f"--alpha/--beta: no fixed point near α = {args.alpha}°, β = {args.beta}° ({start.status})")
+    if args.param == "beta":
+        start_val, values = math.degrees(start.point.beta), None
+    elif args.param == "v":
+        start_val = s.v
+    else:
+        if s.si:
+            raise ValueError("--param k needs a dimensionless setting (--k), not --robot")
+        start_val = s.params.figure_k
+    vals = np.linspace(start_val, args.to, args.steps + 1)[1:]
+    values = np.radians(vals) if args.param == "beta" else vals
+    make = None if s.si else (lambda k: P.params_for(s.model, k, l_over_r=args.l_over_r) if s.model == "rslip"
+                              else P.params_for(s.model, k))
+    br = collocation.continuation(s.model, s.params, s.v, start, parameter=args.param, values=values,
+                                  make_params=make)
+    conv = math.degrees if args.param == "beta" else float
+    pts = [{"value": conv(p.value), **_fp_dict(p.point, p.eigenvalues)} for p in br.points]
+    changes = [conv(c) for c in br.stability_changes]
+    if args.plot:
+        from rslip.plots import continuation_figure
+        continuation_figure(pts, args.param).savefig(args.plot, dpi=150)
+    emit(args, {"model": s.model, "parameter": args.param, "branch": pts, "end": br.end,
+                "stability_changes": changes, "units": s.units()},
+         "\n".join([f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
+                    for p in pts] + [f"end: {br.end}", f"stability changes near {args.param} = {changes}"]))
+
+
 def cmd_reproduce(args):
     from rslip.reproduce import reproduce
     report = reproduce(Path(args.out), quick=args.quick)
@@ -374,13 +438,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="draw the curves")
     _sweep_opts(p)
     p = sub.add_parser("figure", help="draw one of the paper's figures (PNG and PDF)",
-                       description="Compute and draw one of the paper's figures: 5 (steps-to-fall) or 6 (return maps).")
-    p.add_argument("number", help="figure number: 5 or 6")
+                       description="Compute and draw one of the paper's figures: 5 (steps-to-fall), 6 (return "
+                                   "maps), 7 (fixed points), 9 (stable fixed-point counts), 11 (robot fixed points).")
+    p.add_argument("number", help="figure number: 5, 6, 7, 9 or 11")
     p.add_argument("--out", default="figures", metavar="DIR", help="output folder (default ./figures)")
-    p.add_argument("--step", type=_positive, default=None, help="grid step in degrees (figure 5: 1; figure 6: 0.5)")
+    p.add_argument("--step", type=_positive, default=None,
+                   help="grid step in degrees (defaults: figure 5: 1, 6: 0.5 (α), 7 and 11: 1 (β), 9: 2)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     _sweep_opts(p)
     p.set_defaults(fn=cmd_figure)
+
+    p = command("fixed-points", cmd_fixed_points, "periodic strides (fixed points α' = α) as NLPs solved by IPOPT "
+                                                  "(collocation), or by shooting on the accurate stride", ic=False)
+    g = p.add_argument_group("the given angle (one of)")
+    g.add_argument("--alpha", type=_angle, metavar="DEG", help="given touchdown angle α (find β), degrees")
+    g.add_argument("--beta", type=_angle, metavar="DEG", help="given landing angle β (find α), degrees")
+    p.add_argument("--method", choices=("collocation", "shooting"), default="collocation",
+                   help="collocation NLP (default) or root-finding on the accurate stride")
+    p = command("continue", cmd_continue, "follow a fixed point as β, ṽ (or --speed) or k changes; report folds and "
+                                          "stability changes", ic=False)
+    p.add_argument("--alpha", type=_angle, required=True, metavar="DEG", help="guess of the start's α, degrees")
+    p.add_argument("--beta", type=_angle, required=True, metavar="DEG", help="the start's landing angle β, degrees")
+    p.add_argument("--param", choices=("beta", "v", "k"), default="beta",
+                   help="the parameter to vary: beta (deg), v (ṽ, or m/s with --robot) or k (figure-axis stiffness)")
+    p.add_argument("--to", type=_finite, required=True, help="final value of the parameter (β in degrees)")
+    p.add_argument("--steps", type=_count, default=20, help="continuation steps (default 20)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
 
     from rslip import leg
     leg.register_cli(sub, emit, _positive)

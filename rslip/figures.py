@@ -63,4 +63,40 @@ def figure6(out: Path, *, step: float = 0.5, workers=None, scheduler=None, progr
     return FigureResult(data, files, seconds, settings)
 
 
-FIGURES = {"5": figure5, "6": figure6}
+def figure7(out: Path, *, step: float = 1.0, workers=None, scheduler=None, progress: bool = True) -> FigureResult:
+    """Figure 7: fixed points of both models, ṽ = 1, 2, 3, k̃ = 5…30, β every ``step`` degrees."""
+    from rslip import gaits
+    from rslip.params import beta_rslip_from_slip
+    t0 = time.perf_counter()
+    settings, res = gaits.figure7_data(beta_step_deg=step, workers=workers, scheduler=scheduler, progress=progress)
+    seconds = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    fig = plots.figure7(settings, res, speeds=gaits.FIG7_V, stiffnesses=gaits.FIG7_K,
+                        beta_slip_to_rslip=beta_rslip_from_slip)
+    return FigureResult(res, plots.save(fig, out / "figure7"), seconds, settings)
+
+
+def figure9(out: Path, *, step: float = 2.0, workers=None, scheduler=None, progress: bool = True) -> FigureResult:
+    """Figure 9: stable fixed points over the (k̃, ṽ) grid at ``step``-degree precision (paper: 2°)."""
+    from rslip import gaits
+    t0 = time.perf_counter()
+    counts = gaits.figure9_data(step_deg=step, workers=workers, scheduler=scheduler, progress=progress)
+    seconds = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    fig = plots.figure9(counts, ks=gaits.FIG9_K, vs=gaits.FIG9_V)
+    return FigureResult([counts], plots.save(fig, out / "figure9"), seconds, [gaits.FIG9_K, gaits.FIG9_V])
+
+
+def figure11(out: Path, *, step: float = 1.0, workers=None, scheduler=None, progress: bool = True) -> FigureResult:
+    """Figure 11: fixed points of the table-3 robot's R-SLIP at 1–2 m/s in 0.25 m/s steps."""
+    from rslip import gaits
+    from rslip.params import robot
+    t0 = time.perf_counter()
+    speeds, res = gaits.figure11_data(robot("rhex2014"), beta_step_deg=step, workers=workers, scheduler=scheduler,
+                                      progress=progress)
+    seconds = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    return FigureResult(res, plots.save(plots.figure11(speeds, res), out / "figure11"), seconds, speeds)
+
+
+FIGURES = {"5": figure5, "6": figure6, "7": figure7, "9": figure9, "11": figure11}

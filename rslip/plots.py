@@ -122,3 +122,91 @@ def steps_figure(d):
     """One steps-to-fall panel."""
     fig = figure5([d], cap=int(d.attrs["cap"]))
     return fig
+
+
+_MARKERS = "osD^vph*"
+
+
+def fixed_point_panel(ax, groups, *, label_fmt):
+    """Scatter fixed points: x = β (deg), y = α (deg); filled = stable, hollow = unstable.
+    ``groups``: list of (label value, dict with beta, alpha, slope arrays in rad)."""
+    cmap = plt.get_cmap("tab10")
+    for i, (val, r) in enumerate(groups):
+        b, a, s = np.degrees(r["beta"]), np.degrees(r["alpha"]), r["slope"]
+        st = np.abs(s) < 1
+        c, mk = cmap(i % 10), _MARKERS[i % len(_MARKERS)]
+        ax.scatter(b[st], a[st], s=14, marker=mk, color=c, label=label_fmt(val))
+        ax.scatter(b[~st], a[~st], s=14, marker=mk, facecolors="none", edgecolors=c, linewidths=0.8)
+    ax.set_xlim(0, 90)
+    ax.set_ylim(0, 90)
+
+
+def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
+    """Figure 7: fixed points of the SLIP (a)-(c) and the R-SLIP (d)-(f) for each speed; markers
+    by stiffness; SLIP landing angles shown in R-SLIP notation."""
+    fig, axes = plt.subplots(2, len(speeds), figsize=(4.0 * len(speeds), 7.6), sharex=True, sharey=True,
+                             squeeze=False, constrained_layout=True)
+    for row, model in enumerate(("slip", "rslip")):
+        for col, v in enumerate(speeds):
+            ax = axes[row, col]
+            groups = []
+            for (m, k, vv), r in zip(settings, results):
+                if m == model and vv == v:
+                    rr = dict(r)
+                    if m == "slip":
+                        rr["beta"] = beta_slip_to_rslip(r["beta"])
+                    groups.append((k, rr))
+            fixed_point_panel(ax, groups, label_fmt=lambda k: f"{_k_label(model)}={k:g}")
+            ax.set_title(f"({_LETTERS[row * len(speeds) + col]}) {_label(model)}, " rf"$\tilde v$={v:g}", fontsize=10)
+            if row == 1:
+                ax.set_xlabel(r"landing angle $\tilde\beta_{R-SLIP}$ [deg]")
+            if col == 0:
+                ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
+            ax.legend(fontsize=7, loc="upper left", title="filled: stable", title_fontsize=7)
+    return fig
+
+
+def figure9(counts, *, ks, vs):
+    """Figure 9: number of stable fixed points of the R-SLIP (a) and the SLIP (b) over (ṽ, k̃)."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
+    vmax = max(int(c.max()) for c in counts.values()) or 1
+    for i, model in enumerate(("rslip", "slip")):
+        ax = axes[i]
+        c = counts[model]
+        dv, dk = (vs[1] - vs[0]) / 2, (ks[1] - ks[0]) / 2
+        im = ax.imshow(c, origin="lower", extent=(vs[0] - dv, vs[-1] + dv, ks[0] - dk, ks[-1] + dk), aspect="auto",
+                       cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest")
+        for a, k in enumerate(ks):
+            for b, v in enumerate(vs):
+                ax.text(v, k, str(c[a, b]), ha="center", va="center", fontsize=6,
+                        color="w" if c[a, b] < 0.6 * vmax else "k")
+        ax.set_title(f"({'ab'[i]}) {_label(model)}")
+        ax.set_xlabel(r"touchdown speed $\tilde v$")
+        ax.set_ylabel(_k_label(model))
+    fig.colorbar(im, ax=axes, label="stable fixed points (2° precision)")
+    return fig
+
+
+def figure11(speeds, results):
+    """Figure 11: fixed points of the robot's R-SLIP at each touchdown speed (m/s)."""
+    fig, ax = plt.subplots(figsize=(6, 5), constrained_layout=True)
+    fixed_point_panel(ax, list(zip(speeds, results)), label_fmt=lambda s: f"v = {s:g} m/s")
+    ax.set_xlabel(r"landing angle $\beta$ [deg]")
+    ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
+    ax.set_title("R-SLIP fixed points, table-3 robot (filled: stable, hollow: unstable)", fontsize=9)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def continuation_figure(points, parameter: str):
+    """A continuation branch: α* and the slope against the parameter (dashed: |slope| = 1)."""
+    x = [p["value"] for p in points]
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True, constrained_layout=True)
+    a1.plot(x, [p["alpha_deg"] for p in points], "-o", ms=3)
+    a1.set_ylabel(r"$\alpha^*$ [deg]")
+    a2.plot(x, [p["slope"] for p in points], "-o", ms=3)
+    for y in (-1, 1):
+        a2.axhline(y, color="k", ls="--", lw=0.8)
+    a2.set_ylabel(r"slope $d\alpha_{i+1}/d\alpha_i$")
+    a2.set_xlabel({"beta": r"$\beta$ [deg]", "v": "touchdown speed", "k": "stiffness"}[parameter])
+    return fig

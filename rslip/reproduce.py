@@ -159,12 +159,131 @@ def figure6_section(out: Path, quick: bool) -> Section:
     return s
 
 
+def fixed_points_section(out: Path, quick: bool) -> Section:
+    """Section 6's fixed points as NLPs, with exact slopes, beside shooting."""
+    from rslip import collocation, shooting
+    s = Section("Section 6: fixed points as NLPs (collocation) and by shooting",
+                "rslip fixed-points --model slip --k 10 --v 2 --alpha 10 --json; "
+                "rslip fixed-points --model rslip --k 20 --v 2 --alpha 10 --json")
+    for model, k, beta_paper in (("slip", 10.0, 50.0), ("rslip", 20.0, 55.0)):
+        prm = P.params_for(model, k)
+        col = [x for x in collocation.fixed_points(model, prm, 2.0, alpha=math.radians(10)) if x.success]
+        sh = shooting.fixed_points_given_alpha(model, prm, 2.0, math.radians(10))
+        near = [x for x in col if abs(math.degrees(x.point.beta) - beta_paper) < 3]
+        ours = "; ".join(f"β = {math.degrees(x.point.beta):.4f}°, slope {x.point.slope:+.4f}" for x in near) or "none"
+        s.rows.append(Row(f"{model} k̃ = {k:g}, ṽ = 2, α = 10°: stable fixed point near β = {beta_paper:g}°",
+                          f"β ≈ {beta_paper:g}°, stable", ours, "", any(x.point.stable for x in near)))
+        for x in near:
+            m = [y for y in sh if abs(y.beta - x.point.beta) < 1e-3]
+            if m:
+                s.rows.append(Row(f"{model}: collocation − shooting (β, slope)", "—",
+                                  f"{abs(m[0].beta - x.point.beta):.1e} rad, {abs(m[0].slope - x.point.slope):.1e}",
+                                  "", abs(m[0].beta - x.point.beta) < 1e-6 and abs(m[0].slope - x.point.slope) < 1e-4))
+            eig = ", ".join(f"{e.real:.6f}" for e in x.eigenvalues)
+            s.rows.append(Row(f"{model}: monodromy eigenvalues of (xd, zd) at touchdown", "{1 (energy), slope}", eig,
+                              "", any(abs(e - 1) < 1e-6 for e in x.eigenvalues)))
+    return s
+
+
+def robot_gaits_section(out: Path, quick: bool) -> Section:
+    """Section 7: the five running conditions of the table-3 robot."""
+    import numpy as np
+
+    from rslip.gaits import SECTION7, robot_gait
+    rob = P.robot("rhex2014")
+    s = Section("Section 7: robot gaits (table-3 robot, SI)",
+                "rslip fixed-points --robot rhex2014 --speed 1.5 --alpha 10 --json")
+    shares = []
+    lines = ["| v [m/s] | α [deg] | β [deg] | stance [s] | flight [s] | period [s] | paper period [s] | "
+             "flight share | slope | stable |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for v, a, period in SECTION7:
+        sols = [x for x in robot_gait(rob, v, a) if x.success]
+        if not sols:
+            s.rows.append(Row(f"{v} m/s, α = {a:g}°: period", f"{period}", "no fixed point", "s", False))
+            continue
+        fp = min(sols, key=lambda x: abs(x.point.period - period)).point
+        share = fp.flight_time / fp.period
+        shares.append(share)
+        lines.append(f"| {v} | {a:g} | {math.degrees(fp.beta):.3f} | {fp.stance_time:.4f} | {fp.flight_time:.4f} | "
+                     f"{fp.period:.4f} | {period} | {share:.3f} | {fp.slope:+.3f} | {'yes' if fp.stable else 'no'} |")
+        s.rows.append(Row(f"{v} m/s, α = {a:g}°: period", f"{period}", f"{fp.period:.4f}", "s",
+                          abs(fp.period - period) / period < 0.05, f"{100 * (fp.period / period - 1):+.1f}%"))
+        expect_stable = v >= 1.5
+        s.rows.append(Row(f"{v} m/s, α = {a:g}°: stable", "yes" if expect_stable else "no (no stable fixed point)",
+                          f"{'yes' if fp.stable else 'no'} (slope {fp.slope:+.3f})", "", fp.stable == expect_stable))
+    if shares:
+        sd = float(np.std(shares, ddof=1)) if len(shares) > 1 else float("nan")
+        s.rows.append(Row("flight-time share of one model period, mean (sample std) over the five gaits",
+                          "0.235 (0.066)", f"{np.mean(shares):.3f} ({sd:.3f})", "",
+                          abs(np.mean(shares) - 0.235) < 0.02 and abs(sd - 0.066) < 0.02))
+    s.text = "\n".join(lines)
+    return s
+
+
+def figure7_section(out: Path, quick: bool) -> Section:
+    from rslip.figures import figure7
+    step = 3.0 if quick else 1.0
+    res = figure7(out, step=step, progress=False)
+    s = Section(f"Figure 7: fixed points (β every {step:g}°)", f"rslip figure 7 --step {step:g}")
+    s.figures += res.files
+    by = {st: r for st, r in zip(res.settings, res.data)}
+
+    def n_stable(model, k, v):
+        return int((abs(by[(model, k, v)]["slope"]) < 1).sum())
+
+    from rslip.gaits import FIG7_K
+    s.rows.append(Row("(i) SLIP at ṽ = 1: stable fixed points", "none",
+                      str(sum(n_stable("slip", k, 1.0) for k in FIG7_K)), "", sum(n_stable("slip", k, 1.0)
+                                                                                  for k in FIG7_K) == 0))
+    s.rows.append(Row("(ii) SLIP at ṽ = 2, k̃ = 5 and ṽ = 3, k̃ = 5, 10: stable fixed points", "none",
+                      f"{n_stable('slip', 5.0, 2.0)}, {n_stable('slip', 5.0, 3.0)}, {n_stable('slip', 10.0, 3.0)}", "",
+                      n_stable("slip", 5.0, 2.0) + n_stable("slip", 5.0, 3.0) + n_stable("slip", 10.0, 3.0) == 0))
+    rs = [n_stable("rslip", k, v) for v in (2.0, 3.0) for k in FIG7_K]
+    s.rows.append(Row("(ii) R-SLIP at ṽ = 2, 3: stable fixed points at every stiffness", "all 12 settings",
+                      f"{sum(x > 0 for x in rs)} of 12", "", all(x > 0 for x in rs)))
+    failed = sum(int(r["failed"][0]) for r in res.data)
+    s.text = (f"{sum(len(r['beta']) for r in res.data)} fixed points from collocation ({failed} seeds failed to "
+              f"solve) in {res.seconds:.1f} s; SLIP landing angles in R-SLIP notation.")
+    return s
+
+
+def figure9_section(out: Path, quick: bool) -> Section:
+    from rslip.figures import figure9
+    from rslip.gaits import FIG9_K, FIG9_V
+    step = 6.0 if quick else 2.0
+    res = figure9(out, step=step, progress=False)
+    c = res.data[0]
+    s = Section(f"Figure 9: stable fixed points over (k̃, ṽ), {step:g}° precision", f"rslip figure 9 --step {step:g}")
+    s.figures += res.files
+    s.rows.append(Row("(iii) R-SLIP has more stable fixed points than the SLIP (sum over the grid)", "larger",
+                      f"{int(c['rslip'].sum())} vs {int(c['slip'].sum())}", "", c["rslip"].sum() > c["slip"].sum()))
+    low = int(c["rslip"][:, 0].sum() + c["slip"][:, 0].sum())
+    s.rows.append(Row(f"(i) a lower speed limit: stable points at ṽ = {FIG9_V[0]:g}", "few or none", str(low), "",
+                      low <= 2))
+    s.text = f"{len(FIG9_K)} × {len(FIG9_V)} settings per model in {res.seconds:.1f} s (wall)."
+    return s
+
+
+def figure11_section(out: Path, quick: bool) -> Section:
+    from rslip.figures import figure11
+    step = 3.0 if quick else 1.0
+    res = figure11(out, step=step, progress=False)
+    s = Section(f"Figure 11: robot fixed points (β every {step:g}°)", f"rslip figure 11 --step {step:g}")
+    s.figures += res.files
+    for v, r in zip(res.settings, res.data):
+        n = int((abs(r["slope"]) < 1).sum())
+        want = v >= 1.5
+        s.rows.append(Row(f"{v} m/s: stable fixed points", "yes" if want else "none", str(n), "", (n > 0) == want))
+    return s
+
+
 def _leg_sections():
     from rslip.leg import reproduce_sections
     return tuple(reproduce_sections())
 
 
-SECTIONS = (table3, section6_strides, figure5_section, figure6_section, *_leg_sections())
+SECTIONS = (table3, section6_strides, figure5_section, figure6_section, fixed_points_section, figure7_section,
+            figure9_section, robot_gaits_section, figure11_section, *_leg_sections())
 
 
 def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:
@@ -182,6 +301,7 @@ def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:
         if sec.rows:
             lines += ["| quantity | paper | rslip | unit | holds | note |", "|---|---|---|---|---|---|"]
             for r in sec.rows:
+                r.holds = None if r.holds is None else bool(r.holds)
                 ok = "" if r.holds is None else ("yes" if r.holds else "**no**")
                 lines.append(f"| {r.quantity} | {r.paper} | {r.ours} | {r.unit} | {ok} | {r.note} |")
             lines.append("")
@@ -196,7 +316,8 @@ def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:
         "version": __version__, "report": str(report),
         "sections": [{"title": sec.title, "command": sec.command, "seconds": dt, "figures": sec.figures,
                       "rows": [vars(r) for r in sec.rows]} for sec, dt in done],
-        "all_hold": all(r.holds is not False for sec, _ in done for r in sec.rows),
+        "all_hold": bool(all(r.holds is None or bool(r.holds) for sec, _ in done for r in sec.rows)),
     }
-    (out / "report.json").write_text(json.dumps(summary, indent=2, ensure_ascii=False))
+    (out / "report.json").write_text(json.dumps(summary, indent=2, ensure_ascii=False,
+                                             default=lambda o: o.item() if hasattr(o, "item") else str(o)))
     return summary
