@@ -1,0 +1,78 @@
+"""Benchmark: warm-started fixed-point solves (collocation NLP, IPOPT) against shooting, and the
+wall time of figure 9's sweep, in one run.
+
+A warm start re-solves the fixed point after a small change of the given angle, from the last
+solution (the continuation use case). The baseline is shooting: Brent's method on the accurate
+stride over a ±0.5° bracket around the known solution (a favourable baseline: no scan).
+
+    python bench/bench_fixedpoints.py [--solves 40] [--no-figure9] [--json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+
+import numpy as np
+from scipy.optimize import brentq
+
+from rslip import collocation as co
+from rslip.params import params_for
+from rslip.shooting import alpha_next
+
+
+def bench(model, k, v, beta_deg, alpha_guess_deg, n):
+    prm = params_for(model, k)
+    start = co.solve(model, prm, v, beta=math.radians(beta_deg), guess_alpha=math.radians(alpha_guess_deg))
+    assert start.success, start.status
+    cur, nlp_times, total_times, iters = start, [], [], []
+    betas = math.radians(beta_deg) + np.radians(np.linspace(0.01, 0.4, n))
+    for b in betas:
+        t0 = time.perf_counter()
+        sol = co.solve(model, prm, v, beta=b, guess_alpha=cur.point.alpha, warm=cur.w)
+        total_times.append(time.perf_counter() - t0)
+        assert sol.success, sol.status
+        nlp_times.append(sol.solve_seconds)
+        iters.append(sol.iterations)
+        cur = sol
+    t0 = time.perf_counter()
+    for b in betas[: max(5, n // 4)]:
+        a0 = cur.point.alpha
+        brentq(lambda a: alpha_next(model, prm, v, a, b) - a, a0 - math.radians(3), a0 + math.radians(3), xtol=1e-12)
+    shoot = (time.perf_counter() - t0) / max(5, n // 4)
+    return {"model": model, "k": k, "v": v, "solves": n, "nlp_ms_median": 1e3 * float(np.median(nlp_times)),
+            "nlp_ms_max": 1e3 * float(np.max(nlp_times)), "with_checks_ms_median": 1e3 * float(np.median(total_times)),
+            "iterations_median": float(np.median(iters)), "shooting_ms": 1e3 * shoot,
+            "ratio_shooting_over_nlp": shoot / float(np.median(nlp_times))}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--solves", type=int, default=40)
+    ap.add_argument("--no-figure9", action="store_true")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args(argv)
+    rows = [bench("rslip", 20.0, 2.0, 55.0, 9.3, args.solves), bench("slip", 10.0, 2.0, 50.0, 9.3, args.solves)]
+    out = {"warm_started": rows}
+    if not args.no_figure9:
+        import tempfile
+        from pathlib import Path
+        from rslip.figures import figure9
+        with tempfile.TemporaryDirectory() as tmp:
+            out["figure9_seconds"] = figure9(Path(tmp), step=2.0, progress=False).seconds
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"{'model':6s} {'NLP ms (median/max)':>20s} {'+checks ms':>11s} {'iters':>6s} {'shooting ms':>12s} {'ratio':>6s}")
+        for r in rows:
+            print(f"{r['model']:6s} {r['nlp_ms_median']:9.1f} / {r['nlp_ms_max']:7.1f} {r['with_checks_ms_median']:11.1f} "
+                  f"{r['iterations_median']:6.0f} {r['shooting_ms']:12.1f} {r['ratio_shooting_over_nlp']:6.1f}")
+        if "figure9_seconds" in out:
+            print(f"figure 9 sweep (2° precision, 2 × 99 settings): {out['figure9_seconds']:.1f} s wall")
+    return 0 if all(r["nlp_ms_median"] < 50 for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
