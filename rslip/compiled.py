@@ -182,7 +182,8 @@ class _InterpretedBatch:
         cols = []
         for a, m in zip(args, self.in_sizes):
             a = np.asarray(a, dtype=float)
-            cols.append(np.tile(a.reshape(m, 1), (1, n)) if a.ndim == 1 else a.reshape(n, m).T)
+            shared = a.ndim == 1 and a.size == m  # the same rule as NativeBatch
+            cols.append(np.tile(a.reshape(m, 1), (1, n)) if shared else a.reshape(n, m).T)
         with BUILD_LOCK:  # casadi graph construction and evaluation here are not thread-safe
             fm = self.f.map(n) if n > 1 else self.f
             out = fm.call(cols)

@@ -106,3 +106,20 @@ def test_compiled_library_is_cached_by_content(tmp_path, monkeypatch):
     mtime = libs[0].stat().st_mtime_ns
     compiled.batched(f)
     assert sorted(tmp_path.glob("*.so")) == libs and libs[0].stat().st_mtime_ns == mtime
+
+
+def test_engine_runs_interpreted_without_a_compiler(tmp_path):
+    """RSLIP_NO_COMPILE=1 (or no cc on PATH): the same results from the interpreted functions."""
+    import json
+    import os
+    import subprocess
+    import sys
+    code = ("import json, math; from rslip.engine import BatchEngine; from rslip.params import params_for; "
+            "r = BatchEngine('rslip', params_for('rslip', 20.0)).strides(2.0, math.radians(10), "
+            "[math.radians(b) for b in (50, 55, 60)]); print(json.dumps([float(x) for x in r.alpha_next]))")
+    env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)
+    interp = json.loads(out.stdout)
+    assert not list(tmp_path.glob("*.so"))
+    r = BatchEngine("rslip", params_for("rslip", 20.0)).strides(2.0, d(10), d(1) * np.array([50.0, 55.0, 60.0]))
+    np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-12)
