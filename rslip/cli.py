@@ -370,8 +370,7 @@ def cmd_continue(args):
         start_val = s.params.figure_k
     vals = np.linspace(start_val, args.to, args.steps + 1)[1:]
     values = np.radians(vals) if args.param == "beta" else vals
-    make = None if s.si else (lambda k: P.params_for(s.model, k, l_over_r=args.l_over_r) if s.model == "rslip"
-                              else P.params_for(s.model, k))
+    make = None if s.si else (lambda k: P.params_for(s.model, k, l_over_r=args.l_over_r))
     br = collocation.continuation(s.model, s.params, s.v, start, parameter=args.param, values=values,
                                   make_params=make)
     conv = math.degrees if args.param == "beta" else float
@@ -439,8 +438,9 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_opts(p)
     p = sub.add_parser("figure", help="draw one of the paper's figures (PNG and PDF)",
                        description="Compute and draw one of the paper's figures: 5 (steps-to-fall), 6 (return "
-                                   "maps), 7 (fixed points), 9 (stable fixed-point counts), 11 (robot fixed points).")
-    p.add_argument("number", help="figure number: 5, 6, 7, 9 or 11")
+                                   "maps), 7 (fixed points), 9 (stable fixed-point counts), 11 (robot fixed points), "
+                                   "12 (the simulated hexapod against the model), 13 (leg-driving profiles).")
+    p.add_argument("number", help="figure number: 5, 6, 7, 9, 11, 12 or 13")
     p.add_argument("--out", default="figures", metavar="DIR", help="output folder (default ./figures)")
     p.add_argument("--step", type=_positive, default=None,
                    help="grid step in degrees (defaults: figure 5: 1, 6: 0.5 (α), 7 and 11: 1 (β), 9: 2)")
@@ -465,8 +465,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=_count, default=20, help="continuation steps (default 20)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
 
-    from rslip import leg
+    from rslip import export, hexapod, leg
     leg.register_cli(sub, emit, _positive)
+    export.register_cli(sub, emit, _positive)
+    hexapod.register_cli(sub, emit, _positive)
 
     p = sub.add_parser("reproduce", help="reproduce the paper's numbers and figures into a folder",
                        description="Write a Markdown report with the paper's numbers beside ours, and the figures.")

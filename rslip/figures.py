@@ -99,4 +99,27 @@ def figure11(out: Path, *, step: float = 1.0, workers=None, scheduler=None, prog
     return FigureResult(res, plots.save(plots.figure11(speeds, res), out / "figure11"), seconds, speeds)
 
 
-FIGURES = {"5": figure5, "6": figure6, "7": figure7, "9": figure9, "11": figure11}
+def _from_section(section):
+    def make(out: Path, *, quick: bool = False, **_ignored) -> FigureResult:
+        t0 = time.perf_counter()
+        out.mkdir(parents=True, exist_ok=True)
+        sec = section(out, quick)
+        return FigureResult([sec], [f for f in sec.figures if Path(f).stem.startswith("figure")],
+                            time.perf_counter() - t0)
+    make.__doc__ = section.__doc__
+    return make
+
+
+def figure12(out: Path, **kw) -> FigureResult:
+    """Figure 12: the five section-7 gaits on the simulated hexapod (MuJoCo) against the model."""
+    from rslip.anchor_figures import section7_gaits
+    return _from_section(section7_gaits)(out, **kw)
+
+
+def figure13(out: Path, **kw) -> FigureResult:
+    """Figure 13: stance leg-driving profiles of the R-SLIP and SLIP templates and a Buehler clock."""
+    from rslip.anchor_figures import section7_figure13
+    return _from_section(section7_figure13)(out, **kw)
+
+
+FIGURES = {"5": figure5, "6": figure6, "7": figure7, "9": figure9, "11": figure11, "12": figure12, "13": figure13}

@@ -40,7 +40,7 @@ def _attrs(model: str, params: Params, v: float) -> dict:
     for f in dataclasses.fields(params):
         a[f"param_{f.name}"] = float(getattr(params, f.name))
     a["figure_k"] = float(params.figure_k)
-    a["figure_k_name"] = "k10_tilde" if model == "rslip" else "k_tilde"
+    a["figure_k_name"] = params.figure_k_name
     return a
 
 

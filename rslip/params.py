@@ -67,6 +67,9 @@ class RSlipParams:
     l: float
     k_t: float
     model = "rslip"
+    label = "R-SLIP"
+    figure_k_name = "k10_tilde"  # the stiffness on the paper's figure axes
+    figure_k_tex = r"$\tilde k_{10\%}$"
 
     def __post_init__(self):
         for f in ("m", "g", "r", "l", "k_t"):
@@ -144,6 +147,9 @@ class SlipParams:
     l0: float
     k: float
     model = "slip"
+    label = "SLIP"
+    figure_k_name = "k_tilde"
+    figure_k_tex = r"$\tilde k$"
 
     def __post_init__(self):
         for f in ("m", "g", "l0", "k"):

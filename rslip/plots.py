@@ -53,11 +53,13 @@ _LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 
 def _label(model: str) -> str:
-    return {"rslip": "R-SLIP", "slip": "SLIP"}.get(model, model)
+    from rslip.params import PARAMS
+    return PARAMS[model].label if model in PARAMS else model
 
 
 def _k_label(model: str) -> str:
-    return r"$\tilde k_{10\%}$" if model == "rslip" else r"$\tilde k$"
+    from rslip.params import PARAMS
+    return PARAMS[model].figure_k_tex if model in PARAMS else "k"
 
 
 def figure5(datasets, *, cap: int = 24):

@@ -277,13 +277,13 @@ def figure11_section(out: Path, quick: bool) -> Section:
     return s
 
 
-def _leg_sections():
-    from rslip.leg import reproduce_sections
-    return tuple(reproduce_sections())
+def _external_sections():
+    from rslip import anchor_figures, leg
+    return (*leg.reproduce_sections(), *anchor_figures.reproduce_sections())
 
 
 SECTIONS = (table3, section6_strides, figure5_section, figure6_section, fixed_points_section, figure7_section,
-            figure9_section, robot_gaits_section, figure11_section, *_leg_sections())
+            figure9_section, robot_gaits_section, figure11_section, *_external_sections())
 
 
 def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:
