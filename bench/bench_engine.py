@@ -132,20 +132,34 @@ def bench_model(model, k, n, repeat, rng):
     t0 = time.perf_counter()
     r = eng.strides(np.tile(v, repeat), np.tile(a, repeat), np.tile(b, repeat))
     t_eng = (time.perf_counter() - t0) / (n * repeat)
+    # every core, as the maps run it by default (threads: the compiled kernels release the GIL)
+    from rslip import sweep
+    V, A, B = np.tile(v, repeat), np.tile(a, repeat), np.tile(b, repeat)
+    step = int(math.ceil(V.size / sweep.default_workers()))  # one chunk per core
+    chunks = [sweep.Chunk(i, _engine_chunk, (model, params, V[s:s + step], A[s:s + step], B[s:s + step]))
+              for i, s in enumerate(range(0, V.size, step))]
+    t0 = time.perf_counter()
+    sweep.run(chunks, threads=True, progress=False)
+    t_all = (time.perf_counter() - t0) / V.size
     ours = np.where(r.status == 0, r.alpha_next, np.nan)[:n]
     both = np.isfinite(base) & np.isfinite(ours)
     same_outcome = float(np.mean(np.isfinite(base) == np.isfinite(ours)))
     return {"model": model, "k": k, "strides": n, "ok_strides": int(both.sum()),
             "max_alpha_difference_rad": float(np.abs(base[both] - ours[both]).max()),
             "same_outcome_share": same_outcome,
-            "baseline_us_per_stride": t_base * 1e6, "engine_us_per_stride": t_eng * 1e6,
-            "ratio": t_base / t_eng}
+            "baseline_us_per_stride": t_base * 1e6, "engine_us_per_stride_one_core": t_eng * 1e6,
+            "engine_us_per_stride_all_cores": t_all * 1e6, "ratio_one_core": t_base / t_eng,
+            "ratio_all_cores": t_base / t_all}
+
+
+def _engine_chunk(model, params, v, a, b):
+    return {"status": BatchEngine(model, params).strides(v, a, b).status}
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--strides", type=int, default=400, help="strides per model for the baseline (default 400)")
-    ap.add_argument("--repeat", type=int, default=25, help="engine batch = strides × repeat (default 25)")
+    ap.add_argument("--repeat", type=int, default=50, help="engine batch = strides × repeat (default 50)")
     ap.add_argument("--no-figure5", action="store_true", help="skip the figure-5 wall time")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
@@ -163,10 +177,13 @@ def main(argv=None):
     if args.json:
         print(json.dumps(out, indent=2))
     else:
-        print(f"{'model':6s} {'strides':>7s} {'baseline µs':>12s} {'engine µs':>10s} {'ratio':>7s} {'max |Δα|':>10s}")
+        print(f"{'model':6s} {'strides':>7s} {'scipy µs':>9s} {'engine µs 1 core':>17s} {'ratio':>6s} "
+              f"{'engine µs all cores':>20s} {'ratio':>6s} {'max |Δα|':>9s}")
         for r in rows:
-            print(f"{r['model']:6s} {r['strides']:7d} {r['baseline_us_per_stride']:12.0f} "
-                  f"{r['engine_us_per_stride']:10.1f} {r['ratio']:7.0f} {r['max_alpha_difference_rad']:10.1e}")
+            print(f"{r['model']:6s} {r['strides']:7d} {r['baseline_us_per_stride']:9.0f} "
+                  f"{r['engine_us_per_stride_one_core']:17.1f} {r['ratio_one_core']:6.0f} "
+                  f"{r['engine_us_per_stride_all_cores']:20.1f} {r['ratio_all_cores']:6.0f} "
+                  f"{r['max_alpha_difference_rad']:9.1e}")
         if "figure5_1deg_seconds" in out:
             print(f"figure 5 at 1°: {out['figure5_1deg_seconds']:.1f} s wall, {out['figure5_stances']} stances, "
                   f"{os.cpu_count()} cores")

@@ -368,6 +368,11 @@ def cmd_continue(args):
         if s.si:
             raise ValueError("--param k needs a dimensionless setting (--k), not --robot")
         start_val = s.params.figure_k
+    if args.param == "beta" and not 0 < args.to < 90:
+        raise ValueError(f"--to: a landing angle must lie in (0, 90) degrees, got {args.to:g}")
+    if args.param in ("v", "k") and args.to <= 0:
+        raise ValueError(f"--to: {'the speed' if args.param == 'v' else 'the stiffness'} must be positive, "
+                         f"got {args.to:g}")
     vals = np.linspace(start_val, args.to, args.steps + 1)[1:]
     values = np.radians(vals) if args.param == "beta" else vals
     make = None if s.si else (lambda k: P.params_for(s.model, k, l_over_r=args.l_over_r))
@@ -379,10 +384,12 @@ def cmd_continue(args):
     if args.plot:
         from rslip.plots import continuation_figure
         continuation_figure(pts, args.param).savefig(args.plot, dpi=150)
-    emit(args, {"model": s.model, "parameter": args.param, "branch": pts, "end": br.end,
+    end_value = None if br.end_value is None else conv(br.end_value)
+    end = br.end if end_value is None else f"{br.end}, near {args.param} = {end_value:.6g}"
+    emit(args, {"model": s.model, "parameter": args.param, "branch": pts, "end": end, "end_value": end_value,
                 "stability_changes": changes, "units": s.units()},
          "\n".join([f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
-                    for p in pts] + [f"end: {br.end}", f"stability changes near {args.param} = {changes}"]))
+                    for p in pts] + [f"end: {end}", f"stability changes near {args.param} = {changes}"]))
 
 
 def cmd_reproduce(args):

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
 import time
 from dataclasses import dataclass
 
@@ -29,12 +30,14 @@ import casadi as ca
 import numpy as np
 
 from rslip import flight as fl
+from rslip.compiled import BUILD_LOCK
 from rslip.model import Model, load
 from rslip.params import Params, time_scale
 from rslip.shooting import FixedPoint
 from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, integrate_stance, stride
 
 N_INTERVALS, DEGREE = 16, 4
+_IPOPT_LOCK = threading.Lock()
 IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-10, "ipopt.max_iter": 200, "ipopt.mu_strategy": "adaptive"}
 
@@ -66,8 +69,13 @@ class _Problem:
     slices: dict
 
 
-@functools.cache
 def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
+    with BUILD_LOCK:
+        return _problem_unlocked(model_name, N, d)
+
+
+@functools.cache
+def _problem_unlocked(model_name: str, N: int, d: int) -> _Problem:
     m = load(model_name)
     nx, npar = m.nx, len(m.param_names)
     tau, C, D = _collocation_matrices(d)
@@ -110,9 +118,14 @@ def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem
     return _Problem(w.numel(), G, H, out, jac, {"npts": npts, "nx": nx, "N": N, "d": d, "tau": tau})
 
 
-@functools.cache
 def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     """IPOPT solver of the fixed-point NLP; ``free`` is the unknown angle ('alpha' or 'beta')."""
+    with BUILD_LOCK:
+        return _solver_unlocked(model_name, free, N, d)
+
+
+@functools.cache
+def _solver_unlocked(model_name: str, free: str, N: int, d: int):
     prob = _problem(model_name, N, d)
     m = load(model_name)
     npar = len(m.param_names)
@@ -187,10 +200,11 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
     lbx = np.full(x0.size, -np.inf)
     ubx = np.full(x0.size, np.inf)
     lbx[-1], ubx[-1] = 1e-6, math.pi / 2 - 1e-6
-    t0 = time.perf_counter()
-    sol = solver(x0=x0, p=np.concatenate([p, [v, given]]), lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
-    seconds = time.perf_counter() - t0
-    stats = solver.stats()
+    with _IPOPT_LOCK:  # IPOPT's default linear solver (MUMPS) is not thread-safe
+        t0 = time.perf_counter()
+        sol = solver(x0=x0, p=np.concatenate([p, [v, given]]), lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
+        seconds = time.perf_counter() - t0
+        stats = solver.stats()
     ok = bool(stats["success"])
     xs = np.asarray(sol["x"]).ravel()
     w, a_free = xs[:-1], float(xs[-1])
@@ -274,6 +288,7 @@ class Branch:
     points: list[BranchPoint]
     end: str
     stability_changes: list[float]
+    end_value: float | None = None
 
 
 def continuation(model: Model | str, params: Params, v: float, start: Solution, *, parameter: str,
@@ -293,7 +308,7 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
         raise ValueError("the starting fixed point did not solve")
     make_params = make_params or (lambda k: params_for(model.name, k))
     pts = [BranchPoint(_value(parameter, start.point, v, params), start.point, start.eigenvalues)]
-    cur, w, end = start.point, start.w, "completed"
+    cur, w, end, end_value = start.point, start.w, "completed", None
     prev_val = pts[0].value
     for target in values:
         val = prev_val
@@ -305,7 +320,7 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
                 break
             step /= 2
         if not sol.success:
-            end = f"solve failed near {parameter} = {trial:g} ({sol.status}): a fold or the end of the region"
+            end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
             break
         if abs(trial - target) > 1e-12 * max(1, abs(target)):
             # the half step worked: go on towards the target from there
@@ -313,12 +328,12 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
             sol = _solve_at(model, params, v, parameter, target, cur, w, make_params)
             if not sol.success:
                 pts.append(BranchPoint(trial, cur, ()))
-                end = f"solve failed near {parameter} = {target:g} ({sol.status}): a fold or the end of the region"
+                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", target
                 break
         pts.append(BranchPoint(target, sol.point, sol.eigenvalues))
         cur, w, prev_val = sol.point, sol.w, target
     changes = [0.5 * (a.value + b.value) for a, b in zip(pts, pts[1:]) if a.point.stable != b.point.stable]
-    return Branch(parameter, pts, end, changes)
+    return Branch(parameter, pts, end, changes, end_value)
 
 
 def _value(parameter, fp, v, params):

@@ -61,8 +61,9 @@ class _Interpreted:
 
 
 class Native:
-    """A casadi.Function compiled to a shared object and called through ctypes (one thread).
+    """A casadi.Function compiled to a shared object and called through ctypes.
 
+    Work buffers are per thread, so one object may be shared by threads.
     Call with one array per input (any shape with the right number of elements, column-major
     as CasADi); returns a list of float64 arrays shaped like the outputs.
     """
@@ -77,16 +78,22 @@ class Native:
         self.n_in, self.n_out = f.n_in(), f.n_out()
         self.in_sizes = [f.nnz_in(i) for i in range(self.n_in)]
         self.shapes = [f.size_out(i) for i in range(self.n_out)]
-        self.iw = np.zeros(max(f.sz_iw(), 1), dtype=np.int64)
-        self.w = np.zeros(max(f.sz_w(), 1), dtype=float)
-        self.arg = (ctypes.c_void_p * max(f.sz_arg(), 1))()
-        self.res = (ctypes.c_void_p * max(f.sz_res(), 1))()
-        self._iw, self._w = ctypes.c_void_p(self.iw.ctypes.data), ctypes.c_void_p(self.w.ctypes.data)
+        self._local = threading.local()
+
+    def _buffers(self):
+        b = getattr(self._local, "buffers", None)
+        if b is None:
+            f = self.f
+            iw, w = np.zeros(max(f.sz_iw(), 1), dtype=np.int64), np.zeros(max(f.sz_w(), 1))
+            b = ((ctypes.c_void_p * max(f.sz_arg(), 1))(), (ctypes.c_void_p * max(f.sz_res(), 1))(), iw, w,
+                 ctypes.c_void_p(iw.ctypes.data), ctypes.c_void_p(w.ctypes.data))
+            self._local.buffers = b
+        return b
 
     def __call__(self, *args):
         if len(args) != self.n_in:
             raise ValueError(f"{self.f.name()} takes {self.n_in} inputs, got {len(args)}")
-        arg, res = self.arg, self.res
+        arg, res, _, _, c_iw, c_w = self._buffers()
         keep = []
         for i, a in enumerate(args):
             a = np.asarray(a, dtype=float).ravel(order="F")  # no copy for vectors and (n, N).T views
@@ -98,7 +105,7 @@ class Native:
         outs = [np.empty(s[0] * s[1]) for s in self.shapes]
         for i, o in enumerate(outs):
             res[i] = o.ctypes.data
-        if self.fn(arg, res, self._iw, self._w, 0) != 0:
+        if self.fn(arg, res, c_iw, c_w, 0) != 0:
             raise RuntimeError(f"native {self.f.name()} failed")
         return [o.reshape(s, order="F") for o, s in zip(outs, self.shapes)]
 

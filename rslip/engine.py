@@ -25,7 +25,7 @@ from rslip import flight as fl
 from rslip.compiled import BUILD_LOCK, batched
 from rslip.model import Model, load
 from rslip.params import Params, time_scale
-from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, MIN_STEP
+from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP
 
 CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
@@ -74,7 +74,7 @@ def _advance_function(model_name: str) -> ca.Function:
     events, all in one compiled graph (so the Python loop only reads the event codes).
 
     Inputs: x, f0, p, h, t, g (lift-off guard at x), cfg = (rtol, atol, h_max, t_max, min_step,
-    leg_eps). Outputs: x_out, f_out, g_out (the new state if accepted, else unchanged), h_next,
+    leg_eps, max_rate). Outputs: x_out, f_out, g_out (the new state if accepted, else unchanged), h_next,
     t_out, event (RUNNING/CROSSED/SINGULAR/TIMEOUT), h_used, g_new, gd_new (the tried step's
     guard and its rate, for locating lift-off).
     """
@@ -82,8 +82,8 @@ def _advance_function(model_name: str) -> ca.Function:
     nx, npar = m.nx, len(m.param_names)
     step = _step_function(model_name)
     x, f0, p = ca.SX.sym("x", nx), ca.SX.sym("f0", nx), ca.SX.sym("p", npar)
-    h, t, g, cfg = ca.SX.sym("h"), ca.SX.sym("t"), ca.SX.sym("g"), ca.SX.sym("cfg", 6)
-    rtol, atol, h_max, t_max, min_step, leg_eps = (cfg[i] for i in range(6))
+    h, t, g, cfg = ca.SX.sym("h"), ca.SX.sym("t"), ca.SX.sym("g"), ca.SX.sym("cfg", 7)
+    rtol, atol, h_max, t_max, min_step, leg_eps, max_rate = (cfg[i] for i in range(7))
     hs = ca.fmin(h, t_max - t + 1e-12)
     x_new, f_new, err, g_new, gd_new, leg = step(x, f0, p, hs, ca.vertcat(rtol, atol))
     finite = ca.logic_and(err == err, ca.fabs(err) < ca.inf)
@@ -94,7 +94,8 @@ def _advance_function(model_name: str) -> ca.Function:
                         hs * ca.fmin(ca.fmax(factor, _MIN_FACTOR), 1.0))
     cross = ca.logic_and(accept, ca.logic_and(g < 0, g_new >= 0))
     sing = ca.logic_and(ca.logic_not(cross), ca.logic_or(
-        ca.logic_and(accept, ca.logic_or(leg <= leg_eps, hs < min_step)),
+        ca.logic_and(accept, ca.logic_or(ca.logic_or(leg <= leg_eps, hs < min_step),
+                                         ca.mmax(ca.fabs(x_new[m.nq:])) > max_rate)),
         ca.logic_and(ca.logic_not(accept), h_next < min_step)))
     t_out = ca.if_else(accept, t + hs, t)
     timeout = ca.logic_and(ca.logic_not(ca.logic_or(cross, sing)), t_out >= t_max - 1e-12)
@@ -171,7 +172,7 @@ class BatchEngine:
         tu = time_scale(params)
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
         self.h0, self.h_max = 1e-2 * tu, 0.25 * tu
-        self.cfg = np.array([rtol, atol, self.h_max, self.t_max, self.min_step, LEG_GUARD_EPS])
+        self.cfg = np.array([rtol, atol, self.h_max, self.t_max, self.min_step, LEG_GUARD_EPS, MAX_RATE / tu])
 
     # -- public --------------------------------------------------------------------------
     def strides(self, v, alpha, beta) -> BatchResult:

@@ -29,6 +29,8 @@ def grid_deg(step: float, lo: float = 0.0, hi: float = 90.0) -> np.ndarray:
     if not (math.isfinite(step) and 0 < step <= hi - lo):
         raise ValueError(f"step must lie in (0, {hi - lo:g}] degrees, got {step!r}")
     n = int(round((hi - lo) / step))
+    if n > 1800:
+        raise ValueError(f"step {step:g}° gives {n + 1} points per axis; the finest grid is 0.05°")
     if abs(n * step - (hi - lo)) > 1e-9:
         raise ValueError(f"step {step:g}° does not divide [{lo:g}°, {hi:g}°]")
     return lo + step * np.arange(n + 1)
@@ -98,7 +100,7 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
         store = sweep.PartStore(Path(out), key)
     desc = f"{settings[0].model} steps-to-fall v={settings[0].v:g}" if len(settings) == 1 else "steps-to-fall"
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
-                    desc=desc)
+                    desc=desc, threads=True)
     out_ds = []
     for k, s in enumerate(settings):
         mine = [r for r, o in zip(res, owner) if o == k]
@@ -155,7 +157,8 @@ def return_map(model: str, params: Params, v: float, *, beta_deg, alpha_deg, wor
     fa, fb = A.ravel(), B.ravel()
     chunks = [sweep.Chunk(i, _return_chunk, (model, params, v, fa[s:s + CHUNK], fb[s:s + CHUNK]))
               for i, s in enumerate(range(0, fa.size, CHUNK))]
-    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc=f"{model} return map")
+    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc=f"{model} return map",
+                    threads=True)
     nxt = np.degrees(np.concatenate([r["alpha_next"] for r in res])).reshape(B.shape)
     status = np.concatenate([r["status"] for r in res]).reshape(B.shape)
     return xr.Dataset(

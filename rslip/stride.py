@@ -28,6 +28,10 @@ MAX_STANCE_TIME = 10.0
 #: figure 3(d) the rates grow without bound while the guards stay ~1e-4 (measured: steps of
 #: 1e-13 there, against >1e-5 for a stance that grazes figure 3(c) and lifts off normally)
 MIN_STEP = 1e-9
+#: generalized rates above this many rad (or lengths) per time unit are the singular-leg failure:
+#: approaching figure 3(d) the rates grow like 1/(leg guard) while the mass velocity stays finite
+#: (measured: 3e4-7e4 at the stalls, at most 31 in a stance that grazes figure 3(c) and lifts off)
+MAX_RATE = 1e3
 
 
 #: default number of strides in steps-to-fall (section 5)
@@ -137,7 +141,7 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
             x_lo = interp(t_lo)
             status = fl.OK
             break
-        if np.min(leg(x, p)[0]) <= LEG_GUARD_EPS:
+        if np.min(leg(x, p)[0]) <= LEG_GUARD_EPS or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit:
             status = fl.SINGULAR_LEG
             break
         g_prev = g_new

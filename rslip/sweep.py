@@ -6,8 +6,10 @@ arrives (``<out>.parts/chunk-NNNNNN.npz``), shows a progress bar, and returns al
 chunk order. With ``resume=True`` the part files of an interrupted run are reused (after
 checking that they belong to the same sweep), so no chunk is lost or computed twice.
 
-Executors: ``workers=N`` local processes (default: every core), or ``scheduler=ADDRESS`` for a
-``dask.distributed`` cluster (``tcp://host:8786``, or a ``distributed.Client``).
+Executors: ``workers=N`` local workers (default: every core) — processes, or threads with
+``threads=True`` for chunks whose work runs in compiled code that releases the GIL (the batched
+engine; no process start-up cost) — or ``scheduler=ADDRESS`` for a ``dask.distributed`` cluster
+(``tcp://host:8786``, or a ``distributed.Client``).
 """
 from __future__ import annotations
 
@@ -17,7 +19,7 @@ import logging
 import os
 import shutil
 import tempfile
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -87,7 +89,7 @@ def _call(fn, args):
 
 
 def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = False, workers: int | None = None,
-        scheduler=None, progress: bool = True, desc: str = "chunks") -> list[dict]:
+        scheduler=None, progress: bool = True, desc: str = "chunks", threads: bool = False) -> list[dict]:
     """Execute ``chunks``; returns their results in chunk order (see the module docstring)."""
     done = store.open(resume) if store is not None else set()
     todo = [c for c in chunks if c.index not in done]
@@ -110,7 +112,9 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
                 for c in todo:
                     finish(c.index, c.fn(*c.args))
             else:
-                with ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")) as pool:
+                pool_cm = (ThreadPoolExecutor(max_workers=n) if threads else
+                           ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")))
+                with pool_cm as pool:
                     futs = {pool.submit(_call, c.fn, c.args): c.index for c in todo}
                     for f in as_completed(futs):
                         finish(futs[f], f.result())

@@ -33,6 +33,7 @@ def test_collocation_agrees_with_shooting_on_24_settings():
     compared = 0
     for setting in SETTINGS:
         col, sh = _pairs(*setting)
+        assert len(col) == len(sh), setting  # every shooting fixed point is found by collocation
         for c in col:
             match = [s for s in sh if abs(s.alpha - c.point.alpha) < 1e-3 and abs(s.beta - c.point.beta) < 1e-3]
             assert match, (setting, c.point)

@@ -92,20 +92,59 @@ def test_slip_ground_force_is_the_leg_spring():
     np.testing.assert_allclose(f, prm.k * (1 - 0.8) * u, rtol=1e-12)
 
 
+def _reference_alpha_next(model, prm, v, a, b):
+    """An independent reference: implicit Radau (scipy) at rtol 1e-12 on the generated ODE, with
+    scipy's own event location, then the flight of eq. (12)/(17) written out here."""
+    from scipy.integrate import solve_ivp
+    m = load(model)
+    p = prm.vector(m.param_names)
+    x0 = np.asarray(m.touchdown(v, a, b, p)).ravel()
+
+    def event(t, x):
+        return float(m.liftoff_guard(x, p)[0])
+
+    event.terminal, event.direction = True, 1
+    jac = ca.Function("j", [X], [ca.jacobian(m.stance_ode(X, p), X)])
+    sol = solve_ivp(lambda t, x: np.asarray(m.stance_ode(x, p)).ravel(), (0, 10), x0, method="Radau", rtol=1e-12,
+                    atol=1e-13, events=event, jac=lambda t, x: np.asarray(jac(x)))
+    x_lo = sol.y_events[0][0]
+    pos, vel = (np.asarray(q).ravel() for q in m.com(x_lo, p))
+    h = float(m.touchdown_height(b, p))
+    zd_td = -math.sqrt(vel[1] ** 2 + 2 * prm.g * (pos[1] - h))
+    return math.atan2(-zd_td, vel[0]), sol.t_events[0][0]
+
+
+X = ca.SX.sym("x", 4)
+
+
 @pytest.mark.parametrize("model, k", SETTINGS)
-def test_stride_agrees_with_a_tighter_reference_integration(model, k, rng):
-    for res in _random_ok_strides(model, k, rng, 5):
-        pass
+def test_stride_agrees_with_an_independent_reference_integrator(model, k, rng):
+    for res_v_a_b in _random_ok_cases(model, k, rng, 3):
+        res, v, a, b = res_v_a_b
+        ref_alpha, ref_t = _reference_alpha_next(model, params_for(model, k), v, a, b)
+        assert abs(res.alpha_next - ref_alpha) < 1e-8
+        assert abs(res.stance_time - ref_t) < 1e-8
+
+
+def _random_ok_cases(model, k, rng, n):
     p = params_for(model, k)
-    for _ in range(5):
-        while True:
-            v, a, b = rng.uniform(1.0, 3.0), *rng.uniform(0, d(90), 2)
-            r1 = stride(model, p, v, a, b)
-            if r1.ok:
-                break
-        r2 = stride(model, p, v, a, b, rtol=1e-13, atol=1e-14)
-        assert abs(r1.alpha_next - r2.alpha_next) < 1e-9
-        assert abs(r1.stance_time - r2.stance_time) < 1e-9
+    out = []
+    while len(out) < n:
+        v, a, b = rng.uniform(1.0, 3.0), *rng.uniform(0, d(90), 2)
+        res = stride(model, p, v, a, b)
+        if res.ok:
+            out.append((res, v, a, b))
+    return out
+
+
+def test_the_accurate_stride_is_thread_safe():
+    from concurrent.futures import ThreadPoolExecutor
+    p = params_for("rslip", 20.0)
+    betas = np.radians(np.linspace(45, 60, 16))
+    serial = [stride("rslip", p, 2.0, d(10), b).alpha_next for b in betas]
+    with ThreadPoolExecutor(4) as ex:
+        threaded = list(ex.map(lambda b: stride("rslip", p, 2.0, d(10), b).alpha_next, betas))
+    np.testing.assert_array_equal(serial, threaded)
 
 
 def _fixed_beta(model, k, alpha, lo, hi):
