@@ -275,15 +275,18 @@ def cmd_steps_to_fall(args):
     elapsed = time.perf_counter() - t0
     if args.out:
         maps.save(ds, Path(args.out))
+    written = [args.out] if args.out else []
     if args.plot:
         from rslip.plots import steps_figure
         steps_figure(ds).savefig(args.plot, dpi=150)
+        written.append(args.plot)
     steps = ds.steps.values
     d = {"model": s.model, "alpha_deg": grid.tolist(), "beta_deg": grid.tolist(), "steps": steps.tolist(),
          "strides": args.strides, "strides_simulated": ds.attrs["strides_simulated"], "elapsed_s": elapsed,
-         "cells_at_cap": int((steps >= args.strides).sum()), "params": params_summary(s)}
+         "cells_at_cap": int((steps >= args.strides).sum()), "files": written, "params": params_summary(s)}
     emit(args, d, f"{steps.size} cells, {d['cells_at_cap']} reach {args.strides} strides; "
-                  f"{d['strides_simulated']} stances in {elapsed:.1f} s" + (f"; wrote {args.out}" if args.out else ""))
+                  f"{d['strides_simulated']} stances in {elapsed:.1f} s" + (f"; wrote {', '.join(written)}" if written
+                                                                            else ""))
 
 
 def cmd_return_map(args):

@@ -133,11 +133,12 @@ HIP_MAPS = {
 def touching_height(robot: P.Robot, q: float) -> float:
     """Hip height at which an undeformed leg at hip angle q (body level) just touches the floor.
 
-    The hip is on the rim at angle β = π − φ0 − q above the horizontal behind the rim center,
-    so its height is r (1 + sin β). For the R-SLIP this is the model's touchdown height.
+    The hip is on the rim at angle β = π − φ0 − q above the horizontal behind the rim center:
+    the R-SLIP's touchdown height for that β (the generated ``touchdown_height``).
     """
     p = robot.rslip()
-    return p.r * (1 + math.sin(math.pi - p.phi0 - q))
+    m = load("rslip")
+    return float(m.touchdown_height(math.pi - p.phi0 - q, p.vector(m.param_names)))
 
 
 # --- the swing: a quintic in time ---------------------------------------------------------------

@@ -75,7 +75,8 @@ class RSlipParams:
         for f in ("m", "g", "r", "l", "k_t"):
             object.__setattr__(self, f, _positive(f, getattr(self, f)))
         if self.l >= 2 * self.r:
-            raise ValueError(f"l/r must be below 2 (the mass cannot lie on the rim otherwise), got {self.l / self.r:.6g}")
+            raise ValueError("l/r must be below 2 (the mass cannot lie on the rim otherwise), "
+                             f"got {self.l / self.r:.10g}")
 
     @classmethod
     def dimensionless(cls, *, kt_tilde: float | None = None, k10_tilde: float | None = None,

@@ -257,9 +257,10 @@ def figure9_section(out: Path, quick: bool) -> Section:
     s.figures += res.files
     s.rows.append(Row("(iii) R-SLIP has more stable fixed points than the SLIP (sum over the grid)", "larger",
                       f"{int(c['rslip'].sum())} vs {int(c['slip'].sum())}", "", c["rslip"].sum() > c["slip"].sum()))
-    low = int(c["rslip"][:, 0].sum() + c["slip"][:, 0].sum())
-    s.rows.append(Row(f"(i) a lower speed limit: stable points at ṽ = {FIG9_V[0]:g}", "few or none", str(low), "",
-                      low <= 2))
+    for model in ("rslip", "slip"):
+        low, high = int(c[model][:, 0].sum()), int(c[model][:, -1].sum())
+        s.rows.append(Row(f"(i) {model}: a lower speed limit — stable points (all k̃) at ṽ = {FIG9_V[0]:g} "
+                          f"vs ṽ = {FIG9_V[-1]:g}", "few at low speed", f"{low} vs {high}", "", low <= 0.1 * high))
     s.text = f"{len(FIG9_K)} × {len(FIG9_V)} settings per model in {res.seconds:.1f} s (wall)."
     return s
 
