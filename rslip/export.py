@@ -511,17 +511,6 @@ def read_gait(path) -> GaitFile:
 
 # --- CLI ----------------------------------------------------------------------------------------
 
-def _whole(text: str) -> int:
-    import argparse
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
-    return v
-
-
 def cmd_export(args, emit):
     if not 0 < args.alpha < 90:
         raise ValueError(f"--alpha must lie in (0, 90) degrees, got {args.alpha:g}")
@@ -561,6 +550,7 @@ def register_cli(sub, emit, positive_float) -> None:
     ``emit(args, data, text)`` prints the result; ``positive_float`` is the argparse type for
     positive numbers. Bad input raises ValueError naming the argument.
     """
+    from rslip.cli import _count  # the CLI's own argparse types
     desc = ("export a periodic template gait as six hip-angle commands of a tripod gait "
             "(CSV: t [s], angles [rad], rates [rad/s]; JSON sidecar with the gait and initial state)")
     p = sub.add_parser("export", help=desc, description=desc)
@@ -570,7 +560,7 @@ def register_cli(sub, emit, positive_float) -> None:
     p.add_argument("--alpha", type=positive_float, required=True, metavar="DEG",
                    help="touchdown angle α below the horizontal, degrees (0 < α < 90)")
     p.add_argument("--out", required=True, metavar="FILE.csv", help="CSV output; the sidecar is FILE.json")
-    p.add_argument("--cycles", type=_whole, default=10, metavar="N",
+    p.add_argument("--cycles", type=_count, default=10, metavar="N",
                    help="leg cycles (two model periods each) in the file (default 10)")
     p.add_argument("--rate", type=positive_float, default=1000.0, metavar="HZ",
                    help="samples per second (default 1000)")
