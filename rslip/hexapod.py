@@ -302,7 +302,7 @@ def _intervals(mask: np.ndarray, t: np.ndarray):
 
 def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
              min_flight: float = 2e-3, log_every: int = 1, video=None, video_fps: int = 30,
-             video_size: tuple[int, int] = (640, 360)) -> HexapodRun:
+             video_size: tuple[int, int] = (640, 368)) -> HexapodRun:
     """Run the hexapod open-loop on a gait CSV (and its JSON sidecar) for ``duration`` s.
 
     Args:

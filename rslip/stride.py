@@ -260,7 +260,7 @@ def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta:
         _, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
         if sol is None:
             break
-        t_end = t_lo if res.ok else float(sol.t_max)
+        t_end = t_lo if math.isfinite(t_lo) else float(sol.t_max)  # to lift-off, or to where the stance failed
         ts = np.linspace(0.0, t_end, samples)
         X = sol(ts)
         pos, vel = (np.asarray(a) for a in com(X, p))
