@@ -200,16 +200,14 @@ class BatchEngine:
         cur_alpha = alpha.copy()
         while True:
             ic, X, F, H, T, G, E0, XC = lanes
-            # refill with new initial conditions
-            free = self.lanes - ic.size
-            if free > 0 and queue < n:
-                new = np.arange(queue, min(n, queue + free))
+            if ic.size == 0:
+                if queue >= n:
+                    break
+                new = np.arange(queue, min(n, queue + self.lanes))
                 queue = new[-1] + 1
                 lanes, started = self._start(lanes, new, v, cur_alpha, beta, out)
                 stances += started
                 continue
-            if ic.size == 0:
-                break
             m = ic.size
             Xo, Fo, Go, H, T, ev, Hs, g_new, gd_new = self.k["advance"](m, X, F, self.p, H, T, G, self.cfg)
             H, T, ev = H[:, 0], T[:, 0], ev[:, 0]
@@ -225,14 +223,23 @@ class BatchEngine:
             out.status[ic[ev == SINGULAR]] = CODES[fl.SINGULAR_LEG]
             out.status[ic[ev == TIMEOUT]] = CODES[fl.NO_LIFTOFF]
             X, F, G = Xo, Fo, Go[:, 0]
-            keep = ~finished
-            # lanes that lifted off and continue their steps-to-fall go back to the queue head
+            if not finished.any():
+                lanes = (ic, X, F, H, T, G, E0, XC)
+                continue
+            # lanes that lifted off and continue their steps-to-fall restart in place; free lanes
+            # are refilled from the queue in batches (each start costs several kernel calls)
             again = finished & (out.status[ic] == CODES[fl.OK]) & (out.steps[ic] < cap) & cross
-            ic_again = ic[again]
+            restart = ic[again]
+            keep = ~finished
             ic, X, F, H, T, G, E0, XC = (a[keep] for a in (ic, X, F, H, T, G, E0, XC))
+            free = self.lanes - ic.size - restart.size
+            if queue < n and free >= max(1, self.lanes // 8):
+                new = np.arange(queue, min(n, queue + free))
+                queue = new[-1] + 1
+                restart = np.concatenate([restart, new])
             lanes = (ic, X, F, H, T, G, E0, XC)
-            if ic_again.size:
-                lanes, started = self._start(lanes, ic_again, v, cur_alpha, beta, out)
+            if restart.size:
+                lanes, started = self._start(lanes, restart, v, cur_alpha, beta, out)
                 stances += started
         out.alpha_last[:] = cur_alpha
         return BatchResult(**{**out.__dict__, "stances": stances})
