@@ -246,28 +246,12 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
 def fixed_points(model: Model | str, params: Params, v: float, *, alpha: float | None = None,
                  beta: float | None = None) -> list[Solution]:
     """All fixed points given α (find β) or given β (find α), seeded from a return-map scan."""
-    from rslip.shooting import SCAN, _brackets
-    from rslip.engine import BatchEngine
+    from rslip.shooting import scan_brackets
     model = load(model) if isinstance(model, str) else model
-    if (alpha is None) == (beta is None):
-        raise ValueError("give exactly one of alpha and beta")
-    eng = BatchEngine(model, params)
+    seeds = [s for _, _, s in scan_brackets(model, params, v, alpha=alpha, beta=beta)]
     if alpha is not None:
-        r = eng.strides(v, alpha, SCAN)
-        resid = np.where(r.status == 0, r.alpha_next - alpha, np.nan)
-    else:
-        r = eng.strides(v, SCAN, beta)
-        resid = np.where(r.status == 0, r.alpha_next - SCAN, np.nan)
-    out = []
-    for i in _brackets(resid):
-        # linear interpolation of the bracket as the seed
-        s = SCAN[i] - resid[i] * (SCAN[i + 1] - SCAN[i]) / (resid[i + 1] - resid[i])
-        if alpha is not None:
-            sol = solve(model, params, v, alpha=alpha, guess_beta=s)
-        else:
-            sol = solve(model, params, v, beta=beta, guess_alpha=s)
-        out.append(sol)
-    return out
+        return [solve(model, params, v, alpha=alpha, guess_beta=s) for s in seeds]
+    return [solve(model, params, v, beta=beta, guess_alpha=s) for s in seeds]
 
 
 @dataclass(frozen=True)

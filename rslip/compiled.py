@@ -144,15 +144,19 @@ def native(f: ca.Function):
 
 
 def _native(f: ca.Function):
-    f = _dense(f)
+    return _load(_dense(f), Native, _Interpreted)
+
+
+def _load(f: ca.Function, compiled, interpreted, driver: str = ""):
+    """``compiled(f, library)`` from a cached build, or ``interpreted(f)`` without a compiler."""
     cc = compiler()
     if cc is None:
-        return _Interpreted(f)
+        return interpreted(f)
     try:
-        return Native(f, _build(f, cc))
+        return compiled(f, _build(f, cc, extra=driver))
     except (OSError, subprocess.SubprocessError) as e:
         log.warning("compiling %s failed (%s); running it interpreted", f.name(), e)
-        return _Interpreted(f)
+        return interpreted(f)
 
 
 _DRIVER = r"""
@@ -254,13 +258,6 @@ def batched(f: ca.Function):
 
 def _batched(f: ca.Function):
     f = _dense(f)
-    cc = compiler()
-    if cc is None:
-        return _InterpretedBatch(f)
     driver = _DRIVER.format(name=f.name(), sz_arg=max(f.sz_arg(), 1), sz_res=max(f.sz_res(), 1),
                             n_in=f.n_in(), n_out=f.n_out())
-    try:
-        return NativeBatch(f, _build(f, cc, extra=driver))
-    except (OSError, subprocess.SubprocessError) as e:
-        log.warning("compiling %s failed (%s); running it interpreted", f.name(), e)
-        return _InterpretedBatch(f)
+    return _load(f, NativeBatch, _InterpretedBatch, driver)

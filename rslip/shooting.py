@@ -68,15 +68,33 @@ def _brackets(values: np.ndarray) -> list[int]:
     return [i for i in range(values.size - 1) if ok[i] and ok[i + 1] and values[i] * values[i + 1] < 0]
 
 
+def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
+                  scan: np.ndarray = SCAN) -> list[tuple[float, float, float]]:
+    """Brackets of the free angle where f(α; β) − α changes sign on the scan grid (batched engine).
+
+    Give α (the free angle is β) or β (the free angle is α). Returns (lo, hi, seed) per bracket,
+    rad, the seed by linear interpolation of the residual.
+    """
+    if (alpha is None) == (beta is None):
+        raise ValueError("give exactly one of alpha and beta")
+    eng = BatchEngine(model, params)
+    if alpha is not None:
+        r = eng.strides(v, alpha, scan)
+        res = np.where(r.status == 0, r.alpha_next - alpha, np.nan)
+    else:
+        r = eng.strides(v, scan, beta)
+        res = np.where(r.status == 0, r.alpha_next - scan, np.nan)
+    return [(scan[i], scan[i + 1], scan[i] - res[i] * (scan[i + 1] - scan[i]) / (res[i + 1] - res[i]))
+            for i in _brackets(res)]
+
+
 def fixed_points_given_alpha(model: Model | str, params: Params, v: float, alpha: float, *,
                              scan: np.ndarray = SCAN) -> list[FixedPoint]:
     """All β on the scan grid's brackets with f(α; β) = α (sorted by β)."""
     model = load(model) if isinstance(model, str) else model
-    r = BatchEngine(model, params).strides(v, alpha, scan)
-    res = np.where(r.status == 0, r.alpha_next - alpha, np.nan)
     out = []
-    for i in _brackets(res):
-        b = brentq(lambda b: alpha_next(model, params, v, alpha, b) - alpha, scan[i], scan[i + 1], xtol=1e-14)
+    for lo, hi, _ in scan_brackets(model, params, v, alpha=alpha, scan=scan):
+        b = brentq(lambda b: alpha_next(model, params, v, alpha, b) - alpha, lo, hi, xtol=1e-14)
         out.append(_finish(model, params, v, alpha, b, "shooting"))
     return out
 
@@ -85,10 +103,8 @@ def fixed_points_given_beta(model: Model | str, params: Params, v: float, beta: 
                             scan: np.ndarray = SCAN) -> list[FixedPoint]:
     """All α on the scan grid's brackets with f(α; β) = α (sorted by α)."""
     model = load(model) if isinstance(model, str) else model
-    r = BatchEngine(model, params).strides(v, scan, beta)
-    res = np.where(r.status == 0, r.alpha_next - scan, np.nan)
     out = []
-    for i in _brackets(res):
-        a = brentq(lambda a: alpha_next(model, params, v, a, beta) - a, scan[i], scan[i + 1], xtol=1e-14)
+    for lo, hi, _ in scan_brackets(model, params, v, beta=beta, scan=scan):
+        a = brentq(lambda a: alpha_next(model, params, v, a, beta) - a, lo, hi, xtol=1e-14)
         out.append(_finish(model, params, v, a, beta, "shooting"))
     return out
