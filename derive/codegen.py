@@ -47,6 +47,8 @@ def _code(expr) -> str:
 
 
 def _matrix(m: sp.Matrix) -> str:
+    if len(m) == 0:
+        return f"ca.SX({m.rows}, {m.cols})"
     if m.cols == 1:
         return "ca.vertcat(" + ", ".join(_code(e) for e in m) + ")"
     rows = ["ca.horzcat(" + ", ".join(_code(m[i, j]) for j in range(m.cols)) + ")" for i in range(m.rows)]
@@ -81,20 +83,56 @@ def _table(rows) -> str:
     return "\n".join(f"    {i:2d}  {q.name:<10s} [{q.unit}]  {q.description}" for i, q in enumerate(rows))
 
 
+def _bound_text(b) -> str:
+    return {"positive": "> 0", "nonnegative": ">= 0", None: "any"}[b]
+
+
+def metadata_lines(model) -> list[str]:
+    """The declaration's metadata as Python constants of the generated module."""
+    params = tuple((q.name, q.unit, q.effective_bound, None if q.default is None else float(q.default), q.description)
+                   for q in model.params)
+    groups = tuple((g.name, g.unit, g.description, None if g.sets is None else g.sets.name) for g in model.groups)
+    robot = () if model.robot is None else tuple((q.name, q.unit, q.description) for q in model.robot.fields)
+    return [
+        f"LABEL = {(model.label or model.name)!r}",
+        "#: (name, unit, bound, dimensionless default, description) per parameter, in p order",
+        f"PARAMS = {params!r}",
+        "#: conditions on p; relations(p) is positive where each holds",
+        f"RELATIONS = {tuple(r.description for r in model.relations)!r}",
+        "#: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order",
+        f"GROUPS = {groups!r}",
+        f"FIGURE_STIFFNESS = {model.figure_stiffness!r}",
+        f"FIGURE_STIFFNESS_TEX = {model.figure_stiffness_tex!r}",
+        f"HIP_MAP = {(None if model.hip is None else model.hip.description)!r}",
+        "#: (name, SI unit, description) of the robot quantities from_robot(robot) takes",
+        f"ROBOT_FIELDS = {robot!r}",
+    ]
+
+
 def module_source(derived: Derived, source: Path, root: Path) -> str:
     """The text of ``generated/<name>.py`` for one derived model."""
     model = derived.model
-    rel = source.relative_to(root).as_posix()
+    try:
+        rel = source.relative_to(root).as_posix()
+    except ValueError:  # a model file outside this checkout (python -m derive --models DIR)
+        rel = f"derive/models/{source.name}"
     digest = hashlib.sha256(source.read_bytes()).hexdigest()
     states = model.coordinates + model.rates
     sigs = "\n".join(
         f"    {fn.name}({', '.join(n for n, _ in fn.inputs)}) -> {', '.join(n for n, _ in fn.outputs)}: {fn.doc}"
         for fn in derived.functions)
     guards = "\n".join(f"    {i:2d}  {g.description}" for i, g in enumerate(model.leg_guards))
+    bounds = "\n".join(f"    {q.name:<10s} {_bound_text(q.effective_bound):5s} default {q.default}" for q in model.params)
+    rels = "\n".join(f"    {r.description}" for r in model.relations) or "    (none)"
+    grps = "\n".join(f"    {g.name:<10s} [{g.unit}]  {g.description}" + (f" (sets {g.sets})" if g.sets else "")
+                      for g in model.groups) or "    (none)"
     doc = (
         f"{model.doc.strip()}\n\n"
         f"State vector x (STATE_NAMES):\n{_table(states)}\n\n"
         f"Parameter vector p (PARAM_NAMES):\n{_table(model.params)}\n\n"
+        f"Parameter bounds and dimensionless defaults:\n{bounds}\n\n"
+        f"Relations:\n{rels}\n\n"
+        f"Derived groups (GROUPS):\n{grps}\n\n"
         f"Leg guards (positive while the leg carries load):\n{guards}\n\n"
         f"Functions (casadi.Function, named inputs and outputs):\n{sigs}\n"
     )
@@ -111,6 +149,7 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
         f"PARAM_UNITS = {tuple(q.unit for q in model.params)!r}",
         f"LEG_GUARDS = {tuple(g.description for g in model.leg_guards)!r}",
         f"FUNCTIONS = {tuple(fn.name for fn in derived.functions)!r}",
+        *metadata_lines(model),
         "",
         "",
         "def _build(name, inputs, outputs, body):",

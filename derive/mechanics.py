@@ -6,7 +6,10 @@ The shared derivation for every model in ``derive/models/``:
 * the total energy, the mass position and velocity, the ground contact point;
 * the velocity Jacobian of eq. (13), J = d(x, z)/dq, and the touchdown state from (v, α, β);
 * the ground reaction force on the leg, m (a + g e_z) (the mass is the only massive body);
-* the lift-off guard with its rate, and the leg guards.
+* the lift-off guard with its rate, and the leg guards;
+* the declaration's metadata as functions of p: the scales (m, g, length), the relations, the
+  derived groups and, for each settable group, its inverse solved symbolically for the
+  parameter it sets; the hip map with its rate and acceleration; the robot mapping.
 
 The result is a list of :class:`Function` records, each a set of named sympy inputs and
 outputs; :mod:`derive.codegen` prints them as CasADi functions.
@@ -52,6 +55,69 @@ def kinetic_energy_from_kinematics(model: Model) -> sp.Expr:
     """T = ½ m |d/dt (x, z)|² from the mass kinematics (used to check the declared T)."""
     v = sp.Matrix(model.mass_position).jacobian(model.q) * model.qd
     return sp.Rational(1, 2) * model.mass * (v.T * v)[0, 0]
+
+
+def _column(exprs) -> sp.Matrix:
+    return sp.Matrix(len(exprs), 1, list(exprs))
+
+
+def solve_group(model: Model, group) -> sp.Expr:
+    """The parameter ``group.sets`` as an expression of the group's value and the other parameters."""
+    value = sp.Symbol("value")
+    sols = sp.solve(sp.Eq(group.expr, value), group.sets, dict=False)
+    if len(sols) != 1:
+        raise ValueError(f"model {model.name}: group {group.name} = value has {len(sols)} solutions for "
+                         f"{group.sets}; declare a group that determines it uniquely")
+    return sols[0]
+
+
+def metadata_functions(model: Model) -> tuple[Function, ...]:
+    """The optional declaration metadata as contract functions of the parameter vector p."""
+    ps = tuple(model.p)
+    P = (("p", ps),)
+    f = Function
+    out = [
+        f("scales", "mass, gravity and length scale of the dimensionless analysis", P,
+          (("mass", sp.Matrix([model.mass])), ("gravity", sp.Matrix([model.gravity])),
+           ("length", sp.Matrix([sp.sympify(model.length_scale)])))),
+        f("relations", "parameter relations, each positive when it holds", P,
+          (("c", _column([r.expr for r in model.relations])),)),
+        f("groups", "derived groups of the parameters (GROUPS)", P,
+          (("g", _column([g.expr for g in model.groups])),)),
+    ]
+    value = sp.Symbol("value")
+    for g in model.groups:
+        if g.sets is not None:
+            out.append(f(f"solve_{g.name}", f"the parameter {g.sets} that gives {g.name} = value", (("value", (value,)),) + P,
+                         ((g.sets.name, sp.Matrix([solve_group(model, g)])),)))
+    if model.robot is not None:
+        rs = tuple(q.symbol for q in model.robot.fields)
+        out.append(f("from_robot", "model parameters p from the robot's quantities (ROBOT_FIELDS, SI)",
+                     (("robot", rs),), (("p", _column(model.robot.params)),)))
+    if model.hip is not None:
+        if model.robot is None:
+            raise ValueError(f"model {model.name}: a hip map needs a robot mapping")
+        rs = tuple(q.symbol for q in model.robot.fields)
+        q, qd = model.q, model.qd
+        allowed = set(q) | {model.landing_angle} | set(rs)
+        if not sp.sympify(model.hip.angle).free_symbols <= allowed:
+            raise ValueError(f"model {model.name}: the hip angle may use the coordinates, the landing angle and "
+                             "the robot's quantities only")
+        x = tuple(q) + tuple(qd)
+        xdot = sp.symbols(f"xdot0:{len(x)}")
+        qdd = sp.Matrix(xdot[len(q):])
+        h = sp.Matrix([model.hip.angle])
+        dh = h.jacobian(q)
+        hd = dh * qd
+        hdd = dh * qdd + hd.jacobian(q) * qd
+        out.append(f("hip", "anchor hip angle q [rad], its rate and acceleration from the stance state x and "
+                            "xdot = stance_ode(x)",
+                     (("x", x), ("xdot", xdot), ("beta", (model.landing_angle,)), ("robot", rs)),
+                     (("q", h), ("qd", hd), ("qdd", hdd))))
+        out.append(f("anchor_landing_angle", "the anchor leg's landing angle of the same touchdown geometry [rad]",
+                     (("beta", (model.landing_angle,)), ("robot", rs)),
+                     (("beta_anchor", sp.Matrix([model.hip.anchor_landing_angle])),)))
+    return tuple(out)
 
 
 def derive(model: Model) -> Derived:
@@ -116,5 +182,5 @@ def derive(model: Model) -> Derived:
           (("guard", leg),)),
         f("grf", "ground reaction force on the leg (fx, fz)", X, (("f", grf),)),
         f("mass_matrix", "stance mass matrix M(q) of eq. (10)", X, (("M", M),)),
-    )
+    ) + metadata_functions(model)
     return Derived(model, M, h, qdd, J, vel, acc, grf, energy, x_td, h_td, functions)

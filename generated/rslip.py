@@ -1,5 +1,5 @@
 # generated from derive/models/rslip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 4b0878838cfaca15a2fd192aaa79d88951cda78aa9f36b116a9a7617957cb5cd
+# regenerate with `python -m derive`. Source sha256: c46b4b2cddae671cf1f5c90ac6d77acce60c12c5f2ae627429352b0fea7ad3ea
 r"""R-SLIP: rolling spring-loaded inverted pendulum (Huang et al. 2014, section 3).
 
 A point mass m sits on a rigid bar of length l. The bar's other end is a torsion spring P_T
@@ -33,6 +33,24 @@ Parameter vector p (PARAM_NAMES):
      3  l          [length]  bar length, spring point to mass
      4  k_t        [mass length^2/time^2/rad]  torsion spring stiffness
 
+Parameter bounds and dimensionless defaults:
+    m          > 0   default 1.0
+    g          > 0   default 1.0
+    r          > 0   default 0.5
+    l          > 0   default 0.5466666666666667
+    k_t        > 0   default None
+
+Relations:
+    l < 2 r (the mass lies on the rim in the natural configuration)
+
+Derived groups (GROUPS):
+    l_over_r   [1]  bar length over rim radius (sets l)
+    phi0       [rad]  natural spring angle, cos(phi0) = l / (2 r)
+    l0         [length]  rest length of the equivalent linear spring, 2 r
+    kt_tilde   [1]  dimensionless torsion stiffness k_t / (m g l0) (sets k_t)
+    k10        [mass/time^2]  equivalent linear stiffness k10% (eq. 18-20)
+    k10_tilde  [1]  dimensionless k10% l0 / (m g), the paper's figure axes (sets k_t)
+
 Leg guards (positive while the leg carries load):
      0  height of the spring point above the ground / r
      1  (distance of P_T from the contact -> mass line) |CM| / (r l)
@@ -49,6 +67,15 @@ Functions (casadi.Function, named inputs and outputs):
     leg_guard(x, p) -> guard: positive while the leg can carry load; zero in a singular leg configuration
     grf(x, p) -> f: ground reaction force on the leg (fx, fz)
     mass_matrix(x, p) -> M: stance mass matrix M(q) of eq. (10)
+    scales(p) -> mass, gravity, length: mass, gravity and length scale of the dimensionless analysis
+    relations(p) -> c: parameter relations, each positive when it holds
+    groups(p) -> g: derived groups of the parameters (GROUPS)
+    solve_l_over_r(value, p) -> l: the parameter l that gives l_over_r = value
+    solve_kt_tilde(value, p) -> k_t: the parameter k_t that gives kt_tilde = value
+    solve_k10_tilde(value, p) -> k_t: the parameter k_t that gives k10_tilde = value
+    from_robot(robot) -> p: model parameters p from the robot's quantities (ROBOT_FIELDS, SI)
+    hip(x, xdot, beta, robot) -> q, qd, qdd: anchor hip angle q [rad], its rate and acceleration from the stance state x and xdot = stance_ode(x)
+    anchor_landing_angle(beta, robot) -> beta_anchor: the anchor leg's landing angle of the same touchdown geometry [rad]
 """
 import casadi as ca
 
@@ -58,7 +85,19 @@ STATE_UNITS = ('rad', 'rad', 'rad/time', 'rad/time')
 PARAM_NAMES = ('m', 'g', 'r', 'l', 'k_t')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'length', 'mass length^2/time^2/rad')
 LEG_GUARDS = ('height of the spring point above the ground / r', '(distance of P_T from the contact -> mass line) |CM| / (r l)')
-FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix')
+FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_l_over_r', 'solve_kt_tilde', 'solve_k10_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
+LABEL = 'R-SLIP'
+#: (name, unit, bound, dimensionless default, description) per parameter, in p order
+PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('r', 'length', 'positive', 0.5, 'rim radius'), ('l', 'length', 'positive', 0.5466666666666667, 'bar length, spring point to mass'), ('k_t', 'mass length^2/time^2/rad', 'positive', None, 'torsion spring stiffness'))
+#: conditions on p; relations(p) is positive where each holds
+RELATIONS = ('l < 2 r (the mass lies on the rim in the natural configuration)',)
+#: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
+GROUPS = (('l_over_r', '1', 'bar length over rim radius', 'l'), ('phi0', 'rad', 'natural spring angle, cos(phi0) = l / (2 r)', None), ('l0', 'length', 'rest length of the equivalent linear spring, 2 r', None), ('kt_tilde', '1', 'dimensionless torsion stiffness k_t / (m g l0)', 'k_t'), ('k10', 'mass/time^2', 'equivalent linear stiffness k10% (eq. 18-20)', None), ('k10_tilde', '1', "dimensionless k10% l0 / (m g), the paper's figure axes", 'k_t'))
+FIGURE_STIFFNESS = 'k10_tilde'
+FIGURE_STIFFNESS_TEX = '$\\tilde k_{10\\%}$'
+HIP_MAP = 'q = theta (the bar angle of the R-SLIP); body level (section 7)'
+#: (name, SI unit, description) of the robot quantities from_robot(robot) takes
+ROBOT_FIELDS = (('mass', 'kg', 'body mass'), ('radius', 'm', 'leg rim radius'), ('bar', 'm', 'bar length, hip to spring point'), ('k_t', 'N m/rad', 'torsion stiffness of one tripod (three legs)'), ('g', 'm/s^2', 'gravitational acceleration'))
 
 
 def _build(name, inputs, outputs, body):
@@ -298,3 +337,111 @@ def _mass_matrix(x, p):
 
 
 mass_matrix = _build("mass_matrix", [("x", 4), ("p", 5)], ["M"], _mass_matrix)
+
+
+def _scales(p):
+    """mass, gravity and length scale of the dimensionless analysis"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    mass = ca.vertcat(m)
+    gravity = ca.vertcat(g)
+    length = ca.vertcat(2*r)
+    return [mass, gravity, length]
+
+
+scales = _build("scales", [("p", 5)], ["mass", "gravity", "length"], _scales)
+
+
+def _relations(p):
+    """parameter relations, each positive when it holds"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    c = ca.vertcat(-l + 2*r)
+    return [c]
+
+
+relations = _build("relations", [("p", 5)], ["c"], _relations)
+
+
+def _groups(p):
+    """derived groups of the parameters (GROUPS)"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    w0 = 1/r
+    w1 = w0*l
+    w2 = k_t/(g*m)
+    w3 = l**2
+    w4 = r**2
+    w5 = -w3 + 4*w4
+    w6 = 1/(ca.sqrt(w5)*l)
+    w7 = w6*(ca.pi/2 - ca.acos(19*w4*w6/50))/ca.sqrt(1 - 361*r**4/(2500*w3*w5))
+    g = ca.vertcat(w1, ca.acos(w1/2), 2*r, w0*w2/2, 9*w7*k_t, 18*w2*w7*r)
+    return [g]
+
+
+groups = _build("groups", [("p", 5)], ["g"], _groups)
+
+
+def _solve_l_over_r(value, p):
+    """the parameter l that gives l_over_r = value"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    l = ca.vertcat(value*r)
+    return [l]
+
+
+solve_l_over_r = _build("solve_l_over_r", [("value", 1), ("p", 5)], ["l"], _solve_l_over_r)
+
+
+def _solve_kt_tilde(value, p):
+    """the parameter k_t that gives kt_tilde = value"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    k_t = ca.vertcat(2*value*g*m*r)
+    return [k_t]
+
+
+solve_kt_tilde = _build("solve_kt_tilde", [("value", 1), ("p", 5)], ["k_t"], _solve_kt_tilde)
+
+
+def _solve_k10_tilde(value, p):
+    """the parameter k_t that gives k10_tilde = value"""
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    w0 = l**2
+    w1 = r**2
+    w2 = w0 - 4*w1
+    w3 = ca.sqrt(-w2)
+    k_t = ca.vertcat(-value*w3*g*m*ca.sqrt((361*r**4 + 2500*l**4 - 10000*w0*w1)/w2)/(450*r*(-ca.pi + 2*ca.acos(19*w1/(50*w3*l)))))
+    return [k_t]
+
+
+solve_k10_tilde = _build("solve_k10_tilde", [("value", 1), ("p", 5)], ["k_t"], _solve_k10_tilde)
+
+
+def _from_robot(robot):
+    """model parameters p from the robot's quantities (ROBOT_FIELDS, SI)"""
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    p = ca.vertcat(mass, g, radius, bar, k_t)
+    return [p]
+
+
+from_robot = _build("from_robot", [("robot", 5)], ["p"], _from_robot)
+
+
+def _hip(x, xdot, beta, robot):
+    """anchor hip angle q [rad], its rate and acceleration from the stance state x and xdot = stance_ode(x)"""
+    theta, phi, theta_dot, phi_dot, = ca.vertsplit(x)
+    xdot0, xdot1, xdot2, xdot3, = ca.vertsplit(xdot)
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    q = ca.vertcat(theta)
+    qd = ca.vertcat(theta_dot)
+    qdd = ca.vertcat(xdot2)
+    return [q, qd, qdd]
+
+
+hip = _build("hip", [("x", 4), ("xdot", 4), ("beta", 1), ("robot", 5)], ["q", "qd", "qdd"], _hip)
+
+
+def _anchor_landing_angle(beta, robot):
+    """the anchor leg's landing angle of the same touchdown geometry [rad]"""
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    beta_anchor = ca.vertcat(beta)
+    return [beta_anchor]
+
+
+anchor_landing_angle = _build("anchor_landing_angle", [("beta", 1), ("robot", 5)], ["beta_anchor"], _anchor_landing_angle)

@@ -1,5 +1,5 @@
 # generated from derive/models/slip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 5332888535d0455749a659f122134db43f61d23a812aa54b6e2a29b39bc8f095
+# regenerate with `python -m derive`. Source sha256: 8a4e09d44e3ac9d947e8b2e37de0ec813eee962760a97dfac85eab4066375aff
 r"""SLIP: spring-loaded inverted pendulum with a point foot (Huang et al. 2014, figure 1(b)).
 
 A point mass m on a massless linear leg spring of rest length l0 and stiffness k, pivoting on a
@@ -27,6 +27,18 @@ Parameter vector p (PARAM_NAMES):
      2  l0         [length]  leg rest length
      3  k          [mass/time^2]  leg spring stiffness
 
+Parameter bounds and dimensionless defaults:
+    m          > 0   default 1.0
+    g          > 0   default 1.0
+    l0         > 0   default 1.0
+    k          > 0   default None
+
+Relations:
+    (none)
+
+Derived groups (GROUPS):
+    k_tilde    [1]  dimensionless leg stiffness k l0 / (m g) (sets k)
+
 Leg guards (positive while the leg carries load):
      0  height of the mass above the ground / l0
 
@@ -42,6 +54,13 @@ Functions (casadi.Function, named inputs and outputs):
     leg_guard(x, p) -> guard: positive while the leg can carry load; zero in a singular leg configuration
     grf(x, p) -> f: ground reaction force on the leg (fx, fz)
     mass_matrix(x, p) -> M: stance mass matrix M(q) of eq. (10)
+    scales(p) -> mass, gravity, length: mass, gravity and length scale of the dimensionless analysis
+    relations(p) -> c: parameter relations, each positive when it holds
+    groups(p) -> g: derived groups of the parameters (GROUPS)
+    solve_k_tilde(value, p) -> k: the parameter k that gives k_tilde = value
+    from_robot(robot) -> p: model parameters p from the robot's quantities (ROBOT_FIELDS, SI)
+    hip(x, xdot, beta, robot) -> q, qd, qdd: anchor hip angle q [rad], its rate and acceleration from the stance state x and xdot = stance_ode(x)
+    anchor_landing_angle(beta, robot) -> beta_anchor: the anchor leg's landing angle of the same touchdown geometry [rad]
 """
 import casadi as ca
 
@@ -51,7 +70,19 @@ STATE_UNITS = ('length', 'rad', 'length/time', 'rad/time')
 PARAM_NAMES = ('m', 'g', 'l0', 'k')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'mass/time^2')
 LEG_GUARDS = ('height of the mass above the ground / l0',)
-FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix')
+FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_k_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
+LABEL = 'SLIP'
+#: (name, unit, bound, dimensionless default, description) per parameter, in p order
+PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('l0', 'length', 'positive', 1.0, 'leg rest length'), ('k', 'mass/time^2', 'positive', None, 'leg spring stiffness'))
+#: conditions on p; relations(p) is positive where each holds
+RELATIONS = ()
+#: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
+GROUPS = (('k_tilde', '1', 'dimensionless leg stiffness k l0 / (m g)', 'k'),)
+FIGURE_STIFFNESS = 'k_tilde'
+FIGURE_STIFFNESS_TEX = '$\\tilde k$'
+HIP_MAP = 'q = pi - phi0 - beta_R - (psi - beta_SLIP), qdot = -psi_dot: the hip follows the SLIP leg angle psi one to one from the touchdown angle of equal touchdown geometry (beta_SLIP = pi/4 + beta_R/2, section 4.2)'
+#: (name, SI unit, description) of the robot quantities from_robot(robot) takes
+ROBOT_FIELDS = (('mass', 'kg', 'body mass'), ('radius', 'm', 'leg rim radius'), ('bar', 'm', 'bar length, hip to spring point'), ('k_t', 'N m/rad', 'torsion stiffness of one tripod (three legs)'), ('g', 'm/s^2', 'gravitational acceleration'))
 
 
 def _build(name, inputs, outputs, body):
@@ -205,3 +236,83 @@ def _mass_matrix(x, p):
 
 
 mass_matrix = _build("mass_matrix", [("x", 4), ("p", 4)], ["M"], _mass_matrix)
+
+
+def _scales(p):
+    """mass, gravity and length scale of the dimensionless analysis"""
+    m, g, l0, k, = ca.vertsplit(p)
+    mass = ca.vertcat(m)
+    gravity = ca.vertcat(g)
+    length = ca.vertcat(l0)
+    return [mass, gravity, length]
+
+
+scales = _build("scales", [("p", 4)], ["mass", "gravity", "length"], _scales)
+
+
+def _relations(p):
+    """parameter relations, each positive when it holds"""
+    m, g, l0, k, = ca.vertsplit(p)
+    c = ca.SX(0, 1)
+    return [c]
+
+
+relations = _build("relations", [("p", 4)], ["c"], _relations)
+
+
+def _groups(p):
+    """derived groups of the parameters (GROUPS)"""
+    m, g, l0, k, = ca.vertsplit(p)
+    g = ca.vertcat(k*l0/(g*m))
+    return [g]
+
+
+groups = _build("groups", [("p", 4)], ["g"], _groups)
+
+
+def _solve_k_tilde(value, p):
+    """the parameter k that gives k_tilde = value"""
+    m, g, l0, k, = ca.vertsplit(p)
+    k = ca.vertcat(value*g*m/l0)
+    return [k]
+
+
+solve_k_tilde = _build("solve_k_tilde", [("value", 1), ("p", 4)], ["k"], _solve_k_tilde)
+
+
+def _from_robot(robot):
+    """model parameters p from the robot's quantities (ROBOT_FIELDS, SI)"""
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    w0 = bar**2
+    w1 = radius**2
+    w2 = -w0 + 4*w1
+    w3 = 1/(ca.sqrt(w2)*bar)
+    p = ca.vertcat(mass, g, 2*radius, 9*w3*k_t*(ca.pi/2 - ca.acos(19*w1*w3/50))/ca.sqrt(1 - 361*radius**4/(2500*w0*w2)))
+    return [p]
+
+
+from_robot = _build("from_robot", [("robot", 5)], ["p"], _from_robot)
+
+
+def _hip(x, xdot, beta, robot):
+    """anchor hip angle q [rad], its rate and acceleration from the stance state x and xdot = stance_ode(x)"""
+    L, psi, L_dot, psi_dot, = ca.vertsplit(x)
+    xdot0, xdot1, xdot2, xdot3, = ca.vertsplit(xdot)
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    q = ca.vertcat(-beta - psi - ca.acos(bar/(2*radius)) + 3*ca.pi/2)
+    qd = ca.vertcat(-psi_dot)
+    qdd = ca.vertcat(-xdot3)
+    return [q, qd, qdd]
+
+
+hip = _build("hip", [("x", 4), ("xdot", 4), ("beta", 1), ("robot", 5)], ["q", "qd", "qdd"], _hip)
+
+
+def _anchor_landing_angle(beta, robot):
+    """the anchor leg's landing angle of the same touchdown geometry [rad]"""
+    mass, radius, bar, k_t, g, = ca.vertsplit(robot)
+    beta_anchor = ca.vertcat(2*beta - ca.pi/2)
+    return [beta_anchor]
+
+
+anchor_landing_angle = _build("anchor_landing_angle", [("beta", 1), ("robot", 5)], ["beta_anchor"], _anchor_landing_angle)

@@ -1,39 +1,85 @@
-"""The one door from rslip/ to generated/: load a generated model's CasADi functions.
+"""The one door from rslip/ to generated/: load a generated model's CasADi functions and metadata.
 
-A :class:`Model` is constant (the same for every simulation); parameters and states live
-elsewhere. Every model module in generated/ exposes the same functions with the same
-argument order ``(x, p)`` (see DESIGN.md, "What a model provides").
+A :class:`Model` is constant (the same for every simulation); parameters (:mod:`rslip.params`)
+and states live elsewhere. Every model module in generated/ exposes the same functions with the
+same argument order ``(x, p)`` and the declaration's metadata (docs/models.md, "The model
+contract"). Models are found in the installed ``generated`` package, or in the folder named by
+the environment variable ``RSLIP_GENERATED`` (the output of ``python -m derive --out DIR``).
 """
 from __future__ import annotations
 
 import functools
 import importlib
+import importlib.util
+import os
+import sys
+import threading
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 
-import generated
+from rslip.compiled import native
 
+#: the functions every generated model provides
 CONTRACT = ("stance_ode", "energy", "com", "contact", "touchdown", "touchdown_height",
             "velocity_jacobian", "liftoff_guard", "leg_guard", "grf", "mass_matrix")
+#: environment variable naming a folder of generated modules that replaces the installed one
+ENV = "RSLIP_GENERATED"
 
 
 @dataclass(frozen=True)
+class ParamSpec:
+    """One declared parameter: name, unit (generic dimensions), bound, dimensionless default."""
+
+    name: str
+    unit: str
+    bound: str | None
+    default: float | None
+    description: str
+
+
+@dataclass(frozen=True)
+class GroupSpec:
+    """One declared derived group; ``sets`` names the parameter it determines, or None."""
+
+    name: str
+    unit: str
+    description: str
+    sets: str | None
+
+
+@dataclass(frozen=True, eq=False)
 class Model:
-    """A generated model: names, units and the contract's casadi.Functions.
+    """A generated model: names, units, metadata and the contract's casadi.Functions.
 
     Attributes:
-        name: model name (``"rslip"``, ``"slip"``, …).
-        state_names: names of the state vector x = (q, q̇), length ``nx``.
-        param_names: names of the parameter vector p, length ``np``.
-        functions: contract function name → casadi.Function.
+        name: model name, the file name in derive/models/.
+        label: display name.
+        state_names, state_units: the state vector x = (q, q̇), length ``nx``.
+        params: the parameter vector p in order, length ``np``.
+        relations: descriptions of the conditions on p (``relations(p) > 0``).
+        groups: the derived groups (``groups(p)``).
+        figure_stiffness: the settable group on the paper's figure axes, or None.
+        hip_map: description of the template-to-anchor hip map, or None.
+        robot_fields: (name, SI unit, description) of the robot quantities, empty without a
+            robot mapping.
+        leg_guards: descriptions of the leg guards.
+        functions: function name → casadi.Function.
         doc: the generated module's docstring (ordering and units).
     """
 
     name: str
+    label: str
     state_names: tuple[str, ...]
     state_units: tuple[str, ...]
-    param_names: tuple[str, ...]
+    params: tuple[ParamSpec, ...]
+    relations: tuple[str, ...]
+    groups: tuple[GroupSpec, ...]
+    figure_stiffness: str | None
+    figure_stiffness_tex: str
+    hip_map: str | None
+    robot_fields: tuple[tuple[str, str, str], ...]
     leg_guards: tuple[str, ...]
     functions: dict
     doc: str
@@ -45,6 +91,23 @@ class Model:
     @property
     def nq(self) -> int:
         return self.nx // 2
+
+    @property
+    def param_names(self) -> tuple[str, ...]:
+        return tuple(s.name for s in self.params)
+
+    @property
+    def group_names(self) -> tuple[str, ...]:
+        return tuple(g.name for g in self.groups)
+
+    @property
+    def settable(self) -> dict[str, str]:
+        """Group name → the parameter it sets, for the groups that can be given."""
+        return {g.name: g.sets for g in self.groups if g.sets is not None}
+
+    @property
+    def has_robot(self) -> bool:
+        return bool(self.robot_fields)
 
     def __getattr__(self, item) -> ca.Function:
         try:
@@ -62,35 +125,88 @@ class Model:
     def __eq__(self, other):
         return isinstance(other, Model) and other.name == self.name
 
+    def __repr__(self):
+        return f"Model({self.name!r})"
+
+    def __reduce__(self):  # processes and Dask workers load the model themselves
+        return load, (self.name,)
+
+
+_LOCK = threading.Lock()
+
 
 @functools.cache
 def _native(model: str, fn: str):
-    from rslip.compiled import native
     return native(load(model).functions[fn])
 
 
+def _folder() -> Path | None:
+    env = os.environ.get(ENV)
+    return Path(env) if env else None
+
+
 @functools.cache
+def _package(folder: Path | None):
+    """The generated package: the installed one, or the modules of ``folder``."""
+    if folder is None:
+        return importlib.import_module("generated")
+    init = folder / "__init__.py"
+    if not init.is_file():
+        raise ValueError(f"{ENV}={folder}: no generated package there (run python -m derive --out {folder})")
+    return _import_file(f"_rslip_generated_{abs(hash(folder))}", init)
+
+
+def _import_file(name: str, path: Path):
+    with _LOCK:
+        if name in sys.modules:
+            return sys.modules[name]
+        spec = importlib.util.spec_from_file_location(name, path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod
+        spec.loader.exec_module(mod)
+        return mod
+
+
+def _module(name: str):
+    folder = _folder()
+    pkg = _package(folder)
+    if folder is None:
+        return importlib.import_module(f"generated.{name}")
+    return _import_file(f"{pkg.__name__}.{name}", folder / f"{name}.py")
+
+
 def generated_module(name: str):
     """A generated module that is not a stance model (e.g. ``"arc"``, the half-circular leg)."""
-    if name in generated.MODELS:
+    if name in available():
         raise ValueError(f"{name!r} is a stance model: use rslip.model.load({name!r})")
-    return importlib.import_module(f"generated.{name}")
+    return _module(name)
 
 
 def available() -> tuple[str, ...]:
     """Names of the generated models."""
-    return tuple(generated.MODELS)
+    return tuple(_package(_folder()).MODELS)
 
 
 @functools.cache
-def load(name: str) -> Model:
-    """Load generated/<name>.py. Raises ValueError naming the model when it does not exist."""
-    if name not in generated.MODELS:
-        raise ValueError(f"unknown model {name!r}; available: {', '.join(generated.MODELS)}")
-    mod = importlib.import_module(f"generated.{name}")
-    missing = [f for f in CONTRACT if not hasattr(mod, f)]
+def _load(name: str, folder: Path | None) -> Model:
+    models = tuple(_package(folder).MODELS)
+    if name not in models:
+        raise ValueError(f"unknown model {name!r}; available: {', '.join(models)}")
+    mod = _module(name)
+    missing = [f for f in CONTRACT if not hasattr(mod, f)] + [c for c in ("PARAMS", "GROUPS") if not hasattr(mod, c)]
     if missing:
         raise ValueError(f"generated/{name}.py lacks contract functions {missing}; run python -m derive")
-    return Model(name=mod.NAME, state_names=tuple(mod.STATE_NAMES), state_units=tuple(mod.STATE_UNITS),
-                 param_names=tuple(mod.PARAM_NAMES), leg_guards=tuple(mod.LEG_GUARDS),
-                 functions={f: getattr(mod, f) for f in mod.FUNCTIONS}, doc=mod.__doc__ or "")
+    return Model(name=mod.NAME, label=getattr(mod, "LABEL", mod.NAME), state_names=tuple(mod.STATE_NAMES),
+                 state_units=tuple(mod.STATE_UNITS), params=tuple(ParamSpec(*row) for row in mod.PARAMS),
+                 relations=tuple(mod.RELATIONS),
+                 groups=tuple(GroupSpec(*row) for row in mod.GROUPS),
+                 figure_stiffness=getattr(mod, "FIGURE_STIFFNESS", None),
+                 figure_stiffness_tex=getattr(mod, "FIGURE_STIFFNESS_TEX", ""),
+                 hip_map=getattr(mod, "HIP_MAP", None), robot_fields=tuple(getattr(mod, "ROBOT_FIELDS", ())),
+                 leg_guards=tuple(mod.LEG_GUARDS), functions={f: getattr(mod, f) for f in mod.FUNCTIONS},
+                 doc=mod.__doc__ or "")
+
+
+def load(name: str) -> Model:
+    """Load generated/<name>.py. Raises ValueError naming the model when it does not exist."""
+    return _load(name, _folder())

@@ -1,24 +1,49 @@
-"""Model parameters: frozen, validated dataclasses, dimensionless groups and robot presets.
+"""Model parameters: one frozen, validated type for every model, built from its declaration.
 
-Units: the dataclasses hold physical values in any consistent unit system; the dimensionless
-analysis of the paper (section 4.3) is the special case m = g = 1 and l0 = 2r = 1 (R-SLIP) or
-l0 = 1 (SLIP). Dimensionless groups: k̃_t = k_t/(m g l0), k̃ = k l0/(m g), ṽ = v/sqrt(g l0),
-and the R-SLIP's equivalent linear stiffness k10% (eq. 18-20).
+:class:`Params` holds a model (:class:`rslip.model.Model`) and the values of its parameter
+vector p in the generated order. Everything model-specific — bounds, relations, dimensionless
+defaults, derived groups and which parameter each settable group determines, the mass, gravity
+and length scales, the robot mapping — comes from the generated metadata, so a new model file
+gets a parameter type without a line of code here (docs/models.md).
+
+Units: values are in any consistent unit system. The dimensionless analysis (section 4.3) is
+the declared defaults: m = g = 1 and a length scale of 1 (R-SLIP: l0 = 2r = 1; SLIP: l0 = 1);
+speeds are then in sqrt(g l0) and times in sqrt(l0/g). Robot parameters are SI.
 """
 from __future__ import annotations
 
+import functools
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
 
-#: the robot's bar-to-radius ratio (table 3: l = 0.082 m, r = 0.075 m), the default l/r
-DEFAULT_L_OVER_R = 0.082 / 0.075
-#: standard gravity used for the robot presets, m/s²
-G_SI = 9.81
+from rslip.model import Model
+
+_SI = {"mass": "kg", "length": "m", "time": "s"}
 
 
-def _positive(name: str, value) -> float:
+def si_unit(unit: str) -> str:
+    """A declared unit in SI: ``"mass length^2/time^2/rad"`` → ``"kg m^2/s^2/rad"``."""
+    return re.sub(r"\b(mass|length|time)\b", lambda m: _SI[m.group(1)], unit)
+
+
+def check_angle(name: str, value: float, *, degrees: bool = False) -> float:
+    """Validate a touchdown or landing angle in [0, π/2] (or [0°, 90°] with ``degrees``)."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    hi = 90.0 if degrees else math.pi / 2
+    unit = "°" if degrees else " rad"
+    if not math.isfinite(v) or v < 0 or v > hi + 1e-12:
+        raise ValueError(f"{name} must lie in [0, {hi:g}]{unit}, got {value!r}")
+    return v
+
+
+def positive(name: str, value) -> float:
+    """``value`` as a positive finite float; ValueError naming ``name`` otherwise."""
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -28,245 +53,273 @@ def _positive(name: str, value) -> float:
     return v
 
 
-def check_angle(name: str, value: float, *, degrees: bool = False) -> float:
-    """Validate a touchdown or landing angle in [0, π/2] (or [0°, 90°] with ``degrees``)."""
-    v = float(value)
-    hi = 90.0 if degrees else math.pi / 2
-    unit = "°" if degrees else " rad"
-    if not math.isfinite(v) or v < 0 or v > hi + 1e-12:
-        raise ValueError(f"{name} must lie in [0, {hi:g}]{unit}, got {value!r}")
+def _number(model: Model, name: str, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"model {model.name}: {name} must be a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"model {model.name}: {name} must be finite, got {value!r}")
     return v
 
 
-def k10_per_kt(l: float, r: float) -> float:
-    """k10% / k_t for a rim radius r and bar length l (eq. 18-20), in 1/length².
+def _vec(fn, *args) -> np.ndarray:
+    return np.asarray(fn(*args), dtype=float).ravel()
 
-    Raises ValueError when the k10% configuration of figure 4 does not exist for l/r.
+
+@dataclass(frozen=True)
+class Params:
+    """The parameters of one model, validated at construction.
+
+    Build with :meth:`of` (every parameter by name), :meth:`dimensionless` (declared defaults,
+    settable groups such as the figure stiffness) or :meth:`from_robot`; change with
+    :meth:`replace`. Parameters and derived groups read as attributes (``p.k_t``, ``p.phi0``).
+
+    Attributes:
+        model: the model.
+        values: the parameter vector p in generated order, shape (np,).
     """
-    l0 = 2 * r
-    if not 0 < l < l0:
-        raise ValueError(f"l/r must lie in (0, 2) for the k10% rule, got {l / r!r}")
-    la = math.sqrt(l0**2 - l**2)
-    lb = 0.9 * l0
-    c = (l**2 + la**2 - lb**2) / (2 * l * la)
-    if not -1 < c < 1:
-        raise ValueError(f"the k10% configuration (eq. 18) does not exist for l/r = {l / r:.4g}")
-    phi10 = math.acos(c)
-    f_per_kt = lb * (math.pi / 2 - phi10) / (l * la * math.sin(phi10))  # eq. (19)
-    return f_per_kt / (0.1 * l0)  # eq. (20)
 
+    model: Model
+    values: tuple[float, ...]
 
-@dataclass(frozen=True)
-class RSlipParams:
-    """R-SLIP parameters (figure 1(a)): mass m, gravity g, rim radius r, bar length l, torsion
-    stiffness k_t [torque/rad]. Validated at construction: all positive, l/r < 2."""
-
-    m: float
-    g: float
-    r: float
-    l: float
-    k_t: float
-    model = "rslip"
-    label = "R-SLIP"
-    figure_k_name = "k10_tilde"  # the stiffness on the paper's figure axes
-    figure_k_tex = r"$\tilde k_{10\%}$"
+    def __repr__(self):
+        return f"Params({self.model.name}: " + ", ".join(f"{n}={v:.10g}" for n, v in self.as_dict().items()) + ")"
 
     def __post_init__(self):
-        for f in ("m", "g", "r", "l", "k_t"):
-            object.__setattr__(self, f, _positive(f, getattr(self, f)))
-        if self.l >= 2 * self.r:
-            raise ValueError("l/r must be below 2 (the mass cannot lie on the rim otherwise), "
-                             f"got {self.l / self.r:.10g}")
+        m = self.model
+        if len(self.values) != len(m.params):
+            raise ValueError(f"model {m.name}: {len(m.params)} parameters ({', '.join(m.param_names)}), "
+                             f"got {len(self.values)} values")
+        vals = tuple(_number(m, f"parameter {s.name}", v) for s, v in zip(m.params, self.values))
+        object.__setattr__(self, "values", vals)
+        for s, v in zip(m.params, vals):
+            if (s.bound == "positive" and v <= 0) or (s.bound == "nonnegative" and v < 0):
+                what = f" ({s.description})" if s.description else ""
+                raise ValueError(f"model {m.name}: parameter {s.name}{what} must be {s.bound}, got {v:g}")
+        if m.relations:
+            c = _vec(m.functions["relations"], vals)
+            for desc, ci in zip(m.relations, c):
+                if not ci > 0:
+                    now = ", ".join(f"{n} = {v:g}" for n, v in zip(m.param_names, vals))
+                    raise ValueError(f"model {m.name}: the parameters must satisfy {desc}; got {now}")
+
+    # --- construction ---------------------------------------------------------------------
 
     @classmethod
-    def dimensionless(cls, *, kt_tilde: float | None = None, k10_tilde: float | None = None,
-                      l_over_r: float = DEFAULT_L_OVER_R) -> "RSlipParams":
-        """m = g = 1, l0 = 2r = 1, from k̃_t or k̃10% (exactly one) and l/r."""
-        l_over_r = _positive("l_over_r", l_over_r)
-        if l_over_r >= 2:
-            raise ValueError(f"l_over_r must be below 2 (no natural configuration otherwise), got {l_over_r:g}")
-        r = 0.5
-        l = l_over_r * r
-        if (kt_tilde is None) == (k10_tilde is None):
-            raise ValueError("give exactly one stiffness: k10_tilde (k) or kt_tilde")
-        if kt_tilde is not None:
-            kt = _positive("kt_tilde", kt_tilde)
-        else:
-            kt = _positive("k10_tilde", k10_tilde) / k10_per_kt(l, r)
-        return cls(m=1.0, g=1.0, r=r, l=l, k_t=kt)
+    def of(cls, model: Model, **values) -> "Params":
+        """Every parameter of ``model`` by name, in its declared units."""
+        unknown = sorted(set(values) - set(model.param_names))
+        if unknown:
+            raise ValueError(f"model {model.name} has no parameter {', '.join(unknown)}; "
+                             f"its parameters: {', '.join(model.param_names)}")
+        missing = [n for n in model.param_names if n not in values]
+        if missing:
+            raise ValueError(f"model {model.name}: give parameter {', '.join(missing)}")
+        return cls(model, tuple(values[n] for n in model.param_names))
 
     @classmethod
-    def from_figure_k(cls, k: float | None, *, kt_tilde: float | None = None,
-                      l_over_r: float | None = None) -> "RSlipParams":
-        """Dimensionless parameters from the stiffness on the paper's figure axes (k̃10%), or
-        from k̃_t directly."""
-        kw = {} if l_over_r is None else {"l_over_r": l_over_r}
-        return cls.dimensionless(k10_tilde=k, kt_tilde=kt_tilde, **kw)
+    def dimensionless(cls, model: Model, *, k: float | None = None, **given) -> "Params":
+        """The declared dimensionless defaults, changed by ``given`` and the figure stiffness ``k``.
+
+        ``given`` holds parameters and settable groups by name (R-SLIP: ``l_over_r``,
+        ``kt_tilde``, ``k10_tilde``; SLIP: ``k_tilde``). Parameters are applied first, then
+        settable groups in their declared order, then ``k`` (the figure stiffness). A parameter
+        without a default must be given, directly or by a group.
+        """
+        given = {n: v for n, v in given.items() if v is not None}
+        if k is not None:
+            if model.figure_stiffness is None:
+                raise ValueError(f"model {model.name} declares no figure stiffness; give its parameters "
+                                 f"({', '.join(model.param_names)}) instead of k")
+            if model.figure_stiffness in given:
+                raise ValueError(f"model {model.name}: k is {model.figure_stiffness}; give it once")
+            given[model.figure_stiffness] = k
+        settable = model.settable
+        unknown = sorted(set(given) - set(model.param_names) - set(settable))
+        if unknown:
+            names = ", ".join(list(model.param_names) + list(settable))
+            raise ValueError(f"model {model.name} has no parameter or settable group {', '.join(unknown)}; "
+                             f"it has: {names}")
+        sets = {}
+        for g, p in settable.items():
+            if g in given:
+                if p in given:
+                    raise ValueError(f"model {model.name}: {g} sets {p}; give one of them")
+                if p in sets:
+                    raise ValueError(f"model {model.name}: {sets[p]} and {g} both set {p}; give one of them")
+                sets[p] = g
+        vals = {s.name: given.get(s.name, s.default) for s in model.params}
+        for g in settable:  # declared order
+            if g in given:
+                vals[settable[g]] = cls._solve(model, g, given[g], vals)
+        missing = [n for n, v in vals.items() if v is None]
+        if missing:
+            hint = {p: g for g, p in settable.items()}
+            parts = [f"{n}" + (f" (or {hint[n]})" if n in hint else "") for n in missing]
+            raise ValueError(f"model {model.name}: parameter {', '.join(parts)} has no default; give it")
+        return cls.of(model, **vals)
+
+    @staticmethod
+    def _solve(model: Model, group: str, value, vals: dict) -> float:
+        v = _number(model, group, value)
+        p = [math.nan if vals[n] is None else float(vals[n]) for n in model.param_names]
+        with np.errstate(all="ignore"):
+            out = float(_vec(model.functions[f"solve_{group}"], v, p)[0])
+        if not math.isfinite(out):
+            placeholder = dict(vals, **{model.settable[group]: 1.0})
+            if all(x is not None for x in placeholder.values()):
+                Params.of(model, **placeholder)  # a bound or relation the other values break names itself
+            now = ", ".join(f"{n} = {x:g}" for n, x in vals.items() if x is not None and n != model.settable[group])
+            raise ValueError(f"model {model.name}: {group} = {v:g} does not determine {model.settable[group]} "
+                             f"with {now}")
+        target = model.params[model.param_names.index(model.settable[group])]
+        if (target.bound == "positive" and out <= 0) or (target.bound == "nonnegative" and out < 0):
+            raise ValueError(f"model {model.name}: {group} = {v:g} gives {target.name} = {out:g}, but {target.name} "
+                             f"must be {target.bound}")
+        return out
+
+    @classmethod
+    def from_robot(cls, model: Model, robot) -> "Params":
+        """The model's parameters of a physical robot (SI), by the declared robot mapping."""
+        if not model.has_robot:
+            raise ValueError(f"model {model.name} declares no robot mapping; robots run on models with one")
+        try:
+            r = [float(getattr(robot, name)) for name, _, _ in model.robot_fields]
+        except AttributeError as e:
+            raise ValueError(f"model {model.name}: the robot has no quantity {e.name!r}") from None
+        return cls(model, tuple(_vec(model.functions["from_robot"], r)))
+
+    def replace(self, **changes) -> "Params":
+        """A copy with parameters or settable groups changed (the others kept as they are)."""
+        m = self.model
+        vals = dict(zip(m.param_names, self.values))
+        settable = m.settable
+        for name, value in changes.items():
+            if name in vals:
+                vals[name] = value
+            elif name in settable:
+                vals[settable[name]] = self._solve(m, name, value, vals)
+            else:
+                raise ValueError(f"model {m.name} has no parameter or settable group {name!r}; it has: "
+                                 f"{', '.join(list(m.param_names) + list(settable))}")
+        return Params.of(m, **vals)
+
+    # --- reading ------------------------------------------------------------------------------
+
+    def vector(self, names=None) -> np.ndarray:
+        """The parameter vector p in generated order, shape (np,). ``names``, when given, must be
+        the model's parameter names (a check for callers that hold a model of their own)."""
+        if names is not None and tuple(names) != self.model.param_names:
+            raise ValueError(f"parameters of model {self.model.name} ({', '.join(self.model.param_names)}) "
+                             f"asked for {', '.join(names)}")
+        return np.array(self.values, dtype=float)
+
+    def as_dict(self) -> dict[str, float]:
+        return dict(zip(self.model.param_names, self.values))
+
+    @functools.cached_property
+    def groups(self) -> dict[str, float]:
+        """Derived group name → value."""
+        g = _vec(self.model.functions["groups"], self.values) if self.model.groups else ()
+        return {s.name: float(v) for s, v in zip(self.model.groups, g)}
+
+    @functools.cached_property
+    def _scales(self) -> tuple[float, float, float]:
+        m, g, length = (float(np.asarray(v).ravel()[0]) for v in self.model.functions["scales"](self.values))
+        return m, g, length
+
+    def __getattr__(self, item):
+        if item.startswith("_") or item in ("model", "values"):
+            raise AttributeError(item)
+        d = self.__dict__
+        names = d["model"].param_names
+        if item in names:
+            return d["values"][names.index(item)]
+        groups = self.groups
+        if item in groups:
+            return groups[item]
+        raise AttributeError(f"model {d['model'].name} has no parameter or group {item!r}")
 
     @property
-    def l0(self) -> float:
-        """Rest length of the equivalent linear spring, l0 = 2r."""
-        return 2 * self.r
+    def mass(self) -> float:
+        return self._scales[0]
 
     @property
-    def l_over_r(self) -> float:
-        return self.l / self.r
+    def gravity(self) -> float:
+        return self._scales[1]
 
     @property
-    def phi0(self) -> float:
-        """Natural spring angle, cos φ0 = l/(2r), rad."""
-        return math.acos(self.l / (2 * self.r))
+    def length_scale(self) -> float:
+        """The length unit of the dimensionless analysis (R-SLIP 2r, SLIP l0)."""
+        return self._scales[2]
 
     @property
-    def kt_tilde(self) -> float:
-        return self.k_t / (self.m * self.g * self.l0)
+    def time_scale(self) -> float:
+        """sqrt(L/g): the time unit of the dimensionless analysis."""
+        return math.sqrt(self.length_scale / self.gravity)
 
     @property
-    def k10(self) -> float:
-        """Equivalent linear stiffness k10% (eq. 18-20), force/length."""
-        return self.k_t * k10_per_kt(self.l, self.r)
-
-    @property
-    def k10_tilde(self) -> float:
-        return self.k10 * self.l0 / (self.m * self.g)
+    def speed_scale(self) -> float:
+        """sqrt(g L): the speed unit of ṽ."""
+        return math.sqrt(self.gravity * self.length_scale)
 
     @property
     def figure_k(self) -> float:
-        """The stiffness on the paper's figure axes: k̃10%."""
-        return self.k10_tilde
+        """The stiffness on the paper's figure axes (the model's declared figure stiffness)."""
+        if self.model.figure_stiffness is None:
+            raise ValueError(f"model {self.model.name} declares no figure stiffness")
+        return self.groups[self.model.figure_stiffness]
 
-    def vector(self, names) -> np.ndarray:
-        return _vector(self, names)
+    def describe(self, *, si: bool = False) -> dict:
+        """Every parameter and derived group: ``{name: {"value", "unit", "description"}}``.
 
-
-@dataclass(frozen=True)
-class SlipParams:
-    """SLIP parameters (figure 1(b)): mass m, gravity g, leg rest length l0, stiffness k."""
-
-    m: float
-    g: float
-    l0: float
-    k: float
-    model = "slip"
-    label = "SLIP"
-    figure_k_name = "k_tilde"
-    figure_k_tex = r"$\tilde k$"
-
-    def __post_init__(self):
-        for f in ("m", "g", "l0", "k"):
-            object.__setattr__(self, f, _positive(f, getattr(self, f)))
-
-    @classmethod
-    def dimensionless(cls, *, k_tilde: float) -> "SlipParams":
-        """m = g = l0 = 1 and k̃."""
-        return cls(m=1.0, g=1.0, l0=1.0, k=_positive("k_tilde", k_tilde))
-
-    @classmethod
-    def from_figure_k(cls, k: float | None, **kw) -> "SlipParams":
-        """Dimensionless parameters from the stiffness on the paper's figure axes (k̃)."""
-        extra = [name for name, v in kw.items() if v is not None]
-        if extra:
-            raise ValueError(f"the SLIP has no parameter {', '.join(extra)}; give its stiffness k")
-        if k is None:
-            raise ValueError("the SLIP needs its stiffness k (k̃)")
-        return cls.dimensionless(k_tilde=k)
-
-    @property
-    def k_tilde(self) -> float:
-        return self.k * self.l0 / (self.m * self.g)
-
-    @property
-    def figure_k(self) -> float:
-        return self.k_tilde
-
-    def vector(self, names) -> np.ndarray:
-        return _vector(self, names)
-
-
-Params = RSlipParams | SlipParams
-PARAMS = {"rslip": RSlipParams, "slip": SlipParams}
-
-
-def _vector(params, names) -> np.ndarray:
-    try:
-        return np.array([getattr(params, n) for n in names], dtype=float)
-    except AttributeError as e:
-        raise ValueError(f"{type(params).__name__} has no parameter {e.name!r} that the model needs") from None
-
-
-def params_for(model: str, k: float | None, **kw) -> Params:
-    """Dimensionless parameters of ``model`` from the figure-axis stiffness k (k̃10% or k̃);
-    model-specific keywords (R-SLIP: ``kt_tilde``, ``l_over_r``) are passed on."""
-    if model not in PARAMS:
-        raise ValueError(f"unknown model {model!r}; available: {', '.join(PARAMS)}")
-    return PARAMS[model].from_figure_k(k, **kw)
-
-
-def speed_scale(params: Params) -> float:
-    """sqrt(g l0): the speed unit of ṽ."""
-    return math.sqrt(params.g * params.l0)
+        Units are the declared ones (generic mass, length, time), or SI with ``si``.
+        """
+        unit = si_unit if si else (lambda u: u)
+        out = {s.name: {"value": v, "unit": unit(s.unit), "description": s.description}
+               for s, v in zip(self.model.params, self.values)}
+        for s in self.model.groups:
+            out[s.name] = {"value": self.groups[s.name], "unit": unit(s.unit), "description": s.description}
+        return out
 
 
 def time_scale(params: Params) -> float:
-    """sqrt(l0/g): the time unit of the dimensionless analysis."""
-    return math.sqrt(params.l0 / params.g)
+    """sqrt(L/g) of ``params`` (see :attr:`Params.time_scale`)."""
+    return params.time_scale
 
 
-def beta_slip_from_rslip(beta_rslip):
-    """SLIP landing angle with the R-SLIP's touchdown geometry (section 4.2), rad."""
-    return np.pi / 4 + np.asarray(beta_rslip) / 2
-
-
-def beta_rslip_from_slip(beta_slip):
-    """Inverse of :func:`beta_slip_from_rslip`, rad."""
-    return 2 * (np.asarray(beta_slip) - np.pi / 4)
+def speed_scale(params: Params) -> float:
+    """sqrt(g L) of ``params`` (see :attr:`Params.speed_scale`)."""
+    return params.speed_scale
 
 
 @dataclass(frozen=True)
-class Robot:
-    """An RHex-style robot (table 3), SI units: kg, m, N m/rad.
+class Setting:
+    """A model setting shared by every tool: parameters, touchdown speed, and the units of results.
 
-    ``k_t`` is the model's torsion stiffness: three times one leg's (one tripod), section 7.
+    Attributes:
+        params: the model's parameters (``params.model`` is the model).
+        v: touchdown speed in the parameters' speed unit (NaN where a tool needs none).
+        si: True for a robot in SI units (seconds, metres), False for the dimensionless analysis.
     """
 
-    name: str
-    mass: float
-    body_length: float
-    body_width: float
-    body_height: float
-    radius: float
-    bar: float
-    k_t: float
-    g: float = G_SI
+    params: Params
+    v: float
+    si: bool = False
 
-    def __post_init__(self):
-        for f in ("mass", "body_length", "body_width", "body_height", "radius", "bar", "k_t", "g"):
-            object.__setattr__(self, f, _positive(f, getattr(self, f)))
+    @property
+    def model(self) -> Model:
+        return self.params.model
 
-    def rslip(self) -> RSlipParams:
-        return RSlipParams(m=self.mass, g=self.g, r=self.radius, l=self.bar, k_t=self.k_t)
+    @property
+    def time_unit(self) -> str:
+        return "s" if self.si else "sqrt(l0/g)"
 
-    def slip(self) -> SlipParams:
-        """The SLIP template of the robot: leg l0 = 2r with the R-SLIP's k10%."""
-        p = self.rslip()
-        return SlipParams(m=self.mass, g=self.g, l0=p.l0, k=p.k10)
+    @property
+    def length_unit(self) -> str:
+        return "m" if self.si else "l0"
 
-    def params(self, model: str) -> Params:
-        templates = {"rslip": self.rslip, "slip": self.slip}
-        if model not in templates:
-            raise ValueError(f"unknown model {model!r} for a robot; available: {', '.join(templates)}")
-        return templates[model]()
-
-
-ROBOTS = {
-    # Huang et al. 2014, table 3
-    "rhex2014": Robot(name="rhex2014", mass=6.884, body_length=0.47, body_width=0.23, body_height=0.17,
-                      radius=0.075, bar=0.082, k_t=22.8),
-}
-
-
-def robot(name: str) -> Robot:
-    """A robot preset by name; ValueError naming the preset when unknown."""
-    if name not in ROBOTS:
-        raise ValueError(f"unknown robot preset {name!r}; available: {', '.join(ROBOTS)}")
-    return ROBOTS[name]
+    def units(self) -> dict:
+        return {"time": self.time_unit, "length": self.length_unit,
+                "speed": "m/s" if self.si else "sqrt(g l0)", "angle": "deg"}
