@@ -1,5 +1,5 @@
 # generated from derive/models/segmented_slip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 25ac8724c465f9c5141408b0a9dcc8904cfe2ed654629c3b46a2a79a56027c16
+# regenerate with `python -m derive`. Source sha256: c724fdd44471fb4014ca2957d6d1ad8e1d5be6626d022d39c624e8d7f447f3b0
 r"""Segmented-leg SLIP: a point mass at the hip of a two-segment leg with a knee torsion spring
 (Rummel and Seyfarth 2008, "Stable running with segmented legs", IJRR).
 
@@ -36,8 +36,9 @@ moderately bent knee as in running legs: l0 = sin(1.25) = 0.949, far enough from
 knee (sin(phi0) = 0.60) that the leverage stays moderate over a stance, bent enough that the
 force-length curve is visibly nonlinear. The figure stiffness is the equivalent linear
 stiffness at rest in the SLIP's units, k_tilde = k_eq l0 / (m g) with
-k_eq = dF/dL at L = l0 = c (l0 / (l1 l2 sin(phi0)))^2; it sets c, so that k_tilde = 20 is
-comparable with the SLIP's k_tilde = 20 (for small compressions).
+k_eq = dF/dL at L = l0 = c (l0 / (l1 l2 sin(phi0)))^2; it sets c and equals the SLIP's k_tilde
+for small compressions only: at the defaults the leg softens strongly, F / (k_eq (l0 - L)) is
+0.79 at L = 0.93 and 0.31 at L = 0.76, so it runs at larger k_tilde than the SLIP.
 
 State vector x (STATE_NAMES):
      0  L          [length]  leg length, foot to hip (mass)

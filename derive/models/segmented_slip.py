@@ -34,8 +34,9 @@ moderately bent knee as in running legs: l0 = sin(1.25) = 0.949, far enough from
 knee (sin(phi0) = 0.60) that the leverage stays moderate over a stance, bent enough that the
 force-length curve is visibly nonlinear. The figure stiffness is the equivalent linear
 stiffness at rest in the SLIP's units, k_tilde = k_eq l0 / (m g) with
-k_eq = dF/dL at L = l0 = c (l0 / (l1 l2 sin(phi0)))^2; it sets c, so that k_tilde = 20 is
-comparable with the SLIP's k_tilde = 20 (for small compressions).
+k_eq = dF/dL at L = l0 = c (l0 / (l1 l2 sin(phi0)))^2; it sets c and equals the SLIP's k_tilde
+for small compressions only: at the defaults the leg softens strongly, F / (k_eq (l0 - L)) is
+0.79 at L = 0.93 and 0.31 at L = 0.76, so it runs at larger k_tilde than the SLIP.
 '''
 import sympy as sp
 
