@@ -22,7 +22,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from rslip.engine import BatchEngine
-from rslip.params import params_for
+from rslip.model import load
+from rslip.params import Params
 
 # --- the baseline: hand-written equations, independent of derive/ and generated/ ---------------
 
@@ -101,10 +102,10 @@ def slip_rhs(p):
     return f, touchdown, com, liftoff, legs, lambda b: l0 * math.sin(b)
 
 
-def baseline_stride(model, params, v, a, b):
+def baseline_stride(name, params, v, a, b):
     """α' of one stride (NaN on failure) by solve_ivp DOP853, rtol = atol = 1e-10."""
-    p = params.vector(("m", "g", "r", "l", "k_t") if model == "rslip" else ("m", "g", "l0", "k"))
-    f, touchdown, com, liftoff, legs, h_td = (rslip_rhs if model == "rslip" else slip_rhs)(p)
+    p = params.vector(("m", "g", "r", "l", "k_t") if name == "rslip" else ("m", "g", "l0", "k"))
+    f, touchdown, com, liftoff, legs, h_td = (rslip_rhs if name == "rslip" else slip_rhs)(p)
     liftoff.terminal, liftoff.direction = True, 1
     legs.terminal, legs.direction = True, -1
     sol = solve_ivp(f, (0, 10), touchdown(v, a, b), method="DOP853", rtol=1e-10, atol=1e-10,
@@ -112,20 +113,21 @@ def baseline_stride(model, params, v, a, b):
     if not len(sol.t_events[0]):
         return math.nan
     z, xd, zd = com(sol.y_events[0][0])
-    g = params.g
+    g = params.gravity
     h = h_td(b)
     if xd <= 0 or z + max(zd, 0) ** 2 / (2 * g) <= h:
         return math.nan
     return math.atan2(math.sqrt(zd * zd + 2 * g * (z - h)), xd)
 
 
-def bench_model(model, k, n, repeat, rng):
-    params = params_for(model, k)
+def bench_model(name, k, n, repeat, rng):
+    model = load(name)
+    params = Params.dimensionless(model, k=k)
     v = rng.uniform(1.5, 2.5, n)
     a = np.radians(rng.uniform(5, 85, n))
     b = np.radians(rng.uniform(5, 85, n))
     t0 = time.perf_counter()
-    base = np.array([baseline_stride(model, params, v[i], a[i], b[i]) for i in range(n)])
+    base = np.array([baseline_stride(name, params, v[i], a[i], b[i]) for i in range(n)])
     t_base = (time.perf_counter() - t0) / n
     eng = BatchEngine(model, params)
     eng.strides(v[:4], a[:4], b[:4])  # load the compiled kernels before timing
@@ -144,7 +146,7 @@ def bench_model(model, k, n, repeat, rng):
     ours = np.where(r.status == 0, r.alpha_next, np.nan)[:n]
     both = np.isfinite(base) & np.isfinite(ours)
     same_outcome = float(np.mean(np.isfinite(base) == np.isfinite(ours)))
-    return {"model": model, "k": k, "strides": n, "ok_strides": int(both.sum()),
+    return {"model": name, "k": k, "strides": n, "ok_strides": int(both.sum()),
             "max_alpha_difference_rad": float(np.abs(base[both] - ours[both]).max()),
             "same_outcome_share": same_outcome,
             "baseline_us_per_stride": t_base * 1e6, "engine_us_per_stride_one_core": t_eng * 1e6,

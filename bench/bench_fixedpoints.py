@@ -19,12 +19,14 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import collocation as co
-from rslip.params import params_for
+from rslip.model import load
+from rslip.params import Params
 from rslip.shooting import alpha_next
 
 
-def bench(model, k, v, beta_deg, alpha_guess_deg, n):
-    prm = params_for(model, k)
+def bench(name, k, v, beta_deg, alpha_guess_deg, n):
+    model = load(name)
+    prm = Params.dimensionless(model, k=k)
     start = co.solve(model, prm, v, beta=math.radians(beta_deg), guess_alpha=math.radians(alpha_guess_deg))
     assert start.success, start.status
     cur, nlp_times, total_times, iters = start, [], [], []
@@ -42,7 +44,7 @@ def bench(model, k, v, beta_deg, alpha_guess_deg, n):
         a0 = cur.point.alpha
         brentq(lambda a: alpha_next(model, prm, v, a, b) - a, a0 - math.radians(3), a0 + math.radians(3), xtol=1e-12)
     shoot = (time.perf_counter() - t0) / max(5, n // 4)
-    return {"model": model, "k": k, "v": v, "solves": n, "nlp_ms_median": 1e3 * float(np.median(nlp_times)),
+    return {"model": name, "k": k, "v": v, "solves": n, "nlp_ms_median": 1e3 * float(np.median(nlp_times)),
             "nlp_ms_max": 1e3 * float(np.max(nlp_times)), "with_checks_ms_median": 1e3 * float(np.median(total_times)),
             "iterations_median": float(np.median(iters)), "shooting_ms": 1e3 * shoot,
             "ratio_shooting_over_nlp": shoot / float(np.median(nlp_times))}

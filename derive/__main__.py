@@ -1,9 +1,15 @@
-"""``python -m derive [--check] [--out DIR]``: regenerate generated/ from derive/models/."""
+"""``python -m derive [--check] [--models DIR] [--out DIR]``: regenerate generated/ from derive/models/.
+
+``--models`` reads the model files of another folder (each ``<name>.py`` defining ``MODEL``);
+``--out`` writes elsewhere than this checkout's generated/. rslip loads such a folder when the
+environment variable RSLIP_GENERATED names it.
+"""
 from __future__ import annotations
 
 import argparse
 import difflib
 import importlib
+import importlib.util
 import sys
 import time
 from pathlib import Path
@@ -16,20 +22,34 @@ ROOT = Path(__file__).resolve().parent.parent
 MODELS_DIR = ROOT / "derive" / "models"
 
 
-def model_names() -> list[str]:
-    """Names of the model files in derive/models/, sorted."""
-    return sorted(p.stem for p in MODELS_DIR.glob("*.py") if not p.stem.startswith("_"))
+def model_names(folder: Path = MODELS_DIR) -> list[str]:
+    """Names of the model files in ``folder`` (default derive/models/), sorted."""
+    return sorted(p.stem for p in folder.glob("*.py") if not p.stem.startswith("_"))
 
 
-def render() -> dict[str, str]:
+def _declaration(folder: Path, name: str):
+    if folder == MODELS_DIR:
+        return importlib.import_module(f"derive.models.{name}").MODEL
+    spec = importlib.util.spec_from_file_location(f"_derive_user_models.{name}", folder / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    if not hasattr(mod, "MODEL"):
+        raise SystemExit(f"{folder / name}.py defines no MODEL (a derive.model.Model)")
+    return mod.MODEL
+
+
+def render(folder: Path = MODELS_DIR) -> dict[str, str]:
     """File name → text of every file of generated/."""
     files = {}
-    names = model_names()
+    names = model_names(folder)
     for name in names:
-        model = importlib.import_module(f"derive.models.{name}").MODEL
+        model = _declaration(folder, name)
         if model.name != name:
-            raise SystemExit(f"derive/models/{name}.py declares model name {model.name!r}")
-        files[f"{name}.py"] = module_source(derive(model), MODELS_DIR / f"{name}.py", ROOT)
+            raise SystemExit(f"{folder / name}.py declares model name {model.name!r}")
+        try:
+            files[f"{name}.py"] = module_source(derive(model), folder / f"{name}.py", ROOT)
+        except ValueError as e:
+            raise SystemExit(f"{folder / name}.py: {e}") from None
     files["arc.py"] = arc.module_source(ROOT)  # the half-circular leg (section 2), not a stance model
     files["__init__.py"] = package_init(names)
     return files
@@ -41,9 +61,13 @@ def main(argv=None) -> int:
                     help="do not write; exit 1 with a unified diff if generated/ is stale")
     ap.add_argument("--out", type=Path, default=ROOT / "generated",
                     help="output folder (default: generated/ of this checkout)")
+    ap.add_argument("--models", type=Path, default=MODELS_DIR,
+                    help="folder of model files (default: derive/models/ of this checkout)")
     args = ap.parse_args(argv)
+    if not args.models.is_dir():
+        ap.error(f"--models: {args.models} is not a folder")
     t0 = time.perf_counter()
-    files = render()
+    files = render(args.models.resolve())
     if args.check:
         stale = False
         for fname, text in files.items():
@@ -67,7 +91,18 @@ def main(argv=None) -> int:
     for fname, text in files.items():
         (args.out / fname).write_text(text)
     print(f"wrote {len(files)} files to {args.out} in {time.perf_counter() - t0:.1f} s")
+    _note_installed(args.out)
     return 0
+
+
+def _note_installed(out: Path) -> None:
+    """Say so when the rslip that runs would not see what was written."""
+    spec = importlib.util.find_spec("generated")
+    seen = Path(spec.origin).parent.resolve() if spec and spec.origin else None
+    if seen != out.resolve():
+        where = f"the installed {seen}" if seen else "no installed generated package"
+        print(f"note: rslip reads {where}; run `RSLIP_GENERATED={out} rslip ...`, or install this checkout "
+              f"with `python3 -m pip install -e .` so that rslip reads {out}", file=sys.stderr)
 
 
 if __name__ == "__main__":

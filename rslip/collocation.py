@@ -32,7 +32,7 @@ import numpy as np
 from rslip import flight as fl
 from rslip.compiled import BUILD_LOCK
 from rslip.model import Model, load
-from rslip.params import Params, time_scale
+from rslip.params import Params
 from rslip.shooting import FixedPoint
 from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, integrate_stance, stride
 
@@ -85,7 +85,7 @@ def _problem_unlocked(model_name: str, N: int, d: int) -> _Problem:
     v, alpha, beta = u[0], u[1], u[2]
     X = [w[i * nx:(i + 1) * nx] for i in range(npts)]
     Ts, tf = w[npts * nx], w[npts * nx + 1]
-    g_grav = p[list(m.param_names).index("g")]
+    g_grav = m.scales(p)[1]
     h = Ts / N
     res = [X[0] - m.touchdown(v, alpha, beta, p)]
     ineq = []
@@ -151,8 +151,8 @@ def _guess_from_simulation(model: Model, params: Params, v: float, alpha: float,
     res = stride(model, params, v, alpha, beta)
     if not res.ok:
         return None
-    p = params.vector(model.param_names)
-    tu = time_scale(params)
+    p = params.vector()
+    tu = params.time_scale
     _, t_lo, _, sol = integrate_stance(model, p, res.touchdown_state, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                        dense=True)
     tau = _problem(model.name, N, d).slices["tau"]
@@ -174,7 +174,7 @@ class Solution:
     solve_seconds: float = math.nan
 
 
-def solve(model: Model | str, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
+def solve(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
           guess_alpha: float | None = None, guess_beta: float | None = None, warm: np.ndarray | None = None,
           N: int = N_INTERVALS, d: int = DEGREE) -> Solution:
     """One fixed point: given ``alpha`` find β, or given ``beta`` find α (rad).
@@ -182,7 +182,6 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
     The initial guess is ``warm`` (a previous solution's w, with the guess angles) or a
     simulation of the accurate stride at (guess_alpha, guess_beta).
     """
-    model = load(model) if isinstance(model, str) else model
     if (alpha is None) == (beta is None):
         raise ValueError("give exactly one of alpha and beta")
     free = "beta" if alpha is not None else "alpha"
@@ -194,7 +193,7 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
     if w0 is None:
         return Solution(None, False, "initial guess: the simulated stride fails", 0, None)
     solver, lbg, ubg = _solver(model.name, free, N, d)
-    p = params.vector(model.param_names)
+    p = params.vector()
     given = alpha if alpha is not None else beta
     x0 = np.concatenate([w0, [b0 if free == "beta" else a0]])
     lbx = np.full(x0.size, -np.inf)
@@ -231,7 +230,7 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
     dw/du = −G_w⁻¹ G_u, d out/du = out_w dw/du + out_u.
     """
     prob = _problem(model.name, N, d)
-    p = params.vector(model.param_names)
+    p = params.vector()
     Gw, Gu, Ow, Ou = (np.asarray(M) for M in prob.jac(w, [v, alpha, beta], p))
     dw_du = -np.linalg.solve(Gw, Gu)
     dout_du = Ow @ dw_du + Ou              # rows: alpha', xd', zd', Ts, tf; columns: v, alpha, beta
@@ -243,11 +242,10 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
     return slope, tuple(complex(e) for e in np.linalg.eigvals(M))
 
 
-def fixed_points(model: Model | str, params: Params, v: float, *, alpha: float | None = None,
+def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None = None,
                  beta: float | None = None) -> list[Solution]:
     """All fixed points given α (find β) or given β (find α), seeded from a return-map scan."""
     from rslip.shooting import scan_brackets
-    model = load(model) if isinstance(model, str) else model
     seeds = [s for _, _, s in scan_brackets(model, params, v, alpha=alpha, beta=beta)]
     if alpha is not None:
         return [solve(model, params, v, alpha=alpha, guess_beta=s) for s in seeds]
@@ -275,22 +273,21 @@ class Branch:
     end_value: float | None = None
 
 
-def continuation(model: Model | str, params: Params, v: float, start: Solution, *, parameter: str,
-                 values, make_params=None) -> Branch:
-    """Follow ``start`` as ``parameter`` ('beta', 'v' or 'k') runs through ``values``.
+def continuation(model: Model, params: Params, v: float, start: Solution, *, parameter: str,
+                 values) -> Branch:
+    """Follow ``start`` as ``parameter`` runs through ``values``, changing only that parameter.
 
-    β continuation solves for α at each β; 'v' and 'k' keep β and solve for α. ``make_params``
-    builds parameters from k (default: the dimensionless parameters of the model). Each solve is
-    warm-started from the last; a failed solve ends the branch (a fold, or the fixed point
-    leaving the feasible region), after trying half steps.
+    ``parameter``: ``"beta"`` (solve for α at each β, rad), ``"alpha"`` (solve for β at each α,
+    rad), ``"v"`` (keep β, solve for α), or any parameter or settable group of the model
+    (``params.replace``: e.g. ``"k10_tilde"`` changes k_t alone, ``"l_over_r"`` changes l alone;
+    keep β, solve for α). Each solve is warm-started from the last; a failed solve ends the
+    branch (a fold, or the fixed point leaving the feasible region), after trying half steps.
     """
-    from rslip.params import params_for
-    model = load(model) if isinstance(model, str) else model
-    if parameter not in ("beta", "v", "k"):
-        raise ValueError(f"parameter must be 'beta', 'v' or 'k', got {parameter!r}")
+    names = ("beta", "alpha", "v", *model.param_names, *model.settable)
+    if parameter not in names:
+        raise ValueError(f"parameter must be one of {', '.join(names)}, got {parameter!r}")
     if start.point is None:
         raise ValueError("the starting fixed point did not solve")
-    make_params = make_params or (lambda k: params_for(model.name, k))
     pts = [BranchPoint(_value(parameter, start.point, v, params), start.point, start.eigenvalues)]
     cur, w, end, end_value = start.point, start.w, "completed", None
     prev_val = pts[0].value
@@ -299,7 +296,7 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
         step = target - prev_val
         for _ in range(6):
             trial = val + step
-            sol = _solve_at(model, params, v, parameter, trial, cur, w, make_params)
+            sol = _solve_at(model, params, v, parameter, trial, cur, w)
             if sol.success:
                 break
             step /= 2
@@ -309,7 +306,7 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
         if abs(trial - target) > 1e-12 * max(1, abs(target)):
             # the half step worked: go on towards the target from there
             cur, w, prev_val = sol.point, sol.w, trial
-            sol = _solve_at(model, params, v, parameter, target, cur, w, make_params)
+            sol = _solve_at(model, params, v, parameter, target, cur, w)
             if not sol.success:
                 pts.append(BranchPoint(trial, cur, ()))
                 end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", target
@@ -320,13 +317,21 @@ def continuation(model: Model | str, params: Params, v: float, start: Solution, 
     return Branch(parameter, pts, end, changes, end_value)
 
 
-def _value(parameter, fp, v, params):
-    return {"beta": fp.beta, "v": v, "k": getattr(params, "figure_k", math.nan)}[parameter]
+def _value(parameter, fp, v, params) -> float:
+    if parameter in ("beta", "alpha"):
+        return getattr(fp, parameter)
+    return v if parameter == "v" else float(getattr(params, parameter))
 
 
-def _solve_at(model, params, v, parameter, value, cur: FixedPoint, w, make_params) -> Solution:
+def _solve_at(model, params, v, parameter, value, cur: FixedPoint, w) -> Solution:
     if parameter == "beta":
         return solve(model, params, v, beta=value, guess_alpha=cur.alpha, warm=w)
+    if parameter == "alpha":
+        return solve(model, params, v, alpha=value, guess_beta=cur.beta, warm=w)
     if parameter == "v":
         return solve(model, params, value, beta=cur.beta, guess_alpha=cur.alpha, warm=w)
-    return solve(model, make_params(value), v, beta=cur.beta, guess_alpha=cur.alpha, warm=w)
+    try:
+        changed = params.replace(**{parameter: value})
+    except ValueError as e:
+        return Solution(None, False, f"parameter out of range: {e}", 0, None)
+    return solve(model, changed, v, beta=cur.beta, guess_alpha=cur.alpha, warm=w)

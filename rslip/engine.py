@@ -24,7 +24,7 @@ from scipy.integrate._ivp import dop853_coefficients as _dop
 from rslip import flight as fl
 from rslip.compiled import BUILD_LOCK, batched
 from rslip.model import Model, load
-from rslip.params import Params, time_scale
+from rslip.params import Params
 from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP
 
 CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
@@ -153,23 +153,23 @@ class BatchEngine:
     """Advance many strides of one model and parameter set at once.
 
     Args:
-        model: model or name; params: its parameters.
+        model: a loaded model; params: its parameters.
         rtol, atol: DOP853 tolerances (default 1e-10: α' within ~1e-10 rad of the accurate
             stride at 1e-12).
         lanes: number of stances advanced together per call.
     """
 
-    def __init__(self, model: Model | str, params: Params, *, rtol: float = 1e-10, atol: float = 1e-10,
+    def __init__(self, model: Model, params: Params, *, rtol: float = 1e-10, atol: float = 1e-10,
                  lanes: int = 2048):
-        self.model = load(model) if isinstance(model, str) else model
-        if params.model != self.model.name:
-            raise ValueError(f"parameters are for the {params.model!r} model, not {self.model.name!r}")
+        self.model = model
+        if params.model != model:
+            raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
         self.params = params
-        self.p = params.vector(self.model.param_names)
+        self.p = params.vector()
         self.tol = np.array([rtol, atol], dtype=float)
         self.lanes = int(lanes)
         self.k = _kernels(self.model.name)
-        tu = time_scale(params)
+        tu = params.time_scale
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
         self.h0, self.h_max = 1e-2 * tu, 0.25 * tu
         self.cfg = np.array([rtol, atol, self.h_max, self.t_max, self.min_step, LEG_GUARD_EPS, MAX_RATE / tu])
@@ -309,7 +309,7 @@ class BatchEngine:
         k = ids.size
         pos, vel = self.k["com"](k, x_lo, self.p)
         z, xd, zd = pos[:, 1], vel[:, 0], vel[:, 1]
-        t_f, a_next, st = fl.flight(z, xd, zd, self.params.g, h_td_all[ids])
+        t_f, a_next, st = fl.flight(z, xd, zd, self.params.gravity, h_td_all[ids])
         ok = st == fl.OK
         ok &= (a_next >= 0) & (a_next <= math.pi / 2)
         codes = np.array([CODES[s] for s in st], dtype=np.int64)

@@ -1,8 +1,9 @@
-"""Fixed-point sweeps behind figures 7, 9 and 11, and the robot gaits of section 7.
+"""Fixed-point sweeps: every periodic gait along a range of landing angles, and stable counts.
 
-Each sweep cell is a picklable chunk for :mod:`rslip.sweep` (all cores, or Dask). Fixed points
-are seeded by the batched return-map scan and solved by collocation (:mod:`rslip.collocation`);
-figure 9 counts stable crossings of the scan itself at the paper's 2° precision.
+Each function is one picklable cell for :mod:`rslip.sweep` (all cores, or Dask). Fixed points
+are seeded by the batched return-map scan (:mod:`rslip.crossings`) and solved by collocation
+(:mod:`rslip.collocation`); :func:`stable_count` counts stable crossings of the scan itself.
+Angles in rad unless the name says deg.
 """
 from __future__ import annotations
 
@@ -11,20 +12,14 @@ import math
 import numpy as np
 
 from rslip import collocation as co
-from rslip import maps, sweep
+from rslip import maps
+from rslip.crossings import crossings
 from rslip.engine import BatchEngine
-from rslip.params import Params, Robot
-
-FIG7_K = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
-FIG7_V = (1.0, 2.0, 3.0)
-FIG9_K = tuple(np.arange(5.0, 30.01, 2.5))
-FIG9_V = tuple(np.arange(1.0, 3.01, 0.25))
-FIG11_SPEEDS = (1.0, 1.25, 1.5, 1.75, 2.0)
-#: section 7's five running conditions: (speed m/s, α deg) and the paper's measured periods (s)
-SECTION7 = ((1.0, 20.0, 0.223), (1.25, 20.0, 0.225), (1.25, 10.0, 0.183), (1.5, 10.0, 0.180), (1.75, 10.0, 0.174))
+from rslip.model import Model
+from rslip.params import Params
 
 
-def fixed_point_curve(model: str, params: Params, v: float, betas, alpha_step_deg: float = 1.0) -> dict:
+def fixed_point_curve(model: Model, params: Params, v: float, betas, alpha_step_deg: float = 1.0) -> dict:
     """Fixed points (α given β) for every β of ``betas`` (rad): arrays beta, alpha, slope, residual,
     stance_time, flight_time (one entry per fixed point found), and the number of failed solves."""
     alphas = np.radians(np.arange(alpha_step_deg / 2, 90.0, alpha_step_deg))
@@ -34,16 +29,13 @@ def fixed_point_curve(model: str, params: Params, v: float, betas, alpha_step_de
     resid = np.where(r.status == 0, r.alpha_next - A.ravel(), np.nan).reshape(A.shape)
     rows, failed = [], 0
     for j, beta in enumerate(betas):
-        f = resid[j]
-        for i in range(alphas.size - 1):
-            if np.isfinite(f[i]) and np.isfinite(f[i + 1]) and f[i] * f[i + 1] < 0:
-                seed = alphas[i] - f[i] * (alphas[i + 1] - alphas[i]) / (f[i + 1] - f[i])
-                sol = co.solve(model, params, v, beta=float(beta), guess_alpha=float(seed))
-                if sol.success:
-                    p = sol.point
-                    rows.append((p.beta, p.alpha, p.slope, p.residual, p.stance_time, p.flight_time))
-                else:
-                    failed += 1
+        for c in crossings(alphas, resid[j] + alphas, resid[j]):
+            sol = co.solve(model, params, v, beta=float(beta), guess_alpha=c.seed)
+            if sol.success:
+                p = sol.point
+                rows.append((p.beta, p.alpha, p.slope, p.residual, p.stance_time, p.flight_time))
+            else:
+                failed += 1
     arr = np.array(rows, dtype=float).reshape(-1, 6)
     keys = ("beta", "alpha", "slope", "residual", "stance_time", "flight_time")
     out = {k: arr[:, i] for i, k in enumerate(keys)}
@@ -51,59 +43,13 @@ def fixed_point_curve(model: str, params: Params, v: float, betas, alpha_step_de
     return out
 
 
-def stable_count(model: str, params: Params, v: float, step_deg: float = 2.0) -> dict:
-    """Number of stable fixed points on a step_deg × step_deg (β, α) return-map scan (figure 9)."""
+def stable_count(model: Model, params: Params, v: float, step_deg: float = 2.0, betas_deg=None) -> dict:
+    """Number of stable fixed points on a return-map scan (figure 9): α every ``step_deg`` over
+    [0°, 90°], β over ``betas_deg`` (default the same grid), degrees."""
     grid = maps.grid_deg(step_deg)
-    B, A = np.meshgrid(np.radians(grid), np.radians(grid), indexing="ij")
+    bgrid = grid if betas_deg is None else np.asarray(betas_deg, dtype=float)
+    B, A = np.meshgrid(np.radians(bgrid), np.radians(grid), indexing="ij")
     r = BatchEngine(model, params).strides(v, A.ravel(), B.ravel())
     nxt = np.where(r.status == 0, r.alpha_next, np.nan).reshape(A.shape)
-    f = nxt - A
-    n = 0
-    for j in range(grid.size):
-        for i in range(grid.size - 1):
-            if np.isfinite(f[j, i]) and np.isfinite(f[j, i + 1]) and (f[j, i] == 0 or f[j, i] * f[j, i + 1] < 0):
-                slope = (nxt[j, i + 1] - nxt[j, i]) / (A[j, i + 1] - A[j, i])
-                n += abs(slope) < 1
+    n = sum(c.stable for j in range(bgrid.size) for c in crossings(A[j], nxt[j]))
     return {"stable": np.array([n])}
-
-
-def figure7_data(*, beta_step_deg: float = 1.0, alpha_step_deg: float = 1.0, workers=None, scheduler=None,
-                 progress=True, settings=None):
-    """Fixed points of both models for ṽ = 1, 2, 3 and k̃ = 5…30. SLIP landing angles are scanned
-    in R-SLIP notation (β_SLIP = π/4 + β_RSLIP/2) so both share the figure's axis."""
-    from rslip.params import beta_slip_from_rslip, params_for
-    settings = settings or [(m, k, v) for m in ("slip", "rslip") for v in FIG7_V for k in FIG7_K]
-    b_r = np.radians(np.arange(beta_step_deg, 90.0, beta_step_deg))
-    chunks = []
-    for i, (m, k, v) in enumerate(settings):
-        betas = beta_slip_from_rslip(b_r) if m == "slip" else b_r
-        chunks.append(sweep.Chunk(i, fixed_point_curve, (m, params_for(m, k), v, betas, alpha_step_deg)))
-    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc="figure 7 fixed points")
-    return settings, res
-
-
-def figure9_data(*, step_deg: float = 2.0, workers=None, scheduler=None, progress=True, ks=FIG9_K, vs=FIG9_V):
-    """Stable fixed-point counts over the (k̃, ṽ) grid for both models: {model: array (k, v)}."""
-    from rslip.params import params_for
-    cells = [(m, k, v) for m in ("rslip", "slip") for k in ks for v in vs]
-    chunks = [sweep.Chunk(i, stable_count, (m, params_for(m, k), v, step_deg)) for i, (m, k, v) in enumerate(cells)]
-    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc="figure 9 counts")
-    out = {m: np.zeros((len(ks), len(vs)), dtype=int) for m in ("rslip", "slip")}
-    for (m, k, v), r in zip(cells, res):
-        out[m][list(ks).index(k), list(vs).index(v)] = int(r["stable"][0])
-    return out
-
-
-def figure11_data(robot: Robot, *, speeds=FIG11_SPEEDS, beta_step_deg: float = 1.0, workers=None, scheduler=None,
-                  progress=True):
-    """Fixed points of the robot's R-SLIP (SI) at each touchdown speed (m/s)."""
-    betas = np.radians(np.arange(beta_step_deg, 90.0, beta_step_deg))
-    chunks = [sweep.Chunk(i, fixed_point_curve, ("rslip", robot.rslip(), s, betas, 1.0)) for i, s in enumerate(speeds)]
-    return list(speeds), sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress,
-                                   desc="figure 11 fixed points")
-
-
-def robot_gait(robot: Robot, speed: float, alpha_deg: float, *, model: str = "rslip") -> list[co.Solution]:
-    """Fixed points of the robot's template at ``speed`` (m/s) and touchdown angle α (deg): the
-    landing angles β that make the gait periodic, with times in seconds."""
-    return [s for s in co.fixed_points(model, robot.params(model), speed, alpha=math.radians(alpha_deg))]

@@ -7,7 +7,6 @@ Angles: radians in the arguments, degrees in the datasets' coordinates.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,8 +17,9 @@ import xarray as xr
 from rslip import __version__
 from rslip import flight as fl
 from rslip import sweep
+from rslip.crossings import crossings
 from rslip.engine import BatchEngine
-from rslip.params import Params
+from rslip.params import Setting
 
 CHUNK = 2048  # cells per chunk
 
@@ -36,13 +36,17 @@ def grid_deg(step: float, lo: float = 0.0, hi: float = 90.0) -> np.ndarray:
     return lo + step * np.arange(n + 1)
 
 
-def _attrs(model: str, params: Params, v: float) -> dict:
-    a = {"model": model, "v": v, "rslip_version": __version__,
-         "units": "dimensionless (m = g = l0 = 1, time in sqrt(l0/g))" if params.g == 1 else "SI"}
-    for f in dataclasses.fields(params):
-        a[f"param_{f.name}"] = float(getattr(params, f.name))
-    a["figure_k"] = float(params.figure_k)
-    a["figure_k_name"] = params.figure_k_name
+def _attrs(s: Setting) -> dict:
+    """NetCDF attributes of a panel: the model, speed, units, every parameter and group with its unit."""
+    a = {"model": s.model.name, "v": s.v, "v_unit": s.units()["speed"], "rslip_version": __version__,
+         "units": "SI" if s.si else "dimensionless (m = g = 1, lengths in the model's length scale, "
+                                    "time in sqrt(l0/g))"}
+    for name, d in s.params.describe(si=s.si).items():
+        a[f"param_{name}"] = float(d["value"])
+        a[f"param_{name}_unit"] = d["unit"]
+    if s.model.figure_stiffness is not None:
+        a["figure_k"] = float(s.params.figure_k)
+        a["figure_k_name"] = s.model.figure_stiffness
     return a
 
 
@@ -57,18 +61,9 @@ def _steps_chunk(model, params, v, alpha, beta, cap):
             "stances": np.array([r.stances])}
 
 
-@dataclass(frozen=True)
-class Setting:
-    """One panel of a sweep: a model, its parameters and the touchdown speed."""
-
-    model: str
-    params: Params
-    v: float
-
-
-def steps_to_fall(model: str, params: Params, v: float, **kw) -> xr.Dataset:
+def steps_to_fall(setting: Setting, **kw) -> xr.Dataset:
     """Steps-to-fall of every (α, β) cell (dims beta × alpha); see :func:`steps_to_fall_many`."""
-    return steps_to_fall_many([Setting(model, params, v)], **kw)[0]
+    return steps_to_fall_many([setting], **kw)[0]
 
 
 def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int = 24, out: Path | None = None,
@@ -93,12 +88,12 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
             owner.append(k)
     store = None
     if out is not None:
-        key = sweep.sweep_key({"kind": "steps_to_fall", "settings": [(s.model, dataclasses.asdict(s.params), s.v)
+        key = sweep.sweep_key({"kind": "steps_to_fall", "settings": [(s.model.name, s.params.values, s.v)
                                                                       for s in settings],
                                "alpha": a.tolist(), "beta": b.tolist(), "cap": cap, "chunk": chunk,
                                "version": __version__})
         store = sweep.PartStore(Path(out), key)
-    desc = f"{settings[0].model} steps-to-fall v={settings[0].v:g}" if len(settings) == 1 else "steps-to-fall"
+    desc = f"{settings[0].model.name} steps-to-fall v={settings[0].v:g}" if len(settings) == 1 else "steps-to-fall"
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
                     desc=desc, threads=True)
     out_ds = []
@@ -112,8 +107,8 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
              "reason": (("beta", "alpha"), status, _reason_attrs())},
             coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α"}),
                     "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
-            attrs={**_attrs(s.model, s.params, s.v), "cap": int(cap), "strides_simulated": stances,
-                   "title": f"steps-to-fall of the {s.model} model"})
+            attrs={**_attrs(s), "cap": int(cap), "strides_simulated": stances,
+                   "title": f"steps-to-fall of the {s.model.label} model"})
         if store is not None:
             ds.attrs["parts"] = str(store.dir)
         out_ds.append(ds)
@@ -149,15 +144,17 @@ class Candidate:
         return abs(self.slope) < 1
 
 
-def return_map(model: str, params: Params, v: float, *, beta_deg, alpha_deg, workers: int | None = None,
+def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = None,
                scheduler=None, progress: bool = True) -> xr.Dataset:
     """α_{i+1} for every α of ``alpha_deg`` and β of ``beta_deg`` (dims beta × alpha, degrees)."""
     a, b = np.asarray(alpha_deg, dtype=float), np.atleast_1d(np.asarray(beta_deg, dtype=float))
     A, B = np.meshgrid(np.radians(a), np.radians(b))
     fa, fb = A.ravel(), B.ravel()
-    chunks = [sweep.Chunk(i, _return_chunk, (model, params, v, fa[s:s + CHUNK], fb[s:s + CHUNK]))
+    st = setting
+    chunks = [sweep.Chunk(i, _return_chunk, (st.model, st.params, st.v, fa[s:s + CHUNK], fb[s:s + CHUNK]))
               for i, s in enumerate(range(0, fa.size, CHUNK))]
-    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc=f"{model} return map",
+    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress,
+                    desc=f"{st.model.name} return map",
                     threads=True)
     nxt = np.degrees(np.concatenate([r["alpha_next"] for r in res])).reshape(B.shape)
     status = np.concatenate([r["status"] for r in res]).reshape(B.shape)
@@ -166,22 +163,12 @@ def return_map(model: str, params: Params, v: float, *, beta_deg, alpha_deg, wor
          "reason": (("beta", "alpha"), status, _reason_attrs())},
         coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α_i"}),
                 "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
-        attrs={**_attrs(model, params, v), "strides_simulated": int(sum(int(r["stances"][0]) for r in res)),
-               "title": f"return map of the {model} model"})
+        attrs={**_attrs(st), "strides_simulated": int(sum(int(r["stances"][0]) for r in res)),
+               "title": f"return map of the {st.model.label} model"})
 
 
 def candidates(ds: xr.Dataset) -> list[Candidate]:
     """Crossings of each β's curve with α_{i+1} = α_i, with the curve's slope there."""
-    out = []
     a = ds.alpha.values
-    for j, beta in enumerate(ds.beta.values):
-        f = ds.alpha_next.values[j]
-        r = f - a
-        for i in range(a.size - 1):
-            if not (np.isfinite(r[i]) and np.isfinite(r[i + 1])):
-                continue
-            if r[i] == 0 or r[i] * r[i + 1] < 0:
-                s = (f[i + 1] - f[i]) / (a[i + 1] - a[i])
-                x = a[i] - r[i] * (a[i + 1] - a[i]) / (r[i + 1] - r[i])
-                out.append(Candidate(float(beta), float(x), float(s)))
-    return out
+    return [Candidate(float(beta), c.seed, c.slope)
+            for j, beta in enumerate(ds.beta.values) for c in crossings(a, ds.alpha_next.values[j])]

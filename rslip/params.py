@@ -67,6 +67,19 @@ def _vec(fn, *args) -> np.ndarray:
     return np.asarray(fn(*args), dtype=float).ravel()
 
 
+def _check_relations(model: Model, vals) -> None:
+    """ValueError naming the first declared relation that ``vals`` break (NaN entries: unknown,
+    and a relation that depends on them is not judged)."""
+    if not model.relations:
+        return
+    with np.errstate(all="ignore"):
+        c = _vec(model.functions["relations"], [float(v) for v in vals])
+    for desc, ci in zip(model.relations, c):
+        if math.isfinite(ci) and not ci > 0:
+            now = ", ".join(f"{n} = {v:g}" for n, v in zip(model.param_names, vals) if math.isfinite(v))
+            raise ValueError(f"model {model.name}: the parameters must satisfy {desc}; got {now}")
+
+
 @dataclass(frozen=True)
 class Params:
     """The parameters of one model, validated at construction.
@@ -97,12 +110,7 @@ class Params:
             if (s.bound == "positive" and v <= 0) or (s.bound == "nonnegative" and v < 0):
                 what = f" ({s.description})" if s.description else ""
                 raise ValueError(f"model {m.name}: parameter {s.name}{what} must be {s.bound}, got {v:g}")
-        if m.relations:
-            c = _vec(m.functions["relations"], vals)
-            for desc, ci in zip(m.relations, c):
-                if not ci > 0:
-                    now = ", ".join(f"{n} = {v:g}" for n, v in zip(m.param_names, vals))
-                    raise ValueError(f"model {m.name}: the parameters must satisfy {desc}; got {now}")
+        _check_relations(m, vals)
 
     # --- construction ---------------------------------------------------------------------
 
@@ -167,9 +175,7 @@ class Params:
         with np.errstate(all="ignore"):
             out = float(_vec(model.functions[f"solve_{group}"], v, p)[0])
         if not math.isfinite(out):
-            placeholder = dict(vals, **{model.settable[group]: 1.0})
-            if all(x is not None for x in placeholder.values()):
-                Params.of(model, **placeholder)  # a bound or relation the other values break names itself
+            _check_relations(model, p)  # a relation the other values break names itself
             now = ", ".join(f"{n} = {x:g}" for n, x in vals.items() if x is not None and n != model.settable[group])
             raise ValueError(f"model {model.name}: {group} = {v:g} does not determine {model.settable[group]} "
                              f"with {now}")

@@ -7,6 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from rslip.model import available, load  # noqa: E402
 from rslip.stride import Trajectory  # noqa: E402
 
 
@@ -49,23 +50,30 @@ def save(fig, path_stem, formats=("png", "pdf")) -> list[str]:
     return out
 
 
-_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 
-def _label(model: str) -> str:
-    from rslip.params import PARAMS
-    return PARAMS[model].label if model in PARAMS else model
+def model_label(name: str) -> str:
+    """The model's display name (its declared label)."""
+    return load(name).label if name in available() else name
 
 
-def _k_label(model: str) -> str:
-    from rslip.params import PARAMS
-    return PARAMS[model].figure_k_tex if model in PARAMS else "k"
+def k_label(name: str) -> str:
+    """The model's figure-stiffness axis label (declared TeX), or "k"."""
+    m = load(name) if name in available() else None
+    return (m.figure_stiffness_tex or m.figure_stiffness or "k") if m is not None else "k"
 
 
-def figure5(datasets, *, cap: int = 24):
-    """Figure 5: steps-to-fall panels (rows: model × stiffness, columns: speed), α on x, β on y,
-    with a discrete colour bar of steps at the bottom. ``datasets``: steps-to-fall datasets in
-    panel order (row-major), each with attrs model, figure_k, v."""
+def _title(i: int, d) -> str:
+    m = d.attrs["model"]
+    k = f" {k_label(m)}={d.attrs['figure_k']:g}" if "figure_k" in d.attrs else ""
+    return f"({LETTERS[i]}) {model_label(m)}{k}, " rf"$\tilde v$={d.attrs['v']:g}"
+
+
+def steps_panels(datasets, *, cap: int = 24):
+    """Steps-to-fall panels (figure 5's layout: rows of speeds), α on x, β on y, with a discrete
+    colour bar of steps at the bottom. ``datasets``: steps-to-fall datasets in panel order
+    (row-major), each with attrs model, v (and figure_k where the model declares one)."""
     speeds = sorted({float(d.attrs["v"]) for d in datasets})
     ncol = len(speeds)
     nrow = int(np.ceil(len(datasets) / ncol))
@@ -78,9 +86,7 @@ def figure5(datasets, *, cap: int = 24):
         da, db = (a[1] - a[0]) / 2, (b[1] - b[0]) / 2
         im = ax.imshow(d.steps.values, origin="lower", extent=(a[0] - da, a[-1] + da, b[0] - db, b[-1] + db),
                        cmap=cmap, vmin=-0.5, vmax=cap + 0.5, aspect="auto", interpolation="nearest")
-        m = d.attrs["model"]
-        ax.set_title(f"({_LETTERS[i]}) {_label(m)} {_k_label(m)}={d.attrs['figure_k']:g}, "
-                     rf"$\tilde v$={d.attrs['v']:g}", fontsize=8)
+        ax.set_title(_title(i, d), fontsize=8)
         ax.set_xticks([0, 30, 60, 90])
         ax.set_yticks([0, 30, 60, 90])
     for ax in axes[-1]:
@@ -92,11 +98,11 @@ def figure5(datasets, *, cap: int = 24):
     return fig
 
 
-def figure6(datasets):
-    """Figure 6: return maps α_{i+1}(α_i), one curve per landing angle β, with the identity line.
-    ``datasets``: return-map datasets in panel order (two rows: SLIP then R-SLIP)."""
-    ncol = int(np.ceil(len(datasets) / 2))
-    fig, axes = plt.subplots(2, ncol, figsize=(3.0 * ncol, 6.4), sharex=True, sharey=True, squeeze=False,
+def return_map_panels(datasets, *, rows: int = 1):
+    """Return maps α_{i+1}(α_i), one curve per landing angle β, with the identity line (figure
+    6's layout). ``datasets``: return-map datasets in panel order, on ``rows`` rows."""
+    ncol = int(np.ceil(len(datasets) / rows))
+    fig, axes = plt.subplots(rows, ncol, figsize=(3.0 * ncol + 0.8, 3.2 * rows), sharex=True, sharey=True, squeeze=False,
                              constrained_layout=True)
     betas = datasets[0].beta.values
     cmap = plt.get_cmap("viridis")
@@ -105,9 +111,7 @@ def figure6(datasets):
         for j, beta in enumerate(d.beta.values):
             ax.plot(d.alpha.values, d.alpha_next.values[j], color=cmap(norm(beta)), lw=0.9)
         ax.plot([0, 90], [0, 90], color="red", lw=1.0)
-        m = d.attrs["model"]
-        ax.set_title(f"({_LETTERS[i]}) {_label(m)} {_k_label(m)}={d.attrs['figure_k']:g}, "
-                     rf"$\tilde v$={d.attrs['v']:g}", fontsize=9)
+        ax.set_title(_title(i, d), fontsize=9)
         ax.set_xlim(0, 90)
         ax.set_ylim(0, 90)
         ax.set_aspect("equal")
@@ -122,8 +126,7 @@ def figure6(datasets):
 
 def steps_figure(d):
     """One steps-to-fall panel."""
-    fig = figure5([d], cap=int(d.attrs["cap"]))
-    return fig
+    return steps_panels([d], cap=int(d.attrs["cap"]))
 
 
 _MARKERS = "osD^vph*"
@@ -143,63 +146,6 @@ def fixed_point_panel(ax, groups, *, label_fmt):
     ax.set_ylim(0, 90)
 
 
-def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
-    """Figure 7: fixed points of the SLIP (a)-(c) and the R-SLIP (d)-(f) for each speed; markers
-    by stiffness; SLIP landing angles shown in R-SLIP notation."""
-    fig, axes = plt.subplots(2, len(speeds), figsize=(4.0 * len(speeds), 7.6), sharex=True, sharey=True,
-                             squeeze=False, constrained_layout=True)
-    for row, model in enumerate(("slip", "rslip")):
-        for col, v in enumerate(speeds):
-            ax = axes[row, col]
-            groups = []
-            for (m, k, vv), r in zip(settings, results):
-                if m == model and vv == v:
-                    rr = dict(r)
-                    if m == "slip":
-                        rr["beta"] = beta_slip_to_rslip(r["beta"])
-                    groups.append((k, rr))
-            fixed_point_panel(ax, groups, label_fmt=lambda k: f"{_k_label(model)}={k:g}")
-            ax.set_title(f"({_LETTERS[row * len(speeds) + col]}) {_label(model)}, " rf"$\tilde v$={v:g}", fontsize=10)
-            if row == 1:
-                ax.set_xlabel(r"landing angle $\tilde\beta_{R-SLIP}$ [deg]")
-            if col == 0:
-                ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
-            ax.legend(fontsize=7, loc="upper left", title="filled: stable", title_fontsize=7)
-    return fig
-
-
-def figure9(counts, *, ks, vs):
-    """Figure 9: number of stable fixed points of the R-SLIP (a) and the SLIP (b) over (ṽ, k̃)."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
-    vmax = max(int(c.max()) for c in counts.values()) or 1
-    for i, model in enumerate(("rslip", "slip")):
-        ax = axes[i]
-        c = counts[model]
-        dv, dk = (vs[1] - vs[0]) / 2, (ks[1] - ks[0]) / 2
-        im = ax.imshow(c, origin="lower", extent=(vs[0] - dv, vs[-1] + dv, ks[0] - dk, ks[-1] + dk), aspect="auto",
-                       cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest")
-        for a, k in enumerate(ks):
-            for b, v in enumerate(vs):
-                ax.text(v, k, str(c[a, b]), ha="center", va="center", fontsize=6,
-                        color="w" if c[a, b] < 0.6 * vmax else "k")
-        ax.set_title(f"({'ab'[i]}) {_label(model)}")
-        ax.set_xlabel(r"touchdown speed $\tilde v$")
-        ax.set_ylabel(_k_label(model))
-    fig.colorbar(im, ax=axes, label="stable fixed points (2° precision)")
-    return fig
-
-
-def figure11(speeds, results):
-    """Figure 11: fixed points of the robot's R-SLIP at each touchdown speed (m/s)."""
-    fig, ax = plt.subplots(figsize=(6, 5), constrained_layout=True)
-    fixed_point_panel(ax, list(zip(speeds, results)), label_fmt=lambda s: f"v = {s:g} m/s")
-    ax.set_xlabel(r"landing angle $\beta$ [deg]")
-    ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
-    ax.set_title("R-SLIP fixed points, table-3 robot (filled: stable, hollow: unstable)", fontsize=9)
-    ax.legend(fontsize=8)
-    return fig
-
-
 def continuation_figure(points, parameter: str):
     """A continuation branch: α* and the slope against the parameter (dashed: |slope| = 1)."""
     x = [p["value"] for p in points]
@@ -210,5 +156,6 @@ def continuation_figure(points, parameter: str):
     for y in (-1, 1):
         a2.axhline(y, color="k", ls="--", lw=0.8)
     a2.set_ylabel(r"slope $d\alpha_{i+1}/d\alpha_i$")
-    a2.set_xlabel({"beta": r"$\beta$ [deg]", "v": "touchdown speed", "k": "stiffness"}[parameter])
+    a2.set_xlabel({"beta": r"$\beta$ [deg]", "alpha": r"$\alpha$ [deg]", "v": "touchdown speed"}.get(parameter,
+                                                                                                    parameter))
     return fig

@@ -12,8 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from rslip.crossings import crossings
 from rslip.engine import BatchEngine
-from rslip.model import Model, load
+from rslip.model import Model
 from rslip.params import Params
 from rslip.stride import stride
 
@@ -63,11 +64,6 @@ def _finish(model, params, v, alpha, beta, method) -> FixedPoint:
                       abs(r.alpha_next - alpha), method)
 
 
-def _brackets(values: np.ndarray) -> list[int]:
-    ok = np.isfinite(values)
-    return [i for i in range(values.size - 1) if ok[i] and ok[i + 1] and values[i] * values[i + 1] < 0]
-
-
 def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
                   scan: np.ndarray = SCAN) -> list[tuple[float, float, float]]:
     """Brackets of the free angle where f(α; β) − α changes sign on the scan grid (batched engine).
@@ -78,20 +74,14 @@ def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None
     if (alpha is None) == (beta is None):
         raise ValueError("give exactly one of alpha and beta")
     eng = BatchEngine(model, params)
-    if alpha is not None:
-        r = eng.strides(v, alpha, scan)
-        res = np.where(r.status == 0, r.alpha_next - alpha, np.nan)
-    else:
-        r = eng.strides(v, scan, beta)
-        res = np.where(r.status == 0, r.alpha_next - scan, np.nan)
-    return [(scan[i], scan[i + 1], scan[i] - res[i] * (scan[i + 1] - scan[i]) / (res[i + 1] - res[i]))
-            for i in _brackets(res)]
+    r = eng.strides(v, alpha, scan) if alpha is not None else eng.strides(v, scan, beta)
+    nxt = np.where(r.status == 0, r.alpha_next, np.nan)
+    return [(c.lo, c.hi, c.seed) for c in crossings(scan, nxt, nxt - (alpha if alpha is not None else scan))]
 
 
-def fixed_points_given_alpha(model: Model | str, params: Params, v: float, alpha: float, *,
+def fixed_points_given_alpha(model: Model, params: Params, v: float, alpha: float, *,
                              scan: np.ndarray = SCAN) -> list[FixedPoint]:
     """All β on the scan grid's brackets with f(α; β) = α (sorted by β)."""
-    model = load(model) if isinstance(model, str) else model
     out = []
     for lo, hi, _ in scan_brackets(model, params, v, alpha=alpha, scan=scan):
         b = brentq(lambda b: alpha_next(model, params, v, alpha, b) - alpha, lo, hi, xtol=1e-14)
@@ -99,10 +89,9 @@ def fixed_points_given_alpha(model: Model | str, params: Params, v: float, alpha
     return out
 
 
-def fixed_points_given_beta(model: Model | str, params: Params, v: float, beta: float, *,
+def fixed_points_given_beta(model: Model, params: Params, v: float, beta: float, *,
                             scan: np.ndarray = SCAN) -> list[FixedPoint]:
     """All α on the scan grid's brackets with f(α; β) = α (sorted by α)."""
-    model = load(model) if isinstance(model, str) else model
     out = []
     for lo, hi, _ in scan_brackets(model, params, v, beta=beta, scan=scan):
         a = brentq(lambda a: alpha_next(model, params, v, a, beta) - a, lo, hi, xtol=1e-14)

@@ -17,8 +17,8 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from rslip import flight as fl
-from rslip.model import Model, load
-from rslip.params import Params, check_angle, time_scale
+from rslip.model import Model
+from rslip.params import Params, check_angle
 
 #: a leg guard at or below this value is the singular-leg failure (DESIGN.md, Numerics)
 LEG_GUARD_EPS = 1e-7
@@ -84,11 +84,10 @@ class StrideResult:
         return self.stance_time + self.flight_time
 
 
-def _model_and_p(model: Model | str, params: Params):
-    model = load(model) if isinstance(model, str) else model
-    if params.model != model.name:
-        raise ValueError(f"parameters are for the {params.model!r} model, not {model.name!r}")
-    return model, params.vector(model.param_names)
+def _model_and_p(model: Model, params: Params):
+    if params.model != model:
+        raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
+    return model, params.vector()
 
 
 def _f(fn, *args) -> np.ndarray:
@@ -149,12 +148,12 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     return status, t_lo, x_lo, sol
 
 
-def stride(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
            rtol: float = 1e-12, atol: float = 1e-12) -> StrideResult:
     """One stride of ``model`` from touchdown speed v, touchdown angle alpha, landing angle beta.
 
     Args:
-        model: a loaded model or its name.
+        model: a loaded model (:func:`rslip.model.load`).
         params: parameters of that model (dimensionless or SI).
         v: touchdown speed (parameters' units).
         alpha, beta: touchdown and landing angles, rad, in [0, π/2].
@@ -168,7 +167,7 @@ def stride(model: Model | str, params: Params, v: float, alpha: float, beta: flo
         return StrideResult(fl.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
     if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
         return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
-    tu = time_scale(params)
+    tu = params.time_scale
     status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                              rtol=rtol, atol=atol)
     if status != fl.OK:
@@ -178,9 +177,9 @@ def stride(model: Model | str, params: Params, v: float, alpha: float, beta: flo
     lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
     e_td, e_lo = float(model.energy(x_td, p)[0]), float(model.energy(x_lo, p)[0])
     h_td = float(model.touchdown_height(beta, p))
-    t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.g, h_td)
+    t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
-                        float(fl.apex_height(lo.z, lo.zd, params.g)), abs(e_lo - e_td) / abs(e_td),
+                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
                         float(model.liftoff_guard(x_lo, p)[0]))
 
 
@@ -199,7 +198,7 @@ class StepsToFall:
     alphas: tuple[float, ...]
 
 
-def steps_to_fall(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+def steps_to_fall(model: Model, params: Params, v: float, alpha: float, beta: float, *,
                   strides: int = STRIDE_CAP) -> StepsToFall:
     """Count successful strides from (v, alpha, beta) at fixed beta, up to ``strides``."""
     if int(strides) != strides or strides < 1:
@@ -238,7 +237,7 @@ class Trajectory:
     results: tuple[StrideResult, ...]
 
 
-def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta: float, *,
+def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float, *,
                strides: int = 1, samples: int = 200) -> Trajectory:
     """Simulate up to ``strides`` strides, sampling each phase at ``samples`` points.
 
@@ -256,7 +255,7 @@ def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta:
         if res.status == fl.SPRING_TENSION:
             break
         x_td = res.touchdown_state
-        tu = time_scale(params)
+        tu = params.time_scale
         _, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
         if sol is None:
             break
@@ -273,10 +272,10 @@ def trajectory(model: Model | str, params: Params, v: float, alpha: float, beta:
         lo = res.liftoff
         tf = np.linspace(0.0, res.flight_time, samples)
         xf = x_off + lo.x + lo.xd * tf
-        zf = lo.z + lo.zd * tf - 0.5 * params.g * tf**2
+        zf = lo.z + lo.zd * tf - 0.5 * params.gravity * tf**2
         parts.append(dict(t=t0 + res.stance_time + tf, phase=np.ones(samples), stride=np.full(samples, k),
                           state=np.full((samples, nx), np.nan), x=xf, z=zf, xd=np.full(samples, lo.xd),
-                          zd=lo.zd - params.g * tf, fx=np.zeros(samples), fz=np.zeros(samples)))
+                          zd=lo.zd - params.gravity * tf, fx=np.zeros(samples), fz=np.zeros(samples)))
         # next touchdown: the new contact point lies where the model's geometry puts it
         alpha = res.alpha_next
         x_next = _touchdown(model, p, v, alpha, beta)

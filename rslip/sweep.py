@@ -4,7 +4,11 @@ A sweep is a list of chunks, each a picklable call ``fn(*args) -> dict of numpy 
 :func:`run` executes the chunks not yet done, writes each result to a part file as soon as it
 arrives (``<out>.parts/chunk-NNNNNN.npz``), shows a progress bar, and returns all results in
 chunk order. With ``resume=True`` the part files of an interrupted run are reused (after
-checking that they belong to the same sweep), so no chunk is lost or computed twice.
+checking that they belong to the same sweep), so no chunk is lost or computed twice. The
+sweep's metadata ``sweep.json`` (written atomically) holds the SHA-256 of every part: a part
+that is missing, unreadable or altered is recomputed, never merged. Without ``resume`` an
+existing part folder is refused rather than deleted. Ctrl-C ends a run with
+:class:`Interrupted`, its finished parts kept.
 
 Executors: ``workers=N`` local workers (default: every core) — processes, or threads with
 ``threads=True`` for chunks whose work runs in compiled code that releases the GIL (the batched
@@ -14,6 +18,7 @@ engine; no process start-up cost) — or ``scheduler=ADDRESS`` for a ``dask.dist
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import logging
 import os
@@ -44,39 +49,88 @@ def default_workers() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during a sweep; ``parts`` is the folder holding the finished chunks (or None)."""
+
+    def __init__(self, parts: Path | None, done: int, total: int):
+        super().__init__(f"interrupted after {done} of {total} chunks")
+        self.parts, self.done, self.total = parts, done, total
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+    with os.fdopen(fd, "wb") as fh:
+        fh.write(data)
+    os.replace(tmp, path)  # atomic: a killed run leaves no half file
+
+
 class PartStore:
-    """Part files of one sweep, in ``<target>.parts/`` beside the final output."""
+    """Part files of one sweep, in ``<target>.parts/`` beside the final output, with the
+    checksum of each part in ``sweep.json``."""
 
     def __init__(self, target: Path, key: str):
         self.dir = Path(str(target) + ".parts")
         self.key = key
+        self.sums: dict[str, str] = {}
+        self.rejected: list[str] = []
+
+    @property
+    def meta(self) -> Path:
+        return self.dir / "sweep.json"
+
+    def _path(self, index: int) -> Path:
+        return self.dir / f"chunk-{index:06d}.npz"
 
     def open(self, resume: bool) -> set[int]:
-        """Prepare the folder; returns the chunk indices already done (resume only)."""
-        meta = self.dir / "sweep.json"
+        """Prepare the folder; returns the chunk indices already done and intact (resume only)."""
         if self.dir.exists() and resume:
-            if not meta.exists() or json.loads(meta.read_text()).get("key") != self.key:
+            try:
+                meta = json.loads(self.meta.read_text())
+            except (OSError, ValueError):
+                raise ValueError(f"--resume: {self.meta} is missing or unreadable; remove {self.dir} "
+                                 "and run without --resume") from None
+            if meta.get("key") != self.key:
                 raise ValueError(f"--resume: {self.dir} belongs to a different sweep (other parameters or "
                                  "grid); remove it or run without --resume")
-            return {int(p.stem.split("-")[1]) for p in self.dir.glob("chunk-*.npz")}
+            self.sums = dict(meta.get("parts", {}))
+            done = set()
+            for p in sorted(self.dir.glob("chunk-*.npz")):
+                if self.sums.get(p.name) == _sha256(p):
+                    done.add(int(p.stem.split("-")[1]))
+                else:
+                    self.rejected.append(p.name)
+                    log.warning("part %s does not match its checksum in %s: recomputed", p, self.meta)
+            self.sums = {n: h for n, h in self.sums.items() if int(n[6:12]) in done}
+            return done
         if self.dir.exists():
-            shutil.rmtree(self.dir)
+            raise ValueError(f"--out: {self.dir} holds the parts of an earlier run; continue it with --resume, "
+                             "or remove the folder")
         self.dir.mkdir(parents=True)
-        meta.write_text(json.dumps({"key": self.key}))
+        self._save_meta()
         return set()
 
+    def _save_meta(self) -> None:
+        _atomic_write(self.meta, json.dumps({"key": self.key, "parts": self.sums}, sort_keys=True).encode())
+
     def write(self, index: int, result: dict) -> None:
-        fd, tmp = tempfile.mkstemp(dir=self.dir, suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, **result)
-        os.replace(tmp, self.dir / f"chunk-{index:06d}.npz")  # atomic: a killed run leaves no half file
+        buf = io.BytesIO()
+        np.savez(buf, **result)
+        data = buf.getvalue()
+        path = self._path(index)
+        _atomic_write(path, data)
+        self.sums[path.name] = hashlib.sha256(data).hexdigest()
+        self._save_meta()
 
     def read(self, index: int) -> dict:
-        with np.load(self.dir / f"chunk-{index:06d}.npz") as z:
+        with np.load(self._path(index)) as z:
             return {k: z[k] for k in z.files}
 
     def remove(self) -> None:
         shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def sweep_key(spec: dict) -> str:
@@ -112,12 +166,16 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
                 for c in todo:
                     finish(c.index, c.fn(*c.args))
             else:
-                pool_cm = (ThreadPoolExecutor(max_workers=n) if threads else
-                           ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")))
-                with pool_cm as pool:
+                pool = (ThreadPoolExecutor(max_workers=n) if threads else
+                        ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")))
+                try:
                     futs = {pool.submit(_call, c.fn, c.args): c.index for c in todo}
                     for f in as_completed(futs):
                         finish(futs[f], f.result())
+                finally:
+                    pool.shutdown(wait=True, cancel_futures=True)
+    except KeyboardInterrupt:
+        raise Interrupted(None if store is None else store.dir, len(results), len(chunks)) from None
     finally:
         bar.close()
     return [results[c.index] for c in chunks]

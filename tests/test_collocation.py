@@ -9,7 +9,10 @@ import pytest
 
 from rslip import collocation as co
 from rslip import shooting
-from rslip.params import params_for, robot
+from rslip.model import load
+from rslip.params import Params
+from rslip.robot import robot
+from support import dimensionless
 
 d = math.radians
 SETTINGS = [(m, k, v, given, val)
@@ -19,13 +22,13 @@ SETTINGS = [(m, k, v, given, val)
 
 
 def _pairs(model, k, v, given, val):
-    prm = params_for(model, k)
+    prm = dimensionless(model, k)
     if given == "alpha":
-        col = co.fixed_points(model, prm, v, alpha=d(val))
-        sh = shooting.fixed_points_given_alpha(model, prm, v, d(val))
+        col = co.fixed_points(prm.model, prm, v, alpha=d(val))
+        sh = shooting.fixed_points_given_alpha(prm.model, prm, v, d(val))
     else:
-        col = co.fixed_points(model, prm, v, beta=d(val))
-        sh = shooting.fixed_points_given_beta(model, prm, v, d(val))
+        col = co.fixed_points(prm.model, prm, v, beta=d(val))
+        sh = shooting.fixed_points_given_beta(prm.model, prm, v, d(val))
     return [c for c in col if c.success], sh
 
 
@@ -48,13 +51,13 @@ def test_collocation_agrees_with_shooting_on_24_settings():
 @pytest.mark.parametrize("model, k, v, alpha", [("rslip", 20.0, 2.0, 10.0), ("slip", 10.0, 2.0, 10.0),
                                                  ("rslip", 10.0, 2.5, 30.0), ("slip", 20.0, 2.5, 20.0)])
 def test_exact_slope_agrees_with_finite_differences_at_two_steps(model, k, v, alpha):
-    prm = params_for(model, k)
-    sols = [s for s in co.fixed_points(model, prm, v, alpha=d(alpha)) if s.success]
+    prm = dimensionless(model, k)
+    sols = [s for s in co.fixed_points(prm.model, prm, v, alpha=d(alpha)) if s.success]
     assert sols
     sol = sols[0]
     fp = sol.point
     for h in (1e-4, 1e-5):
-        fd = shooting.slope(model, prm, v, fp.alpha, fp.beta, h=h)
+        fd = shooting.slope(prm.model, prm, v, fp.alpha, fp.beta, h=h)
         assert abs(fd - fp.slope) < 1e-5, (h, fd, fp.slope)
     # the monodromy of the touchdown velocity has eigenvalues 1 (energy) and the slope
     ev = sorted(e.real for e in sol.eigenvalues)
@@ -62,26 +65,26 @@ def test_exact_slope_agrees_with_finite_differences_at_two_steps(model, k, v, al
 
 
 def test_a_failed_solve_is_not_a_fixed_point():
-    prm = params_for("rslip", 20.0)
-    sol = co.solve("rslip", prm, 2.0, beta=d(85.0), guess_alpha=d(5.0))
+    prm = dimensionless("rslip", 20.0)
+    sol = co.solve(load("rslip"), prm, 2.0, beta=d(85.0), guess_alpha=d(5.0))
     assert not sol.success and sol.point is None and sol.status
 
 
 def test_section6_and_section7_statements():
-    rs = [c for c in co.fixed_points("rslip", params_for("rslip", 20.0), 2.0, alpha=d(10)) if c.success]
+    rs = [c for c in co.fixed_points(load("rslip"), dimensionless("rslip", 20.0), 2.0, alpha=d(10)) if c.success]
     assert any(abs(math.degrees(c.point.beta) - 55) < 1.5 and c.point.stable for c in rs)
-    sl = [c for c in co.fixed_points("slip", params_for("slip", 10.0), 2.0, alpha=d(10)) if c.success]
+    sl = [c for c in co.fixed_points(load("slip"), dimensionless("slip", 10.0), 2.0, alpha=d(10)) if c.success]
     assert any(abs(math.degrees(c.point.beta) - 50) < 1.5 and c.point.stable for c in sl)
-    rob = robot("rhex2014").rslip()
+    rob = Params.from_robot(load("rslip"), robot("rhex2014"))
     for v, a, stable in ((1.0, 20, False), (1.25, 20, False), (1.25, 10, False), (1.5, 10, True), (1.75, 10, True)):
-        sols = [c for c in co.fixed_points("rslip", rob, v, alpha=d(a)) if c.success]
+        sols = [c for c in co.fixed_points(load("rslip"), rob, v, alpha=d(a)) if c.success]
         assert sols and all(c.point.stable == stable for c in sols), (v, a)
 
 
 def test_continuation_in_beta_finds_the_loss_of_stability():
-    prm = params_for("rslip", 20.0)
-    start = co.solve("rslip", prm, 2.0, beta=d(55), guess_alpha=d(9.3))
-    br = co.continuation("rslip", prm, 2.0, start, parameter="beta", values=np.radians(np.arange(55.5, 62.1, 0.5)))
+    prm = dimensionless("rslip", 20.0)
+    start = co.solve(load("rslip"), prm, 2.0, beta=d(55), guess_alpha=d(9.3))
+    br = co.continuation(load("rslip"), prm, 2.0, start, parameter="beta", values=np.radians(np.arange(55.5, 62.1, 0.5)))
     assert len(br.points) >= 10
     assert br.points[0].point.stable and not br.points[-1].point.stable
     assert len(br.stability_changes) == 1 and 57 < math.degrees(br.stability_changes[0]) < 61

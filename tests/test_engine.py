@@ -8,19 +8,19 @@ from rslip import compiled
 from rslip import flight as fl
 from rslip.engine import BatchEngine
 from rslip.model import load
-from rslip.params import params_for
+from support import dimensionless
 from rslip.stride import steps_to_fall, stride
 
 d = math.radians
 
 
 def _compare(model, k, n, rng):
-    prm = params_for(model, k)
+    prm = dimensionless(model, k)
     v = rng.uniform(1.0, 3.0, n)
     a = rng.uniform(d(1), d(89), n)
     b = rng.uniform(d(1), d(89), n)
-    r = BatchEngine(model, prm).strides(v, a, b)
-    acc = [stride(model, prm, v[i], a[i], b[i]) for i in range(n)]
+    r = BatchEngine(prm.model, prm).strides(v, a, b)
+    acc = [stride(prm.model, prm, v[i], a[i], b[i]) for i in range(n)]
     status = np.array([x.status for x in acc])
     batch_status = np.array([fl.REASONS[c] for c in r.status])
     ok = status == "ok"
@@ -52,11 +52,11 @@ def test_batched_agrees_on_1000_interior_initial_conditions(model, k, rng):
 
 
 def _grid_agreement(model, k, step):
-    prm = params_for(model, k)
+    prm = dimensionless(model, k)
     grid = np.arange(step, 90, step)  # interior cells: 0° and 90° are the grid's edges
     A, B = np.meshgrid(d(1) * grid, d(1) * grid)
-    batch = BatchEngine(model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24).steps
-    accurate = np.array([steps_to_fall(model, prm, 2.0, a, b).steps for a, b in zip(A.ravel(), B.ravel())])
+    batch = BatchEngine(prm.model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24).steps
+    accurate = np.array([steps_to_fall(prm.model, prm, 2.0, a, b).steps for a, b in zip(A.ravel(), B.ravel())])
     return (batch == accurate).mean()
 
 
@@ -72,16 +72,16 @@ def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
 
 
 def test_failures_keep_their_reason():
-    prm = params_for("rslip", 20.0)
-    r = BatchEngine("rslip", prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
+    prm = dimensionless("rslip", 20.0)
+    r = BatchEngine(load("rslip"), prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
     assert [r.reason(i) for i in range(4)] == [fl.APEX_TOO_LOW, fl.BACKWARD_LIFTOFF, fl.SINGULAR_LEG, fl.OK]
 
 
 def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
-    prm = params_for("rslip", 20.0)
-    r = BatchEngine("rslip", prm, lanes=2).steps_to_fall(2.0, d(10), d(1) * np.array([55.0, 65.0, 60.0]), cap=24)
+    prm = dimensionless("rslip", 20.0)
+    r = BatchEngine(load("rslip"), prm, lanes=2).steps_to_fall(2.0, d(10), d(1) * np.array([55.0, 65.0, 60.0]), cap=24)
     for i, beta in enumerate((55.0, 65.0, 60.0)):
-        s = steps_to_fall("rslip", prm, 2.0, d(10), d(beta))
+        s = steps_to_fall(load("rslip"), prm, 2.0, d(10), d(beta))
         assert r.steps[i] == s.steps
         assert (s.reason or fl.OK) == r.reason(i)
 
@@ -92,7 +92,7 @@ def test_interpreted_fallback_equals_compiled(monkeypatch):
     monkeypatch.setattr(compiled, "compiler", lambda: None)
     interp = compiled.batched(f)
     assert native.native and not interp.native
-    p = params_for("rslip", 20.0).vector(load("rslip").param_names)
+    p = dimensionless("rslip", 20.0).vector()
     X = np.random.default_rng(1).uniform(0.5, 1.5, (7, 4))
     np.testing.assert_allclose(native(7, X, p)[0], interp(7, X, p)[0], rtol=1e-14, atol=1e-14)
 
@@ -114,12 +114,13 @@ def test_engine_runs_interpreted_without_a_compiler(tmp_path):
     import os
     import subprocess
     import sys
-    code = ("import json, math; from rslip.engine import BatchEngine; from rslip.params import params_for; "
-            "r = BatchEngine('rslip', params_for('rslip', 20.0)).strides(2.0, math.radians(10), "
+    code = ("import json, math; from rslip.engine import BatchEngine; from rslip.model import load; "
+            "from rslip.params import Params; "
+            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), k=20.0)).strides(2.0, math.radians(10), "
             "[math.radians(b) for b in (50, 55, 60)]); print(json.dumps([float(x) for x in r.alpha_next]))")
     env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)
     interp = json.loads(out.stdout)
     assert not list(tmp_path.glob("*.so"))
-    r = BatchEngine("rslip", params_for("rslip", 20.0)).strides(2.0, d(10), d(1) * np.array([50.0, 55.0, 60.0]))
+    r = BatchEngine(load("rslip"), dimensionless("rslip", 20.0)).strides(2.0, d(10), d(1) * np.array([50.0, 55.0, 60.0]))
     np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-12)

@@ -11,11 +11,13 @@ import pytest
 import xarray as xr
 
 from rslip import maps
-from rslip.params import params_for
+from rslip.model import load
+from rslip.params import Setting
+from support import dimensionless
 
 
 def test_steps_to_fall_dataset_is_self_describing(tmp_path):
-    ds = maps.steps_to_fall("slip", params_for("slip", 10.0), 2.0, alpha_deg=maps.grid_deg(10),
+    ds = maps.steps_to_fall(Setting(dimensionless("slip", 10.0), 2.0), alpha_deg=maps.grid_deg(10),
                             beta_deg=[40.0, 50.0, 60.0], progress=False, workers=1)
     path = tmp_path / "s.nc"
     maps.save(ds, path)
@@ -31,11 +33,11 @@ def test_steps_to_fall_dataset_is_self_describing(tmp_path):
 
 
 def test_return_map_reports_the_section6_fixed_points():
-    ds = maps.return_map("slip", params_for("slip", 10.0), 2.0, beta_deg=[50.0], alpha_deg=maps.grid_deg(0.5),
+    ds = maps.return_map(Setting(dimensionless("slip", 10.0), 2.0), beta_deg=[50.0], alpha_deg=maps.grid_deg(0.5),
                          progress=False, workers=1)
     c = [c for c in maps.candidates(ds) if c.stable]
     assert any(abs(x.alpha_deg - 10) < 2 for x in c)
-    ds = maps.return_map("rslip", params_for("rslip", 20.0), 2.0, beta_deg=[55.0], alpha_deg=maps.grid_deg(0.5),
+    ds = maps.return_map(Setting(dimensionless("rslip", 20.0), 2.0), beta_deg=[55.0], alpha_deg=maps.grid_deg(0.5),
                          progress=False, workers=1)
     c = [c for c in maps.candidates(ds) if c.stable]
     assert any(abs(x.alpha_deg - 10) < 2 for x in c)
@@ -80,11 +82,11 @@ def test_dask_local_cluster_gives_the_local_result():
     distributed = pytest.importorskip("distributed")
     grid = maps.grid_deg(6)
     kw = dict(alpha_deg=grid, beta_deg=grid, progress=False, chunk=64)
-    local = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, workers=1, **kw)
+    local = maps.steps_to_fall(Setting(dimensionless("rslip", 20.0), 2.0), workers=1, **kw)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        remote = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, scheduler=client, **kw)
-        addr = maps.steps_to_fall("rslip", params_for("rslip", 20.0), 2.0, scheduler=cluster.scheduler_address,
+        remote = maps.steps_to_fall(Setting(dimensionless("rslip", 20.0), 2.0), scheduler=client, **kw)
+        addr = maps.steps_to_fall(Setting(dimensionless("rslip", 20.0), 2.0), scheduler=cluster.scheduler_address,
                                   **kw)
     xr.testing.assert_identical(local, remote)
     xr.testing.assert_identical(local, addr)

@@ -1,17 +1,25 @@
-"""Parameters: table 3, the k10% rule (eq. 18-20), validation, and the landing-angle map."""
+"""Parameters: one generic type from the declarations; table 3, the k10% rule (eq. 18-20),
+validation naming the parameter, and the landing-angle map of section 4.2."""
 import math
 
 import numpy as np
 import pytest
 
-from rslip import params as P
+from rslip.model import available, load
+from rslip.params import Params, si_unit
+from rslip.paper.constants import beta_rslip_from_slip, beta_slip_from_rslip
+from rslip.robot import robot
+from support import dimensionless
+
+RSLIP = load("rslip")
 
 
 def test_table3_dimensionless_groups_of_the_robot():
-    p = P.robot("rhex2014").rslip()
+    p = Params.from_robot(RSLIP, robot("rhex2014"))
     assert p.kt_tilde == pytest.approx(2.25, rel=0.01)
     assert p.k10_tilde == pytest.approx(9.50, rel=0.01)
     assert p.k10 == pytest.approx(4276.6, rel=0.01)
+    assert (p.m, p.r, p.l, p.k_t) == (6.884, 0.075, 0.082, 22.8)
 
 
 def test_k10_rule_by_geometry():
@@ -25,64 +33,97 @@ def test_k10_rule_by_geometry():
     torque = kt * (math.pi / 2 - phi)
     arm = l * la * math.sin(phi) / (0.9 * l0)  # distance of P_T from the contact-mass line
     k10 = torque / arm / (0.1 * l0)
-    prm = P.RSlipParams(m=1, g=1, r=r, l=l, k_t=kt)
+    prm = Params.of(RSLIP, m=1, g=1, r=r, l=l, k_t=kt)
     assert prm.k10 == pytest.approx(k10, rel=1e-12)
 
 
 def test_dimensionless_round_trip():
-    p = P.RSlipParams.dimensionless(k10_tilde=20)
-    assert (p.m, p.g, p.l0) == (1, 1, 1)
+    p = dimensionless("rslip", 20)
+    assert (p.m, p.g, p.l0, p.length_scale, p.time_scale, p.speed_scale) == (1, 1, 1, 1, 1, 1)
     assert p.k10_tilde == pytest.approx(20, rel=1e-12)
-    assert p.l_over_r == pytest.approx(P.DEFAULT_L_OVER_R)
+    assert p.l_over_r == pytest.approx(0.082 / 0.075)
     assert math.cos(p.phi0) == pytest.approx(p.l / (2 * p.r))
-    q = P.RSlipParams.dimensionless(kt_tilde=p.kt_tilde)
+    q = dimensionless("rslip", kt_tilde=p.kt_tilde)
     assert q.k10_tilde == pytest.approx(20, rel=1e-12)
-    s = P.SlipParams.dimensionless(k_tilde=10)
-    assert s.k_tilde == 10
+    assert dimensionless("slip", 10).k_tilde == pytest.approx(10)
+
+
+def test_settable_groups_apply_in_declared_order_and_replace_changes_one_parameter():
+    p = dimensionless("rslip", 20, l_over_r=1.5)
+    assert p.l_over_r == pytest.approx(1.5) and p.k10_tilde == pytest.approx(20)
+    q = p.replace(l_over_r=1.2)  # l alone changes: k_t is kept, so k10% moves
+    assert q.l_over_r == pytest.approx(1.2) and q.k_t == p.k_t and q.k10_tilde != pytest.approx(20)
+    r = p.replace(k10_tilde=25)  # k_t alone changes
+    assert r.l == p.l and r.k10_tilde == pytest.approx(25)
+    assert p.replace(m=2.0).vector().tolist() == [2.0, *p.vector()[1:]]
 
 
 def test_robot_slip_template_has_the_rslip_k10():
-    rob = P.robot("rhex2014")
-    assert rob.slip().k == pytest.approx(rob.rslip().k10)
-    assert rob.slip().l0 == pytest.approx(0.15)
+    rob = robot("rhex2014")
+    s = Params.from_robot(load("slip"), rob)
+    assert s.k == pytest.approx(Params.from_robot(RSLIP, rob).k10, rel=1e-12)
+    assert s.l0 == pytest.approx(0.15)
+    assert s.time_scale == pytest.approx(math.sqrt(0.15 / 9.81))
 
 
 def test_landing_angle_map_section_4_2():
     b = np.radians([0.0, 30.0, 90.0])
-    bs = P.beta_slip_from_rslip(b)
+    bs = beta_slip_from_rslip(b)
     np.testing.assert_allclose(np.degrees(bs), [45.0, 60.0, 90.0])
-    np.testing.assert_allclose(P.beta_rslip_from_slip(bs), b)
+    np.testing.assert_allclose(beta_rslip_from_slip(bs), b)
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(k10_tilde=20, l_over_r=2.0), "l_over_r"),
-    (dict(k10_tilde=20, l_over_r=2.5), "l_over_r"),
-    (dict(k10_tilde=-1), "k10_tilde"),
-    (dict(k10_tilde=float("nan")), "k10_tilde"),
-    (dict(kt_tilde=0.0), "kt_tilde"),
-    (dict(), "stiffness"),
+@pytest.mark.parametrize("kw, words", [
+    (dict(k=20, l_over_r=2.0), ("l < 2 r", "rslip")),
+    (dict(k=20, l_over_r=2.5), ("l < 2 r",)),
+    (dict(k=-1), ("k10_tilde", "k_t", "positive")),
+    (dict(k=float("nan")), ("k10_tilde", "finite")),
+    (dict(kt_tilde=0.0), ("kt_tilde", "k_t", "positive")),
+    (dict(), ("k_t", "no default")),
+    (dict(k=20, kt_tilde=2.0), ("k_t",)),
+    (dict(k=20, snail=1.0), ("snail",)),
 ])
-def test_bad_rslip_parameters_name_the_argument(kw, word):
-    with pytest.raises(ValueError, match=word):
-        P.RSlipParams.dimensionless(**kw)
+def test_bad_rslip_parameters_name_the_parameter_and_the_model(kw, words):
+    with pytest.raises(ValueError) as e:
+        Params.dimensionless(RSLIP, **kw)
+    for w in words:
+        assert w in str(e.value)
 
 
 def test_bad_physical_parameters_and_presets():
-    with pytest.raises(ValueError, match="l/r"):
-        P.RSlipParams(m=1, g=1, r=0.5, l=1.0, k_t=1)
-    with pytest.raises(ValueError, match="k"):
-        P.SlipParams(m=1, g=1, l0=1, k=0)
+    with pytest.raises(ValueError, match="l < 2 r"):
+        Params.of(RSLIP, m=1, g=1, r=0.5, l=1.0, k_t=1)
+    with pytest.raises(ValueError, match="parameter k .*positive"):
+        Params.of(load("slip"), m=1, g=1, l0=1, k=0)
+    with pytest.raises(ValueError, match="give parameter k_t"):
+        Params.of(RSLIP, m=1, g=1, r=0.5, l=0.5)
     with pytest.raises(ValueError, match="nope"):
-        P.robot("nope")
+        robot("nope")
     with pytest.raises(ValueError, match="unknown model"):
-        P.params_for("snail", 10)
+        load("snail")
     with pytest.raises(ValueError, match="kt_tilde"):
-        P.params_for("slip", 10, kt_tilde=3.0)
-    with pytest.raises(ValueError, match="beta"):
-        P.check_angle("beta", 2.0)
+        dimensionless("slip", 10, kt_tilde=3.0)
 
 
-def test_params_are_frozen():
-    p = P.SlipParams.dimensionless(k_tilde=10)
+def test_params_are_frozen_and_hashable():
+    p = dimensionless("slip", 10)
     with pytest.raises(Exception):
-        p.k = 3
+        p.values = (1.0,)
+    assert hash(p) == hash(dimensionless("slip", 10)) and p == dimensionless("slip", 10)
+
+
+def test_si_units_and_description():
+    assert si_unit("mass length^2/time^2/rad") == "kg m^2/s^2/rad"
+    d = Params.from_robot(RSLIP, robot("rhex2014")).describe(si=True)
+    assert d["k_t"]["unit"] == "kg m^2/s^2/rad" and d["k10"]["unit"] == "kg/s^2" and d["phi0"]["unit"] == "rad"
+
+
+@pytest.mark.parametrize("name", available())
+def test_every_model_builds_from_its_defaults_and_figure_stiffness(name):
+    m = load(name)
+    if m.figure_stiffness is None:
+        pytest.skip(f"{name} declares no figure stiffness")
+    p = Params.dimensionless(m, k=7.5)
+    assert p.figure_k == pytest.approx(7.5, rel=1e-12)
+    assert p.vector().shape == (len(m.param_names),)
+    assert p.time_scale > 0 and p.speed_scale > 0

@@ -7,7 +7,7 @@ import pytest
 
 from rslip import flight as fl
 from rslip.model import load
-from rslip.params import RSlipParams, SlipParams, params_for
+from support import dimensionless
 from rslip.stride import steps_to_fall, stride, trajectory
 
 d = math.radians
@@ -15,11 +15,11 @@ SETTINGS = [("rslip", 20.0), ("rslip", 10.0), ("slip", 10.0), ("slip", 20.0)]
 
 
 def _random_ok_strides(model, k, rng, n):
-    p = params_for(model, k)
+    p = dimensionless(model, k)
     out = []
     while len(out) < n:
         a, b = rng.uniform(0, d(90), 2)
-        res = stride(model, p, rng.uniform(1.0, 3.0), a, b)
+        res = stride(p.model, p, rng.uniform(1.0, 3.0), a, b)
         if res.ok:
             out.append(res)
     return out
@@ -36,7 +36,7 @@ def test_energy_is_conserved_over_a_stance_and_liftoff_is_on_the_guard(model, k,
 @pytest.mark.parametrize("name", ["rslip", "slip"])
 def test_velocity_jacobian_matches_finite_differences_of_the_mass_position(name, rng):
     m = load(name)
-    p = params_for(name, 15.0).vector(m.param_names)
+    p = dimensionless(name, 15.0).vector()
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
         J = np.asarray(m.velocity_jacobian(x, p))
@@ -54,21 +54,21 @@ def test_velocity_jacobian_matches_finite_differences_of_the_mass_position(name,
 def test_ground_force_is_mass_times_acceleration_plus_weight(name, rng):
     """grf = m (d/dt velocity + g e_z), the acceleration taken by AD along the stance ODE."""
     m = load(name)
-    prm = params_for(name, 15.0)
-    p = prm.vector(m.param_names)
+    prm = dimensionless(name, 15.0)
+    p = prm.vector()
     X = ca.SX.sym("x", 4)
     acc = ca.Function("acc", [X], [ca.jtimes(m.com(X, p)[1], X, m.stance_ode(X, p))])
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
-        want = prm.m * (np.asarray(acc(x)).ravel() + [0, prm.g])
+        want = prm.m * (np.asarray(acc(x)).ravel() + [0, prm.gravity])
         np.testing.assert_allclose(np.asarray(m.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
 
 
 def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng):
-    """DESIGN.md: |f| = spring torque / distance of the spring point to the contact→mass line."""
+    """docs/conventions.md: |f| = spring torque / distance of the spring point to the contact→mass line."""
     m = load("rslip")
-    prm = params_for("rslip", 20.0)
-    p = prm.vector(m.param_names)
+    prm = dimensionless("rslip", 20.0)
+    p = prm.vector()
     for _ in range(20):
         th, ph = rng.uniform(0.8, 1.6), rng.uniform(prm.phi0 - 0.5, prm.phi0)
         x = np.array([th, ph, *rng.normal(size=2)])
@@ -85,9 +85,9 @@ def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng)
 
 def test_slip_ground_force_is_the_leg_spring():
     m = load("slip")
-    prm = params_for("slip", 12.0)
+    prm = dimensionless("slip", 12.0)
     x = np.array([0.8, 1.2, 0.3, -0.7])
-    f = np.asarray(m.grf(x, prm.vector(m.param_names))).ravel()
+    f = np.asarray(m.grf(x, prm.vector())).ravel()
     u = np.array([math.cos(1.2), -math.sin(1.2)]) * -1  # foot -> mass
     np.testing.assert_allclose(f, prm.k * (1 - 0.8) * u, rtol=1e-12)
 
@@ -97,7 +97,7 @@ def _reference_alpha_next(model, prm, v, a, b):
     scipy's own event location, then the flight of eq. (12)/(17) written out here."""
     from scipy.integrate import solve_ivp
     m = load(model)
-    p = prm.vector(m.param_names)
+    p = prm.vector()
     x0 = np.asarray(m.touchdown(v, a, b, p)).ravel()
 
     def event(t, x):
@@ -110,7 +110,7 @@ def _reference_alpha_next(model, prm, v, a, b):
     x_lo = sol.y_events[0][0]
     pos, vel = (np.asarray(q).ravel() for q in m.com(x_lo, p))
     h = float(m.touchdown_height(b, p))
-    zd_td = -math.sqrt(vel[1] ** 2 + 2 * prm.g * (pos[1] - h))
+    zd_td = -math.sqrt(vel[1] ** 2 + 2 * prm.gravity * (pos[1] - h))
     return math.atan2(-zd_td, vel[0]), sol.t_events[0][0]
 
 
@@ -121,17 +121,17 @@ X = ca.SX.sym("x", 4)
 def test_stride_agrees_with_an_independent_reference_integrator(model, k, rng):
     for res_v_a_b in _random_ok_cases(model, k, rng, 3):
         res, v, a, b = res_v_a_b
-        ref_alpha, ref_t = _reference_alpha_next(model, params_for(model, k), v, a, b)
+        ref_alpha, ref_t = _reference_alpha_next(model, dimensionless(model, k), v, a, b)
         assert abs(res.alpha_next - ref_alpha) < 1e-8
         assert abs(res.stance_time - ref_t) < 1e-8
 
 
 def _random_ok_cases(model, k, rng, n):
-    p = params_for(model, k)
+    p = dimensionless(model, k)
     out = []
     while len(out) < n:
         v, a, b = rng.uniform(1.0, 3.0), *rng.uniform(0, d(90), 2)
-        res = stride(model, p, v, a, b)
+        res = stride(p.model, p, v, a, b)
         if res.ok:
             out.append((res, v, a, b))
     return out
@@ -139,20 +139,20 @@ def _random_ok_cases(model, k, rng, n):
 
 def test_the_accurate_stride_is_thread_safe():
     from concurrent.futures import ThreadPoolExecutor
-    p = params_for("rslip", 20.0)
+    p = dimensionless("rslip", 20.0)
     betas = np.radians(np.linspace(45, 60, 16))
-    serial = [stride("rslip", p, 2.0, d(10), b).alpha_next for b in betas]
+    serial = [stride(load("rslip"), p, 2.0, d(10), b).alpha_next for b in betas]
     with ThreadPoolExecutor(4) as ex:
-        threaded = list(ex.map(lambda b: stride("rslip", p, 2.0, d(10), b).alpha_next, betas))
+        threaded = list(ex.map(lambda b: stride(load("rslip"), p, 2.0, d(10), b).alpha_next, betas))
     np.testing.assert_array_equal(serial, threaded)
 
 
 def _fixed_beta(model, k, alpha, lo, hi):
     """β in [lo, hi] with α_next(α) = α, by bisection on the accurate stride."""
-    p = params_for(model, k)
+    p = dimensionless(model, k)
 
     def g(b):
-        return stride(model, p, 2.0, alpha, b).alpha_next - alpha
+        return stride(p.model, p, 2.0, alpha, b).alpha_next - alpha
 
     a, b = d(lo), d(hi)
     ga, gb = g(a), g(b)
@@ -168,61 +168,61 @@ def _fixed_beta(model, k, alpha, lo, hi):
 
 
 def test_section6_slip_fixed_point_near_alpha10_beta50():
-    res = stride("slip", SlipParams.dimensionless(k_tilde=10), 2.0, d(10), d(50))
+    res = stride(load("slip"), dimensionless("slip", 10), 2.0, d(10), d(50))
     assert res.ok and abs(math.degrees(res.alpha_next) - 10) < 1.5
     assert abs(_fixed_beta("slip", 10, d(10), 45, 51) - 50) < 1.0
 
 
 def test_section6_rslip_fixed_point_near_alpha10_beta55():
-    res = stride("rslip", RSlipParams.dimensionless(k10_tilde=20), 2.0, d(10), d(55))
+    res = stride(load("rslip"), dimensionless("rslip", 20), 2.0, d(10), d(55))
     assert res.ok and abs(math.degrees(res.alpha_next) - 10) < 1.5
     assert abs(_fixed_beta("rslip", 20, d(10), 50, 58) - 55) < 1.0
 
 
 def test_failure_reasons_each_have_a_case():
-    d20 = params_for("rslip", 20)
-    assert stride("rslip", d20, 2.0, d(0), d(70)).status == fl.APEX_TOO_LOW
-    assert stride("rslip", d20, 2.0, d(70), d(30)).status == fl.BACKWARD_LIFTOFF
-    assert stride("rslip", d20, 2.0, d(10), d(0)).status == fl.SINGULAR_LEG
-    long_bar = RSlipParams.dimensionless(kt_tilde=3, l_over_r=1.5)
-    assert stride("rslip", long_bar, 2.0, d(30), d(0)).status == fl.SPRING_TENSION
-    assert stride("slip", params_for("slip", 10), 2.0, d(0), d(0)).status == fl.SINGULAR_LEG
-    soft = params_for("slip", 0.5)
-    assert stride("slip", soft, 0.3, d(80), d(85)).status in (fl.NO_LIFTOFF, fl.SINGULAR_LEG)
+    d20 = dimensionless("rslip", 20)
+    assert stride(load("rslip"), d20, 2.0, d(0), d(70)).status == fl.APEX_TOO_LOW
+    assert stride(load("rslip"), d20, 2.0, d(70), d(30)).status == fl.BACKWARD_LIFTOFF
+    assert stride(load("rslip"), d20, 2.0, d(10), d(0)).status == fl.SINGULAR_LEG
+    long_bar = dimensionless("rslip", None, kt_tilde=3, l_over_r=1.5)
+    assert stride(load("rslip"), long_bar, 2.0, d(30), d(0)).status == fl.SPRING_TENSION
+    assert stride(load("slip"), dimensionless("slip", 10), 2.0, d(0), d(0)).status == fl.SINGULAR_LEG
+    soft = dimensionless("slip", 0.5)
+    assert stride(load("slip"), soft, 0.3, d(80), d(85)).status in (fl.NO_LIFTOFF, fl.SINGULAR_LEG)
 
 
 def test_a_grazing_stance_lifts_off_normally():
-    """DESIGN.md: at ṽ = 2, k̃10% = 20, β = 15°, α = 50° the spring point grazes the ground."""
-    res = stride("rslip", params_for("rslip", 20), 2.0, d(50), d(15))
+    """docs/conventions.md: at ṽ = 2, k̃10% = 20, β = 15°, α = 50° the spring point grazes the ground."""
+    res = stride(load("rslip"), dimensionless("rslip", 20), 2.0, d(50), d(15))
     assert res.ok
 
 
 def test_steps_to_fall_at_a_stable_gait_and_an_unstable_one():
-    p = params_for("rslip", 20)
-    s = steps_to_fall("rslip", p, 2.0, d(10), d(55))
+    p = dimensionless("rslip", 20)
+    s = steps_to_fall(load("rslip"), p, 2.0, d(10), d(55))
     assert s.steps == 24 and s.reason is None and len(s.alphas) == 25
-    u = steps_to_fall("rslip", p, 2.0, d(10), d(65))
+    u = steps_to_fall(load("rslip"), p, 2.0, d(10), d(65))
     assert u.steps < 24 and u.reason in fl.REASONS
-    assert steps_to_fall("rslip", p, 2.0, d(10), d(55), strides=3).steps == 3
+    assert steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=3).steps == 3
     with pytest.raises(ValueError, match="strides"):
-        steps_to_fall("rslip", p, 2.0, d(10), d(55), strides=0)
+        steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=0)
 
 
 def test_bad_touchdown_input_names_the_argument():
-    p = params_for("rslip", 20)
+    p = dimensionless("rslip", 20)
     with pytest.raises(ValueError, match="alpha"):
-        stride("rslip", p, 2.0, d(95), d(55))
+        stride(load("rslip"), p, 2.0, d(95), d(55))
     with pytest.raises(ValueError, match="beta"):
-        stride("rslip", p, 2.0, d(5), float("nan"))
+        stride(load("rslip"), p, 2.0, d(5), float("nan"))
     with pytest.raises(ValueError, match="speed"):
-        stride("rslip", p, -1.0, d(5), d(55))
+        stride(load("rslip"), p, -1.0, d(5), d(55))
     with pytest.raises(ValueError, match="slip"):
-        stride("slip", p, 2.0, d(5), d(55))
+        stride(load("slip"), p, 2.0, d(5), d(55))
 
 
 def test_trajectory_is_continuous_across_phases():
-    p = params_for("rslip", 20)
-    tr = trajectory("rslip", p, 2.0, d(10), d(55), strides=3, samples=400)
+    p = dimensionless("rslip", 20)
+    tr = trajectory(load("rslip"), p, 2.0, d(10), d(55), strides=3, samples=400)
     assert [r.status for r in tr.results] == ["ok"] * 3
     switch = np.flatnonzero(np.diff(tr.phase) != 0)
     assert len(switch) == 5
@@ -230,5 +230,6 @@ def test_trajectory_is_continuous_across_phases():
         assert abs(tr.x[i + 1] - tr.x[i]) < 1e-9 and abs(tr.z[i + 1] - tr.z[i]) < 1e-9
         assert abs(tr.xd[i + 1] - tr.xd[i]) < 1e-9 and abs(tr.zd[i + 1] - tr.zd[i]) < 1e-9
     stance = tr.phase == 0
-    assert np.all(tr.fz[stance][1:-1] > 0)
+    fz = tr.fz[stance].reshape(3, -1)  # zero at touchdown and lift-off (eq. 14), positive between
+    assert np.all(fz[:, 1:-1] > 0) and np.all(np.abs(fz[:, [0, -1]]) < 1e-12)
     assert np.all(np.diff(tr.t) >= 0)

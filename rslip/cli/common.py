@@ -208,23 +208,23 @@ def resolve(args, *, need_speed: bool = True) -> Setting:
         return Setting(params, speed if speed is not None else math.nan, si=True)
     if getattr(args, "speed", None) is not None:
         raise CliError("--speed needs --robot; use --v for a dimensionless speed")
-    if args.k is None and model.figure_stiffness is not None and model.figure_stiffness not in given and \
-            not any(model.settable.get(n) == model.settable[model.figure_stiffness] for n in given) and \
-            model.settable[model.figure_stiffness] not in given:
-        raise CliError(f"--k (the dimensionless stiffness {model.figure_stiffness}) is required, or --robot")
     try:
         params = Params.dimensionless(model, k=args.k, **given)
     except ValueError as e:
-        raise CliError(f"--k/--set: {e}") from None
+        hint = (f" (--k sets {model.figure_stiffness})" if model.figure_stiffness and args.k is None else "")
+        raise CliError(f"--k/--set: {e}{hint}") from None
     if need_speed and v is None:
         raise CliError("--v (dimensionless touchdown speed) is required")
     return Setting(params, v if v is not None else math.nan)
 
 
 def params_summary(setting: Setting) -> dict:
-    """Every parameter and derived group with its unit (SI for a robot)."""
+    """Every parameter and derived group with its value, unit (SI for a robot) and description."""
     p = setting.params
-    return {"model": p.model.name, "si": setting.si, **p.describe(si=setting.si)}
+    d = p.describe(si=setting.si)
+    return {"model": p.model.name, "units": "SI" if setting.si else "dimensionless",
+            "parameters": {n: d[n] for n in p.model.param_names},
+            "groups": {n: d[n] for n in p.model.group_names}}
 
 
 def fail(command: str, message: str, status: int = 2) -> int:

@@ -1,39 +1,33 @@
-"""``rslip reproduce``: the paper's numbers beside ours, and the figures, in one folder.
+"""The paper's quantitative claims beside ours: the report sections of ``rslip reproduce``.
 
-Each section is a function returning a :class:`Section` (a table of paper vs. ours, notes, and
-figure files). The report is ``report.md`` plus ``report.json`` with the same rows.
+Each section function ``(out, quick) -> Section`` computes what one table, figure or statement
+of the paper says, through the library and :mod:`rslip.paper.figures`, and states whether it
+holds. Tables 1-2 live in :mod:`rslip.paper.leg`, section 7's anchor runs in
+:mod:`rslip.paper.anchor`.
 """
 from __future__ import annotations
 
-import json
 import math
-import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
-from rslip import __version__
-from rslip import params as P
+import numpy as np
+
+from rslip import collocation, maps, shooting
+from rslip.model import load
+from rslip.params import Params
+from rslip.paper.constants import (FIG5_K, FIG5_V, FIG7_K, FIG9_K, FIG9_V, FLIGHT_SHARE_MODEL, ROBOT, RSLIP,
+                                   SECTION7, SLIP, TABLE3)
+from rslip.paper.figures import figure5, figure6, figure7, figure9, figure11
+from rslip.paper.report import Row, Section
+from rslip.paper.sweeps import dimensionless, robot_gait
+from rslip.plots import save, stride_figure
+from rslip.robot import robot
+from rslip.stride import stride, trajectory
 
 
-@dataclass
-class Row:
-    """One reproduced number: what, the paper's value, ours, the unit, and whether it holds."""
-
-    quantity: str
-    paper: str
-    ours: str
-    unit: str = ""
-    holds: bool | None = None
-    note: str = ""
-
-
-@dataclass
-class Section:
-    title: str
-    command: str
-    rows: list[Row] = field(default_factory=list)
-    figures: list[str] = field(default_factory=list)
-    text: str = ""
+def _k(setting) -> float:
+    """A panel's figure stiffness, rounded as the paper prints it (the key of the paper's settings)."""
+    return round(float(setting.params.figure_k), 9)
 
 
 def _rel(a: float, b: float) -> float:
@@ -42,38 +36,36 @@ def _rel(a: float, b: float) -> float:
 
 def table3(out: Path, quick: bool) -> Section:
     """Table 3: the robot's R-SLIP parameters and their dimensionless groups."""
-    rob = P.robot("rhex2014")
-    p = rob.rslip()
+    rob = robot(ROBOT)
+    p = Params.from_robot(load(RSLIP), rob)
     s = Section("Table 3: R-SLIP parameters of the RHex-style robot", "rslip params --robot rhex2014 --json")
     for name, paper, ours, unit in (
-        ("k̃_t = k_t/(m g l0)", 2.25, p.kt_tilde, ""),
-        ("k10% (eq. 18-20)", 4276.6, p.k10, "N/m"),
-        ("k̃10% = k10% l0/(m g)", 9.50, p.k10_tilde, ""),
+        ("k̃_t = k_t/(m g l0)", TABLE3["kt_tilde"], p.kt_tilde, ""),
+        ("k10% (eq. 18-20)", TABLE3["k10"], p.k10, "N/m"),
+        ("k̃10% = k10% l0/(m g)", TABLE3["k10_tilde"], p.k10_tilde, ""),
     ):
         d = _rel(ours, paper)
         s.rows.append(Row(name, f"{paper:g}", f"{ours:.4g}", unit, d < 0.01, f"{100 * d:.2f}% off"))
     s.text = (f"From m = {rob.mass} kg, r = {rob.radius} m, l = {rob.bar} m, k_t = {rob.k_t} N m/rad, "
               f"g = {rob.g} m/s². The paper prints k_t rounded to 22.8 N m/rad; k_t = "
-              f"{4276.6 / P.k10_per_kt(rob.bar, rob.radius):.2f} N m/rad reproduces its k10% exactly.")
+              f"{p.k_t * TABLE3['k10'] / p.k10:.2f} N m/rad reproduces its k10% exactly.")
     return s
 
 
 def section6_strides(out: Path, quick: bool) -> Section:
     """Section 6's examples as single strides near their fixed points, and figure 3(e)(f)."""
-    from rslip.plots import save, stride_figure
-    from rslip.stride import stride, trajectory
     s = Section("Section 6 examples as strides, and figure 3(e)(f)",
                 "rslip stride --model slip --k 10 --v 2 --alpha 10 --beta 50 --json; "
                 "rslip stride --model rslip --k 20 --v 2 --alpha 10 --beta 55 --json")
-    for model, k, beta in (("slip", 10, 50), ("rslip", 20, 55)):
-        prm = P.params_for(model, k)
-        r = stride(model, prm, 2.0, math.radians(10), math.radians(beta))
+    for model, k, beta in ((SLIP, 10, 50), (RSLIP, 20, 55)):
+        prm = dimensionless(model, k)
+        r = stride(load(model), prm, 2.0, math.radians(10), math.radians(beta))
         nxt = math.degrees(r.alpha_next)
         s.rows.append(Row(f"{model}, k̃ = {k}, ṽ = 2, β = {beta}°: α = 10° → α'", "≈ 10 (fixed point)",
                           f"{nxt:.3f}", "deg", r.ok and abs(nxt - 10) < 1.5,
                           f"{r.status}, energy error {r.energy_rel_error:.1e}"))
-    prm = P.params_for("rslip", 20)
-    tr = trajectory("rslip", prm, 2.0, math.radians(10), math.radians(55), strides=3)
+    prm = dimensionless(RSLIP, 20)
+    tr = trajectory(load(RSLIP), prm, 2.0, math.radians(10), math.radians(55), strides=3)
     fig = stride_figure(tr, title="R-SLIP, k̃10% = 20, ṽ = 2, α = 10°, β = 55°")
     s.figures += save(fig, out / "figure3ef")
     s.text = ("Figure 3(e)(f): three strides of the R-SLIP from the section 6 example "
@@ -88,29 +80,26 @@ def _stable_cells(d) -> int:
 
 def figure5_section(out: Path, quick: bool) -> Section:
     """Figure 5 and section 5's statements, checked on our steps-to-fall grids."""
-    import numpy as np
-
-    from rslip.figures import FIG5_K, FIG5_V, figure5
     step = 5.0 if quick else 1.0
     res = figure5(out, step=step, progress=False)
     s = Section(f"Figure 5: steps-to-fall ({step:g}° grid)", f"rslip figure 5 --step {step:g}")
     s.figures += res.files
-    panels = {(st.model, st.params.figure_k, st.v): d for st, d in zip(res.settings, res.data)}
+    panels = {(st.model.name, _k(st), st.v): d for st, d in zip(res.settings, res.data)}
     # (v) the R-SLIP's region is larger than the SLIP's at the same settings
     bigger = [(k, v) for k in FIG5_K for v in FIG5_V
-              if _stable_cells(panels[("rslip", k, v)]) > _stable_cells(panels[("slip", k, v)])]
+              if _stable_cells(panels[(RSLIP, k, v)]) > _stable_cells(panels[(SLIP, k, v)])]
     s.rows.append(Row("(v) R-SLIP stable region larger than SLIP's, same (k̃, ṽ)", "all 12 settings",
                       f"{len(bigger)} of 12", "", len(bigger) == 12))
     # (i) the stable region grows with the touchdown speed
     grows = []
-    for m in ("slip", "rslip"):
+    for m in (SLIP, RSLIP):
         for k in FIG5_K:
             n = [_stable_cells(panels[(m, k, v)]) for v in FIG5_V]
             grows.append(all(b >= a for a, b in zip(n, n[1:])))
             s.rows.append(Row(f"(i) {m} k̃ = {k:g}: cells with 24 strides at ṽ = {', '.join(f'{v:g}' for v in FIG5_V)}",
                               "grows with ṽ", " / ".join(map(str, n)), "cells", grows[-1]))
     # (ii) the suitable landing angle decreases with ṽ (at the highest stiffness, where all speeds run)
-    for m in ("slip", "rslip"):
+    for m in (SLIP, RSLIP):
         mb = []
         for v in FIG5_V[1:]:
             d = panels[(m, FIG5_K[-1], v)]
@@ -122,10 +111,10 @@ def figure5_section(out: Path, quick: bool) -> Section:
                           " / ".join(f"{x:.1f}" for x in mb), "deg", all(b < a for a, b in zip(mb, mb[1:]))))
     # large touchdown angles: the R-SLIP runs there, the SLIP does not
     big_alpha = {m: sum(int((d.steps.values[:, d.alpha.values >= 60] >= 24).sum())
-                        for (mm, _, _), d in panels.items() if mm == m) for m in ("slip", "rslip")}
+                        for (mm, _, _), d in panels.items() if mm == m) for m in (SLIP, RSLIP)}
     s.rows.append(Row("R-SLIP has stable cells with α ≥ 60°, SLIP not", "yes / no",
-                      f"R-SLIP {big_alpha['rslip']}, SLIP {big_alpha['slip']} cells", "",
-                      big_alpha["rslip"] > 0 and big_alpha["slip"] == 0))
+                      f"R-SLIP {big_alpha[RSLIP]}, SLIP {big_alpha[SLIP]} cells", "",
+                      big_alpha[RSLIP] > 0 and big_alpha[SLIP] == 0))
     stances = sum(d.attrs["strides_simulated"] for d in res.data)
     s.text = (f"{len(res.data)} panels, {sum(d.steps.size for d in res.data)} cells, {stances} stance integrations "
               f"in {res.seconds:.1f} s.")
@@ -134,24 +123,22 @@ def figure5_section(out: Path, quick: bool) -> Section:
 
 def figure6_section(out: Path, quick: bool) -> Section:
     """Figure 6 and section 6's return-map statements."""
-    from rslip import maps
-    from rslip.figures import figure6
     step = 1.0 if quick else 0.5
     res = figure6(out, step=step, progress=False)
     s = Section(f"Figure 6: return maps (α step {step:g}°)", f"rslip figure 6 --step {step:g}")
     s.figures += res.files
-    panels = {(st.model, st.params.figure_k, st.v): d for st, d in zip(res.settings, res.data)}
+    panels = {(st.model.name, _k(st), st.v): d for st, d in zip(res.settings, res.data)}
 
     def near(model, k, beta, alpha=10.0, tol=3.0):
         c = [c for c in maps.candidates(panels[(model, k, 2.0)].sel(beta=[beta]))]
         return [c for c in c if abs(c.alpha_deg - alpha) < tol]
 
-    for model, k, beta in (("slip", 10.0, 50.0), ("rslip", 20.0, 55.0)):
+    for model, k, beta in ((SLIP, 10.0, 50.0), (RSLIP, 20.0, 55.0)):
         c = near(model, k, beta)
         ours = ", ".join(f"α* = {x.alpha_deg:.2f}°, slope {x.slope:+.2f}" for x in c) or "none"
         s.rows.append(Row(f"{model} k̃ = {k:g}, ṽ = 2, β = {beta:g}°: stable fixed point near α = 10°",
                           "yes", ours, "", any(x.stable for x in c)))
-    c = [x for x in maps.candidates(panels[("rslip", 20.0, 2.0)].sel(beta=[65.0])) if x.alpha_deg < 30]
+    c = [x for x in maps.candidates(panels[(RSLIP, 20.0, 2.0)].sel(beta=[65.0])) if x.alpha_deg < 30]
     s.rows.append(Row("rslip k̃ = 20, ṽ = 2, β = 65°: unstable (no stable fixed point at small α)", "unstable",
                       ", ".join(f"α* = {x.alpha_deg:.2f}°, slope {x.slope:+.2f}" for x in c) or "no crossing",
                       "", not any(x.stable for x in c)))
@@ -161,14 +148,13 @@ def figure6_section(out: Path, quick: bool) -> Section:
 
 def fixed_points_section(out: Path, quick: bool) -> Section:
     """Section 6's fixed points as NLPs, with exact slopes, beside shooting."""
-    from rslip import collocation, shooting
     s = Section("Section 6: fixed points as NLPs (collocation) and by shooting",
                 "rslip fixed-points --model slip --k 10 --v 2 --alpha 10 --json; "
                 "rslip fixed-points --model rslip --k 20 --v 2 --alpha 10 --json")
-    for model, k, beta_paper in (("slip", 10.0, 50.0), ("rslip", 20.0, 55.0)):
-        prm = P.params_for(model, k)
-        col = [x for x in collocation.fixed_points(model, prm, 2.0, alpha=math.radians(10)) if x.success]
-        sh = shooting.fixed_points_given_alpha(model, prm, 2.0, math.radians(10))
+    for model, k, beta_paper in ((SLIP, 10.0, 50.0), (RSLIP, 20.0, 55.0)):
+        prm = dimensionless(model, k)
+        col = [x for x in collocation.fixed_points(load(model), prm, 2.0, alpha=math.radians(10)) if x.success]
+        sh = shooting.fixed_points_given_alpha(load(model), prm, 2.0, math.radians(10))
         near = [x for x in col if abs(math.degrees(x.point.beta) - beta_paper) < 3]
         ours = "; ".join(f"β = {math.degrees(x.point.beta):.4f}°, slope {x.point.slope:+.4f}" for x in near) or "none"
         s.rows.append(Row(f"{model} k̃ = {k:g}, ṽ = 2, α = 10°: stable fixed point near β = {beta_paper:g}°",
@@ -187,10 +173,7 @@ def fixed_points_section(out: Path, quick: bool) -> Section:
 
 def robot_gaits_section(out: Path, quick: bool) -> Section:
     """Section 7: the five running conditions of the table-3 robot."""
-    import numpy as np
-
-    from rslip.gaits import SECTION7, robot_gait
-    rob = P.robot("rhex2014")
+    rob = robot(ROBOT)
     s = Section("Section 7: robot gaits (table-3 robot, SI)",
                 "rslip fixed-points --robot rhex2014 --speed 1.5 --alpha 10 --json")
     shares = []
@@ -214,14 +197,13 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
     if shares:
         sd = float(np.std(shares, ddof=1)) if len(shares) > 1 else float("nan")
         s.rows.append(Row("flight-time share of one model period, mean (sample std) over the five gaits",
-                          "0.235 (0.066)", f"{np.mean(shares):.3f} ({sd:.3f})", "",
-                          abs(np.mean(shares) - 0.235) < 0.02 and abs(sd - 0.066) < 0.02))
+                          f"{FLIGHT_SHARE_MODEL[0]} ({FLIGHT_SHARE_MODEL[1]})", f"{np.mean(shares):.3f} ({sd:.3f})", "",
+                          abs(np.mean(shares) - FLIGHT_SHARE_MODEL[0]) < 0.02 and abs(sd - FLIGHT_SHARE_MODEL[1]) < 0.02))
     s.text = "\n".join(lines)
     return s
 
 
 def figure7_section(out: Path, quick: bool) -> Section:
-    from rslip.figures import figure7
     step = 3.0 if quick else 1.0
     res = figure7(out, step=step, progress=False)
     s = Section(f"Figure 7: fixed points (β every {step:g}°)", f"rslip figure 7 --step {step:g}")
@@ -231,14 +213,13 @@ def figure7_section(out: Path, quick: bool) -> Section:
     def n_stable(model, k, v):
         return int((abs(by[(model, k, v)]["slope"]) < 1).sum())
 
-    from rslip.gaits import FIG7_K
     s.rows.append(Row("(i) SLIP at ṽ = 1: stable fixed points", "none",
-                      str(sum(n_stable("slip", k, 1.0) for k in FIG7_K)), "", sum(n_stable("slip", k, 1.0)
+                      str(sum(n_stable(SLIP, k, 1.0) for k in FIG7_K)), "", sum(n_stable(SLIP, k, 1.0)
                                                                                   for k in FIG7_K) == 0))
     s.rows.append(Row("(ii) SLIP at ṽ = 2, k̃ = 5 and ṽ = 3, k̃ = 5, 10: stable fixed points", "none",
-                      f"{n_stable('slip', 5.0, 2.0)}, {n_stable('slip', 5.0, 3.0)}, {n_stable('slip', 10.0, 3.0)}", "",
-                      n_stable("slip", 5.0, 2.0) + n_stable("slip", 5.0, 3.0) + n_stable("slip", 10.0, 3.0) == 0))
-    rs = [n_stable("rslip", k, v) for v in (2.0, 3.0) for k in FIG7_K]
+                      f"{n_stable(SLIP, 5.0, 2.0)}, {n_stable(SLIP, 5.0, 3.0)}, {n_stable(SLIP, 10.0, 3.0)}", "",
+                      n_stable(SLIP, 5.0, 2.0) + n_stable(SLIP, 5.0, 3.0) + n_stable(SLIP, 10.0, 3.0) == 0))
+    rs = [n_stable(RSLIP, k, v) for v in (2.0, 3.0) for k in FIG7_K]
     s.rows.append(Row("(ii) R-SLIP at ṽ = 2, 3: stable fixed points at every stiffness", "all 12 settings",
                       f"{sum(x > 0 for x in rs)} of 12", "", all(x > 0 for x in rs)))
     failed = sum(int(r["failed"][0]) for r in res.data)
@@ -248,16 +229,14 @@ def figure7_section(out: Path, quick: bool) -> Section:
 
 
 def figure9_section(out: Path, quick: bool) -> Section:
-    from rslip.figures import figure9
-    from rslip.gaits import FIG9_K, FIG9_V
     step = 6.0 if quick else 2.0
     res = figure9(out, step=step, progress=False)
     c = res.data[0]
     s = Section(f"Figure 9: stable fixed points over (k̃, ṽ), {step:g}° precision", f"rslip figure 9 --step {step:g}")
     s.figures += res.files
     s.rows.append(Row("(iii) R-SLIP has more stable fixed points than the SLIP (sum over the grid)", "larger",
-                      f"{int(c['rslip'].sum())} vs {int(c['slip'].sum())}", "", c["rslip"].sum() > c["slip"].sum()))
-    for model in ("rslip", "slip"):
+                      f"{int(c[RSLIP].sum())} vs {int(c[SLIP].sum())}", "", c[RSLIP].sum() > c[SLIP].sum()))
+    for model in (RSLIP, SLIP):
         low, high = int(c[model][:, 0].sum()), int(c[model][:, -1].sum())
         s.rows.append(Row(f"(i) {model}: a lower speed limit — stable points (all k̃) at ṽ = {FIG9_V[0]:g} "
                           f"vs ṽ = {FIG9_V[-1]:g}", "few at low speed", f"{low} vs {high}", "", low <= 0.1 * high))
@@ -266,7 +245,6 @@ def figure9_section(out: Path, quick: bool) -> Section:
 
 
 def figure11_section(out: Path, quick: bool) -> Section:
-    from rslip.figures import figure11
     step = 3.0 if quick else 1.0
     res = figure11(out, step=step, progress=False)
     s = Section(f"Figure 11: robot fixed points (β every {step:g}°)", f"rslip figure 11 --step {step:g}")
@@ -278,47 +256,5 @@ def figure11_section(out: Path, quick: bool) -> Section:
     return s
 
 
-def _external_sections():
-    from rslip import anchor_figures, leg
-    return (*leg.reproduce_sections(), *anchor_figures.reproduce_sections())
-
-
 SECTIONS = (table3, section6_strides, figure5_section, figure6_section, fixed_points_section, figure7_section,
-            figure9_section, robot_gaits_section, figure11_section, *_external_sections())
-
-
-def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:
-    """Run every section into ``out``; returns the JSON summary (also written to report.json)."""
-    out.mkdir(parents=True, exist_ok=True)
-    done = []
-    lines = [f"# rslip {__version__}: reproduction of Huang et al. 2014", "",
-             "Generated by `rslip reproduce`; every number below is computed by this run.", ""]
-    for fn in sections:
-        t0 = time.perf_counter()
-        sec = fn(out, quick)
-        dt = time.perf_counter() - t0
-        done.append((sec, dt))
-        lines += [f"## {sec.title}", "", f"Command: `{sec.command}` ({dt:.1f} s)", ""]
-        if sec.rows:
-            lines += ["| quantity | paper | rslip | unit | holds | note |", "|---|---|---|---|---|---|"]
-            for r in sec.rows:
-                r.holds = None if r.holds is None else bool(r.holds)
-                ok = "" if r.holds is None else ("yes" if r.holds else "**no**")
-                lines.append(f"| {r.quantity} | {r.paper} | {r.ours} | {r.unit} | {ok} | {r.note} |")
-            lines.append("")
-        if sec.text:
-            lines += [sec.text, ""]
-        for f in sec.figures:
-            if f.endswith(".png"):
-                lines += [f"![{Path(f).stem}]({Path(f).name})", ""]
-    report = out / "report.md"
-    report.write_text("\n".join(lines))
-    summary = {
-        "version": __version__, "report": str(report),
-        "sections": [{"title": sec.title, "command": sec.command, "seconds": dt, "figures": sec.figures,
-                      "rows": [vars(r) for r in sec.rows]} for sec, dt in done],
-        "all_hold": bool(all(r.holds is None or bool(r.holds) for sec, _ in done for r in sec.rows)),
-    }
-    (out / "report.json").write_text(json.dumps(summary, indent=2, ensure_ascii=False,
-                                             default=lambda o: o.item() if hasattr(o, "item") else str(o)))
-    return summary
+            figure9_section, robot_gaits_section, figure11_section)

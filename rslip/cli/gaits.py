@@ -1,0 +1,124 @@
+"""Commands on periodic gaits: ``fixed-points`` and ``continue``."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rslip.cli.common import (CliError, add_json, add_model_args, angle, count, emit, finite, output_path,
+                              params_summary, resolve)
+
+
+def fp_dict(fp, eig=()) -> dict:
+    return {"alpha_deg": math.degrees(fp.alpha), "beta_deg": math.degrees(fp.beta), "slope": fp.slope,
+            "stable": fp.stable, "stance_time": fp.stance_time, "flight_time": fp.flight_time, "period": fp.period,
+            "residual": fp.residual, "eigenvalues": [[e.real, e.imag] for e in eig]}
+
+
+def cmd_fixed_points(args):
+    from rslip import collocation, shooting
+    if (args.alpha is None) == (args.beta is None):
+        raise CliError("--alpha/--beta: give exactly one of --alpha (find β) and --beta (find α)")
+    s = resolve(args)
+    a = None if args.alpha is None else math.radians(args.alpha)
+    b = None if args.beta is None else math.radians(args.beta)
+    failed = []
+    if args.method == "collocation":
+        sols = collocation.fixed_points(s.model, s.params, s.v, alpha=a, beta=b)
+        fps = [fp_dict(x.point, x.eigenvalues) for x in sols if x.success]
+        failed = [x.status for x in sols if not x.success]
+    else:
+        found = (shooting.fixed_points_given_alpha(s.model, s.params, s.v, a) if a is not None else
+                 shooting.fixed_points_given_beta(s.model, s.params, s.v, b))
+        fps = [fp_dict(x) for x in found]
+    lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  slope {f['slope']:+.5f} "
+             f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
+             f"flight {f['flight_time']:.5g} {s.time_unit}, residual {f['residual']:.1e}" for f in fps]
+    lines += [f"failed solve: {st}" for st in failed]
+    emit(args, {"model": s.model.name, "method": args.method, "v": s.v, "fixed_points": fps, "failed_solves": failed,
+                "units": s.units(), "params": params_summary(s)},
+         "\n".join(["alpha       beta"] + lines) if fps or failed else "no fixed point found")
+
+
+def _parameter(args, s) -> str:
+    """The continued parameter's library name (``k`` is the model's figure stiffness)."""
+    p = args.param
+    if p == "k":
+        if s.model.figure_stiffness is None:
+            raise CliError(f"--param k: model {s.model.name} declares no figure stiffness; name a parameter")
+        p = s.model.figure_stiffness
+    names = ("beta", "alpha", "v", *s.model.param_names, *s.model.settable)
+    if p not in names:
+        raise CliError(f"--param: model {s.model.name} has no parameter {args.param!r}; choose from "
+                       f"{', '.join(('k', *names))}")
+    return p
+
+
+def cmd_continue(args):
+    from rslip import collocation
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    s = resolve(args)
+    param = _parameter(args, s)
+    if param in ("beta", "alpha") and not 0 < args.to < 90:
+        raise CliError(f"--to: an angle must lie in (0, 90) degrees, got {args.to:g}")
+    if param == "v" and args.to <= 0:
+        raise CliError(f"--to: the speed must be positive, got {args.to:g}")
+    if param not in ("beta", "alpha", "v"):
+        try:
+            s.params.replace(**{param: args.to})
+        except ValueError as e:
+            raise CliError(f"--to: {e}") from None
+    start = collocation.solve(s.model, s.params, s.v, beta=math.radians(args.beta),
+                              guess_alpha=math.radians(args.alpha))
+    if not start.success:
+        raise CliError(f"--alpha/--beta: no fixed point near α = {args.alpha}°, β = {args.beta}° ({start.status})")
+    if param == "alpha":
+        start = collocation.solve(s.model, s.params, s.v, alpha=start.point.alpha, guess_beta=start.point.beta,
+                                  warm=start.w)
+    deg = param in ("beta", "alpha")
+    start_val = math.degrees(getattr(start.point, param)) if deg else (s.v if param == "v" else
+                                                                        float(getattr(s.params, param)))
+    vals = np.linspace(start_val, args.to, args.steps + 1)[1:]
+    values = np.radians(vals) if deg else vals
+    br = collocation.continuation(s.model, s.params, s.v, start, parameter=param, values=values)
+    conv = math.degrees if deg else float
+    pts = [{"value": conv(p.value), **fp_dict(p.point, p.eigenvalues)} for p in br.points]
+    changes = [conv(c) for c in br.stability_changes]
+    if plot is not None:
+        from rslip.plots import continuation_figure
+        continuation_figure(pts, param).savefig(plot, dpi=150)
+    end_value = None if br.end_value is None else conv(br.end_value)
+    end = br.end if end_value is None else f"{br.end}, near {param} = {end_value:.6g}"
+    emit(args, {"model": s.model.name, "parameter": param, "branch": pts, "end": end, "end_value": end_value,
+                "stability_changes": changes, "units": s.units(), "params": params_summary(s)},
+         "\n".join([f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
+                    for p in pts] + [f"end: {end}", f"stability changes near {param} = {changes}"]))
+
+
+def register(sub) -> None:
+    desc = ("periodic strides (fixed points α' = α) as NLPs solved by IPOPT (collocation), or by shooting on the "
+            "accurate stride")
+    p = sub.add_parser("fixed-points", help=desc, description=desc)
+    add_model_args(p)
+    g = p.add_argument_group("the given angle (one of)")
+    g.add_argument("--alpha", type=angle, metavar="DEG", help="given touchdown angle α (find β), degrees")
+    g.add_argument("--beta", type=angle, metavar="DEG", help="given landing angle β (find α), degrees")
+    p.add_argument("--method", choices=("collocation", "shooting"), default="collocation",
+                   help="collocation NLP (default) or root-finding on the accurate stride")
+    add_json(p)
+    p.set_defaults(fn=cmd_fixed_points)
+    desc = ("follow a fixed point as one parameter changes (β, α, ṽ or --speed, k, or any parameter or settable "
+            "group of the model); report folds and stability changes")
+    p = sub.add_parser("continue", help=desc, description=desc)
+    add_model_args(p)
+    p.add_argument("--alpha", type=angle, required=True, metavar="DEG", help="guess of the start's α, degrees")
+    p.add_argument("--beta", type=angle, required=True, metavar="DEG", help="the start's landing angle β, degrees")
+    p.add_argument("--param", default="beta", metavar="NAME",
+                   help="the parameter to vary: beta or alpha (degrees), v (ṽ, or m/s with --robot), k (the figure "
+                        "stiffness), or any parameter or settable group of the model in its declared units "
+                        "(see `rslip models`); only that parameter changes")
+    p.add_argument("--to", type=finite, required=True, help="final value of the parameter (angles in degrees)")
+    p.add_argument("--steps", type=count(10_000), default=20, help="continuation steps (default 20)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
+    add_json(p)
+    p.set_defaults(fn=cmd_continue)

@@ -1,0 +1,115 @@
+"""Commands over grids of touchdown states: ``steps-to-fall`` and ``return-map``."""
+from __future__ import annotations
+
+import time
+
+from rslip.cli.common import (CliError, add_json, add_model_args, angle, bounded, count, emit, output_path,
+                              params_summary, resolve)
+
+MAX_WORKERS = 256
+#: cells × stride cap of one steps-to-fall run
+MAX_WORK = 2 * 10**9
+
+
+def add_sweep_opts(p) -> None:
+    g = p.add_argument_group("execution")
+    g.add_argument("--workers", type=count(MAX_WORKERS), default=None,
+                   help="local workers (default: every core)")
+    g.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run on a dask.distributed cluster at ADDRESS (e.g. tcp://host:8786) instead")
+    g.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def cmd_steps_to_fall(args):
+    from rslip import maps
+    if args.resume and not args.out:
+        raise CliError("--resume needs --out (the part files live beside it)")
+    out = output_path(args.out, "--out", suffixes=(".nc",)) if args.out else None
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    try:
+        grid = maps.grid_deg(args.step)
+    except ValueError as e:
+        raise CliError(f"--step: {e}") from None
+    if grid.size**2 * args.strides > MAX_WORK:
+        raise CliError(f"--step/--strides: {grid.size ** 2} cells × {args.strides} strides exceeds the cap of "
+                       f"{MAX_WORK:.0e} strides")
+    s = resolve(args)
+    t0 = time.perf_counter()
+    try:
+        ds = maps.steps_to_fall(s, alpha_deg=grid, beta_deg=grid, cap=args.strides, out=out, resume=args.resume,
+                                workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
+                                chunk=args.chunk)
+    except ValueError as e:
+        msg = str(e)
+        raise CliError(msg if msg.startswith("--") else f"--out: {msg}") from None
+    elapsed = time.perf_counter() - t0
+    written = []
+    if out is not None:
+        maps.save(ds, out)
+        written.append(str(out))
+    if plot is not None:
+        from rslip.plots import steps_figure
+        steps_figure(ds).savefig(plot, dpi=150)
+        written.append(str(plot))
+    steps = ds.steps.values
+    d = {"model": s.model.name, "alpha_deg": grid.tolist(), "beta_deg": grid.tolist(), "steps": steps.tolist(),
+         "strides": args.strides, "strides_simulated": ds.attrs["strides_simulated"], "elapsed_s": elapsed,
+         "cells_at_cap": int((steps >= args.strides).sum()), "files": written, "params": params_summary(s),
+         "units": {"alpha": "deg", "beta": "deg", "steps": "strides", "elapsed": "s"}}
+    emit(args, d, f"{steps.size} cells, {d['cells_at_cap']} reach {args.strides} strides; "
+                  f"{d['strides_simulated']} stances in {elapsed:.1f} s" + (f"; wrote {', '.join(written)}" if written
+                                                                            else ""))
+
+
+def cmd_return_map(args):
+    from rslip import maps
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    try:
+        alphas = maps.grid_deg(args.step)
+    except ValueError as e:
+        raise CliError(f"--step: {e}") from None
+    s = resolve(args)
+    ds = maps.return_map(s, beta_deg=args.beta, alpha_deg=alphas, workers=args.workers, scheduler=args.scheduler,
+                         progress=not args.no_progress)
+    cands = maps.candidates(ds)
+    per_beta = []
+    lines = []
+    for j, b in enumerate(ds.beta.values):
+        mine = [c for c in cands if c.beta_deg == b]
+        per_beta.append({"beta_deg": float(b), "alpha_deg": alphas.tolist(),
+                         "alpha_next_deg": ds.alpha_next.values[j].tolist(),
+                         "fixed_points": [{"alpha_deg": c.alpha_deg, "slope": c.slope, "stable": c.stable}
+                                          for c in mine]})
+        lines.append(f"beta {b:g}°: " + (", ".join(f"α* ≈ {c.alpha_deg:.2f}° slope {c.slope:+.3f} "
+                                                   f"({'stable' if c.stable else 'unstable'})" for c in mine)
+                                          or "no crossing"))
+    if plot is not None:
+        from rslip.plots import return_map_panels
+        return_map_panels([ds]).savefig(plot, dpi=150)
+    emit(args, {"model": s.model.name, "betas": per_beta, "params": params_summary(s)}, "\n".join(lines))
+
+
+def register(sub) -> None:
+    desc = "steps-to-fall over the (α, β) grid, 0°..90° (figure 5)"
+    p = sub.add_parser("steps-to-fall", help=desc, description=desc)
+    add_model_args(p)
+    p.add_argument("--step", type=bounded(0.0, 90.0, unit="degrees"), default=1.0,
+                   help="grid step in degrees, dividing 90 (default 1; the finest is 0.05)")
+    p.add_argument("--strides", type=count(1000), default=24, help="stride cap (default 24, at most 1000)")
+    p.add_argument("--out", metavar="FILE.nc", help="write the labelled result (NetCDF); part files go beside it")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same --out")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the panel")
+    p.add_argument("--chunk", type=count(10**6), default=2048, help="cells per work unit (default 2048)")
+    add_sweep_opts(p)
+    add_json(p)
+    p.set_defaults(fn=cmd_steps_to_fall)
+    desc = "return maps α_{i+1}(α_i) for landing angles β, with the crossings of the identity line (figure 6)"
+    p = sub.add_parser("return-map", help=desc, description=desc)
+    add_model_args(p)
+    p.add_argument("--beta", type=angle, nargs="+", required=True, metavar="DEG", help="landing angles, degrees")
+    p.add_argument("--step", type=bounded(0.0, 90.0, unit="degrees"), default=0.5,
+                   help="α step in degrees, dividing 90 (default 0.5)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the curves")
+    add_sweep_opts(p)
+    add_json(p)
+    p.set_defaults(fn=cmd_return_map)
