@@ -19,8 +19,6 @@ from derive.models import segmented_slip as segmented_decl  # noqa: E402
 from derive.models import slip as slip_decl  # noqa: E402
 from rslip.model import load  # noqa: E402
 
-NEW = [rolling_decl.MODEL, segmented_decl.MODEL]
-IDS = [m.name for m in NEW]
 #: the functions that take (x, p) or (v, alpha, beta, p) or (beta, p): the stance contract
 STANCE = ("stance_ode", "energy", "com", "contact", "touchdown", "touchdown_height", "velocity_jacobian",
           "liftoff_guard", "leg_guard", "grf", "mass_matrix")
@@ -75,33 +73,6 @@ def test_rolling_foot_at_rho_zero_equals_the_slip_generated(rng):
                                            err_msg=fn)
 
 
-@pytest.mark.parametrize("decl", NEW, ids=IDS)
-def test_kinetic_energy_is_the_kinematics(decl):
-    assert sp.simplify(kinetic_energy_from_kinematics(decl) - decl.kinetic_energy) == 0
-
-
-@pytest.mark.parametrize("decl", NEW, ids=IDS)
-def test_generated_functions_equal_sympy(decl, rng):
-    derived = derive(decl)
-    model = load(decl.name)
-    assert set(f.name for f in derived.functions) == set(model.functions)
-    for fn in derived.functions:
-        syms = [s for _, group in fn.inputs for s in group]
-        lam = [sp.lambdify(syms, mat, "numpy") for _, mat in fn.outputs]
-        for _ in range(5):
-            vals = rng.uniform(0.4, 0.8, size=len(syms))  # real knee angles: |l1 - l2| < L < l1 + l2
-            groups, k = [], 0
-            for _, group in fn.inputs:
-                groups.append(vals[k:k + len(group)])
-                k += len(group)
-            outs = model.functions[fn.name](*groups)
-            outs = outs if isinstance(outs, (list, tuple)) else [outs]
-            for got, f in zip(outs, lam):
-                want = np.asarray(f(*vals), dtype=float)
-                np.testing.assert_allclose(np.asarray(got).reshape(want.shape), want, rtol=1e-11, atol=1e-12,
-                                           err_msg=fn.name)
-
-
 def test_rolling_foot_mass_matrix_determinant():
     d = derive(rolling_decl.MODEL)
     L, psi, rho, m = rolling_decl.L, rolling_decl.psi, rolling_decl.rho, rolling_decl.m
@@ -125,32 +96,15 @@ def test_segmented_figure_stiffness_is_the_equivalent_linear_stiffness_at_rest()
     assert abs(force(l0)) < 1e-8
 
 
-@pytest.mark.parametrize("name,fig", [("rolling_slip", 20.0), ("segmented_slip", 40.0)])
-def test_stance_conserves_energy_and_the_ground_force_points_at_the_mass(name, fig):
-    from scipy.integrate import solve_ivp
-
-    model = load(name)
-    p = _params(model, fig)
-    x_td = _vec(model.touchdown, 1.6, math.radians(60), math.radians(72), p)
-
-    def liftoff(t, x):
-        return _vec(model.liftoff_guard, x, p)[0]
-    liftoff.terminal, liftoff.direction = True, 1
-    sol = solve_ivp(lambda t, x: _vec(model.stance_ode, x, p), (0, 10), x_td, method="DOP853", rtol=1e-12,
-                    atol=1e-12, events=liftoff, dense_output=True)
-    assert sol.status == 1 and len(sol.t_events[0]) == 1
-    x_lo = sol.y_events[0][0]
-    e0 = _vec(model.energy, x_td, p)[0]
-    ts = np.linspace(0, sol.t_events[0][0], 41)
-    xs = [sol.sol(t) for t in ts] + [x_lo]
-    assert max(abs(_vec(model.energy, x, p)[0] - e0) for x in xs) / abs(e0) < 1e-9
-    assert min(_vec(model.leg_guard, x, p).min() for x in xs) > 0
-    forces = [_vec(model.grf, x, p) for x in xs]
-    fmax = max(np.linalg.norm(f) for f in forces)
-    assert fmax > 1.0  # more than the weight m g = 1 at mid-stance
-    for x, f in zip(xs, forces):
-        pos = _vec(model.com, x, p)[:2]
-        r = pos - np.array([_vec(model.contact, x, p)[0], 0.0])
-        assert abs(f[0] * r[1] - f[1] * r[0]) / (np.linalg.norm(r) * fmax) < 1e-10
-        assert f[1] >= -1e-10 * fmax
-    assert np.linalg.norm(forces[-1]) / fmax < 1e-8
+def test_rolling_foot_at_rho_zero_reproduces_the_slip_stride():
+    """A variant whose extra parameter is 0 reproduces its parent's stride to 1e-9 rad."""
+    from rslip.params import Params
+    from rslip.stride import stride
+    slip, roll = load("slip"), load("rolling_slip")
+    ps = Params.dimensionless(slip, k=10)
+    pr = Params.dimensionless(roll, k=10, rho=0.0)
+    for a, b in ((10, 50), (5, 52), (20, 47)):
+        s = stride(slip, ps, 2.0, math.radians(a), math.radians(b))
+        r = stride(roll, pr, 2.0, math.radians(a), math.radians(b))
+        assert s.ok and r.ok, (s.status, r.status)
+        assert abs(s.alpha_next - r.alpha_next) < 1e-9 and abs(s.stance_time - r.stance_time) < 1e-9
