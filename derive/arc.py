@@ -30,13 +30,13 @@ derived below and must agree; at theta_t = pi the matrix is eq. (4), [[3 pi, -4]
 '''
 from __future__ import annotations
 
-import hashlib
 from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
 
-from derive.codegen import CasadiPrinter
+from derive.codegen import functions_module_source
+from derive.mechanics import Function
 
 psi, theta = sp.symbols("psi theta", real=True)  # arc coordinate from P_H; eq. (1)'s angle from P_c
 theta_t = sp.Symbol("theta_t", real=True)  # contact angle from P_H (pi: the end P_E)
@@ -110,10 +110,6 @@ def compliance() -> sp.Matrix:
     return C
 
 
-def _code(expr) -> str:
-    return CasadiPrinter({"order": "none"}).doprint(expr)
-
-
 DOC = """Compliance of the half-circular leg (Huang et al. 2014, section 2, eq. 1-4).
 
 A thin elastic circular arc of radius r and bending stiffness EI, clamped at the hip P_H and
@@ -121,44 +117,17 @@ loaded by F = (F_h, F_v) at the contact point at angle theta_t from P_H about th
 (theta_t = pi: the half circle's end P_E). Fixed axes of eq. (4): P_H = (0, r) on top, the arc
 on the +h side, h horizontal, v vertical (up). Only the arc between P_H and the contact point
 bends. The displacement of the contact point is (delta_h, delta_v) = r^3/(2 EI) C(theta_t) F.
-
-Functions (casadi.Function, named inputs and outputs):
-    compliance(theta_t) -> C: theta_t [rad] contact angle from the hip; C [r^3/(2 EI)] 2x2,
-        symmetric positive definite; C(pi) = [[3 pi, -4], [-4, pi]] (eq. 4)
 """
+
+
+def functions() -> tuple[Function, ...]:
+    """The functions of generated/arc.py: ``compliance(theta_t) -> C`` (2x2, r^3/(2 EI))."""
+    return (Function("compliance", "theta_t [rad] contact angle from the hip; C [r^3/(2 EI)] 2x2, "
+                     "symmetric positive definite; C(pi) = [[3 pi, -4], [-4, pi]] (eq. 4)",
+                     (("theta_t", (theta_t,)),), (("C", compliance()),)),)
 
 
 def module_source(root: Path) -> str:
     """The text of ``generated/arc.py``: a casadi.Function ``compliance(theta_t) -> C``."""
-    source = Path(__file__).resolve()
-    rel = source.relative_to(root).as_posix()
-    digest = hashlib.sha256(source.read_bytes()).hexdigest()
-    C = compliance()
-    rows = ",\n        ".join(
-        "ca.horzcat(" + ", ".join(_code(C[i, j]) for j in range(2)) + ")" for i in range(2))
-    lines = [
-        f"# generated from {rel} by `python -m derive` (sympy {sp.__version__}) -- do not edit;",
-        f"# regenerate with `python -m derive`. Source sha256: {digest}",
-        f'r"""{DOC}"""',
-        "import casadi as ca",
-        "",
-        'NAME = "arc"',
-        'UNITS = {"theta_t": "rad", "C": "r^3/(2 EI)"}',
-        'FUNCTIONS = ("compliance",)',
-        "",
-        "",
-        "def _build(name, inputs, outputs, body):",
-        "    syms = [ca.SX.sym(n, k) for n, k in inputs]",
-        "    return ca.Function(name, syms, body(*syms), [n for n, _ in inputs], outputs)",
-        "",
-        "",
-        "def _compliance(theta_t):",
-        '    """Compliance of the arc at contact angle theta_t [rad], fixed axes, units r^3/(2 EI)."""',
-        "    C = ca.vertcat(",
-        f"        {rows})",
-        "    return [C]",
-        "",
-        "",
-        'compliance = _build("compliance", [("theta_t", 1)], ["C"], _compliance)',
-    ]
-    return "\n".join(lines) + "\n"
+    return functions_module_source("arc", DOC, functions(), {"theta_t": "rad", "C": "r^3/(2 EI)"},
+                                   Path(__file__).resolve(), root)

@@ -109,18 +109,41 @@ def metadata_lines(model) -> list[str]:
     ]
 
 
-def module_source(derived: Derived, source: Path, root: Path) -> str:
-    """The text of ``generated/<name>.py`` for one derived model."""
-    model = derived.model
+_BUILD = (
+    "def _build(name, inputs, outputs, body):",
+    "    syms = [ca.SX.sym(n, k) for n, k in inputs]",
+    "    return ca.Function(name, syms, body(*syms), [n for n, _ in inputs], outputs)",
+)
+
+
+def _banner(source: Path, root: Path) -> list[str]:
+    """The first two lines of a generated module: where it comes from and the source's hash."""
     try:
         rel = source.relative_to(root).as_posix()
     except ValueError:  # a model file outside this checkout (python -m derive --models DIR)
         rel = f"derive/models/{source.name}"
     digest = hashlib.sha256(source.read_bytes()).hexdigest()
-    states = model.coordinates + model.rates
-    sigs = "\n".join(
+    return [
+        f"# generated from {rel} by `python -m derive` (sympy {sp.__version__}) -- do not edit;",
+        f"# regenerate with `python -m derive`. Source sha256: {digest}",
+    ]
+
+
+def _signatures(functions) -> str:
+    return "\n".join(
         f"    {fn.name}({', '.join(n for n, _ in fn.inputs)}) -> {', '.join(n for n, _ in fn.outputs)}: {fn.doc}"
-        for fn in derived.functions)
+        for fn in functions)
+
+
+def _module(head: list[str], functions) -> str:
+    body = "\n\n\n".join(_function_source(fn) for fn in functions)
+    return "\n".join([*head, "", "", *_BUILD]) + "\n\n\n" + body + "\n"
+
+
+def module_source(derived: Derived, source: Path, root: Path) -> str:
+    """The text of ``generated/<name>.py`` for one derived model."""
+    model = derived.model
+    states = model.coordinates + model.rates
     guards = "\n".join(f"    {i:2d}  {g.description}" for i, g in enumerate(model.leg_guards))
     bounds = "\n".join(f"    {q.name:<10s} {_bound_text(q.effective_bound):5s} default {q.default}" for q in model.params)
     rels = "\n".join(f"    {r.description}" for r in model.relations) or "    (none)"
@@ -134,11 +157,10 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
         f"Relations:\n{rels}\n\n"
         f"Derived groups (GROUPS):\n{grps}\n\n"
         f"Leg guards (positive while the leg carries load):\n{guards}\n\n"
-        f"Functions (casadi.Function, named inputs and outputs):\n{sigs}\n"
+        f"Functions (casadi.Function, named inputs and outputs):\n{_signatures(derived.functions)}\n"
     )
     head = [
-        f"# generated from {rel} by `python -m derive` (sympy {sp.__version__}) -- do not edit;",
-        f"# regenerate with `python -m derive`. Source sha256: {digest}",
+        *_banner(source, root),
         f'r"""{doc}"""',
         "import casadi as ca",
         "",
@@ -150,14 +172,31 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
         f"LEG_GUARDS = {tuple(g.description for g in model.leg_guards)!r}",
         f"FUNCTIONS = {tuple(fn.name for fn in derived.functions)!r}",
         *metadata_lines(model),
-        "",
-        "",
-        "def _build(name, inputs, outputs, body):",
-        "    syms = [ca.SX.sym(n, k) for n, k in inputs]",
-        "    return ca.Function(name, syms, body(*syms), [n for n, _ in inputs], outputs)",
     ]
-    body = "\n\n\n".join(_function_source(fn) for fn in derived.functions)
-    return "\n".join(head) + "\n\n\n" + body + "\n"
+    return _module(head, derived.functions)
+
+
+def functions_module_source(name: str, doc: str, functions, units: dict[str, str], source: Path,
+                            root: Path) -> str:
+    """The text of a generated module of casadi.Functions that is not a stance model.
+
+    ``name``: the module's ``NAME`` (its file name in generated/); ``doc``: its docstring, to
+    which the list of functions is appended; ``functions``: :class:`derive.mechanics.Function`
+    records, emitted in order as ``casadi.Function`` objects with named inputs and outputs;
+    ``units``: input or output name → unit, written as ``UNITS``; ``source``: the derive/ file
+    the module comes from (for the banner). Used for generated/arc.py and generated/rslip_leg.py.
+    """
+    text = f"{doc.strip()}\n\nFunctions (casadi.Function, named inputs and outputs):\n{_signatures(functions)}\n"
+    head = [
+        *_banner(source, root),
+        f'r"""{text}"""',
+        "import casadi as ca",
+        "",
+        f'NAME = "{name}"',
+        f"UNITS = {units!r}",
+        f"FUNCTIONS = {tuple(fn.name for fn in functions)!r}",
+    ]
+    return _module(head, functions)
 
 
 def package_init(names: list[str]) -> str:

@@ -1,5 +1,5 @@
 # generated from derive/arc.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: a7b3ed73b5291714194b00e9bb6fae5159a5b339fad0790b8260842bfe935378
+# regenerate with `python -m derive`. Source sha256: fe58597e1a825811b8b22e15fa9e2d951425a2bdef57bbac7aecdf78de5a7342
 r"""Compliance of the half-circular leg (Huang et al. 2014, section 2, eq. 1-4).
 
 A thin elastic circular arc of radius r and bending stiffness EI, clamped at the hip P_H and
@@ -9,14 +9,13 @@ on the +h side, h horizontal, v vertical (up). Only the arc between P_H and the 
 bends. The displacement of the contact point is (delta_h, delta_v) = r^3/(2 EI) C(theta_t) F.
 
 Functions (casadi.Function, named inputs and outputs):
-    compliance(theta_t) -> C: theta_t [rad] contact angle from the hip; C [r^3/(2 EI)] 2x2,
-        symmetric positive definite; C(pi) = [[3 pi, -4], [-4, pi]] (eq. 4)
+    compliance(theta_t) -> C: theta_t [rad] contact angle from the hip; C [r^3/(2 EI)] 2x2, symmetric positive definite; C(pi) = [[3 pi, -4], [-4, pi]] (eq. 4)
 """
 import casadi as ca
 
 NAME = "arc"
-UNITS = {"theta_t": "rad", "C": "r^3/(2 EI)"}
-FUNCTIONS = ("compliance",)
+UNITS = {'theta_t': 'rad', 'C': 'r^3/(2 EI)'}
+FUNCTIONS = ('compliance',)
 
 
 def _build(name, inputs, outputs, body):
@@ -25,10 +24,13 @@ def _build(name, inputs, outputs, body):
 
 
 def _compliance(theta_t):
-    """Compliance of the arc at contact angle theta_t [rad], fixed axes, units r^3/(2 EI)."""
-    C = ca.vertcat(
-        ca.horzcat(2*theta_t - 3*ca.sin(2*theta_t)/2 + theta_t*ca.cos(2*theta_t), (-1/2) + 2*ca.cos(theta_t) - 3*ca.cos(2*theta_t)/2 - theta_t*ca.sin(2*theta_t)),
-        ca.horzcat((-1/2) + 2*ca.cos(theta_t) - 3*ca.cos(2*theta_t)/2 - theta_t*ca.sin(2*theta_t), -4*ca.sin(theta_t) + 2*theta_t + 3*ca.sin(2*theta_t)/2 - theta_t*ca.cos(2*theta_t)))
+    """theta_t [rad] contact angle from the hip; C [r^3/(2 EI)] 2x2, symmetric positive definite; C(pi) = [[3 pi, -4], [-4, pi]] (eq. 4)"""
+    w0 = 2*theta_t
+    w1 = ca.sin(w0)
+    w2 = ca.cos(w0)
+    w3 = -3*w1/2 + w2*theta_t
+    w4 = (-1/2) + 2*ca.cos(theta_t) - 3*w2/2 - w1*theta_t
+    C = ca.vertcat(ca.horzcat(w0 + w3, w4), ca.horzcat(w4, -w3 - 4*ca.sin(theta_t) + 2*theta_t))
     return [C]
 
 
