@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from derive import arc
+from derive import arc, rslip_leg
 from derive.codegen import module_source, package_init
 from derive.mechanics import derive
 
@@ -30,7 +30,9 @@ def render() -> dict[str, str]:
         if model.name != name:
             raise SystemExit(f"derive/models/{name}.py declares model name {model.name!r}")
         files[f"{name}.py"] = module_source(derive(model), MODELS_DIR / f"{name}.py", ROOT)
-    files["arc.py"] = arc.module_source(ROOT)  # the half-circular leg (section 2), not a stance model
+    # the half-circular leg (section 2), not stance models
+    files["arc.py"] = arc.module_source(ROOT)
+    files["rslip_leg.py"] = rslip_leg.module_source(ROOT)
     files["__init__.py"] = package_init(names)
     return files
 
