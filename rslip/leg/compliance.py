@@ -40,10 +40,11 @@ def finite(name: str, value) -> float:
     """``value`` as a finite float; ValueError naming ``name`` otherwise."""
     try:
         v = float(value)
+        ok = math.isfinite(v)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+        ok = False
+    if not ok:
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
     return v
 
 
