@@ -49,14 +49,12 @@ def _cross(a: sp.Matrix, b: sp.Matrix) -> sp.Expr:
     return a[0] * b[1] - a[1] * b[0]
 
 
-def _zero(expr, at) -> bool:
-    """expr == 0 at the sample points ``at`` (dicts), to 1e-12."""
-    return all(abs(complex(sp.N(expr.subs(p), 30))) < 1e-12 for p in at)
+_a, _b = sp.symbols("a b", real=True)  # half angles: theta_t = 2 a, psi_t = 2 b
 
 
-# checks of the closed forms at points of the domain 0 < psi_T < theta_t < 2 pi, r > 0
-_SAMPLES = tuple({r: rr, psi_t: pp, theta_t: tt}
-                 for rr, pp, tt in ((1, 0.3, 0.9), (0.075, 1.157, 3.14159), (2.5, 2.9, 5.8), (0.4, 0.05, 6.2)))
+def _identity(expr) -> bool:
+    """expr == 0 identically (trigonometric identities checked in the half angles)."""
+    return sp.simplify(sp.expand_trig(sp.expand(expr.subs({theta_t: 2 * _a, psi_t: 2 * _b})))) == 0
 
 
 @lru_cache(maxsize=None)
@@ -69,26 +67,25 @@ def statics() -> dict[str, sp.Expr | sp.Matrix]:
     displacement along u per unit force. Raises AssertionError if a closed form fails its check.
     """
     ph, pc, pt = rim_point(0), rim_point(theta_t), rim_point(psi_t)
-    assert _zero((pt - ph).norm() - BAR_LENGTH, _SAMPLES), "the bar is not the chord P_H P_T"
-    to_hip = ph - pc
+    assert _identity((pt - ph).dot(pt - ph) - BAR_LENGTH**2), "the bar is not the chord P_H P_T"
     u = sp.Matrix([-sp.cos(theta_t / 2), sp.sin(theta_t / 2)])
-    assert sp.simplify(sp.expand_trig(to_hip - 2 * r * sp.sin(theta_t / 2) * u)) == sp.zeros(2, 1)
+    to_hip = ph - pc  # = 2 r sin(theta_t / 2) u, and sin(theta_t / 2) > 0 for 0 < theta_t < 2 pi
+    assert all(_identity(e) for e in to_hip - 2 * r * sp.sin(theta_t / 2) * u), "u is not the unit P_c -> P_H"
     d = pc - pt  # the rigid arc's chord P_T -> P_c
-    half = (theta_t - psi_t) / 2
+    half = (theta_t - psi_t) / 2  # in (0, pi) for psi_T < theta_t < 2 pi: sin(half) > 0
     chord = 2 * r * sp.sin(half)
-    assert _zero(d.norm() - chord, _SAMPLES), "chord |P_T P_c| is not 2 r sin((theta_t - psi_T)/2)"
+    assert _identity(d.dot(d) - chord**2), "chord |P_T P_c| is not 2 r sin((theta_t - psi_T)/2)"
     arm = BAR_LENGTH * sp.sin(half)
-    assert _zero(_cross(u, d) - arm, _SAMPLES), "moment arm is not l sin((theta_t - psi_T)/2)"
+    assert _identity(_cross(u, d) - arm), "moment arm is not l sin((theta_t - psi_T)/2)"
     rotation = F * _cross(d, u) / k_t  # spring rotation under the moment of F u about P_T (-F h)
     displacement = rotation * sp.Matrix([-d[1], d[0]])  # ez x (P_c - P_T), small rotation
     along = (displacement.T * u)[0, 0]
     energy = (F * arm) ** 2 / (2 * k_t)  # Castigliano: the deflection along the force is dU/dF
-    loaded = [{**p, F: 1.7, k_t: 0.3} for p in _SAMPLES]
-    assert _zero(along - sp.diff(energy, F), loaded), "deflection along u is not dU/dF"
+    assert _identity(along - sp.diff(energy, F)), "deflection along u is not dU/dF"
     mid = (theta_t + psi_t) / 2
     direction = -sp.Matrix([sp.sin(mid), sp.cos(mid)])
     magnitude = F * arm / k_t * chord  # |rotation| a
-    assert _zero((displacement - magnitude * direction).norm(), loaded), "direction is not -ez x chord / a"
+    assert all(_identity(e) for e in displacement - magnitude * direction), "direction is not -ez x chord / a"
     return {"u": u, "chord": chord, "arm": arm, "direction": direction, "deflection_per_force": arm**2 / k_t}
 
 
