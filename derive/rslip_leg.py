@@ -20,7 +20,7 @@ from P_c towards P_H::
 Small-deflection statics: the moment of F u about P_T, M = (P_c - P_T) x F u = -F h (clockwise),
 turns the spring by M / k_t; P_c moves by that angle times ez x (P_c - P_T), perpendicular to the chord
 P_T P_c (length a). Its component along u is the deflection F h^2 / k_t (Castigliano with
-U = M^2 / (2 k_t)). Checked below against the closed forms u = (-cos(theta_t/2), sin(theta_t/2)),
+U = M^2 / (2 k_t)). Checked below, as identities, against the closed forms u = (-cos(theta_t/2), sin(theta_t/2)),
 a = 2 r sin((theta_t - psi_T)/2) and h = l sin((theta_t - psi_T)/2) (inscribed-angle theorem).
 
 `python -m derive` prints the result as generated/rslip_leg.py; rslip/leg/ reads it from there.
@@ -77,15 +77,15 @@ def statics() -> dict[str, sp.Expr | sp.Matrix]:
     assert _identity(d.dot(d) - chord**2), "chord |P_T P_c| is not 2 r sin((theta_t - psi_T)/2)"
     arm = BAR_LENGTH * sp.sin(half)
     assert _identity(_cross(u, d) - arm), "moment arm is not l sin((theta_t - psi_T)/2)"
-    rotation = F * _cross(d, u) / k_t  # spring rotation under the moment of F u about P_T (-F h)
-    displacement = rotation * sp.Matrix([-d[1], d[0]])  # ez x (P_c - P_T), small rotation
-    along = (displacement.T * u)[0, 0]
-    energy = (F * arm) ** 2 / (2 * k_t)  # Castigliano: the deflection along the force is dU/dF
-    assert _identity(along - sp.diff(energy, F)), "deflection along u is not dU/dF"
+    rotation = -F * arm / k_t  # the moment of F u about P_T, (P_c - P_T) x F u = -F h, over k_t
+    swept = sp.Matrix([-d[1], d[0]])  # ez x (P_c - P_T): P_c moves by rotation * swept
+    assert _identity((swept.T * u)[0, 0] + arm), "the swept direction does not project to -h on u"
+    along = rotation * -arm  # the displacement along u
+    energy = (F * arm) ** 2 / (2 * k_t)
+    assert sp.simplify(along - sp.diff(energy, F)) == 0, "deflection along u is not dU/dF (Castigliano)"
     mid = (theta_t + psi_t) / 2
-    direction = -sp.Matrix([sp.sin(mid), sp.cos(mid)])
-    magnitude = F * arm / k_t * chord  # |rotation| a
-    assert all(_identity(e) for e in displacement - magnitude * direction), "direction is not -ez x chord / a"
+    direction = -sp.Matrix([sp.sin(mid), sp.cos(mid)])  # of -swept, since rotation < 0 for F > 0
+    assert all(_identity(e) for e in swept + chord * direction), "direction is not -ez x chord / a"
     return {"u": u, "chord": chord, "arm": arm, "direction": direction, "deflection_per_force": arm**2 / k_t}
 
 

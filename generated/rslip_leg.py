@@ -1,5 +1,5 @@
 # generated from derive/rslip_leg.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: a0553a127fde1c96b32b5cc88d0ec15158ece923f2eda6451b5bb26e2b7fb3b2
+# regenerate with `python -m derive`. Source sha256: 6277a1a878a363c56c5b03f2a811b5a0f0427490322bbf4543b253d4994f4786
 r"""Statics of the R-SLIP leg (Huang et al. 2014, section 2): a torsion spring on the rim.
 
 The half-circular leg of radius r in the fixed axes of generated/arc.py (P_H = (0, r) the hip,
