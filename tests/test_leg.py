@@ -243,7 +243,8 @@ GOOD = "90,1,0.001\n120,2,0.002\n"
     (H + GOOD + "150,1,1e300\n", "line 4, column deflection_m: \\|deflection\\| must be below the leg radius"),
     (H + "90,1,0.001\n90,2,0.002\n90,3,0.003\n", "at 1 contact positions; need 3 at 2"),
     (H + "90,1,-0.001\n120,1,-0.002\n150,1,-0.001\n", "do not increase with force"),
-])
+], ids=["empty", "comments-only", "header", "no-rows", "short-row", "long-row", "not-a-number", "nan", "inf",
+        "angle-range", "zero-force", "huge-force", "huge-deflection", "one-position", "negative-deflections"])
 def test_csv_errors_name_the_file_line_and_column(tmp_path, text, message):
     path = tmp_path / "m.csv"
     path.write_text(text)
@@ -307,7 +308,7 @@ def test_cli_fit_leg_json_keys(capsys):
     (("fit-leg", "x.csv", "--radius", "1e300"), "argument --radius: must be at most 10 m"),
     (("fit-leg", "x.csv", "--radius", "-0.1"), "argument --radius: must be at least"),
     (("fit-leg", "x.csv"), "--radius"),
-])
+], ids=["l-over-r-2.5", "l-over-r-negative", "l-over-r-nan", "radius-huge", "radius-negative", "radius-missing"])
 def test_cli_argument_errors_are_one_line_naming_the_flag(capsys, argv, message):
     with pytest.raises(SystemExit) as e:
         _cli(capsys, *argv)
