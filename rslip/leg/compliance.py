@@ -58,8 +58,9 @@ def contact_angle(name: str, value) -> float:
 
 # --- evaluation of the generated functions ------------------------------------------------
 
-@functools.cache
+@functools.lru_cache(maxsize=64)
 def _mapped(module, name: str, n: int):
+    """The generated function ``name`` of ``module`` mapped over n columns (cached by size)."""
     return getattr(module, name).map(n)
 
 
