@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from derive import arc
+from derive import arc, rslip_leg
 from derive.codegen import module_source, package_init
 from derive.mechanics import derive
 
@@ -50,7 +50,9 @@ def render(folder: Path = MODELS_DIR) -> dict[str, str]:
             files[f"{name}.py"] = module_source(derive(model), folder / f"{name}.py", ROOT)
         except ValueError as e:
             raise SystemExit(f"{folder / name}.py: {e}") from None
-    files["arc.py"] = arc.module_source(ROOT)  # the half-circular leg (section 2), not a stance model
+    # the half-circular leg (section 2), not stance models
+    files["arc.py"] = arc.module_source(ROOT)
+    files["rslip_leg.py"] = rslip_leg.module_source(ROOT)
     files["__init__.py"] = package_init(names)
     return files
 
