@@ -4,6 +4,8 @@ import subprocess
 import sys
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from rslip.cli import main
 
@@ -14,20 +16,38 @@ def run(capsys, *argv):
     return code, out, err
 
 
-def test_params_json(capsys):
+def test_params_json_has_every_parameter_and_group_with_units(capsys):
     code, out, _ = run(capsys, "params", "--model", "rslip", "--k", "20", "--json")
     d = json.loads(out)
-    assert code == 0
-    assert set(d) >= {"model", "kt_tilde", "k10_tilde", "l_over_r", "phi0_deg"}
-    assert d["k10_tilde"] == pytest.approx(20)
+    assert code == 0 and d["units"] == "dimensionless"
+    assert set(d["parameters"]) == {"m", "g", "r", "l", "k_t"}
+    assert set(d["groups"]) >= {"kt_tilde", "k10_tilde", "l_over_r", "phi0", "k10"}
+    assert d["groups"]["k10_tilde"]["value"] == pytest.approx(20)
+    assert d["groups"]["phi0"]["unit"] == "rad" and d["parameters"]["k_t"]["unit"] == "mass length^2/time^2/rad"
 
 
-def test_params_robot_json_has_si_keys(capsys):
+def test_params_robot_json_is_si(capsys):
     code, out, _ = run(capsys, "params", "--robot", "rhex2014", "--json")
     d = json.loads(out)
-    assert {"mass", "radius", "bar", "kt", "k10"} <= set(d)
-    assert d["kt_tilde"] == pytest.approx(2.25, rel=0.01)
-    assert d["k10"] == pytest.approx(4276.6, rel=0.01)
+    assert d["units"] == "SI" and d["parameters"]["m"] == {"value": 6.884, "unit": "kg", "description": "point mass"}
+    assert d["groups"]["kt_tilde"]["value"] == pytest.approx(2.25, rel=0.01)
+    assert d["groups"]["k10"]["value"] == pytest.approx(4276.6, rel=0.01) and d["groups"]["k10"]["unit"] == "kg/s^2"
+
+
+def test_models_lists_every_model_with_parameters_and_capabilities(capsys):
+    from rslip.model import available
+    code, out, _ = run(capsys, "models", "--json")
+    d = {m["name"]: m for m in json.loads(out)["models"]}
+    assert code == 0 and set(d) == set(available())
+    assert d["rslip"]["supports"] == {"figure_stiffness": "k10_tilde", "hip_map": True, "robot_mapping": True}
+    k_t = next(p for p in d["rslip"]["parameters"] if p["name"] == "k_t")
+    assert k_t["unit"] and k_t["bound"] == "positive" and k_t["default"] is None and k_t["description"]
+
+
+def test_set_changes_one_parameter_in_declared_units(capsys):
+    code, out, _ = run(capsys, "params", "--model", "rslip", "--k", "20", "--set", "m=2", "--json")
+    d = json.loads(out)
+    assert d["parameters"]["m"]["value"] == 2 and d["groups"]["k10_tilde"]["value"] == pytest.approx(20)
 
 
 @pytest.mark.parametrize("model, k, beta", [("rslip", "20", "55"), ("slip", "10", "50")])
@@ -68,8 +88,31 @@ def test_trajectory_writes_csv_and_plot(capsys, tmp_path):
     assert len(lines) == 2 + 4 * 200
 
 
-@pytest.mark.parametrize("argv, word", [
-    (["params", "--model", "rslip", "--k", "20", "--l-over-r", "2"], "--l-over-r"),
+BAD = [
+    (["params", "--model", "rslip", "--k", "20", "--l-over-r", "2"], "l < 2 r"),
+    (["params", "--model", "rslip", "--k", "-1e5"], "--k"),
+    (["params", "--model", "slip", "--kt-tilde", "2"], "--kt-tilde"),
+    (["params", "--model", "slip", "--k", "10", "--set", "snail=1"], "snail"),
+    (["params", "--model", "slip", "--k", "10", "--set", "k"], "--set"),
+    (["params", "--model", "slip", "--set", "k=-2"], "k"),
+    (["stride", "--k", "20", "--v", "1e200", "--alpha", "10", "--beta", "55"], "--v"),
+    (["steps", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--strides", "1e9"], "--strides"),
+    (["steps", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--strides", "99999999999"], "--strides"),
+    (["trajectory", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--out", "/", "--strides", "1"],
+     "--out"),
+    (["trajectory", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--out", "t.csv", "--samples",
+      "1000000", "--strides", "1000"], "--samples"),
+    (["steps-to-fall", "--k", "20", "--v", "2", "--step", "7"], "--step"),
+    (["steps-to-fall", "--k", "20", "--v", "2", "--out", "/proc/x.nc"], "--out"),
+    (["return-map", "--k", "20", "--v", "2", "--beta", "50", "--plot", "/"], "--plot"),
+    (["figure", "13", "--step", "2"], "--step"),
+    (["figure", "4"], "figure"),
+    (["continue", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--param", "snail", "--to", "1"],
+     "--param"),
+    (["continue", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--param", "l_over_r", "--to", "3"],
+     "--to"),
+    (["fixed-points", "--k", "20", "--v", "2"], "--alpha"),
+    (["params", "--model", "rslip", "--k", "-3"], "--k"),
     (["params", "--model", "rslip", "--k", "-3"], "--k"),
     (["params", "--model", "rslip", "--k", "0"], "--k"),
     (["stride", "--k", "20", "--v", "0", "--alpha", "10", "--beta", "55"], "--v"),
@@ -82,16 +125,73 @@ def test_trajectory_writes_csv_and_plot(capsys, tmp_path):
     (["stride", "--robot", "rhex2014", "--alpha", "10", "--beta", "55"], "--speed"),
     (["stride", "--robot", "rhex2014", "--k", "3", "--speed", "1", "--alpha", "10", "--beta", "55"], "--k"),
     (["steps", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--strides", "0"], "--strides"),
-])
-def test_bad_input_is_a_one_line_error(argv, word):
-    r = subprocess.run([sys.executable, "-m", "rslip.cli", *argv], capture_output=True, text=True, timeout=120)
-    assert r.returncode == 2
-    assert "Traceback" not in r.stderr
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and word in lines[0], r.stderr
+]
+
+
+def status(argv) -> int:
+    """main's exit status, argparse's own refusals (SystemExit) included."""
+    try:
+        return main(argv)
+    except SystemExit as e:
+        return e.code
+
+
+@pytest.mark.parametrize("argv, word", BAD)
+def test_bad_input_is_a_one_line_error(argv, word, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert status(argv) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and word in lines[0], err
+
+
+def test_a_bad_input_from_the_shell_is_one_line_with_status_2():
+    r = subprocess.run([sys.executable, "-m", "rslip.cli", "stride", "--k", "20", "--v", "2", "--alpha", "91",
+                        "--beta", "55"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and "--alpha" in r.stderr
+
+
+NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**30, 10**30),
+                    st.sampled_from(["", "x", "1e999", "-0", "0x10", "1_0", "nan", "inf", "--", "3e-400"]))
+FLAGS = {"stride": ["--k", "--v", "--alpha", "--beta"], "steps": ["--k", "--v", "--alpha", "--beta", "--strides"],
+         "params": ["--k", "--kt-tilde", "--l-over-r"]}
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(command=st.sampled_from(sorted(FLAGS)), data=st.data())
+def test_generated_bad_values_never_crash_or_hang(command, data, capsys):
+    """A property: any value of any numeric option either runs or gives one line and status 2."""
+    flag = data.draw(st.sampled_from(FLAGS[command]))
+    value = str(data.draw(NUMBERS))
+    good = {"--k": "20", "--v": "2", "--alpha": "10", "--beta": "55", "--strides": "3", "--kt-tilde": None,
+            "--l-over-r": None}
+    argv = [command]
+    for f in FLAGS[command]:
+        v = value if f == flag else good[f]
+        if v is not None:
+            argv += [f, v] if not v.startswith("-") or f != flag else [f"{f}={v}"]
+    if command == "params" and flag != "--k":
+        argv += ["--model", "rslip"]
+    code = status(argv + ["--json"])
+    out, err = capsys.readouterr()
+    assert code in (0, 2), err
+    assert "Traceback" not in err
+    if code == 2:
+        assert len(err.strip().splitlines()) == 1 and err.startswith("rslip")
+    else:
+        json.loads(out)
 
 
 def test_help_explains_units():
     r = subprocess.run([sys.executable, "-m", "rslip.cli", "stride", "--help"], capture_output=True, text=True)
     assert r.returncode == 0
-    assert "degrees" in r.stdout and "k10%" in r.stdout and "m/s" in r.stdout
+    assert "degrees" in r.stdout and "k10%" in r.stdout and "m/s" in r.stdout and "--set" in r.stdout
+
+
+def test_help_starts_without_the_heavy_libraries():
+    code = ("import sys; from rslip.cli import build_parser; build_parser(); "
+            "print(sorted(m for m in ('scipy', 'matplotlib', 'mujoco', 'xarray', 'distributed') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr

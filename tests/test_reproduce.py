@@ -1,7 +1,8 @@
 """rslip reproduce: the report holds the paper's numbers beside ours, and the figures exist."""
 import json
 
-from rslip.reproduce import reproduce, section6_strides, table3
+from rslip.paper.claims import section6_strides, table3
+from rslip.paper.reproduce import reproduce
 
 
 def test_reproduce_writes_report_with_table3_and_stride_figure(tmp_path):
