@@ -162,7 +162,7 @@ class BatchEngine:
     def __init__(self, model: Model | str, params: Params, *, rtol: float = 1e-10, atol: float = 1e-10,
                  lanes: int = 2048):
         self.model = load(model) if isinstance(model, str) else model
-        if params.model != self.model.name:
+        if params.model != self.model:
             raise ValueError(f"parameters are for the {params.model!r} model, not {self.model.name!r}")
         self.params = params
         self.p = params.vector(self.model.param_names)

@@ -86,7 +86,7 @@ class StrideResult:
 
 def _model_and_p(model: Model | str, params: Params):
     model = load(model) if isinstance(model, str) else model
-    if params.model != model.name:
+    if params.model != model:
         raise ValueError(f"parameters are for the {params.model!r} model, not {model.name!r}")
     return model, params.vector(model.param_names)
 
