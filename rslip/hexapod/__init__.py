@@ -1,0 +1,15 @@
+"""An RHex-style hexapod in MuJoCo, run open-loop on a gait file (section 7's anchor).
+
+Modules, one concern each (this package imports none of them, so the light ones load without
+MuJoCo):
+
+* :mod:`rslip.hexapod.design`: the simulated robot's modelling choices (:class:`HexapodSpec`)
+  and its leg and body geometry (numpy only).
+* :mod:`rslip.hexapod.build`: the MuJoCo model, built with ``mujoco.MjSpec``.
+* :mod:`rslip.hexapod.command`: the hip command of a gait file at any time.
+* :mod:`rslip.hexapod.simulate`: the run (:func:`~rslip.hexapod.simulate.simulate`).
+* :mod:`rslip.hexapod.stats`: the run's summary and its profiles over model periods.
+* :mod:`rslip.hexapod.video`: rendering a run to .mp4 or .gif.
+
+Units: SI (s, m, kg, N, rad); summaries in degrees where the key says ``_deg``.
+"""

@@ -1,0 +1,318 @@
+"""Run the hexapod open-loop on a gait file and record what it does.
+
+:func:`simulate` reads and validates the gait file (:mod:`rslip.gaitfile`), builds the robot of
+its sidecar (:mod:`rslip.hexapod.build`), starts in the exported initial state (first touchdown
+of tripod A: hip height, touchdown velocity, level body; raised, and reported as
+``initial_height_raised``, if a swing leg of tripod B would start below the floor), plays the
+command (:mod:`rslip.hexapod.command`) into the hip servos, and records the body path, attitude,
+foot contacts, ground force, hip torques and spring deflections; :mod:`rslip.hexapod.stats`
+summarises it. Any MuJoCo warning ends the run with :class:`~rslip.hexapod.warn.MujocoWarning`.
+Units: SI (s, m, kg, N, rad).
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rslip import gaitfile
+from rslip.gaitfile import JOINTS
+from rslip.hexapod import stats
+from rslip.hexapod.build import build_model, mujoco
+from rslip.hexapod.command import command_at
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec
+from rslip.hexapod.video import Recorder
+from rslip.hexapod.warn import mujoco_warnings_as_errors
+from rslip.params import positive
+from rslip.robot import Robot
+
+#: longest simulated time a run accepts unless the caller says otherwise, s (at the default
+#: 0.2 ms step: 300,000 steps, about two minutes of wall time and 130 MB of logs)
+MAX_DURATION = 60.0
+#: the body tilted past this angle from upright is a fall, deg
+FALL_TILT_DEG = 45.0
+_LOGGED = (("pos", 3), ("vel", 3), ("quat", 4), ("grf", 3), ("q", 6), ("qc", 6), ("spring", 6), ("tau", 6),
+           ("leg_fz", 6))
+
+
+@dataclass
+class HexapodRun:
+    """A simulated run, SI. Arrays are sampled every ``log_every`` physics steps, length N.
+
+    Attributes:
+        t: time, s. pos: body center (x, y, z), m, shape (N, 3). vel: its velocity, m/s, (N, 3).
+        pitch, roll, yaw: body attitude, rad (pitch nose-up positive, roll right-side-down positive).
+        contact: per-leg floor contact, bool (N, 6) in :data:`rslip.gaitfile.JOINTS` order.
+        grf: total ground force on the robot (fx forward, fy, fz up), N, shape (N, 3).
+        leg_fz: vertical ground force on each leg, N, (N, 6).
+        flight: no leg on the floor, bool (N,).
+        q, q_cmd: hip angles and their commands, rad, (N, 6); spring: leg spring deflections, rad, (N, 6).
+        torque: hip torques, N m, (N, 6).
+        summary: the summary dict (see :func:`simulate`). meta: the gait sidecar.
+        flights: (start, end) times of the no-contact spells, s.
+    """
+
+    t: np.ndarray
+    pos: np.ndarray
+    vel: np.ndarray
+    pitch: np.ndarray
+    roll: np.ndarray
+    yaw: np.ndarray
+    contact: np.ndarray
+    grf: np.ndarray
+    leg_fz: np.ndarray
+    flight: np.ndarray
+    q: np.ndarray
+    q_cmd: np.ndarray
+    spring: np.ndarray
+    torque: np.ndarray
+    summary: dict = field(default_factory=dict)
+    meta: dict = field(default_factory=dict, repr=False)
+    flights: list = field(default_factory=list)
+
+
+def robot_of(gait: gaitfile.GaitFile) -> Robot:
+    """The robot of a gait file's sidecar (its ``robot`` fields); GaitFileError naming the file."""
+    r = gait.meta["robot"]
+    try:
+        return Robot(name=r["name"], mass=r["mass"], body_length=r["body_length"], body_width=r["body_width"],
+                     body_height=r["body_height"], radius=r["radius"], bar=r["bar"], k_t=r["k_t"], g=r["g"])
+    except ValueError as e:
+        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot': {e}") from None
+
+
+@dataclass(frozen=True)
+class _Ids:
+    """Addresses in the compiled model, in JOINTS order."""
+
+    hip_q: np.ndarray
+    hip_v: np.ndarray
+    spring_q: np.ndarray
+    pos_act: np.ndarray
+    vel_act: np.ndarray
+    floor: int
+    torso: int
+    leg_of_geom: np.ndarray  # geom id → leg index, −1 for non-arc geoms
+    seg_of_geom: np.ndarray  # geom id → arc segment index, −1 for non-arc geoms
+
+    @classmethod
+    def of(cls, model) -> "_Ids":
+        leg_of, seg_of = np.full(model.ngeom, -1), np.full(model.ngeom, -1)
+        prefix = {f"arc_{LEG_TAGS[j]}_": k for k, j in enumerate(JOINTS)}
+        for g in range(model.ngeom):
+            head, _, seg = (model.geom(g).name or "").rpartition("_")
+            if f"{head}_" in prefix:
+                leg_of[g], seg_of[g] = prefix[f"{head}_"], int(seg)
+        return cls(hip_q=np.array([model.jnt_qposadr[model.joint(j).id] for j in JOINTS]),
+                   hip_v=np.array([model.jnt_dofadr[model.joint(j).id] for j in JOINTS]),
+                   spring_q=np.array([model.jnt_qposadr[model.joint(f"spring_{LEG_TAGS[j]}").id] for j in JOINTS]),
+                   pos_act=np.array([model.actuator(f"pos_{j}").id for j in JOINTS]),
+                   vel_act=np.array([model.actuator(f"vel_{j}").id for j in JOINTS]),
+                   floor=model.geom("floor").id, torso=model.geom("torso").id, leg_of_geom=leg_of, seg_of_geom=seg_of)
+
+
+def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray) -> float:
+    """Put the robot in the sidecar's initial state with hip angles q0 and rates qd0 (shape (6,));
+    raise it until no arc is below the floor. Returns how far it was raised, m."""
+    data.qpos[:3] = [initial["x"], initial["y"], initial["height"]]
+    data.qpos[3:7] = [1, 0, 0, 0]
+    data.qvel[:3] = [initial["forward_velocity"], 0.0, initial["vertical_velocity"]]
+    data.qpos[ids.hip_q] = q0
+    data.qvel[ids.hip_v] = qd0
+    mujoco.mj_forward(model, data)
+    raised = 0.0
+    for _ in range(20):
+        pen = min((data.contact[c].dist for c in range(data.ncon)), default=0.0)
+        if pen >= -1e-9:
+            break
+        data.qpos[2] += -pen + 1e-6
+        raised += -pen + 1e-6
+        mujoco.mj_forward(model, data)
+    return raised
+
+
+@dataclass
+class _Contacts:
+    """The floor contacts of one state: total force [N], per-leg vertical force [N] and contact,
+    the arc segments touching, and whether the body touches the floor."""
+
+    grf: np.ndarray
+    leg_fz: np.ndarray
+    legs: np.ndarray
+    segments: list
+    body_on_floor: bool
+
+
+def contacts(model, data, ids: _Ids) -> _Contacts:
+    """Sum the floor's contact forces on the robot, by leg."""
+    out = _Contacts(np.zeros(3), np.zeros(6), np.zeros(6, dtype=bool), [], False)
+    f6 = np.zeros(6)
+    for c in range(data.ncon):
+        con = data.contact[c]
+        g1, g2 = con.geom1, con.geom2
+        other = g2 if g1 == ids.floor else g1 if g2 == ids.floor else -1
+        if other < 0:
+            continue
+        if other == ids.torso:
+            out.body_on_floor = True
+            continue
+        mujoco.mj_contactForce(model, data, c, f6)
+        fw = con.frame.reshape(3, 3).T @ f6[:3]  # on geom2, along the normal geom1 → geom2
+        fw = fw if g2 == other else -fw
+        out.grf += fw
+        leg = ids.leg_of_geom[other]
+        if leg >= 0:
+            out.legs[leg] = True
+            out.leg_fz[leg] += fw[2]
+            out.segments.append(int(ids.seg_of_geom[other]))
+    return out
+
+
+class _Log:
+    """Preallocated records of n samples."""
+
+    def __init__(self, n: int):
+        self.a = {k: np.zeros((n, w)) for k, w in _LOGGED}
+        self.contact = np.zeros((n, 6), dtype=bool)
+        self.t = np.zeros(n)
+        self.n = 0
+        self.seg_lo, self.seg_hi = math.inf, -1
+
+    def record(self, data, ids: _Ids, q_cmd: np.ndarray, con: _Contacts) -> None:
+        k, a = self.n, self.a
+        a["pos"][k], a["vel"][k], a["quat"][k] = data.qpos[:3], data.qvel[:3], data.qpos[3:7]
+        a["grf"][k], a["leg_fz"][k] = con.grf, con.leg_fz
+        a["q"][k], a["qc"][k], a["spring"][k] = data.qpos[ids.hip_q], q_cmd, data.qpos[ids.spring_q]
+        a["tau"][k] = data.actuator_force[ids.pos_act] + data.actuator_force[ids.vel_act]
+        self.contact[k] = con.legs
+        self.t[k] = data.time
+        if con.segments:
+            self.seg_lo, self.seg_hi = min(self.seg_lo, min(con.segments)), max(self.seg_hi, max(con.segments))
+        self.n += 1
+
+    def run(self, meta: dict) -> HexapodRun:
+        n, a = self.n, self.a
+        pitch, roll, yaw = stats.euler(a["quat"][:n])
+        contact = self.contact[:n]
+        run = HexapodRun(t=self.t[:n], pos=a["pos"][:n], vel=a["vel"][:n], pitch=pitch, roll=roll, yaw=yaw,
+                         contact=contact, grf=a["grf"][:n], leg_fz=a["leg_fz"][:n], flight=~contact.any(axis=1),
+                         q=a["q"][:n], q_cmd=a["qc"][:n], spring=a["spring"][:n], torque=a["tau"][:n], meta=meta)
+        run.flights = stats.intervals(run.flight, run.t)
+        return run
+
+
+def _fallen(data, con: _Contacts) -> bool:
+    """The body touches the floor or tilts past :data:`FALL_TILT_DEG`."""
+    w, x, y, z = data.qpos[3:7]
+    up_z = 1 - 2 * (x * x + y * y)  # body z axis · world z
+    return con.body_on_floor or up_z < math.cos(math.radians(FALL_TILT_DEG))
+
+
+def _check_options(duration, settle_periods, log_every, min_flight, max_duration) -> float:
+    duration = positive("duration", duration)
+    if duration > max_duration:
+        raise ValueError(f"duration must be at most {max_duration:g} s (a cap on work and memory), got {duration:g}")
+    if isinstance(settle_periods, bool) or int(settle_periods) != settle_periods or settle_periods < 0:
+        raise ValueError(f"settle_periods must be a non-negative whole number, got {settle_periods!r}")
+    if isinstance(log_every, bool) or int(log_every) != log_every or log_every < 1:
+        raise ValueError(f"log_every must be a positive whole number, got {log_every!r}")
+    positive("min_flight", min_flight)
+    return duration
+
+
+def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
+             min_flight: float = 2e-3, log_every: int = 1, video=None, video_fps: int = 30,
+             video_size: tuple[int, int] = (640, 368), max_duration: float = MAX_DURATION) -> HexapodRun:
+    """Run the hexapod open-loop on a gait CSV (and its JSON sidecar) for ``duration`` s.
+
+    Args:
+        gait_csv: path of a gait file (:func:`rslip.gaitfile.read` validates it: shape, schema,
+            required fields, finite samples) with the joints of :data:`rslip.gaitfile.JOINTS`.
+        duration: simulated time, s, at most ``max_duration``.
+        spec: modelling choices (:class:`rslip.hexapod.design.HexapodSpec`).
+        settle_periods: model periods at the start left out of the statistics.
+        min_flight: shortest no-contact spell counted as a flight phase in ``periods_with_flight``, s.
+        log_every: log every n-th physics step.
+        video: optional .mp4 or .gif path (:class:`rslip.hexapod.video.Recorder`).
+        max_duration: the cap on ``duration``, s.
+
+    Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
+    ``mean_speed``, ``model_speed`` (the template's mean speed), ``speed_ratio``,
+    ``flight_share``, ``model_flight_share`` (T_f/T), ``periods_with_flight``, pitch and roll
+    statistics (:func:`rslip.hexapod.stats.summary`), wall time (physics, logging and contact
+    forces; rendering excluded).
+
+    Raises GaitFileError (a ValueError) for a bad gait file, ValueError for a bad option,
+    :class:`~rslip.hexapod.video.VideoError` for a video that cannot be written and
+    :class:`~rslip.hexapod.warn.MujocoWarning` when MuJoCo warns (non-finite or huge values).
+    """
+    duration = _check_options(duration, settle_periods, log_every, min_flight, max_duration)
+    gait = gaitfile.read(gait_csv)
+    if tuple(gait.joints) != JOINTS:
+        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'joints': {list(gait.joints)} "
+                                     f"differ from the hexapod's {list(JOINTS)}")
+    meta, robot = gait.meta, robot_of(gait)
+    model = build_model(robot, spec)
+    data = mujoco.MjData(model)
+    ids = _Ids.of(model)
+    dt = model.opt.timestep
+    n_steps = int(round(duration / dt))
+    if n_steps < 1:
+        raise ValueError(f"duration must be at least one physics step ({dt:g} s), got {duration:g}")
+    q_cmd, qd_cmd = command_at(gait, np.arange(n_steps + 1) * dt)
+    period = float(meta["gait"]["period"])
+    log = _Log(n_steps // int(log_every))
+    recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
+    frame_every = max(1, int(round(1.0 / (video_fps * dt))))
+    fell, fall_time, render_time = False, math.nan, 0.0
+    with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
+        raised = place(model, data, ids, meta["initial_state"], q_cmd[0], qd_cmd[0])
+        wall0 = time.perf_counter()
+        for i in range(n_steps):
+            data.ctrl[ids.pos_act] = q_cmd[i + 1]
+            data.ctrl[ids.vel_act] = qd_cmd[i + 1]
+            mujoco.mj_step(model, data)
+            watch.check(f"t = {data.time:.4f} s")
+            if (i + 1) % log_every == 0 and log.n < len(log.t):
+                con = contacts(model, data, ids)
+                log.record(data, ids, q_cmd[i + 1], con)
+                if _fallen(data, con):
+                    fell, fall_time = True, float(data.time)
+                    break
+            if recorder is not None and (i + 1) % frame_every == 0:
+                r0 = time.perf_counter()
+                recorder.capture(data)
+                render_time += time.perf_counter() - r0
+        wall = time.perf_counter() - wall0 - render_time
+    if recorder is not None:
+        recorder.close()
+    run = log.run(meta)
+    run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
+                           fell=fell, fall_time=fall_time, duration=duration, wall=wall, raised=raised,
+                           segments=(log.seg_lo, log.seg_hi), timestep=float(dt))
+    if recorder is not None:
+        run.summary.update(video=str(video), render_time=render_time, video_frames=recorder.frames)
+    return run
+
+
+def _summary(run: HexapodRun, meta: dict, spec: HexapodSpec, settle_periods: int, min_flight: float, robot: Robot,
+             *, fell, fall_time, duration, wall, raised, segments, timestep) -> dict:
+    g = meta["gait"]
+    a0, a1 = spec.arc_deg
+    da = (a1 - a0) / spec.arc_segments
+    lo, hi = segments
+    s = {"fell": bool(fell), "fall_time": fall_time,
+         "duration": float(run.t[-1]) if run.t.size else 0.0, "requested_duration": duration,
+         "template": g["template"], "speed_command": g["speed"], "alpha_deg": g["alpha_deg"], "beta_deg": g["beta_deg"],
+         "model_speed": float(g["mean_speed"]), "model_flight_share": float(g["flight_share"]),
+         "initial_height": float(meta["initial_state"]["height"]) + raised, "initial_height_raised": raised,
+         "arc_contact_deg": [float(a0 + lo * da), float(a0 + (hi + 1) * da)] if hi >= 0 else None,
+         "arc_deg": [a0, a1]}
+    if run.t.size:
+        s.update(stats.summary(run, period=float(g["period"]), settle_periods=settle_periods, min_flight=min_flight,
+                               weight=robot.mass * robot.g))
+        s["speed_ratio"] = float(s["mean_speed"] / g["mean_speed"]) if g["mean_speed"] else math.nan
+    s.update(wall_time=wall, real_time_factor=(s["duration"] / wall) if wall > 0 else math.nan, timestep=timestep)
+    return s
