@@ -60,17 +60,26 @@ MAX_SAMPLES = 2_000_000
 MIN_STANCE_SAMPLES = 10
 
 
+class ExportError(ValueError):
+    """A gait that cannot be built as asked; ``argument`` names the argument to change
+    (``"model"``, ``"speed/alpha"``, ``"rate"``, ``"cycles/rate"``)."""
+
+    def __init__(self, argument: str, message: str):
+        super().__init__(message)
+        self.argument = argument
+
+
 def hip_map_models() -> tuple[str, ...]:
     """Names of the generated models that declare a hip map and a robot mapping."""
     return tuple(n for n in available() if load(n).hip_map is not None and load(n).has_robot)
 
 
 def check_hip_map(model: Model) -> None:
-    """ValueError (one line, naming the models that have one) unless ``model`` declares a hip
+    """:class:`ExportError` (one line, naming the models that have one) unless ``model`` declares a hip
     map and a robot mapping."""
     if model.hip_map is None or not model.has_robot:
         what = "a hip map" if model.hip_map is None else "a robot mapping"
-        raise ValueError(f"model {model.name} declares no {what}, so its gaits cannot drive the robot; "
+        raise ExportError("model", f"model {model.name} declares no {what}, so its gaits cannot drive the robot; "
                          f"models with both: {', '.join(hip_map_models()) or 'none'}")
 
 
@@ -318,9 +327,10 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
         rate: samples per second of the command.
         max_samples: cap on the samples (cycles · 2T · rate + 1), a bound on work and memory.
 
-    Raises ValueError naming the argument: a model without a hip map (naming those with one),
-    a bad number, no periodic gait at (speed, alpha), a rate too low to resolve the stance
-    (fewer than 10 samples) or more samples than ``max_samples``.
+    Raises ValueError naming the argument for a bad number, and :class:`ExportError` (a
+    ValueError whose ``argument`` says which) for a model without a hip map (naming those with
+    one), no periodic gait at (speed, alpha), a rate too low to resolve the stance (fewer than 10
+    samples) or more samples than ``max_samples``.
     """
     check_hip_map(model)
     speed = positive("speed", speed)
@@ -332,7 +342,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     params = Params.from_robot(model, robot)
     fps = fixed_points_given_alpha(model, params, speed, alpha)
     if not fps:
-        raise ValueError(f"no periodic {model.name} gait at speed {speed:g} m/s and alpha {math.degrees(alpha):g} deg "
+        raise ExportError("speed/alpha", f"no periodic {model.name} gait at speed {speed:g} m/s and alpha {math.degrees(alpha):g} deg "
                          f"(no fixed point of the return map); try another speed or alpha")
     fp, why = pick(fps)
     beta = fp.beta
@@ -351,11 +361,11 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     t_s, t_f = float(t_lo), float(res.flight_time)
     T = t_s + t_f
     if rate * t_s < MIN_STANCE_SAMPLES:
-        raise ValueError(f"rate must give at least {MIN_STANCE_SAMPLES} samples per stance ({t_s:.4g} s): at least "
+        raise ExportError("rate", f"rate must give at least {MIN_STANCE_SAMPLES} samples per stance ({t_s:.4g} s): at least "
                          f"{MIN_STANCE_SAMPLES / t_s:.0f} Hz, got {rate:g}")
     n = int(math.floor(cycles * 2 * T * rate + 1e-9)) + 1
     if n > max_samples:
-        raise ValueError(f"cycles and rate give {n} samples ({cycles} cycles of {2 * T:.4g} s at {rate:g} Hz), "
+        raise ExportError("cycles/rate", f"cycles and rate give {n} samples ({cycles} cycles of {2 * T:.4g} s at {rate:g} Hz), "
                          f"more than the cap of {max_samples}; export fewer cycles or a lower rate")
     # the template's mean forward speed over one period (touchdown to touchdown)
     x_td_rel = float(np.asarray(model.com(x_td, pv)[0]).ravel()[0]) - float(model.contact(x_td, pv))

@@ -112,13 +112,13 @@ def _from_section(section):
 
 def figure12(out: Path, **kw) -> FigureResult:
     """Figure 12: the five section-7 gaits on the simulated hexapod (MuJoCo) against the model."""
-    from rslip.anchor_figures import section7_gaits
+    from rslip.paper.anchor import section7_gaits
     return _from_section(section7_gaits)(out, **kw)
 
 
 def figure13(out: Path, **kw) -> FigureResult:
     """Figure 13: stance leg-driving profiles of the R-SLIP and SLIP templates and a Buehler clock."""
-    from rslip.anchor_figures import section7_figure13
+    from rslip.paper.anchor import section7_figure13
     return _from_section(section7_figure13)(out, **kw)
 
 

@@ -207,7 +207,7 @@ def _check_samples(where: str, a: np.ndarray, header: list[str]) -> None:
     bad = np.argwhere(~np.isfinite(a))
     if bad.size:
         i, j = bad[0]
-        raise GaitFileError(f"{where}: row {i + 2}, column {header[j]!r}: {a[i, j]!r} is not finite")
+        raise GaitFileError(f"{where}: row {i + 2}, column {header[j]!r}: {float(a[i, j])!r} is not finite")
     steps = np.diff(a[:, 0])
     if np.any(steps <= 0):
         i = int(np.flatnonzero(steps <= 0)[0]) + 1

@@ -279,8 +279,9 @@ def figure11_section(out: Path, quick: bool) -> Section:
 
 
 def _external_sections():
-    from rslip import anchor_figures, leg
-    return (*leg.reproduce_sections(), *anchor_figures.reproduce_sections())
+    from rslip import leg
+    from rslip.paper import anchor
+    return (*leg.reproduce_sections(), *anchor.SECTIONS)
 
 
 SECTIONS = (table3, section6_strides, figure5_section, figure6_section, fixed_points_section, figure7_section,
