@@ -78,7 +78,7 @@ def check_hip_map(model: Model) -> None:
     """:class:`ExportError` (one line, naming the models that have one) unless ``model`` declares a hip
     map and a robot mapping."""
     if model.hip_map is None or not model.has_robot:
-        what = "a hip map" if model.hip_map is None else "a robot mapping"
+        what = "hip map" if model.hip_map is None else "robot mapping"
         raise ExportError("model", f"model {model.name} declares no {what}, so its gaits cannot drive the robot; "
                          f"models with both: {', '.join(hip_map_models()) or 'none'}")
 

@@ -1,5 +1,4 @@
-"""rslip.hexapod: the MuJoCo hexapod builds from the robot parameters and runs the exported gait."""
-import argparse
+"""rslip.hexapod: the MuJoCo hexapod builds from the robot (MjSpec) and runs the exported gait."""
 import json
 import math
 import time
@@ -7,12 +6,22 @@ import time
 import numpy as np
 import pytest
 
-from rslip import params as P
-from rslip.export import JOINTS, export_gait, write_gait
-from rslip.hexapod import (HexapodSpec, arc_points, build_mjcf, build_model, command_at, hip_positions,
-                           register_cli, simulate)
+from rslip import gaitfile
+from rslip.cli import robot as robot_cli
+from rslip.cli.common import CliError, Parser
+from rslip.export import export_gait, write_gait
+from rslip.gaitfile import JOINTS, GaitFileError, read
+from rslip.hexapod.build import build_model, build_spec, mujoco
+from rslip.hexapod.command import command_at
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, arc_points, hip_positions, natural_angle, rim_center
+from rslip.hexapod.simulate import simulate
+from rslip.hexapod.stats import intervals, period_profiles
+from rslip.hexapod.video import VideoError
+from rslip.hexapod.warn import MujocoWarning, mujoco_warnings_as_errors
+from rslip.model import load
+from rslip.robot import robot
 
-ROBOT = P.robot("rhex2014")
+ROBOT = robot("rhex2014")
 KEYS = {"fell", "mean_speed", "model_speed", "flight_share", "model_flight_share", "periods_with_flight",
         "pitch_mean_deg", "pitch_std_deg", "roll_mean_deg", "roll_std_deg"}
 
@@ -20,36 +29,42 @@ KEYS = {"fell", "mean_speed", "model_speed", "flight_share", "model_flight_share
 @pytest.fixture(scope="module")
 def gait_csv(tmp_path_factory):
     path = tmp_path_factory.mktemp("hex") / "gait.csv"
-    write_gait(export_gait(ROBOT, 1.5, math.radians(10), cycles=2), path)
+    write_gait(export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2), path)
     return path
 
 
-def test_mjcf_builds_with_the_robots_mass_size_and_springs():
-    xml = build_mjcf(ROBOT)
-    assert xml.startswith("<mujoco")
+def test_model_builds_with_the_robots_mass_size_and_springs():
+    assert build_spec(ROBOT).to_xml().startswith("<mujoco")
     m = build_model(ROBOT)
     assert m.nu == 12 and m.njnt == 1 + 12
     assert sum(m.body_mass) == pytest.approx(ROBOT.mass, rel=1e-9)
-    torso = m.geom("torso")
-    assert np.allclose(m.geom_size[torso.id], [0.235, 0.115, 0.085])
+    assert np.allclose(m.geom_size[m.geom("torso").id], [0.235, 0.115, 0.085])
+    assert m.opt.timestep == HexapodSpec().timestep and m.opt.gravity[2] == -ROBOT.g
     for j in JOINTS:
-        tag = {"front": "F", "middle": "M", "rear": "R"}[j.split("_")[1]] + ("L" if j.endswith("left") else "R")
-        assert m.jnt_stiffness[m.joint(f"spring_{tag}").id] == pytest.approx(ROBOT.k_t / 3)
+        assert m.jnt_stiffness[m.joint(f"spring_{LEG_TAGS[j]}").id] == pytest.approx(ROBOT.k_t / 3)
         assert m.jnt_stiffness[m.joint(j).id] == 0
+        assert m.actuator_gainprm[m.actuator(f"pos_{j}").id][0] == HexapodSpec().kp
+        assert m.actuator_gainprm[m.actuator(f"vel_{j}").id][0] == HexapodSpec().kv
+    assert np.allclose(m.geom_solref[m.geom("arc_FL_0").id], HexapodSpec().solref)
     hips = hip_positions(ROBOT)
     assert hips["hip_front_left"] == pytest.approx([0.8 * 0.235, 0.115 + HexapodSpec().hip_clearance, 0])
     assert hips["hip_middle_right"][0] == 0 and hips["hip_middle_right"][1] < 0
 
 
+def test_legs_heavier_than_the_robot_are_refused():
+    with pytest.raises(ValueError, match="bar_mass"):
+        build_spec(ROBOT, HexapodSpec(arc_mass=2.0))
+
+
 def test_arc_capsules_lie_on_the_rim_and_the_hip_on_the_circle():
     spec = HexapodSpec()
-    p = ROBOT.rslip()
+    r = ROBOT.radius
     pts = arc_points(ROBOT, spec)
-    c = np.array([p.r * math.cos(p.phi0), -p.r * math.sin(p.phi0)])  # from P_T, spring at rest
-    assert np.allclose(np.hypot(*(pts - c).T) + spec.leg_radius, p.r)
-    hip = np.array([p.l, 0.0])  # the hip seen from P_T at zero hip angle
-    assert np.hypot(*(hip - c)) == pytest.approx(p.r)
-    assert np.allclose(pts[0], c + (p.r - spec.leg_radius) * (-c / np.hypot(*c)))  # the arc starts at P_T
+    c = rim_center(ROBOT)
+    assert np.allclose(c, [r * math.cos(natural_angle(ROBOT)), -r * math.sin(natural_angle(ROBOT))])
+    assert np.allclose(np.hypot(*(pts - c).T) + spec.leg_radius, r)
+    assert np.hypot(*(np.array([ROBOT.bar, 0.0]) - c)) == pytest.approx(r)  # the hip on the rim
+    assert np.allclose(pts[0], c + (r - spec.leg_radius) * (-c / np.hypot(*c)))  # the arc starts at P_T
 
 
 def test_arcs_collide_with_the_floor_only():
@@ -70,8 +85,7 @@ def test_arcs_collide_with_the_floor_only():
 
 
 def test_command_follows_the_csv_and_continues_periodically(gait_csv):
-    from rslip.export import read_gait
-    g = read_gait(gait_csv)
+    g = read(gait_csv)
     q, qd = command_at(g, g.t)
     assert np.allclose(q, g.q, atol=1e-12) and np.allclose(qd, g.qd, atol=1e-12)
     cyc = g.meta["gait"]["cycle_time"]
@@ -81,7 +95,13 @@ def test_command_follows_the_csv_and_continues_periodically(gait_csv):
     assert np.allclose(q2, q1 - 6 * math.pi, atol=1e-9)
 
 
-def test_short_simulation_runs_and_reports(gait_csv):
+def test_stats_helpers():
+    t = np.arange(10.0)
+    assert intervals(np.array([0, 1, 1, 0, 0, 1, 0, 0, 1, 1], dtype=bool), t) == [(1.0, 2.0), (5.0, 5.0), (8.0, 9.0)]
+
+
+def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     t0 = time.perf_counter()
     run = simulate(gait_csv, 0.5, settle_periods=0)
     wall = time.perf_counter() - t0
@@ -93,66 +113,145 @@ def test_short_simulation_runs_and_reports(gait_csv):
     assert run.pos[0, 2] == pytest.approx(ROBOT.radius * (1 + math.sin(math.radians(49.057))), abs=2e-3)
     assert s["periods_with_flight"] == 1.0 and s["flight_share"] > 0.1
     assert run.flight.any() and run.contact[:, [0, 2, 4]].any() and run.contact[:, [1, 3, 5]].any()
-    # ground force holds the robot up on average; the body stays level
     assert 0.8 < s["mean_vertical_force_over_weight"] < 1.3
     assert abs(s["pitch_mean_deg"]) < 2 and s["pitch_std_deg"] < 2
     assert wall < 30
+    _, mean, std, n = period_profiles(run, float(run.meta["gait"]["period"]), settle_periods=0)
+    assert n >= 2 and np.all(np.isfinite(mean)) and np.all(std >= 0)
     json.dumps(s)
+    assert list(tmp_path.iterdir()) == [], "no MUJOCO_LOG.TXT or other file in the working directory"
 
 
-def test_bad_input_raises_value_errors(gait_csv, tmp_path):
-    with pytest.raises(ValueError, match="duration"):
-        simulate(gait_csv, -1)
-    with pytest.raises(ValueError, match="does not exist"):
-        simulate(tmp_path / "none.csv", 1)
-    (tmp_path / "lonely.csv").write_text("t\n0\n")
-    with pytest.raises(ValueError, match="sidecar"):
-        simulate(tmp_path / "lonely.csv", 1)
+def _bad_copy(src, tmp_path, name, edit_rows=None, edit_meta=None):
+    lines = src.read_text().splitlines()
+    meta = json.loads(src.with_suffix(".json").read_text())
+    if edit_rows:
+        lines = edit_rows(lines)
+    if edit_meta:
+        edit_meta(meta)
+    path = tmp_path / f"{name}.csv"
+    path.write_text("\n".join(lines) + "\n" if lines else "")
+    path.with_suffix(".json").write_text(json.dumps(meta))
+    return path
+
+
+def _cell(row, col, value):
+    def edit(lines):
+        cells = lines[row].split(",")
+        cells[col] = value
+        lines[row] = ",".join(cells)
+        return lines
+    return edit
+
+
+@pytest.mark.parametrize("name, rows, meta, match", [
+    ("nan", _cell(4, 2, "nan"), None, r"nan\.csv: row 5, column 'hip_middle_left': nan is not finite"),
+    ("inf", _cell(7, 9, "inf"), None, r"inf\.csv: row 8, column 'hip_rear_left_rate': inf is not finite"),
+    ("empty", lambda lines: [], None, r"empty\.csv: the file is empty"),
+    ("nojoints", None, lambda m: m.pop("joints"), r"nojoints\.json: required field 'joints' is missing"),
+    ("fewjoints", lambda lines: [",".join(r.split(",")[:4] + r.split(",")[7:10]) for r in lines],
+     lambda m: m.update(joints=m["joints"][:3]), r"fewjoints\.json: field 'joints'.*differ from the hexapod's"),
+    ("robot", None, lambda m: m["robot"].update(bar=1.0), r"robot\.json: field 'robot': .*shorter than the rim"),
+])
+def test_bad_gait_files_are_refused_by_name(gait_csv, tmp_path, monkeypatch, name, rows, meta, match):
+    path = _bad_copy(gait_csv, tmp_path, name, rows, meta)
+    with pytest.raises(GaitFileError, match=match):
+        simulate(path, 0.1)
+
+
+def test_mujoco_warnings_are_errors_and_leave_no_log(gait_csv, tmp_path, monkeypatch):
+    """A finite but huge command makes MuJoCo warn: the run stops with the warning, no log file."""
+    path = _bad_copy(gait_csv, tmp_path, "huge", _cell(20, 3, "1e12"))
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    with pytest.raises(MujocoWarning, match=r"huge\.csv: MuJoCo warned \(t = .*\): Nan, Inf or huge value in CTRL"):
+        simulate(path, 0.1)
+    assert list(work.iterdir()) == []
+    previous = mujoco.get_mju_user_warning()
+    with pytest.raises(MujocoWarning, match="a test"):
+        with mujoco_warnings_as_errors("a test"):
+            mujoco.get_mju_user_warning()("test warning")  # what MuJoCo calls
+    assert mujoco.get_mju_user_warning() is previous
+
+
+def test_bad_options_raise_value_errors(gait_csv):
+    for kw, name in ((dict(duration=-1), "duration"), (dict(duration=120), "at most 60 s"),
+                     (dict(duration=1.0, settle_periods=-1), "settle_periods"),
+                     (dict(duration=1.0, log_every=0), "log_every"), (dict(duration=1e-6), "one physics step")):
+        with pytest.raises(ValueError, match=name):
+            simulate(gait_csv, **kw)
     with pytest.raises(ValueError, match="arc_segments"):
         HexapodSpec(arc_segments=1)
+    with pytest.raises(VideoError, match="must end in .mp4 or .gif"):
+        simulate(gait_csv, 0.1, video="out.avi")
 
 
-def _parser():
-    from rslip.cli import _positive, emit
-    ap = argparse.ArgumentParser()
-    sub = ap.add_subparsers(dest="command", required=True)
-    register_cli(sub, emit, _positive)
-    return ap
+# --- CLI ------------------------------------------------------------------------------------------
+
+def _run(argv):
+    ap = Parser(prog="rslip")
+    robot_cli.register(ap.add_subparsers(dest="command", required=True))
+    args = ap.parse_args(argv)
+    args.fn(args)
 
 
 def test_cli_hexapod_json(gait_csv, capsys):
-    args = _parser().parse_args(["hexapod", str(gait_csv), "--duration", "0.4", "--settle", "0", "--json"])
-    args.fn(args)
-    d = json.loads(capsys.readouterr().out)
-    assert KEYS <= set(d)
+    _run(["hexapod", str(gait_csv), "--duration", "0.4", "--settle", "0", "--json"])
+    assert KEYS <= set(json.loads(capsys.readouterr().out))
 
 
-def test_cli_hexapod_bad_video_names_the_argument(gait_csv):
-    args = _parser().parse_args(["hexapod", str(gait_csv), "--duration", "0.1", "--video", "out.avi"])
-    with pytest.raises(ValueError, match="--video"):
-        args.fn(args)
+@pytest.mark.parametrize("argv, match", [
+    (["--duration", "0.1", "--video", "out.avi"], "^--video: .*must end in .mp4 or .gif"),
+    (["--duration", "100"], "^--duration: must be at most 60 s"),
+    (["--duration", "2", "--max-duration", "1"], "^--duration: must be at most 1 s"),
+])
+def test_cli_hexapod_bad_options_name_the_flag(gait_csv, argv, match):
+    with pytest.raises(CliError, match=match):
+        _run(["hexapod", str(gait_csv), *argv])
+
+
+def test_cli_hexapod_bad_file_names_the_file(gait_csv, tmp_path):
+    path = _bad_copy(gait_csv, tmp_path, "nan", _cell(4, 2, "nan"))
+    with pytest.raises(CliError, match=r"nan\.csv: row 5, column 'hip_middle_left'"):
+        _run(["hexapod", str(path), "--duration", "0.1"])
+    with pytest.raises(CliError, match="none.csv: gait file does not exist"):
+        _run(["hexapod", str(tmp_path / "none.csv")])
+
+
+@pytest.mark.parametrize("argv", [["--duration", "1e300"], ["--duration", "nan"], ["--settle", "-1"],
+                                  ["--settle", "1e9"]])
+def test_cli_hexapod_out_of_bounds_values_exit_with_one_line(gait_csv, argv, capsys):
+    with pytest.raises(SystemExit) as e:
+        _run(["hexapod", str(gait_csv), *argv])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and err.count("\n") == 1 and argv[0] in err
 
 
 def test_gif_video_or_a_clear_gl_error(gait_csv, tmp_path):
     out = tmp_path / "run.gif"
     try:
         run = simulate(gait_csv, 0.1, video=out, video_size=(160, 90))
-    except RuntimeError as e:
+    except VideoError as e:
         assert "MUJOCO_GL" in str(e)
         pytest.skip(f"no OpenGL here: {e}")
-    assert out.stat().st_size > 1000 and run.summary["video"] == str(out)
+    assert out.stat().st_size > 1000 and run.summary["video"] == str(out) and run.summary["video_frames"] == 2  # every 167 steps of 500
 
 
 @pytest.mark.slow
-def test_acceptance_five_seconds_at_1_5_m_s(tmp_path):
+@pytest.mark.parametrize("template", ["rslip", "slip"])
+def test_acceptance_five_seconds_at_1_5_m_s(tmp_path, template):
     path = tmp_path / "gait.csv"
-    write_gait(export_gait(ROBOT, 1.5, math.radians(10), cycles=16), path)
+    write_gait(export_gait(load(template), ROBOT, 1.5, math.radians(10), cycles=16), path)
     t0 = time.perf_counter()
     s = simulate(path, 5.0).summary
     wall = time.perf_counter() - t0
     assert not s["fell"]
-    assert s["periods_with_flight"] >= 0.9
-    assert abs(s["flight_share"] - s["model_flight_share"]) <= 0.05
-    assert s["mean_speed"] >= 0.85 * s["model_speed"]
-    assert s["pitch_std_deg"] < 5
     assert wall < 60
+    if template == "rslip":
+        assert s["periods_with_flight"] >= 0.9
+        assert abs(s["flight_share"] - s["model_flight_share"]) <= 0.05
+        assert s["flight_share"] == pytest.approx(0.208, abs=0.002)
+        assert s["speed_ratio"] == pytest.approx(1.006, abs=0.002)
+        assert s["pitch_std_deg"] < 5
+    assert gaitfile.read(path).meta["gait"]["template"] == template
