@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import set_cell
 from rslip import gaitfile
 from rslip.cli import robot as robot_cli
 from rslip.cli.common import CliError, Parser
@@ -249,43 +250,22 @@ def test_no_model_name_literal_and_no_export_import_in_the_robot_library():
 
 # --- the file format ----------------------------------------------------------------------------
 
-def _corrupt(files, tmp_path, name, *, rows=None, meta=None) -> Path:
-    lines = files.read_text().splitlines()
-    if rows is not None:
-        lines = rows(lines)
-    m = json.loads(files.with_suffix(".json").read_text())
-    if meta is not None:
-        meta(m)
-    path = tmp_path / f"{name}.csv"
-    path.write_text("\n".join(lines) + ("\n" if lines else ""))
-    path.with_suffix(".json").write_text(json.dumps(m))
-    return path
-
-
-def _set_cell(row, col, value):
-    def edit(lines):
-        cells = lines[row].split(",")
-        cells[col] = value
-        return lines[:row] + [",".join(cells)] + lines[row + 1:]
-    return edit
-
-
 @pytest.mark.parametrize("name, rows, meta, match", [
-    ("nan", _set_cell(5, 3, "nan"), None, r"nan\.csv: row 6, column 'hip_rear_left': nan is not finite"),
-    ("inf", _set_cell(9, 8, "-inf"), None, r"inf\.csv: row 10, column 'hip_middle_left_rate': -inf is not finite"),
-    ("text", _set_cell(3, 1, "abc"), None, r"text\.csv: row 4, column 'hip_front_left': not a number"),
+    ("nan", set_cell(5, 3, "nan"), None, r"nan\.csv: row 6, column 'hip_rear_left': nan is not finite"),
+    ("inf", set_cell(9, 8, "-inf"), None, r"inf\.csv: row 10, column 'hip_middle_left_rate': -inf is not finite"),
+    ("text", set_cell(3, 1, "abc"), None, r"text\.csv: row 4, column 'hip_front_left': not a number"),
     ("empty", lambda lines: [], None, r"empty\.csv: the file is empty"),
     ("header", lambda lines: lines[1:], None, r"header\.csv: row 1: the columns"),
     ("short", lambda lines: lines[:2], None, r"short\.csv: needs at least two samples"),
     ("ragged", lambda lines: lines[:4] + [lines[4][:20]] + lines[5:], None, r"ragged\.csv: row 5: \d+ values"),
-    ("time", _set_cell(6, 0, "0"), None, r"time\.csv: row 7, column 't': times must increase"),
+    ("time", set_cell(6, 0, "0"), None, r"time\.csv: row 7, column 't': times must increase"),
     ("nojoints", None, lambda m: m.pop("joints"), r"nojoints\.json: required field 'joints' is missing"),
     ("period", None, lambda m: m["gait"].update(period=float("nan")), r"period\.json: field 'gait.period'"),
     ("schema", None, lambda m: m.update(schema_version=2), r"schema\.json: not an rslip\.gait v1 sidecar"),
     ("robot", None, lambda m: m["robot"].pop("k_t"), r"robot\.json: required field 'robot.k_t' is missing"),
 ])
-def test_bad_gait_files_are_refused_by_name(files, tmp_path, name, rows, meta, match):
-    path = _corrupt(files, tmp_path, name, rows=rows, meta=meta)
+def test_bad_gait_files_are_refused_by_name(files, bad_gait, name, rows, meta, match):
+    path = bad_gait(files, name, rows=rows, meta=meta)
     with pytest.raises(GaitFileError, match=match):
         read(path)
 

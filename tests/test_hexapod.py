@@ -6,6 +6,7 @@ import time
 import numpy as np
 import pytest
 
+from conftest import set_cell
 from rslip import gaitfile
 from rslip.cli import robot as robot_cli
 from rslip.cli.common import CliError, Parser
@@ -122,46 +123,24 @@ def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == [], "no MUJOCO_LOG.TXT or other file in the working directory"
 
 
-def _bad_copy(src, tmp_path, name, edit_rows=None, edit_meta=None):
-    lines = src.read_text().splitlines()
-    meta = json.loads(src.with_suffix(".json").read_text())
-    if edit_rows:
-        lines = edit_rows(lines)
-    if edit_meta:
-        edit_meta(meta)
-    path = tmp_path / f"{name}.csv"
-    path.write_text("\n".join(lines) + "\n" if lines else "")
-    path.with_suffix(".json").write_text(json.dumps(meta))
-    return path
-
-
-def _cell(row, col, value):
-    def edit(lines):
-        cells = lines[row].split(",")
-        cells[col] = value
-        lines[row] = ",".join(cells)
-        return lines
-    return edit
-
-
 @pytest.mark.parametrize("name, rows, meta, match", [
-    ("nan", _cell(4, 2, "nan"), None, r"nan\.csv: row 5, column 'hip_middle_left': nan is not finite"),
-    ("inf", _cell(7, 9, "inf"), None, r"inf\.csv: row 8, column 'hip_rear_left_rate': inf is not finite"),
+    ("nan", set_cell(4, 2, "nan"), None, r"nan\.csv: row 5, column 'hip_middle_left': nan is not finite"),
+    ("inf", set_cell(7, 9, "inf"), None, r"inf\.csv: row 8, column 'hip_rear_left_rate': inf is not finite"),
     ("empty", lambda lines: [], None, r"empty\.csv: the file is empty"),
     ("nojoints", None, lambda m: m.pop("joints"), r"nojoints\.json: required field 'joints' is missing"),
     ("fewjoints", lambda lines: [",".join(r.split(",")[:4] + r.split(",")[7:10]) for r in lines],
      lambda m: m.update(joints=m["joints"][:3]), r"fewjoints\.json: field 'joints'.*differ from the hexapod's"),
     ("robot", None, lambda m: m["robot"].update(bar=1.0), r"robot\.json: field 'robot': .*shorter than the rim"),
 ])
-def test_bad_gait_files_are_refused_by_name(gait_csv, tmp_path, monkeypatch, name, rows, meta, match):
-    path = _bad_copy(gait_csv, tmp_path, name, rows, meta)
+def test_bad_gait_files_are_refused_by_name(gait_csv, bad_gait, name, rows, meta, match):
+    path = bad_gait(gait_csv, name, rows, meta)
     with pytest.raises(GaitFileError, match=match):
         simulate(path, 0.1)
 
 
-def test_mujoco_warnings_are_errors_and_leave_no_log(gait_csv, tmp_path, monkeypatch):
+def test_mujoco_warnings_are_errors_and_leave_no_log(gait_csv, bad_gait, tmp_path, monkeypatch):
     """A finite but huge command makes MuJoCo warn: the run stops with the warning, no log file."""
-    path = _bad_copy(gait_csv, tmp_path, "huge", _cell(20, 3, "1e12"))
+    path = bad_gait(gait_csv, "huge", set_cell(20, 3, "1e12"))
     work = tmp_path / "work"
     work.mkdir()
     monkeypatch.chdir(work)
@@ -211,8 +190,8 @@ def test_cli_hexapod_bad_options_name_the_flag(gait_csv, argv, match):
         _run(["hexapod", str(gait_csv), *argv])
 
 
-def test_cli_hexapod_bad_file_names_the_file(gait_csv, tmp_path):
-    path = _bad_copy(gait_csv, tmp_path, "nan", _cell(4, 2, "nan"))
+def test_cli_hexapod_bad_file_names_the_file(gait_csv, bad_gait, tmp_path):
+    path = bad_gait(gait_csv, "nan", set_cell(4, 2, "nan"))
     with pytest.raises(CliError, match=r"nan\.csv: row 5, column 'hip_middle_left'"):
         _run(["hexapod", str(path), "--duration", "0.1"])
     with pytest.raises(CliError, match="none.csv: gait file does not exist"):
