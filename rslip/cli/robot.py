@@ -19,8 +19,8 @@ MAX_CYCLES = 1000
 MAX_RATE_HZ = 100_000.0
 MAX_SPEED = 20.0
 MAX_SETTLE = 1000
-#: the longest --max-duration, s
-DURATION_CEILING = 3600.0
+#: the longest --max-duration, s (at the default 0.2 ms step: 3 million steps, about 1 GB of logs)
+DURATION_CEILING = 600.0
 
 #: the library's argument names (rslip.export.ExportError.argument) as flags
 _EXPORT_FLAGS = {"model": "--model", "speed/alpha": "--speed/--alpha", "rate": "--rate", "cycles/rate": "--cycles/--rate"}

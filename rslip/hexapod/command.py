@@ -42,7 +42,7 @@ def command_at(gait: GaitFile, t) -> tuple[np.ndarray, np.ndarray]:
     k = np.where(t > t1, np.ceil((t - t1) / cyc - 1e-12), 0.0)
     tt = t - k * cyc
     if np.any(tt < t0 - 1e-12):
-        raise ValueError(f"duration: the gait file {gait.path} spans less than one leg cycle ({cyc:.4g} s), so it "
-                         f"cannot be continued past its end ({t1:.4g} s); export more cycles")
+        raise ValueError(f"the gait file {gait.path} spans less than one leg cycle ({cyc:.4g} s), so it cannot be "
+                         f"continued past its end ({t1:.4g} s); export more cycles or simulate at most {t1:.4g} s")
     q, qd = hermite(np.clip(tt, t0, t1), gait.t, gait.q, gait.qd)
     return q - 2 * math.pi * k[:, None], qd

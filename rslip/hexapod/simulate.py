@@ -31,6 +31,8 @@ from rslip.robot import Robot
 #: longest simulated time a run accepts unless the caller says otherwise, s (at the default
 #: 0.2 ms step: 300,000 steps, about two minutes of wall time and 130 MB of logs)
 MAX_DURATION = 60.0
+#: physics steps whose command is interpolated at once
+COMMAND_CHUNK = 10_000
 #: the body tilted past this angle from upright is a fall, deg
 FALL_TILT_DEG = 45.0
 _LOGGED = (("pos", 3), ("vel", 3), ("quat", 4), ("grf", 3), ("q", 6), ("qc", 6), ("spring", 6), ("tau", 6),
@@ -261,23 +263,26 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
     n_steps = int(round(duration / dt))
     if n_steps < 1:
         raise ValueError(f"duration must be at least one physics step ({dt:g} s), got {duration:g}")
-    q_cmd, qd_cmd = command_at(gait, np.arange(n_steps + 1) * dt)
+    q0, qd0 = command_at(gait, [0.0])
     period = float(meta["gait"]["period"])
     log = _Log(n_steps // int(log_every))
     recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
     frame_every = max(1, int(round(1.0 / (video_fps * dt))))
     fell, fall_time, render_time = False, math.nan, 0.0
     with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
-        raised = place(model, data, ids, meta["initial_state"], q_cmd[0], qd_cmd[0])
+        raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
         wall0 = time.perf_counter()
         for i in range(n_steps):
-            data.ctrl[ids.pos_act] = q_cmd[i + 1]
-            data.ctrl[ids.vel_act] = qd_cmd[i + 1]
+            if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
+                q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
+            j = i % COMMAND_CHUNK
+            data.ctrl[ids.pos_act] = q_cmd[j]
+            data.ctrl[ids.vel_act] = qd_cmd[j]
             mujoco.mj_step(model, data)
             watch.check(f"t = {data.time:.4f} s")
             if (i + 1) % log_every == 0 and log.n < len(log.t):
                 con = contacts(model, data, ids)
-                log.record(data, ids, q_cmd[i + 1], con)
+                log.record(data, ids, q_cmd[j], con)
                 if _fallen(data, con):
                     fell, fall_time = True, float(data.time)
                     break
