@@ -131,6 +131,7 @@ def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
     ("fewjoints", lambda lines: [",".join(r.split(",")[:4] + r.split(",")[7:10]) for r in lines],
      lambda m: m.update(joints=m["joints"][:3]), r"fewjoints\.json: field 'joints'.*differ from the hexapod's"),
     ("robot", None, lambda m: m["robot"].update(bar=1.0), r"robot\.json: field 'robot': .*shorter than the rim"),
+    ("light", None, lambda m: m["robot"].update(mass=0.2), r"light\.json: field 'robot.mass': 0.2 kg is not more"),
 ])
 def test_bad_gait_files_are_refused_by_name(gait_csv, bad_gait, name, rows, meta, match):
     path = bad_gait(gait_csv, name, rows, meta)

@@ -256,7 +256,14 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
         raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'joints': {list(gait.joints)} "
                                      f"differ from the hexapod's {list(JOINTS)}")
     meta, robot = gait.meta, robot_of(gait)
-    model = build_model(robot, spec)
+    if robot.mass <= 6 * spec.leg_mass():
+        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot.mass': {robot.mass:g} kg is not "
+                                     f"more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + arc_mass)")
+    try:
+        model = build_model(robot, spec)
+    except ValueError as e:  # MuJoCo's compiler refuses the robot's numbers
+        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot': MuJoCo cannot build this "
+                                     f"robot: {' '.join(str(e).split())}") from None
     data = mujoco.MjData(model)
     ids = _Ids.of(model)
     dt = model.opt.timestep
