@@ -302,7 +302,8 @@ def pick(fps) -> tuple[FixedPoint, str]:
                else f"the stable one of {len(fps)} fixed points" if len(stable) == 1
                else f"the first stable one (by beta) of {len(fps)} fixed points")
         return stable[0], why
-    why = "the only fixed point (unstable)" if len(fps) == 1 else f"the first (by beta) of {len(fps)} unstable fixed points"
+    why = ("the only fixed point (unstable)" if len(fps) == 1
+           else f"the first (by beta) of {len(fps)} unstable fixed points")
     return fps[0], why
 
 
@@ -342,8 +343,9 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     params = Params.from_robot(model, robot)
     fps = fixed_points_given_alpha(model, params, speed, alpha)
     if not fps:
-        raise ExportError("speed/alpha", f"no periodic {model.name} gait at speed {speed:g} m/s and alpha {math.degrees(alpha):g} deg "
-                         f"(no fixed point of the return map); try another speed or alpha")
+        raise ExportError("speed/alpha", f"no periodic {model.name} gait at speed {speed:g} m/s and alpha "
+                                         f"{math.degrees(alpha):g} deg (no fixed point of the return map); "
+                                         f"try another speed or alpha")
     fp, why = pick(fps)
     beta = fp.beta
     rv = robot_vector(model, robot)
@@ -361,12 +363,13 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     t_s, t_f = float(t_lo), float(res.flight_time)
     T = t_s + t_f
     if rate * t_s < MIN_STANCE_SAMPLES:
-        raise ExportError("rate", f"rate must give at least {MIN_STANCE_SAMPLES} samples per stance ({t_s:.4g} s): at least "
-                         f"{MIN_STANCE_SAMPLES / t_s:.0f} Hz, got {rate:g}")
+        raise ExportError("rate", f"rate must give at least {MIN_STANCE_SAMPLES} samples per stance ({t_s:.4g} s): "
+                                  f"at least {MIN_STANCE_SAMPLES / t_s:.0f} Hz, got {rate:g}")
     n = int(math.floor(cycles * 2 * T * rate + 1e-9)) + 1
     if n > max_samples:
-        raise ExportError("cycles/rate", f"cycles and rate give {n} samples ({cycles} cycles of {2 * T:.4g} s at {rate:g} Hz), "
-                         f"more than the cap of {max_samples}; export fewer cycles or a lower rate")
+        raise ExportError("cycles/rate", f"cycles and rate give {n} samples ({cycles} cycles of {2 * T:.4g} s at "
+                                         f"{rate:g} Hz), more than the cap of {max_samples}; export fewer cycles or "
+                                         f"a lower rate")
     # the template's mean forward speed over one period (touchdown to touchdown)
     x_td_rel = float(np.asarray(model.com(x_td, pv)[0]).ravel()[0]) - float(model.contact(x_td, pv))
     lo = res.liftoff

@@ -215,7 +215,8 @@ def test_gif_video_or_a_clear_gl_error(gait_csv, tmp_path):
     except VideoError as e:
         assert "MUJOCO_GL" in str(e)
         pytest.skip(f"no OpenGL here: {e}")
-    assert out.stat().st_size > 1000 and run.summary["video"] == str(out) and run.summary["video_frames"] == 2  # every 167 steps of 500
+    assert out.stat().st_size > 1000 and run.summary["video"] == str(out)
+    assert run.summary["video_frames"] == 2  # a frame every 167 steps of 500
 
 
 @pytest.mark.slow

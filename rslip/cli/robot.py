@@ -23,7 +23,8 @@ MAX_SETTLE = 1000
 DURATION_CEILING = 600.0
 
 #: the library's argument names (rslip.export.ExportError.argument) as flags
-_EXPORT_FLAGS = {"model": "--model", "speed/alpha": "--speed/--alpha", "rate": "--rate", "cycles/rate": "--cycles/--rate"}
+_EXPORT_FLAGS = {"model": "--model", "speed/alpha": "--speed/--alpha", "rate": "--rate",
+                 "cycles/rate": "--cycles/--rate"}
 
 
 def register(sub) -> None:

@@ -10,6 +10,7 @@ MuJoCo):
 * :mod:`rslip.hexapod.simulate`: the run (:func:`~rslip.hexapod.simulate.simulate`).
 * :mod:`rslip.hexapod.stats`: the run's summary and its profiles over model periods.
 * :mod:`rslip.hexapod.video`: rendering a run to .mp4 or .gif.
+* :mod:`rslip.hexapod.warn`: MuJoCo's warnings as errors (no MUJOCO_LOG.TXT).
 
 Units: SI (s, m, kg, N, rad); summaries in degrees where the key says ``_deg``.
 """

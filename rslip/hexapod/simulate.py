@@ -224,6 +224,35 @@ def _check_options(duration, settle_periods, log_every, min_flight, max_duration
     return duration
 
 
+def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
+           recorder: Recorder | None, frame_every: int) -> tuple[bool, float, float, float]:
+    """Step the physics ``n_steps`` times on the gait's command, logging every ``log_every`` steps and
+    rendering every ``frame_every``; stop at a fall or a MuJoCo warning.
+
+    Returns (fell, fall time [s] or NaN, wall time of the physics and logging [s], render time [s]).
+    """
+    dt = model.opt.timestep
+    render_time, wall0 = 0.0, time.perf_counter()
+    for i in range(n_steps):
+        if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
+            q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
+        j = i % COMMAND_CHUNK
+        data.ctrl[ids.pos_act] = q_cmd[j]
+        data.ctrl[ids.vel_act] = qd_cmd[j]
+        mujoco.mj_step(model, data)
+        watch.check(f"t = {data.time:.4f} s")
+        if (i + 1) % log_every == 0 and log.n < len(log.t):
+            con = contacts(model, data, ids)
+            log.record(data, ids, q_cmd[j], con)
+            if _fallen(data, con):
+                return True, float(data.time), time.perf_counter() - wall0 - render_time, render_time
+        if recorder is not None and (i + 1) % frame_every == 0:
+            r0 = time.perf_counter()
+            recorder.capture(data)
+            render_time += time.perf_counter() - r0
+    return False, math.nan, time.perf_counter() - wall0 - render_time, render_time
+
+
 def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
              min_flight: float = 2e-3, log_every: int = 1, video=None, video_fps: int = 30,
              video_size: tuple[int, int] = (640, 368), max_duration: float = MAX_DURATION) -> HexapodRun:
@@ -257,8 +286,9 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
                                      f"differ from the hexapod's {list(JOINTS)}")
     meta, robot = gait.meta, robot_of(gait)
     if robot.mass <= 6 * spec.leg_mass():
-        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot.mass': {robot.mass:g} kg is not "
-                                     f"more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + arc_mass)")
+        raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot.mass': {robot.mass:g} kg is "
+                                     f"not more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + "
+                                     f"arc_mass)")
     try:
         model = build_model(robot, spec)
     except ValueError as e:  # MuJoCo's compiler refuses the robot's numbers
@@ -270,36 +300,17 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
     n_steps = int(round(duration / dt))
     if n_steps < 1:
         raise ValueError(f"duration must be at least one physics step ({dt:g} s), got {duration:g}")
-    q0, qd0 = command_at(gait, [0.0])
-    period = float(meta["gait"]["period"])
     log = _Log(n_steps // int(log_every))
     recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
-    frame_every = max(1, int(round(1.0 / (video_fps * dt))))
-    fell, fall_time, render_time = False, math.nan, 0.0
-    with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
-        raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
-        wall0 = time.perf_counter()
-        for i in range(n_steps):
-            if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
-                q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
-            j = i % COMMAND_CHUNK
-            data.ctrl[ids.pos_act] = q_cmd[j]
-            data.ctrl[ids.vel_act] = qd_cmd[j]
-            mujoco.mj_step(model, data)
-            watch.check(f"t = {data.time:.4f} s")
-            if (i + 1) % log_every == 0 and log.n < len(log.t):
-                con = contacts(model, data, ids)
-                log.record(data, ids, q_cmd[j], con)
-                if _fallen(data, con):
-                    fell, fall_time = True, float(data.time)
-                    break
-            if recorder is not None and (i + 1) % frame_every == 0:
-                r0 = time.perf_counter()
-                recorder.capture(data)
-                render_time += time.perf_counter() - r0
-        wall = time.perf_counter() - wall0 - render_time
-    if recorder is not None:
-        recorder.close()
+    try:
+        with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
+            q0, qd0 = command_at(gait, [0.0])
+            raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
+            fell, fall_time, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
+                                                        recorder, max(1, int(round(1.0 / (video_fps * dt)))))
+    finally:
+        if recorder is not None:
+            recorder.close()
     run = log.run(meta)
     run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
                            fell=fell, fall_time=fall_time, duration=duration, wall=wall, raised=raised,

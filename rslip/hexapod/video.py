@@ -5,6 +5,7 @@ osmesa; .mp4 needs the imageio-ffmpeg package.
 """
 from __future__ import annotations
 
+import importlib.util
 import os
 from pathlib import Path
 
@@ -25,11 +26,9 @@ def check_video_path(path) -> Path:
     if p.suffix.lower() not in SUFFIXES:
         raise VideoError(f"{path}: a video must end in .mp4 or .gif")
     if p.suffix.lower() == ".mp4":
-        try:
-            import imageio_ffmpeg  # noqa: F401  (optional dependency, checked before any work)
-        except ImportError:
+        if importlib.util.find_spec("imageio_ffmpeg") is None:  # checked before any work
             raise VideoError("writing .mp4 needs the imageio-ffmpeg package (pip install imageio-ffmpeg); "
-                             "or write a .gif") from None
+                             "or write a .gif")
     return p
 
 
@@ -50,7 +49,8 @@ class Recorder:
             self.renderer = mujoco.Renderer(model, height=h, width=w)
         except Exception as e:  # noqa: BLE001 - any GL failure
             raise VideoError(f"no OpenGL context ({type(e).__name__}: {e}); set MUJOCO_GL=egl or MUJOCO_GL=osmesa "
-                             f"before mujoco is first imported (MUJOCO_GL is {os.environ.get('MUJOCO_GL')!r})") from None
+                             f"before mujoco is first imported (MUJOCO_GL is {os.environ.get('MUJOCO_GL')!r})"
+                             ) from None
         self.camera = model.camera("side").id
         self.fps = fps
         self.frames = 0

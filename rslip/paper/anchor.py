@@ -205,10 +205,11 @@ def acceptance(summary: dict) -> dict:
     pwf = s["periods_with_flight"]
     return {
         "no fall": (not s["fell"], "fell" if s["fell"] else "no fall"),
-        "periods with a flight phase ≥ 0.9": (pwf is not None and math.isfinite(pwf) and pwf >= ACCEPT["periods_with_flight"],
-                                              _fmt(pwf)),
+        "periods with a flight phase ≥ 0.9": (pwf is not None and math.isfinite(pwf)
+                                              and pwf >= ACCEPT["periods_with_flight"], _fmt(pwf)),
         "|flight share − model's| ≤ 0.05": (d <= ACCEPT["flight_share_diff"], f"{d:.3f}"),
-        "mean speed ≥ 85% of the model's": (s["speed_ratio"] >= ACCEPT["speed_ratio"], f"{100 * s['speed_ratio']:.1f}%"),
+        "mean speed ≥ 85% of the model's": (s["speed_ratio"] >= ACCEPT["speed_ratio"],
+                                            f"{100 * s['speed_ratio']:.1f}%"),
         "pitch std < 5°": (s["pitch_std_deg"] < ACCEPT["pitch_std_deg"], f"{s['pitch_std_deg']:.2f}°"),
     }
 
@@ -245,8 +246,10 @@ def section7_gaits(out: Path, quick: bool) -> Section:
         d = abs(res.gait.period - T_paper) / T_paper
         sec.rows.append(Row(f"{g}: model period", f"{T_paper:.3f}", f"{res.gait.period:.3f}", "s", d < 0.05,
                             f"{100 * d:.1f}% off; β = {math.degrees(res.gait.beta):.2f}° ({res.gait.choice})"))
-        for name, paper, ours in (("roll mean", tab[0], s["roll_mean_deg"]), ("roll std", tab[1], s["roll_std_deg"]),
-                                  ("pitch mean", tab[2], s["pitch_mean_deg"]), ("pitch std", tab[3], s["pitch_std_deg"])):
+        for name, paper, ours in (("roll mean", tab[0], s["roll_mean_deg"]),
+                                  ("roll std", tab[1], s["roll_std_deg"]),
+                                  ("pitch mean", tab[2], s["pitch_mean_deg"]),
+                                  ("pitch std", tab[3], s["pitch_std_deg"])):
             holds = abs(ours) < 0.6 if name.endswith("mean") else ours < 2.2
             sec.rows.append(Row(f"{g}: {name} (table 4)", f"{paper:+.2f}", f"{ours:+.2f}", "deg", holds,
                                 "paper's bound: |mean| < 0.6°, std < 2.2°"))
@@ -267,10 +270,10 @@ def section7_gaits(out: Path, quick: bool) -> Section:
     ref = runs[GAITS.index((1.5, 10.0))]
     _acceptance_rows(sec, ref.run.summary, f"acceptance at 1.5 m/s, α = 10°, {duration:g} s")
     sec.figures += _save(draw_figure12(runs), out, "figure12")
-    sec.text = (f"Simulated for {duration:g} s each (MuJoCo, {ref.run.summary['timestep'] * 1e3:g} ms step), open-loop on the "
-                "exported hip commands, statistics after the first two model periods. Flight share = time share with "
-                "no leg on the floor (the paper: force plates, zero vertical force). The simulated body is far steadier "
-                "than the robot of table 4 (pitch and roll stds of tenths of a degree against 1-2°): identical legs, "
+    sec.text = (f"Simulated for {duration:g} s each (MuJoCo, {ref.run.summary['timestep'] * 1e3:g} ms step), "
+                "open-loop on the exported hip commands, statistics after the first two model periods. Flight share = "
+                "time share with no leg on the floor (the paper: force plates, zero vertical force). The simulated "
+                "body is far steadier than the robot of table 4 (pitch and roll stds of tenths of a degree against 1-2°): identical legs, "
                 "flat rigid floor, exact timing, no slip.\n\n" + _table(runs))
     return sec
 
