@@ -3,6 +3,8 @@ import ast
 import dataclasses
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -343,3 +345,10 @@ def test_cli_export_out_of_bounds_values_exit_with_one_line(tmp_path, argv, caps
         _run(["export", *[x for kv in base.items() for x in kv]])
     err = capsys.readouterr().err
     assert e.value.code == 2 and err.count("\n") == 1 and argv[0] in err
+
+
+def test_the_robot_commands_load_without_mujoco_scipy_or_matplotlib():
+    code = ("import sys, rslip.cli.robot; print(sorted(m for m in ('mujoco', 'scipy', 'matplotlib', 'sympy', "
+            "'rslip.export', 'rslip.hexapod.build') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
