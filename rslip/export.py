@@ -48,7 +48,7 @@ from rslip import gaitfile
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load
-from rslip.params import Params, positive
+from rslip.params import Params, positive, si_unit
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
 from rslip.stride import MAX_STANCE_TIME, integrate_stance, stride
@@ -265,6 +265,7 @@ def sidecar(gait: Gait) -> dict:
                   "body_height": rob.body_height, "radius": rob.radius, "bar": rob.bar, "k_t": rob.k_t,
                   "leg_k_t": rob.k_t / 3, "g": rob.g, "phi0_rad": natural_angle(rob)},
         "model": {"name": gait.model.name, "label": gait.model.label, "params": gait.params.as_dict(),
+                  "param_units": {s.name: si_unit(s.unit) for s in gait.model.params},
                   "describe": gait.params.describe(si=True)},
         "gait": {
             "template": gait.model.name, "speed": gait.speed,

@@ -198,6 +198,7 @@ def test_sidecar_carries_units_joints_params_gait_and_initial_state(gait, files)
     assert meta["columns"] == ["t", *JOINTS, *(f"{j}_rate" for j in JOINTS)]
     assert meta["model"]["params"] == pytest.approx({"m": 6.884, "g": 9.81, "r": 0.075, "l": 0.082, "k_t": 22.8})
     assert meta["model"]["describe"]["k_t"]["unit"] == "kg m^2/s^2/rad"
+    assert meta["model"]["param_units"] == {"m": "kg", "g": "m/s^2", "r": "m", "l": "m", "k_t": "kg m^2/s^2/rad"}
     g = meta["gait"]
     assert g["template"] == "rslip" and g["hip_map"] == RSLIP.hip_map
     assert g["beta_deg"] == pytest.approx(math.degrees(gait.beta))
