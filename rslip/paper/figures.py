@@ -98,15 +98,15 @@ def figure11(out: Path, *, step: float = 1.0, workers=None, scheduler=None, prog
 def figure12(out: Path, *, quick: bool = False, **_sweep) -> FigureResult:
     """Figure 12: the five section-7 gaits on the simulated hexapod (MuJoCo) against the model."""
     t0 = time.perf_counter()
-    runs, files = anchor.figure12(out, quick=quick)
-    return FigureResult(runs, files, time.perf_counter() - t0)
+    files = anchor.figure12(out, quick=quick)
+    return FigureResult([], files, time.perf_counter() - t0)
 
 
 def figure13(out: Path, *, quick: bool = False, **_sweep) -> FigureResult:
     """Figure 13: stance leg-driving profiles of the R-SLIP and SLIP templates and a Buehler clock."""
     t0 = time.perf_counter()
-    pairs, files = anchor.figure13(out, quick=quick)
-    return FigureResult(pairs, files, time.perf_counter() - t0)
+    files = anchor.figure13(out, quick=quick)
+    return FigureResult([], files, time.perf_counter() - t0)
 
 
 #: figure number → function; a figure without a grid takes no --step
