@@ -122,7 +122,7 @@ def baseline_stride(name, params, v, a, b):
 
 def bench_model(name, k, n, repeat, rng):
     model = load(name)
-    params = Params.dimensionless(model, k=k)
+    params = Params.dimensionless(model, figure_k=k)
     v = rng.uniform(1.5, 2.5, n)
     a = np.radians(rng.uniform(5, 85, n))
     b = np.radians(rng.uniform(5, 85, n))

@@ -26,7 +26,7 @@ from rslip.shooting import alpha_next
 
 def bench(name, k, v, beta_deg, alpha_guess_deg, n):
     model = load(name)
-    prm = Params.dimensionless(model, k=k)
+    prm = Params.dimensionless(model, figure_k=k)
     start = co.solve(model, prm, v, beta=math.radians(beta_deg), guess_alpha=math.radians(alpha_guess_deg))
     assert start.success, start.status
     cur, nlp_times, total_times, iters = start, [], [], []

@@ -9,7 +9,7 @@ free stance duration T_s), the flight time t_f and the free angle of the fixed p
   the leg guards positive (no singular leg);
 * forward lift-off [15]; ballistic flight to the touchdown height with t_f a variable and the
   descending branch required [12, 16] (a closed-form flight time with a square root gives IPOPT
-  invalid numbers, DESIGN.md);
+  invalid numbers, docs/numerics.md);
 * periodicity: the next touchdown velocity has angle α [17] (the speed follows from energy).
 
 The slope dα_{i+1}/dα_i comes from the implicit-function theorem on the discretised stride

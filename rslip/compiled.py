@@ -28,7 +28,7 @@ CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno")
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("RSLIP_CACHE", Path.home() / ".cache" / "rslip"))
+    return Path(os.environ.get("RSLIP_CACHE", Path.home() / ".cache" / __name__.partition(".")[0]))
 
 
 def compiler() -> str | None:

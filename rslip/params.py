@@ -127,22 +127,22 @@ class Params:
         return cls(model, tuple(values[n] for n in model.param_names))
 
     @classmethod
-    def dimensionless(cls, model: Model, *, k: float | None = None, **given) -> "Params":
-        """The declared dimensionless defaults, changed by ``given`` and the figure stiffness ``k``.
+    def dimensionless(cls, model: Model, *, figure_k: float | None = None, **given) -> "Params":
+        """The declared dimensionless defaults, changed by ``given`` and the figure stiffness ``figure_k``.
 
         ``given`` holds parameters and settable groups by name (R-SLIP: ``l_over_r``,
         ``kt_tilde``, ``k10_tilde``; SLIP: ``k_tilde``). Parameters are applied first, then
-        settable groups in their declared order, then ``k`` (the figure stiffness). A parameter
+        settable groups in their declared order (the figure stiffness among them). A parameter
         without a default must be given, directly or by a group.
         """
         given = {n: v for n, v in given.items() if v is not None}
-        if k is not None:
+        if figure_k is not None:
             if model.figure_stiffness is None:
                 raise ValueError(f"model {model.name} declares no figure stiffness; give its parameters "
-                                 f"({', '.join(model.param_names)}) instead of k")
+                                 f"({', '.join(model.param_names)}) instead")
             if model.figure_stiffness in given:
-                raise ValueError(f"model {model.name}: k is {model.figure_stiffness}; give it once")
-            given[model.figure_stiffness] = k
+                raise ValueError(f"model {model.name}: the figure stiffness is {model.figure_stiffness}; give it once")
+            given[model.figure_stiffness] = figure_k
         settable = model.settable
         unknown = sorted(set(given) - set(model.param_names) - set(settable))
         if unknown:

@@ -20,7 +20,7 @@ from rslip import flight as fl
 from rslip.model import Model
 from rslip.params import Params, check_angle
 
-#: a leg guard at or below this value is the singular-leg failure (DESIGN.md, Numerics)
+#: a leg guard at or below this value is the singular-leg failure (docs/numerics.md, "Pitfalls")
 LEG_GUARD_EPS = 1e-7
 #: a stance longer than this many time units sqrt(l0/g) is the no-lift-off failure
 MAX_STANCE_TIME = 10.0

@@ -5,4 +5,4 @@ from rslip.params import Params
 
 def dimensionless(name: str, k=None, **given) -> Params:
     """``Params.dimensionless`` of the model ``name`` at figure stiffness ``k``."""
-    return Params.dimensionless(load(name), k=k, **given)
+    return Params.dimensionless(load(name), figure_k=k, **given)

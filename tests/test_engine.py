@@ -116,7 +116,7 @@ def test_engine_runs_interpreted_without_a_compiler(tmp_path):
     import sys
     code = ("import json, math; from rslip.engine import BatchEngine; from rslip.model import load; "
             "from rslip.params import Params; "
-            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), k=20.0)).strides(2.0, math.radians(10), "
+            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), figure_k=20.0)).strides(2.0, math.radians(10), "
             "[math.radians(b) for b in (50, 55, 60)]); print(json.dumps([float(x) for x in r.alpha_next]))")
     env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)

@@ -32,7 +32,7 @@ def gait(name):
     """A setting of ``name`` with a stable periodic gait: (params, v, beta, alpha*), by shooting."""
     model = load(name)
     for k in (20.0, 40.0):
-        p = Params.dimensionless(model, k=k)
+        p = Params.dimensionless(model, figure_k=k)
         for v in (2.0, 1.2):
             for beta_deg in range(50, 86, 2):
                 stable = [f for f in shooting.fixed_points_given_beta(model, p, v, math.radians(beta_deg)) if f.stable]

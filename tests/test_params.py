@@ -74,14 +74,14 @@ def test_landing_angle_map_section_4_2():
 
 
 @pytest.mark.parametrize("kw, words", [
-    (dict(k=20, l_over_r=2.0), ("l < 2 r", "rslip")),
-    (dict(k=20, l_over_r=2.5), ("l < 2 r",)),
-    (dict(k=-1), ("k10_tilde", "k_t", "positive")),
-    (dict(k=float("nan")), ("k10_tilde", "finite")),
+    (dict(figure_k=20, l_over_r=2.0), ("l < 2 r", "rslip")),
+    (dict(figure_k=20, l_over_r=2.5), ("l < 2 r",)),
+    (dict(figure_k=-1), ("k10_tilde", "k_t", "positive")),
+    (dict(figure_k=float("nan")), ("k10_tilde", "finite")),
     (dict(kt_tilde=0.0), ("kt_tilde", "k_t", "positive")),
     (dict(), ("k_t", "no default")),
-    (dict(k=20, kt_tilde=2.0), ("k_t",)),
-    (dict(k=20, snail=1.0), ("snail",)),
+    (dict(figure_k=20, kt_tilde=2.0), ("k_t",)),
+    (dict(figure_k=20, snail=1.0), ("snail",)),
 ])
 def test_bad_rslip_parameters_name_the_parameter_and_the_model(kw, words):
     with pytest.raises(ValueError) as e:
@@ -123,7 +123,7 @@ def test_every_model_builds_from_its_defaults_and_figure_stiffness(name):
     m = load(name)
     if m.figure_stiffness is None:
         pytest.skip(f"{name} declares no figure stiffness")
-    p = Params.dimensionless(m, k=7.5)
+    p = Params.dimensionless(m, figure_k=7.5)
     assert p.figure_k == pytest.approx(7.5, rel=1e-12)
     assert p.vector().shape == (len(m.param_names),)
     assert p.time_scale > 0 and p.speed_scale > 0

@@ -32,7 +32,8 @@ import sympy as sp
 from derive.model import Guard, Model, Quantity
 
 L, psi, L_dot, psi_dot = sp.symbols("L psi L_dot psi_dot")
-m, g, l0, k, k3 = sp.symbols("m g l0 k k3", positive=True)
+m, g, l0, k = sp.symbols("m g l0 k", positive=True)
+k3 = sp.Symbol("k3", nonnegative=True)
 beta = sp.Symbol("beta")
 d = l0 - L
 
@@ -86,7 +87,8 @@ def test_the_toy_is_listed_with_its_parameters(generated):
     d = rslip(generated, "models", "--json")
     toy = next(m for m in d["models"] if m["name"] == "hardening_slip")
     assert [p["name"] for p in toy["parameters"]] == ["m", "g", "l0", "k", "k3"]
-    assert toy["parameters"][4]["bound"] == "positive" and toy["parameters"][4]["default"] is None
+    assert toy["parameters"][3]["bound"] == "positive" and toy["parameters"][4]["bound"] == "nonnegative"
+    assert all(p["default"] is None for p in toy["parameters"])
     assert toy["supports"] == {"figure_stiffness": None, "hip_map": False, "robot_mapping": False}
 
 
@@ -100,9 +102,9 @@ def test_a_missing_parameter_is_named_in_one_line(generated):
 
 
 def test_every_map_and_gait_command_runs_on_the_toy(generated):
-    toy = ["--model", "hardening_slip", *SETS, "--set", "k3=30", "--v", "2"]
+    toy = ["--model", "hardening_slip", *SETS, "--set", "k3=5", "--v", "2"]
     s = rslip(generated, "stride", *toy, "--alpha", "10", "--beta", "50", "--json")
-    assert s["status"] == "ok" and s["params"]["parameters"]["k3"]["value"] == 30
+    assert s["status"] == "ok" and s["params"]["parameters"]["k3"]["value"] == 5
     st = rslip(generated, "steps", *toy, "--alpha", "10", "--beta", "50", "--json")
     assert st["steps"] >= 1
     grid = rslip(generated, "steps-to-fall", *toy, "--step", "10", "--no-progress", "--json")
@@ -113,20 +115,18 @@ def test_every_map_and_gait_command_runs_on_the_toy(generated):
     fp = rslip(generated, "fixed-points", *toy, "--beta", "50", "--json")
     assert fp["fixed_points"], fp["failed_solves"]
     a = fp["fixed_points"][0]["alpha_deg"]
-    br = rslip(generated, "continue", *toy, "--alpha", f"{a:.6f}", "--beta", "50", "--param", "k3", "--to", "35",
+    br = rslip(generated, "continue", *toy, "--alpha", f"{a:.6f}", "--beta", "50", "--param", "k3", "--to", "7",
                "--steps", "2", "--json")
-    assert [round(p["value"], 9) for p in br["branch"]] == [30.0, 32.5, 35.0]
+    assert [round(p["value"], 9) for p in br["branch"]] == [5.0, 6.0, 7.0]
     assert all(p["beta_deg"] == pytest.approx(50) for p in br["branch"])
 
 
 def test_the_toy_with_k3_zero_is_the_slip(generated):
     args = ["--v", "2", "--alpha", "10", "--beta", "50", "--json"]
-    toy = rslip(generated, "stride", "--model", "hardening_slip", *SETS, "--set", "k3=0", *args) if False else None
-    # k3 is declared positive (its sympy symbol), so 0 is refused by name; the parent is reached at k3 -> 0
-    r = rslip(generated, "stride", "--model", "hardening_slip", *SETS, "--set", "k3=0", *args, ok=False)
-    assert r.returncode == 2 and "k3" in r.stderr and "positive" in r.stderr
-    toy = rslip(generated, "stride", "--model", "hardening_slip", *SETS, "--set", "k3=1e-12", *args)
+    toy = rslip(generated, "stride", "--model", "hardening_slip", *SETS, "--set", "k3=0", *args)
     slip = rslip(generated, "stride", "--model", "slip", "--k", "10", *args)
     assert toy["status"] == slip["status"] == "ok"
-    assert abs(toy["alpha_next_deg"] - slip["alpha_next_deg"]) < 1e-7  # degrees: 1.7e-9 rad
+    assert abs(toy["alpha_next_deg"] - slip["alpha_next_deg"]) < 1e-9 * 180 / 3.141592653589793
     assert abs(toy["stance_time"] - slip["stance_time"]) < 1e-9
+    r = rslip(generated, "stride", "--model", "hardening_slip", *SETS, "--set", "k3=-1", *args, ok=False)
+    assert r.returncode == 2 and "k3" in r.stderr and "nonnegative" in r.stderr

@@ -101,8 +101,8 @@ def test_rolling_foot_at_rho_zero_reproduces_the_slip_stride():
     from rslip.params import Params
     from rslip.stride import stride
     slip, roll = load("slip"), load("rolling_slip")
-    ps = Params.dimensionless(slip, k=10)
-    pr = Params.dimensionless(roll, k=10, rho=0.0)
+    ps = Params.dimensionless(slip, figure_k=10)
+    pr = Params.dimensionless(roll, figure_k=10, rho=0.0)
     for a, b in ((10, 50), (5, 52), (20, 47)):
         s = stride(slip, ps, 2.0, math.radians(a), math.radians(b))
         r = stride(roll, pr, 2.0, math.radians(a), math.radians(b))

@@ -14,6 +14,7 @@ import math
 import os
 import re
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +41,12 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+    def _get_values(self, action, arg_strings):
+        # argparse drops a value "--" (``--v=--``) and passes an empty list on: refuse it here
+        if action.option_strings and action.nargs is None and arg_strings == ["--"]:
+            self.error(f"argument {'/'.join(action.option_strings)}: expected one argument, got '--'")
+        return super()._get_values(action, arg_strings)
 
 
 def finite(text: str) -> float:
@@ -127,20 +134,30 @@ def add_json(p) -> None:
 
 
 def output_path(path, flag: str, *, suffixes: tuple[str, ...] = ()) -> Path:
-    """Check an output file before any work: not a directory, its folder creatable and writable."""
+    """Check an output file before any work: the right suffix, not a folder, and a folder that
+    can be created and written (a probe file is made and removed there)."""
     p = Path(path)
     if suffixes and p.suffix.lower() not in suffixes:
         raise CliError(f"{flag}: {path}: the file name must end in {' or '.join(suffixes)}")
     if p.is_dir():
         raise CliError(f"{flag}: {path} is a directory; give a file name")
-    parent = p.parent if str(p.parent) else Path(".")
-    probe = parent
-    while not probe.exists():
-        probe = probe.parent
-    if not probe.is_dir() or not os.access(probe, os.W_OK):
-        raise CliError(f"{flag}: {path}: cannot write in {probe}")
+    writable_dir(p.parent if str(p.parent) else Path("."), flag, what=str(path))
     if p.exists() and not os.access(p, os.W_OK):
         raise CliError(f"{flag}: {path} is not writable")
+    return p
+
+
+def writable_dir(path, flag: str, *, what: str | None = None) -> Path:
+    """Create the folder ``path`` if needed and check that a file can be written in it."""
+    p = Path(path)
+    try:
+        if p.exists() and not p.is_dir():
+            raise CliError(f"{flag}: {what or path}: {p} is a file, not a folder")
+        p.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=p):
+            pass
+    except OSError as e:
+        raise CliError(f"{flag}: {what or path}: cannot write in {p} ({e.strerror or e})") from None
     return p
 
 
@@ -209,7 +226,7 @@ def resolve(args, *, need_speed: bool = True) -> Setting:
     if getattr(args, "speed", None) is not None:
         raise CliError("--speed needs --robot; use --v for a dimensionless speed")
     try:
-        params = Params.dimensionless(model, k=args.k, **given)
+        params = Params.dimensionless(model, figure_k=args.k, **given)
     except ValueError as e:
         hint = (f" (--k sets {model.figure_stiffness})" if model.figure_stiffness and args.k is None else "")
         raise CliError(f"--k/--set: {e}{hint}") from None

@@ -1,11 +1,9 @@
 """Commands that reproduce the paper: ``figure`` and ``reproduce``."""
 from __future__ import annotations
 
-import os
 import sys
-from pathlib import Path
 
-from rslip.cli.common import CliError, add_json, bounded, emit
+from rslip.cli.common import CliError, add_json, bounded, emit, writable_dir
 from rslip.cli.maps import add_sweep_opts
 
 #: figure numbers and what they show (the figures themselves live in rslip.paper.figures)
@@ -15,26 +13,13 @@ FIGURES = {"5": "steps-to-fall", "6": "return maps", "7": "fixed points", "9": "
 STEP_DEFAULTS = {"5": 1.0, "6": 0.5, "7": 1.0, "9": 2.0, "11": 1.0}
 
 
-def output_dir(path, flag: str) -> Path:
-    """Check an output folder before any work: a folder (or creatable), writable."""
-    p = Path(path)
-    if p.exists() and not p.is_dir():
-        raise CliError(f"{flag}: {path} is a file, not a folder")
-    probe = p
-    while not probe.exists():
-        probe = probe.parent
-    if not os.access(probe, os.W_OK):
-        raise CliError(f"{flag}: cannot write in {probe}")
-    return p
-
-
 def cmd_figure(args):
     if args.number not in FIGURES:
         raise CliError(f"number: no figure {args.number!r}; available: {', '.join(FIGURES)}")
     if args.step is not None and args.number not in STEP_DEFAULTS:
         raise CliError(f"--step: figure {args.number} has no angle grid (figures with one: "
                        f"{', '.join(STEP_DEFAULTS)})")
-    out = output_dir(args.out, "--out")
+    out = writable_dir(args.out, "--out")
     from rslip.paper.figures import FIGURES as DRAW
     kw = {"workers": args.workers, "scheduler": args.scheduler, "progress": not args.no_progress}
     if args.step is not None:
@@ -48,7 +33,7 @@ def cmd_figure(args):
 
 
 def cmd_reproduce(args):
-    out = output_dir(args.out, "--out")
+    out = writable_dir(args.out, "--out")
     from rslip.paper.reproduce import reproduce
 
     def progress(title, seconds):

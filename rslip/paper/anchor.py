@@ -1,7 +1,7 @@
 """Section 7 ('template and anchor'): the simulated hexapod beside the paper's robot.
 
-The paper's constants of section 7 (:data:`GAITS`, :data:`PAPER_PERIODS`, :data:`PAPER_TABLE4`,
-:data:`PAPER_FLIGHT_SHARE`, :data:`FIGURE13`) and our acceptance thresholds (:data:`ACCEPT`);
+The paper's constants of section 7 are in :mod:`rslip.paper.constants`; here our acceptance
+thresholds (:data:`ACCEPT`);
 figures 12 and 13 (:func:`figure12`, :func:`figure13`: compute, draw and save, returning the
 files) and the report sections of ``rslip reproduce`` (:data:`SECTIONS`, each
 ``(out: Path, quick: bool) -> Section``).
@@ -22,27 +22,17 @@ from rslip.hexapod.design import HexapodSpec
 from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.stats import period_profiles
 from rslip.model import load
+from rslip.paper.constants import (FIGURE13, GAITS, PAPER_FLIGHT_SHARE, PAPER_PERIODS, PAPER_TABLE4, ROBOT, RSLIP,
+                                   SLIP)
 from rslip.paper.report import Row, Section
 from rslip.plots import plt, save
 from rslip.robot import robot
 from rslip.stride import Trajectory, trajectory
 
-#: section 7's five gaits: (touchdown speed m/s, touchdown angle deg)
-GAITS = ((1.0, 20.0), (1.25, 20.0), (1.25, 10.0), (1.5, 10.0), (1.75, 10.0))
-#: figure 12's model periods as printed (s)
-PAPER_PERIODS = (0.223, 0.225, 0.183, 0.180, 0.174)
-#: table 4: (roll mean, roll std, pitch mean, pitch std), deg, per gait of GAITS
-PAPER_TABLE4 = ((-0.13, 1.99, 0.02, 1.39), (0.17, 1.99, -0.13, 1.96), (-0.43, 2.12, 0.59, 1.09),
-                (-0.36, 1.78, 0.20, 1.07), (-0.58, 1.74, 0.29, 1.23))
-#: flight time / period (mean, std over the experiments), section 7
-PAPER_FLIGHT_SHARE = {"model": (0.235, 0.066), "robot": (0.242, 0.073)}
-#: figure 13's conditions as we read them, and its printed "periods" (s) of (SLIP, R-SLIP); they
-#: match the templates' stance durations at these conditions
-FIGURE13 = (((1.25, 20.0), (0.134, 0.154)), ((1.5, 10.0), (0.116, 0.142)))
 #: acceptance thresholds of the simulated gait
 ACCEPT = {"periods_with_flight": 0.9, "flight_share_diff": 0.05, "speed_ratio": 0.85, "pitch_std_deg": 5.0}
-#: the paper's robot and its two templates
-ROBOT, TEMPLATE, SLIP = "rhex2014", "rslip", "slip"
+#: the paper's template on the robot
+TEMPLATE = RSLIP
 #: simulated seconds per gait: full and quick
 DURATION, QUICK_DURATION = 5.0, 1.5
 

@@ -35,6 +35,7 @@ from scipy.optimize import minimize_scalar
 
 from rslip.leg.compliance import (STIFFNESS_UNIT, arc_along_hip, arc_stiffness, bar_length, finite, hip_direction,
                                   rim_point, rslip_statics, spring_angle)
+from rslip.paper.constants import ROBOT as ROBOT_NAME
 from rslip.paper.report import Row, Section
 from rslip.robot import robot
 
@@ -55,7 +56,7 @@ PAPER_TABLE2 = {
 }
 
 #: table 3's robot; its bar over rim radius places table 2's spring
-ROBOT = robot("rhex2014")
+ROBOT = robot(ROBOT_NAME)
 L_OVER_R = ROBOT.bar / ROBOT.radius
 
 

@@ -21,7 +21,7 @@ from rslip.robot import Robot
 
 def dimensionless(model: str, k: float) -> Params:
     """The paper's dimensionless parameters of ``model`` at figure stiffness ``k``."""
-    return Params.dimensionless(load(model), k=k)
+    return Params.dimensionless(load(model), figure_k=k)
 
 
 def landing_angles(model: str, betas_rslip):
