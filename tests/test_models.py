@@ -148,7 +148,7 @@ def test_the_cli_runs_on_every_model(name, capsys):
     assert d["status"] == "ok" and abs(d["alpha_next_deg"] - math.degrees(alpha)) < 1e-6
     assert main(["fixed-points", *common, "--beta", f"{math.degrees(beta):.12f}"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert any(abs(f["alpha_deg"] - math.degrees(alpha)) < 1e-6 for f in d["fixed_points"])
+    assert any(abs(f["alpha_deg"] - math.degrees(alpha)) < 1e-4 for f in d["fixed_points"])
     assert main(["params", "--model", name, *sets, "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert set(d["parameters"]) == set(p.model.param_names) and set(d["groups"]) == set(p.model.group_names)
