@@ -109,3 +109,53 @@ def test_return_map_cli_json():
     assert [b["beta_deg"] for b in d["betas"]] == [55.0, 60.0]
     fp = d["betas"][0]["fixed_points"]
     assert fp and set(fp[0]) == {"alpha_deg", "slope", "stable"}
+
+
+def _parts_run(tmp_path):
+    """Steps-to-fall of a 6° SLIP panel in 16-cell chunks, with part files beside ``x.nc``."""
+    grid = maps.grid_deg(6)
+    return maps.steps_to_fall(Setting(dimensionless("slip", 10.0), 2.0), alpha_deg=grid, beta_deg=grid,
+                              progress=False, workers=1, chunk=16, out=tmp_path / "x.nc", resume=True)
+
+
+@pytest.mark.parametrize("tamper", ["numbers", "truncate", "empty", "garbage", "delete"])
+def test_a_tampered_part_is_recomputed_never_merged(tmp_path, tamper):
+    ref = _parts_run(tmp_path)  # leaves the parts (save() removes them)
+    parts = sorted((tmp_path / "x.nc.parts").glob("chunk-*.npz"))
+    victim = parts[3]
+    if tamper == "numbers":  # a well-formed part with wrong numbers
+        with np.load(victim) as z:
+            d = {k: z[k] for k in z.files}
+        d["steps"] = d["steps"] + 1
+        np.savez(victim, **d)
+    elif tamper == "truncate":
+        victim.write_bytes(victim.read_bytes()[:40])
+    elif tamper == "empty":
+        victim.write_bytes(b"")
+    elif tamper == "garbage":
+        victim.write_bytes(b"not a part file" * 10)
+    else:
+        victim.unlink()
+    again = _parts_run(tmp_path)
+    np.testing.assert_array_equal(again.steps.values, ref.steps.values)
+    np.testing.assert_array_equal(again.reason.values, ref.reason.values)
+
+
+def test_a_rerun_without_resume_refuses_to_delete_parts(tmp_path):
+    (tmp_path / "x.nc.parts").mkdir()
+    r = subprocess.run(_cli(*ARGS, "--out", str(tmp_path / "x.nc")), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "--resume" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert (tmp_path / "x.nc.parts").exists()
+
+
+def test_ctrl_c_ends_a_sweep_with_one_line_and_its_parts_kept(tmp_path):
+    proc = subprocess.Popen(_cli(*ARGS, "--out", str(tmp_path / "x.nc")), stderr=subprocess.PIPE, text=True)
+    parts = tmp_path / "x.nc.parts"
+    t0 = time.time()
+    while len(list(parts.glob("chunk-*.npz"))) < 3 and time.time() - t0 < 300:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    err = proc.communicate(timeout=300)[1]
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1 and "--resume" in err and str(parts) in err
+    assert len(list(parts.glob("chunk-*.npz"))) >= 3

@@ -35,6 +35,9 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         args.fn(args)
+    except BrokenPipeError:  # the reader went away (`rslip ... | head`): no traceback, no more output
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except KeyboardInterrupt as e:
         parts = getattr(e, "parts", None)
         kept = f"; finished parts kept in {parts} (rerun with --resume)" if parts else ""
