@@ -84,8 +84,9 @@ def test_trajectory_writes_csv_and_plot(capsys, tmp_path):
                        "--beta", "50", "--strides", "2", "--out", str(csv_path), "--plot", str(png))
     assert code == 0 and png.stat().st_size > 10_000
     lines = csv_path.read_text().splitlines()
-    assert lines[0].startswith("#") and lines[1].split(",")[:3] == ["t", "stride", "phase"]
-    assert len(lines) == 2 + 4 * 200
+    assert lines[0].startswith("#") and lines[2].split(",")[:3] == ["t", "stride", "phase"]
+    assert lines[1].startswith("# parameters: m = 1 [mass]") and "k_tilde = 10 [1]" in lines[1]
+    assert len(lines) == 3 + 4 * 200
 
 
 BAD = [

@@ -138,6 +138,8 @@ def cmd_trajectory(args):
         fh.write(f"# rslip {__version__} trajectory: model {s.model.name}, v {s.v}, alpha {args.alpha} deg, "
                  f"beta {args.beta} deg; time [{s.time_unit}], length [{s.length_unit}], force [{force_unit}], "
                  "phase 0 stance 1 flight\n")
+        fh.write("# parameters: " + ", ".join(f"{n} = {d['value']:.10g} [{d['unit']}]" for n, d in
+                                              s.params.describe(si=s.si).items()) + "\n")
         w = csv.writer(fh)
         w.writerow(cols)
         data = np.column_stack([tr.t, tr.stride, tr.phase, tr.state, tr.x, tr.z, tr.xd, tr.zd, tr.fx, tr.fz])
