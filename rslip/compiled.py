@@ -110,27 +110,37 @@ class Native:
         return [o.reshape(s, order="F") for o, s in zip(outs, self.shapes)]
 
 
+def build_source(name: str, source: str, cc: str, *, flags=CFLAGS, libs=("-lm",), tag: str = "") -> Path:
+    """Compile the C ``source`` to a shared object, cached under :func:`cache_dir` by the SHA-256
+    of the source, the compiler, the flags, the libraries and ``tag`` (e.g. the host's CPU for
+    ``-march=native``). Raises OSError or subprocess.SubprocessError when the build fails."""
+    src = source.encode()
+    key = hashlib.sha256(src + " ".join((cc, *flags, *libs, tag)).encode()).hexdigest()[:24]
+    out = cache_dir() / f"{name}-{key}.so"
+    if out.exists():
+        return out
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        src_path, tmp_so = Path(tmp) / f"{name}.c", Path(tmp) / "lib.so"
+        src_path.write_bytes(src)
+        res = subprocess.run([cc, *flags, str(src_path), "-o", str(tmp_so), *libs], capture_output=True,
+                             timeout=600)
+        if res.returncode != 0:
+            raise subprocess.CalledProcessError(res.returncode, cc, res.stdout, res.stderr)
+        fd, part = tempfile.mkstemp(dir=out.parent, suffix=".part")
+        os.close(fd)
+        shutil.copyfile(tmp_so, part)
+        os.replace(part, out)  # atomic: concurrent builders never see a half-written file
+    return out
+
+
 def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
     with tempfile.TemporaryDirectory() as tmp:
         cg = ca.CodeGenerator(f"{f.name()}.c", {"with_header": False, "casadi_int": "long long int"})
         cg.add(f)
         src_path = Path(cg.generate(tmp + os.sep))
-        if extra:
-            src_path.write_text(src_path.read_text() + extra)
-        src = src_path.read_bytes()
-        key = hashlib.sha256(src + " ".join((cc, *CFLAGS)).encode()).hexdigest()[:24]
-        out = cache_dir() / f"{f.name()}{'-batch' if extra else ''}-{key}.so"
-        if out.exists():
-            return out
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp_so = Path(tmp) / "lib.so"
-        subprocess.run([cc, *CFLAGS, str(src_path), "-o", str(tmp_so), "-lm"], check=True,
-                       capture_output=True, timeout=600)
-        fd, part = tempfile.mkstemp(dir=out.parent, suffix=".part")
-        os.close(fd)
-        shutil.copyfile(tmp_so, part)
-        os.replace(part, out)  # atomic: concurrent builders never see a half-written file
-        return out
+        source = src_path.read_text() + extra
+    return build_source(f"{f.name()}{'-batch' if extra else ''}", source, cc)
 
 
 #: CasADi's symbolic graph construction is not thread-safe: builds take this lock

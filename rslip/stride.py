@@ -32,6 +32,9 @@ MIN_STEP = 1e-9
 #: approaching figure 3(d) the rates grow like 1/(leg guard) while the mass velocity stays finite
 #: (measured: 3e4-7e4 at the stalls, at most 31 in a stance that grazes figure 3(c) and lifts off)
 MAX_RATE = 1e3
+#: a touchdown whose lift-off guard rate is above this, relative to max(1, the largest generalized
+#: rate), would start the spring in tension (below it: round-off) -- the spring-tension failure
+TENSION_EPS = 1e-12
 
 
 #: default number of strides in steps-to-fall (section 5)
@@ -110,6 +113,11 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     DOP853 steps; after each step the guards are checked, and the lift-off time is the root of
     the lift-off guard on the step's dense output (Brent's method).
 
+    Order of checks after each step: a step below MIN_STEP; a non-finite state, a leg guard at or
+    below LEG_GUARD_EPS or a rate above MAX_RATE (singular leg, even when the same step also
+    crosses lift-off: the leg guard wins); the lift-off crossing, whose located state must
+    have its leg guards above LEG_GUARD_EPS (else singular leg: a lift-off below ground).
+
     Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
     or ``"no_liftoff"``; sol is a scipy OdeSolution over the integrated span when ``dense``.
     """
@@ -134,15 +142,21 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
         if dense:
             ts.append(solver.t)
             pieces.append(solver.dense_output())
+        # the leg guards before the lift-off crossing: a step that reaches both is a fall in stance
+        if (not np.all(np.isfinite(x)) or np.min(leg(x, p)[0]) <= LEG_GUARD_EPS
+                or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit):
+            status = fl.SINGULAR_LEG
+            break
         g_new = g(x)
         if g_prev < 0 <= g_new:
             interp = pieces[-1] if dense else solver.dense_output()
-            t_lo = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15, rtol=4 * np.finfo(float).eps)
-            x_lo = interp(t_lo)
-            status = fl.OK
-            break
-        if np.min(leg(x, p)[0]) <= LEG_GUARD_EPS or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit:
-            status = fl.SINGULAR_LEG
+            t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,
+                            rtol=4 * np.finfo(float).eps)
+            x_root = interp(t_root)
+            if np.min(leg(x_root, p)[0]) <= LEG_GUARD_EPS:  # a lift-off below ground
+                status = fl.SINGULAR_LEG
+            else:
+                status, t_lo, x_lo = fl.OK, t_root, x_root
             break
         g_prev = g_new
     sol = OdeSolution(ts, pieces) if dense and pieces else None
@@ -164,11 +178,16 @@ def stride(model: Model | str, params: Params, v: float, alpha: float, beta: flo
     x_td = _touchdown(model, p, v, alpha, beta)
     nan = math.nan
     guard_rate = float(model.liftoff_guard(x_td, p)[1])
-    if guard_rate > 1e-12 * max(1.0, float(np.abs(x_td[model.nq:]).max())):  # round-off is not tension
+    max_rate = float(np.abs(x_td[model.nq:]).max())
+    if guard_rate > TENSION_EPS * max(1.0, max_rate):  # round-off is not tension
         return StrideResult(fl.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
     if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
         return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     tu = time_scale(params)
+    # a touchdown already beyond the rate bound (or not finite) is singular: it would not integrate
+    if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.stance_ode, x_td, p)))
+            and max_rate <= MAX_RATE / tu):
+        return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                              rtol=rtol, atol=atol)
     if status != fl.OK:
