@@ -215,10 +215,21 @@ def _stance(fn: _Fns, cfg, x, f, g):
                         side = 1
                     if (b - a) * hs <= 1e-15 + 8.9e-16 * abs(t_old + sm * hs):
                         break
-                x_lo = interp(b)
+                # re-step to the root (the interpolant is less accurate than the step): Newton on
+                # the step length with the guard rate, inside the bracket
+                lo, hi, tau = 0.0, hs, b * hs
+                for _ in range(12):
+                    x_lo = dop853.step(fn.ode, x, f, tau, rtol, atol)[0]
+                    evals += 11
+                    gs, gd = fn.guard(x_lo)
+                    if abs(gs) <= 1e-15 * (1 + np.max(np.abs(x_lo))) or hi - lo <= 4e-16 * (1 + tau):
+                        break
+                    lo, hi = (tau, hi) if gs < 0 else (lo, tau)
+                    tn = tau - gs / gd
+                    tau = tn if lo < tn < hi else 0.5 * (lo + hi)
                 if fn.leg(x_lo) <= cfg["leg_eps"]:
                     return CODES[fl.SINGULAR_LEG], None, None, evals
-                return -1, t_old + b * hs, x_lo, evals
+                return -1, t_old + tau, x_lo, evals
             if t >= cfg["t_max"]:
                 return CODES[fl.NO_LIFTOFF], None, None, evals
             x, f, g, h, rejected = xn, fnew, gn, min(hs * factor, cfg["h_max"]), False

@@ -111,6 +111,19 @@ def _extra_stages(nx: int) -> str:
     return "\n          ".join(out)
 
 
+def _restep(nx: int) -> str:
+    """One DOP853 step of one lane (scalar C): the 8th-order solution only."""
+    A, B = dop853.A, dop853.B
+    out = ["static void restep(const double* y0, const double* f0, double h, const double* p, const hoisted* hc,",
+           "                   double* yn) {", "  double K[12][NX], y[NX];", "  int i;",
+           "  for (i = 0; i < NX; ++i) K[0][i] = f0[i];"]
+    for s in range(1, dop853.N_STAGES):
+        out += [f"  y[{i}] = y0[{i}] + h * {_lin(A[s, :s], lambda j: f'K[{j}][{i}]')};" for i in range(nx)]
+        out.append(f"  ode(y, p, hc->c_ode, K[{s}]);")
+    out += [f"  yn[{i}] = y0[{i}] + h * {_lin(B, lambda j: f'K[{j}][{i}]')};" for i in range(nx)]
+    return "\n".join(out + ["}"])
+
+
 def _dense_d() -> str:
     return "\n            ".join(f"F[{3 + r}][i] = hs * {_lin(dop853.D[r], lambda j: f'K[{j}][i]')};"
                                 for r in range(dop853.D.shape[0]))
@@ -130,7 +143,7 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
               ("NO_LIFTOFF", fl.NO_LIFTOFF), ("BACKWARD", fl.BACKWARD_LIFTOFF), ("APEX", fl.APEX_TOO_LOW))}
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
-              "EXTRA_STAGES": _extra_stages(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
+              "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
               "MAX_FACTOR": repr(dop853.MAX_FACTOR), "MIN_FACTOR": repr(dop853.MIN_FACTOR),
               "SAFETY": repr(dop853.SAFETY), "ERROR_EXPONENT": repr(dop853.ERROR_EXPONENT), **codes}
     src = TEMPLATE.read_text()

@@ -75,6 +75,9 @@ static void interp(const double F[7][NX], const double* y0, double s, double* y)
   }
 }
 
+/* one DOP853 step of one lane, from y0 (with f0 = f(y0)) over h */
+@RESTEP@
+
 /* per-lane state, structure of arrays */
 typedef struct {
   double X[NX][W], XN[NX][W], K[13][NX][W];
@@ -169,7 +172,7 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
             @DENSE_D@
           }
           evals += 3; ++locates;
-          double a = 0.0, fa = b.G[k], bb = 1.0, fb = b.GN[k], sbest = 1.0;
+          double a = 0.0, fa = b.G[k], bb = 1.0, fb = b.GN[k];
           int side = 0, it;
           for (it = 0; it < 200; ++it) {
             double sm = (a * fb - bb * fa) / (fb - fa);
@@ -181,9 +184,22 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
             else { bb = sm; fb = gr[0]; if (side == 1) fa *= 0.5; side = 1; }
             if ((bb - a) * hs <= 1e-15 + 8.9e-16 * fabs(t_old + sm * hs)) break;
           }
-          sbest = bb;  /* the guard is >= 0 there: the spring is back at rest */
-          interp((const double (*)[NX])F, y0, sbest, ys);
-          const double t_lo = t_old + sbest * hs;
+          /* the interpolant is less accurate than the step (measured: 1.7e-9 relative energy error
+             inside a step whose ends have 4e-11 at 1e-10): re-step to the root from the step's
+             start, Newton on the step length with the guard rate, kept inside the bracket */
+          double lo = 0.0, hi = hs, tau = bb * hs;
+          for (it = 0; it < 12; ++it) {
+            double mq = 0.0;
+            restep(y0, K[0], tau, p, &hc, ys);
+            evals += 11;
+            guard(ys, p, hc.c_guard, gr, gr + 1);
+            for (i = 0; i < NX; ++i) mq = fmax(mq, fabs(ys[i]));
+            if (fabs(gr[0]) <= 1e-15 * (1.0 + mq) || hi - lo <= 4e-16 * (1.0 + tau)) break;
+            if (gr[0] < 0.0) lo = tau; else hi = tau;
+            double tn = tau - gr[0] / gr[1];
+            tau = (tn > lo && tn < hi) ? tn : 0.5 * (lo + hi);
+          }
+          const double t_lo = t_old + tau;
           if (min_leg(ys, p, &hc) <= cfg[C_LEGEPS]) done = ST_SINGULAR;  /* a lift-off below ground */
           else {
             double pos[2], vel[2], e[1];
