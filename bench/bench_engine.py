@@ -4,10 +4,13 @@ Baseline: a hand-written float right-hand side (no CasADi), scipy ``solve_ivp`` 
 rtol = atol = 1e-10 and a terminal lift-off event, one stride at a time. The engine runs the
 same strides (repeated ``--repeat`` times so that it works on a batch of realistic size). Both
 give α' for every stride; the script checks they agree and prints the per-stride cost ratio,
-then the wall time of the whole figure-5 set at 1° (24 panels, 198,744 cells, ≤ 24 strides
-each) on every core.
+then, in the same run: the end-to-end CLI ratio (``rslip steps-to-fall --model rslip --k 20 --v 2
+--step 0.5 --json`` as a subprocess: wall time per simulated stride against the baseline's time
+per stride, measured on the panel's own cells and on the random set), the wall time of
+``rslip figure 5`` at 1° (24 panels, 198,744 cells, ≤ 24 strides each) and an estimate of the
+machine's limit from the kernel's step counts and the right-hand side's operation count.
 
-    python bench/bench_engine.py [--strides 400] [--repeat 25] [--no-figure5] [--json]
+    python bench/bench_engine.py [--strides 400] [--repeat 50] [--no-cli] [--no-figure5] [--json]
 """
 from __future__ import annotations
 
@@ -15,7 +18,9 @@ import argparse
 import json
 import math
 import os
+import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -127,33 +132,94 @@ def bench_model(model, k, n, repeat, rng):
     t0 = time.perf_counter()
     base = np.array([baseline_stride(model, params, v[i], a[i], b[i]) for i in range(n)])
     t_base = (time.perf_counter() - t0) / n
-    eng = BatchEngine(model, params)
-    eng.strides(v[:4], a[:4], b[:4])  # load the compiled kernels before timing
-    t0 = time.perf_counter()
-    r = eng.strides(np.tile(v, repeat), np.tile(a, repeat), np.tile(b, repeat))
-    t_eng = (time.perf_counter() - t0) / (n * repeat)
-    # every core, as the maps run it by default (threads: the compiled kernels release the GIL)
-    from rslip import sweep
+    eng = BatchEngine(model, params, threads=1)
+    eng.strides(v[:4], a[:4], b[:4])  # load the compiled kernel before timing
     V, A, B = np.tile(v, repeat), np.tile(a, repeat), np.tile(b, repeat)
-    step = int(math.ceil(V.size / sweep.default_workers()))  # one chunk per core
-    chunks = [sweep.Chunk(i, _engine_chunk, (model, params, V[s:s + step], A[s:s + step], B[s:s + step]))
-              for i, s in enumerate(range(0, V.size, step))]
     t0 = time.perf_counter()
-    sweep.run(chunks, threads=True, progress=False)
+    r = eng.strides(V, A, B)
+    t_eng = (time.perf_counter() - t0) / V.size
+    # every core: threads over lane blocks of one batch (the compiled call releases the GIL)
+    t0 = time.perf_counter()
+    r_all = BatchEngine(model, params).strides(V, A, B)
     t_all = (time.perf_counter() - t0) / V.size
+    assert np.array_equal(r.status, r_all.status)
     ours = np.where(r.status == 0, r.alpha_next, np.nan)[:n]
     both = np.isfinite(base) & np.isfinite(ours)
     same_outcome = float(np.mean(np.isfinite(base) == np.isfinite(ours)))
+    c = r.counters
     return {"model": model, "k": k, "strides": n, "ok_strides": int(both.sum()),
             "max_alpha_difference_rad": float(np.abs(base[both] - ours[both]).max()),
             "same_outcome_share": same_outcome,
             "baseline_us_per_stride": t_base * 1e6, "engine_us_per_stride_one_core": t_eng * 1e6,
             "engine_us_per_stride_all_cores": t_all * 1e6, "ratio_one_core": t_base / t_eng,
-            "ratio_all_cores": t_base / t_all}
+            "ratio_all_cores": t_base / t_all,
+            "rhs_evaluations_per_stance": c["rhs_evaluations"] / max(c["stances"], 1),
+            "trial_steps_per_stance": c["trial_steps"] / max(c["stances"], 1),
+            "accepted_steps_per_stance": c["accepted_steps"] / max(c["stances"], 1),
+            "kernel": dict(eng.kernel.facts) if eng.kernel else None}
 
 
-def _engine_chunk(model, params, v, a, b):
-    return {"status": BatchEngine(model, params).strides(v, a, b).status}
+CLI = [sys.executable, "-c", "from rslip.cli import main; import sys; sys.exit(main())"]
+
+
+def bench_cli(step, rng, n_base):
+    """Wall time of the CLI panel (a subprocess) per simulated stride, and the baseline per stride
+    on ``n_base`` random interior cells of the same panel (its first strides)."""
+    args = ["steps-to-fall", "--model", "rslip", "--k", "20", "--v", "2", "--step", str(step), "--json",
+            "--no-progress"]
+    subprocess.run(CLI + args, capture_output=True, check=True)  # warm: the kernel's build is cached
+    t0 = time.perf_counter()
+    out = subprocess.run(CLI + args, capture_output=True, check=True, text=True)
+    wall = time.perf_counter() - t0
+    d = json.loads(out.stdout)
+    t0 = time.perf_counter()
+    subprocess.run(CLI + ["steps-to-fall", "--model", "rslip", "--k", "20", "--v", "2", "--step", "45", "--json",
+                          "--no-progress"], capture_output=True, check=True)
+    fixed = time.perf_counter() - t0
+    params = params_for("rslip", 20.0)
+    grid = np.radians(np.arange(step, 90, step))
+    a, b = rng.choice(grid, n_base), rng.choice(grid, n_base)
+    t0 = time.perf_counter()
+    for i in range(n_base):
+        baseline_stride("rslip", params, 2.0, a[i], b[i])
+    t_base = (time.perf_counter() - t0) / n_base
+    per = wall / d["strides_simulated"]
+    return {"step_deg": step, "wall_s": wall, "strides_simulated": d["strides_simulated"],
+            "solver_s_reported": d["elapsed_s"], "cli_fixed_cost_s": fixed, "us_per_stride": per * 1e6,
+            "baseline_us_per_stride_panel_cells": t_base * 1e6, "ratio_panel_cells": t_base / per}
+
+
+def bench_figure5():
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run(CLI + ["figure", "5", "--out", tmp, "--json", "--no-progress"], capture_output=True,
+                       check=True)
+        wall = time.perf_counter() - t0
+    from rslip.figures import figure5_settings
+    from rslip import maps
+    t0 = time.perf_counter()
+    grid = maps.grid_deg(1.0)
+    data = maps.steps_to_fall_many(figure5_settings(), alpha_deg=grid, beta_deg=grid, progress=False)
+    compute = time.perf_counter() - t0
+    return {"wall_s_cli": wall, "compute_s_in_process": compute,
+            "stances": int(sum(d.attrs["strides_simulated"] for d in data))}
+
+
+def limit(row, ghz=3.0, lanes=8):
+    """Lower bound on the time per stride from the step counts and the RHS's operation count.
+
+    Per lane and RHS evaluation: arithmetic at one 8-lane vector operation per cycle, each
+    transcendental as a vector call of ~20 cycles per 8 lanes, the two divisions ~16 cycles per
+    8 lanes (AVX-512 on this Xeon; stated, not measured); the DOP853 linear combinations
+    (~66 multiply-adds per state component per step) are added per step.
+    """
+    f = row["kernel"]
+    ops, trans = f["rhs_operations"], f["rhs_transcendentals"]
+    cyc_rhs = (ops - trans) / lanes + trans * 20 / lanes + 2 * 16 / lanes
+    cyc_step = 4 * 90 / lanes  # stage combinations and error norm, nx = 4
+    cycles = row["rhs_evaluations_per_stance"] * cyc_rhs + row["trial_steps_per_stance"] * cyc_step
+    return {"cycles_per_stance": cycles, "us_per_stance_one_core": cycles / (ghz * 1e3),
+            "assumed_ghz": ghz, "vector_lanes": lanes}
 
 
 def main(argv=None):
@@ -161,31 +227,38 @@ def main(argv=None):
     ap.add_argument("--strides", type=int, default=400, help="strides per model for the baseline (default 400)")
     ap.add_argument("--repeat", type=int, default=50, help="engine batch = strides × repeat (default 50)")
     ap.add_argument("--no-figure5", action="store_true", help="skip the figure-5 wall time")
+    ap.add_argument("--no-cli", action="store_true", help="skip the end-to-end CLI panel")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(2014)
     rows = [bench_model(m, k, args.strides, args.repeat, rng) for m, k in (("rslip", 20.0), ("slip", 10.0))]
-    out = {"machine_cores": os.cpu_count(), "per_stride": rows}
+    out = {"machine_cores": os.cpu_count(), "per_stride": rows, "limit": [limit(r) for r in rows]}
+    if not args.no_cli:
+        out["cli"] = [bench_cli(s, rng, args.strides) for s in (0.5, 1.0)]
+        for c in out["cli"]:
+            c["ratio_random_set"] = rows[0]["baseline_us_per_stride"] / c["us_per_stride"]
     if not args.no_figure5:
-        from pathlib import Path
-        import tempfile
-        from rslip.figures import figure5
-        with tempfile.TemporaryDirectory() as tmp:
-            res = figure5(Path(tmp), step=1.0, progress=False)
-        out["figure5_1deg_seconds"] = res.seconds
-        out["figure5_stances"] = int(sum(d.attrs["strides_simulated"] for d in res.data))
+        out["figure5_1deg"] = bench_figure5()
     if args.json:
         print(json.dumps(out, indent=2))
     else:
         print(f"{'model':6s} {'strides':>7s} {'scipy µs':>9s} {'engine µs 1 core':>17s} {'ratio':>6s} "
-              f"{'engine µs all cores':>20s} {'ratio':>6s} {'max |Δα|':>9s}")
-        for r in rows:
+              f"{'engine µs all cores':>20s} {'ratio':>6s} {'max |Δα|':>9s} {'RHS/stance':>10s} {'limit µs':>8s}")
+        for r, lim in zip(rows, out["limit"]):
             print(f"{r['model']:6s} {r['strides']:7d} {r['baseline_us_per_stride']:9.0f} "
-                  f"{r['engine_us_per_stride_one_core']:17.1f} {r['ratio_one_core']:6.0f} "
-                  f"{r['engine_us_per_stride_all_cores']:20.1f} {r['ratio_all_cores']:6.0f} "
-                  f"{r['max_alpha_difference_rad']:9.1e}")
-        if "figure5_1deg_seconds" in out:
-            print(f"figure 5 at 1°: {out['figure5_1deg_seconds']:.1f} s wall, {out['figure5_stances']} stances, "
+                  f"{r['engine_us_per_stride_one_core']:17.2f} {r['ratio_one_core']:6.0f} "
+                  f"{r['engine_us_per_stride_all_cores']:20.2f} {r['ratio_all_cores']:6.0f} "
+                  f"{r['max_alpha_difference_rad']:9.1e} {r['rhs_evaluations_per_stance']:10.0f} "
+                  f"{lim['us_per_stance_one_core']:8.2f}")
+        for c in out.get("cli", []):
+            print(f"CLI rslip k=20 v=2 step {c['step_deg']}°: {c['wall_s']:.2f} s wall ({c['cli_fixed_cost_s']:.2f} s "
+                  f"for a 3x3 grid), {c['strides_simulated']} strides, {c['us_per_stride']:.2f} µs/stride; "
+                  f"scipy on the panel's cells {c['baseline_us_per_stride_panel_cells']:.0f} µs: "
+                  f"{c['ratio_panel_cells']:.0f}x; on the random set: {c['ratio_random_set']:.0f}x")
+        if "figure5_1deg" in out:
+            f5 = out["figure5_1deg"]
+            print(f"figure 5 at 1°: {f5['wall_s_cli']:.1f} s wall (rslip figure 5, with plots), "
+                  f"{f5['compute_s_in_process']:.1f} s computing in process, {f5['stances']} stances, "
                   f"{os.cpu_count()} cores")
     bad = [r for r in rows if r["max_alpha_difference_rad"] > 1e-7 or r["same_outcome_share"] < 0.98]
     return 1 if bad else 0

@@ -9,13 +9,14 @@ the GIL, so one batch uses every core). Without a C compiler the same algorithm 
 on the interpreted CasADi functions (:func:`_interpreted_run`; same rules, much slower).
 
 The failure rules are those of :mod:`rslip.stride`, with its constants (LEG_GUARD_EPS,
-MAX_STANCE_TIME, MIN_STEP, MAX_RATE) and its order of checks: after an accepted step a step
-below MIN_STEP, a non-finite state, a leg guard at or below LEG_GUARD_EPS or a rate above
-MAX_RATE is ``singular_leg`` (before a lift-off crossing in the same step: the leg guard wins),
-then a lift-off whose located state has a leg guard at or below LEG_GUARD_EPS is
-``singular_leg`` too; a touchdown with a non-finite state or derivative or a rate above MAX_RATE
-is ``singular_leg``. The engine and the accurate stride agree on the outcome and, for a
-successful stride, on α' to ~1e-10 rad at the default tolerance.
+MAX_STANCE_TIME, MIN_STEP, MAX_RATE, TENSION_EPS) and its order of checks: after an accepted
+step, a step below MIN_STEP is ``singular_leg``; a step that crosses lift-off is judged at the
+located lift-off state, where a non-finite state, a leg guard at or below LEG_GUARD_EPS or a
+rate above MAX_RATE is ``singular_leg`` (the leg guard wins over the lift-off: a lift-off below
+ground is a fall in stance); otherwise the same test at the step's end. A touchdown with a
+non-finite state or derivative or a rate above MAX_RATE is ``singular_leg``. The engine and
+the accurate stride agree on the outcome and, for a successful stride, on α' to ~1e-10 rad at
+the default tolerance.
 """
 from __future__ import annotations
 
@@ -150,6 +151,11 @@ class _Fns:
     def leg(self, x):
         return float(np.min(np.asarray(self.m.leg_guard(x, self.p), dtype=float)))
 
+    def singular(self, x, cfg) -> bool:
+        """Not finite, a leg guard at or below leg_eps, or a rate above max_rate."""
+        return bool(not np.all(np.isfinite(x)) or self.leg(x) <= cfg["leg_eps"]
+                    or np.max(np.abs(x[self.m.nq:])) > cfg["max_rate"])
+
 
 def _start(fn: _Fns, cfg, v, alpha, beta):
     """Touchdown: (status code or -1, x0, f0, g0, e0, xc0), as start_stride in the kernel."""
@@ -185,10 +191,7 @@ def _stance(fn: _Fns, cfg, x, f, g):
             if rejected:
                 factor = min(1.0, factor)
             t_old, t = t, t + hs
-            finite = bool(np.all(np.isfinite(xn)))
             if hs < cfg["min_step"]:
-                return CODES[fl.SINGULAR_LEG], None, None, evals
-            if not finite or fn.leg(xn) <= cfg["leg_eps"] or np.max(np.abs(xn[fn.m.nq:])) > cfg["max_rate"]:
                 return CODES[fl.SINGULAR_LEG], None, None, evals
             gn = fn.guard(xn)[0]
             if g < 0 <= gn:
@@ -227,9 +230,11 @@ def _stance(fn: _Fns, cfg, x, f, g):
                     lo, hi = (tau, hi) if gs < 0 else (lo, tau)
                     tn = tau - gs / gd
                     tau = tn if lo < tn < hi else 0.5 * (lo + hi)
-                if fn.leg(x_lo) <= cfg["leg_eps"]:
+                if fn.singular(x_lo, cfg):  # judged at the lift-off: the leg guard wins
                     return CODES[fl.SINGULAR_LEG], None, None, evals
                 return -1, t_old + tau, x_lo, evals
+            if fn.singular(xn, cfg):
+                return CODES[fl.SINGULAR_LEG], None, None, evals
             if t >= cfg["t_max"]:
                 return CODES[fl.NO_LIFTOFF], None, None, evals
             x, f, g, h, rejected = xn, fnew, gn, min(hs * factor, cfg["h_max"]), False

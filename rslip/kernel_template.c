@@ -157,7 +157,6 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
         const double t_old = b.T[k];
         b.T[k] = t_old + hs;
         if (hs < cfg[C_MINSTEP]) done = ST_SINGULAR;  /* a stall at a singular leg */
-        else if (!finite || b.LEGN[k] <= cfg[C_LEGEPS] || maxq > cfg[C_MAXRATE]) done = ST_SINGULAR;
         else if (b.G[k] < 0.0 && b.GN[k] >= 0.0) {
           /* lift-off inside the step: root of the guard on the dense output */
           double y0[NX], yn[NX], K[16][NX], F[7][NX], ys[NX], gr[2];
@@ -200,7 +199,12 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
             tau = (tn > lo && tn < hi) ? tn : 0.5 * (lo + hi);
           }
           const double t_lo = t_old + tau;
-          if (min_leg(ys, p, &hc) <= cfg[C_LEGEPS]) done = ST_SINGULAR;  /* a lift-off below ground */
+          double mq = 0.0;
+          int fin = 1;
+          for (i = 0; i < NX; ++i) fin &= isfinite(ys[i]);
+          for (i = NQ; i < NX; ++i) mq = fmax(mq, fabs(ys[i]));
+          /* judged at the lift-off (the step's end lies beyond it): the leg guard wins */
+          if (!fin || min_leg(ys, p, &hc) <= cfg[C_LEGEPS] || mq > cfg[C_MAXRATE]) done = ST_SINGULAR;
           else {
             double pos[2], vel[2], e[1];
             com(ys, p, hc.c_com, pos, vel);
@@ -231,7 +235,8 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
               else restart = 1;
             }
           }
-        } else if (b.T[k] >= cfg[C_TMAX]) done = ST_NO_LIFTOFF;
+        } else if (!finite || b.LEGN[k] <= cfg[C_LEGEPS] || maxq > cfg[C_MAXRATE]) done = ST_SINGULAR;
+        else if (b.T[k] >= cfg[C_TMAX]) done = ST_NO_LIFTOFF;
         else {
           for (i = 0; i < NX; ++i) { b.X[i][k] = b.XN[i][k]; b.K[0][i][k] = b.K[12][i][k]; }
           b.G[k] = b.GN[k];

@@ -106,6 +106,13 @@ def _touchdown(model: Model, p, v: float, alpha: float, beta: float) -> np.ndarr
     return _f(model.touchdown, v, alpha, beta, p)
 
 
+def _singular(model: Model, leg, p, x: np.ndarray, time_unit: float) -> bool:
+    """The singular-leg test of a stance state: not finite, a leg guard at or below
+    LEG_GUARD_EPS, or a generalized rate above MAX_RATE (per time unit)."""
+    return bool(not np.all(np.isfinite(x)) or np.min(leg(x, p)[0]) <= LEG_GUARD_EPS
+                or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit)
+
+
 def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_unit: float = 1.0,
                      rtol=1e-12, atol=1e-12, dense: bool = False):
     """Integrate one stance from x_td until lift-off, a leg guard, a stall, or t_max.
@@ -113,10 +120,12 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     DOP853 steps; after each step the guards are checked, and the lift-off time is the root of
     the lift-off guard on the step's dense output (Brent's method).
 
-    Order of checks after each step: a step below MIN_STEP; a non-finite state, a leg guard at or
-    below LEG_GUARD_EPS or a rate above MAX_RATE (singular leg, even when the same step also
-    crosses lift-off: the leg guard wins); the lift-off crossing, whose located state must
-    have its leg guards above LEG_GUARD_EPS (else singular leg: a lift-off below ground).
+    Order of checks after each step: a step below MIN_STEP (singular leg); a lift-off crossing,
+    located, then judged at the lift-off state: a leg guard at or below LEG_GUARD_EPS or a rate
+    above MAX_RATE there is the singular-leg failure (the leg guard wins over the lift-off in
+    the same step: a lift-off below ground is a fall in stance); without a crossing, a
+    non-finite state, a leg guard at or below LEG_GUARD_EPS or a rate above MAX_RATE at the
+    step's end is the singular-leg failure.
 
     Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
     or ``"no_liftoff"``; sol is a scipy OdeSolution over the integrated span when ``dense``.
@@ -142,21 +151,21 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
         if dense:
             ts.append(solver.t)
             pieces.append(solver.dense_output())
-        # the leg guards before the lift-off crossing: a step that reaches both is a fall in stance
-        if (not np.all(np.isfinite(x)) or np.min(leg(x, p)[0]) <= LEG_GUARD_EPS
-                or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit):
-            status = fl.SINGULAR_LEG
-            break
         g_new = g(x)
         if g_prev < 0 <= g_new:
             interp = pieces[-1] if dense else solver.dense_output()
             t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,
                             rtol=4 * np.finfo(float).eps)
             x_root = interp(t_root)
-            if np.min(leg(x_root, p)[0]) <= LEG_GUARD_EPS:  # a lift-off below ground
+            # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
+            # the stance equations no longer hold), so a lift-off below ground is a fall in stance
+            if _singular(model, leg, p, x_root, time_unit):
                 status = fl.SINGULAR_LEG
             else:
                 status, t_lo, x_lo = fl.OK, t_root, x_root
+            break
+        if _singular(model, leg, p, x, time_unit):
+            status = fl.SINGULAR_LEG
             break
         g_prev = g_new
     sol = OdeSolution(ts, pieces) if dense and pieces else None

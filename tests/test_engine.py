@@ -51,13 +51,20 @@ def test_batched_agrees_on_1000_interior_initial_conditions(model, k, rng):
     assert min(agree) >= 0.99
 
 
-def _grid_agreement(model, k, step):
+def _grid(model, k, step):
     prm = params_for(model, k)
     grid = np.arange(step, 90, step)  # interior cells: 0° and 90° are the grid's edges
     A, B = np.meshgrid(d(1) * grid, d(1) * grid)
-    batch = BatchEngine(model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24).steps
-    accurate = np.array([steps_to_fall(model, prm, 2.0, a, b).steps for a, b in zip(A.ravel(), B.ravel())])
-    return (batch == accurate).mean()
+    batch = BatchEngine(model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24)
+    accurate = [steps_to_fall(model, prm, 2.0, a, b) for a, b in zip(A.ravel(), B.ravel())]
+    steps = np.array([s.steps for s in accurate])
+    reasons = np.array([s.reason or fl.OK for s in accurate])
+    return batch, steps, reasons
+
+
+def _grid_agreement(model, k, step):
+    batch, steps, _ = _grid(model, k, step)
+    return (batch.steps == steps).mean()
 
 
 def test_steps_to_fall_agrees_on_a_coarse_grid():
@@ -68,7 +75,12 @@ def test_steps_to_fall_agrees_on_a_coarse_grid():
 @pytest.mark.slow
 @pytest.mark.parametrize("model, k", [("rslip", 10.0), ("rslip", 20.0), ("slip", 10.0), ("slip", 20.0)])
 def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
-    assert _grid_agreement(model, k, 5.0) >= 0.99
+    batch, steps, reasons = _grid(model, k, 5.0)
+    assert (batch.steps == steps).mean() >= 0.99
+    # every cell's run ended for the same reason (the cap reached: "ok")
+    batch_reasons = np.array([batch.reason(i) for i in range(steps.size)])
+    bad = batch_reasons != reasons
+    assert not bad.any(), list(zip(batch_reasons[bad], reasons[bad], batch.steps[bad], steps[bad]))
 
 
 def test_failures_keep_their_reason():
@@ -123,3 +135,41 @@ def test_engine_runs_interpreted_without_a_compiler(tmp_path):
     assert not list(tmp_path.glob("*.so"))
     r = BatchEngine("rslip", params_for("rslip", 20.0)).strides(2.0, d(10), d(1) * np.array([50.0, 55.0, 60.0]))
     np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-12)
+
+
+def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
+    """SLIP k̃ = 30, ṽ = 1.5, α = 67.5°, β = 37.5°: the mass reaches the ground (t = 0.50035) in the
+    step that crosses lift-off; a lift-off below ground is a fall in stance."""
+    prm = params_for("slip", 30.0)
+    r = BatchEngine("slip", prm).strides(1.5, d(67.5), d(37.5))
+    assert r.reason(0) == fl.SINGULAR_LEG
+    assert BatchEngine("slip", prm, compiled=False).strides(1.5, d(67.5), d(37.5)).reason(0) == fl.SINGULAR_LEG
+
+
+@pytest.mark.parametrize("v", [1e200, 1e20, float("inf")])
+def test_absurd_speeds_end_as_failures(v):
+    """A touchdown whose rates are beyond the bound (or not finite) fails at once, never loops."""
+    prm = params_for("rslip", 20.0)
+    r = BatchEngine("rslip", prm).strides(np.array([v, 2.0]), d(10), d(55))
+    assert r.reason(0) == fl.SINGULAR_LEG and r.reason(1) == fl.OK
+
+
+def test_interpreted_path_takes_the_same_steps_as_the_kernel():
+    prm = params_for("rslip", 20.0)
+    a, b = d(1) * np.array([10.0, 30.0, 10.0, 45.0]), d(1) * np.array([55.0, 50.0, 0.0, 20.0])
+    c = BatchEngine("rslip", prm).steps_to_fall(2.0, a, b, cap=3)
+    i = BatchEngine("rslip", prm, compiled=False).steps_to_fall(2.0, a, b, cap=3)
+    assert c.counters["rhs_evaluations"] == i.counters["rhs_evaluations"]
+    np.testing.assert_array_equal(c.status, i.status)
+    np.testing.assert_array_equal(c.steps, i.steps)
+    np.testing.assert_allclose(c.alpha_last, i.alpha_last, rtol=0, atol=1e-12)
+
+
+def test_threads_share_one_batch_with_the_same_results():
+    prm = params_for("slip", 10.0)
+    A, B = np.meshgrid(d(1) * np.arange(5, 90, 10.0), d(1) * np.arange(5, 90, 10.0))
+    one = BatchEngine("slip", prm, threads=1).steps_to_fall(2.0, A.ravel(), B.ravel())
+    two = BatchEngine("slip", prm, threads=2).steps_to_fall(2.0, np.tile(A.ravel(), 3), np.tile(B.ravel(), 3))
+    np.testing.assert_array_equal(np.tile(one.steps, 3), two.steps)
+    np.testing.assert_array_equal(np.tile(one.status, 3), two.status)
+    np.testing.assert_array_equal(np.tile(one.alpha_last, 3), two.alpha_last)

@@ -232,3 +232,15 @@ def test_trajectory_is_continuous_across_phases():
     stance = tr.phase == 0
     assert np.all(tr.fz[stance][1:-1] > 0)
     assert np.all(np.diff(tr.t) >= 0)
+
+
+def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
+    """SLIP k̃ = 30, ṽ = 1.5, α = 67.5°, β = 37.5°: the mass reaches the ground at t = 0.50035 in the
+    step that also crosses lift-off (at z = -0.0158 before this rule): singular leg."""
+    r = stride("slip", params_for("slip", 30.0), 1.5, math.radians(67.5), math.radians(37.5))
+    assert r.status == "singular_leg"
+
+
+def test_absurd_touchdown_speed_fails_without_hanging():
+    r = stride("rslip", params_for("rslip", 20.0), 1e200, math.radians(10), math.radians(55))
+    assert r.status == "singular_leg"
