@@ -34,6 +34,14 @@ from rslip.params import Params, time_scale
 from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS
 
 CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
+#: DOP853 rtol = atol of single strides (return maps, fixed-point brackets): α' within ~1e-10 rad
+#: of the accurate stride at 1e-12
+STRIDE_TOL = 1e-10
+#: rtol = atol of steps-to-fall runs (cap > 1) unless given: steps-to-fall and the failure reason
+#: are identical to those at STRIDE_TOL on every interior cell of the 5° reference panels (R-SLIP
+#: k̃10% = 10, 20 and SLIP k̃ = 10, 20 at ṽ = 2) and α' within 1e-6 rad of STRIDE_TOL's on them
+#: (tests/test_engine.py); about 1.5x fewer right-hand-side evaluations
+STEPS_TO_FALL_TOL = 1e-8
 
 
 @dataclass(frozen=True)
@@ -73,33 +81,44 @@ class BatchEngine:
 
     Args:
         model: model or name; params: its parameters.
-        rtol, atol: DOP853 tolerances (default 1e-10: α' within ~1e-10 rad of the accurate
-            stride at 1e-12).
+        rtol, atol: DOP853 tolerances; by default chosen by the task: :data:`STRIDE_TOL` (1e-10)
+            for single strides, :data:`STEPS_TO_FALL_TOL` (1e-8) for steps-to-fall (cap > 1).
         lanes: cells per thread and call of the interpreted path (the compiled kernel runs
             blocks of :data:`rslip.kernel.LANES` lanes).
         threads: threads sharing one batch (default: every core, at most one per 64 cells).
         compiled: False forces the interpreted path (same rules; for tests and comparisons).
     """
 
-    def __init__(self, model: Model | str, params: Params, *, rtol: float = 1e-10, atol: float = 1e-10,
-                 lanes: int = 2048, threads: int | None = None, compiled: bool = True):
+    def __init__(self, model: Model | str, params: Params, *, rtol: float | None = None,
+                 atol: float | None = None, lanes: int = 2048, threads: int | None = None, compiled: bool = True):
         self.model = load(model) if isinstance(model, str) else model
         if params.model != self.model.name:
             raise ValueError(f"parameters are for the {params.model!r} model, not {self.model.name!r}")
-        if not (rtol > 0 and atol > 0):
-            raise ValueError(f"rtol and atol must be positive, got {rtol!r}, {atol!r}")
+        for name, tol in (("rtol", rtol), ("atol", atol)):
+            if tol is not None and not (math.isfinite(tol) and tol > 0):
+                raise ValueError(f"{name} must be a positive number, got {tol!r}")
         self.params = params
         self.p = params.vector(self.model.param_names)
-        self.tol = np.array([rtol, atol], dtype=float)
+        self.rtol, self.atol = rtol, atol
         self.lanes = int(lanes)
         self.threads = threads
         tu = time_scale(params)
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
         self.h0, self.h_max = 1e-2 * tu, 0.25 * tu
-        cfg = dict(rtol=rtol, atol=atol, h0=self.h0, h_max=self.h_max, t_max=self.t_max, min_step=self.min_step,
-                   leg_eps=LEG_GUARD_EPS, max_rate=MAX_RATE / tu, g=params.g, tension_eps=TENSION_EPS)
-        self.cfg = np.array([cfg[k] for k in kn.CFG], dtype=float)
+        self._cfg = dict(h0=self.h0, h_max=self.h_max, t_max=self.t_max, min_step=self.min_step,
+                         leg_eps=LEG_GUARD_EPS, max_rate=MAX_RATE / tu, g=params.g, tension_eps=TENSION_EPS)
         self.kernel = kn.load(self.model) if compiled else None
+
+    def tolerances(self, cap: int) -> tuple[float, float]:
+        """(rtol, atol) of a run with ``cap`` strides: as given, else chosen by the task."""
+        default = STEPS_TO_FALL_TOL if cap > 1 else STRIDE_TOL
+        return (self.rtol or default, self.atol or default)
+
+    def cfg(self, cap: int) -> np.ndarray:
+        """The kernel's settings vector (:data:`rslip.kernel.CFG`) for a run with ``cap`` strides."""
+        rtol, atol = self.tolerances(cap)
+        c = {**self._cfg, "rtol": rtol, "atol": atol}
+        return np.array([c[k] for k in kn.CFG], dtype=float)
 
     # -- public --------------------------------------------------------------------------
     def strides(self, v, alpha, beta) -> BatchResult:
@@ -119,7 +138,7 @@ class BatchEngine:
         if self.kernel is not None:
             threads = self.threads or _cores()
             threads = max(1, min(threads, -(-n // kn.LANES)))
-            out = self.kernel.run(v, alpha, beta, self.p, self.cfg, int(cap), threads=threads)
+            out = self.kernel.run(v, alpha, beta, self.p, self.cfg(int(cap)), int(cap), threads=threads)
         else:
             out = _interpreted_run(self, v, alpha, beta, int(cap))
         return BatchResult(steps=out["steps"], status=out["status"], alpha_next=out["alpha_next"],
@@ -249,7 +268,7 @@ def _stance(fn: _Fns, cfg, x, f, g):
 def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
     """The kernel's algorithm cell by cell on the interpreted CasADi functions (no compiler)."""
     m, p, n = eng.model, eng.p, v.size
-    cfg = dict(zip(kn.CFG, eng.cfg))
+    cfg = dict(zip(kn.CFG, eng.cfg(cap)))
     fn = _Fns(m, p)
     out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, CODES[fl.OK], dtype=np.int64),
            "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan), "flight_time": np.full(n, np.nan),

@@ -12,6 +12,7 @@ from rslip.params import params_for
 from rslip.stride import steps_to_fall, stride
 
 d = math.radians
+CODES_OK = fl.REASONS.index(fl.OK)
 
 
 def _compare(model, k, n, rng):
@@ -173,3 +174,23 @@ def test_threads_share_one_batch_with_the_same_results():
     np.testing.assert_array_equal(np.tile(one.steps, 3), two.steps)
     np.testing.assert_array_equal(np.tile(one.status, 3), two.status)
     np.testing.assert_array_equal(np.tile(one.alpha_last, 3), two.alpha_last)
+
+
+@pytest.mark.parametrize("model, k", [("rslip", 10.0), ("rslip", 20.0), ("slip", 10.0), ("slip", 20.0)])
+def test_the_steps_to_fall_tolerance_leaves_the_reference_panels_unchanged(model, k):
+    """STEPS_TO_FALL_TOL: the same steps-to-fall and reason as at STRIDE_TOL on every interior cell of
+    the 5° reference panels (ṽ = 2), and α' within 1e-6 rad."""
+    from rslip.engine import STEPS_TO_FALL_TOL, STRIDE_TOL
+    prm = params_for(model, k)
+    A, B = (x.ravel() for x in np.meshgrid(d(1) * np.arange(5, 90, 5.0), d(1) * np.arange(5, 90, 5.0)))
+    loose = BatchEngine(model, prm).steps_to_fall(2.0, A, B)
+    assert BatchEngine(model, prm).tolerances(24) == (STEPS_TO_FALL_TOL, STEPS_TO_FALL_TOL)
+    tight = BatchEngine(model, prm, rtol=STRIDE_TOL, atol=STRIDE_TOL).steps_to_fall(2.0, A, B)
+    np.testing.assert_array_equal(loose.steps, tight.steps)
+    np.testing.assert_array_equal(loose.status, tight.status)
+    a_loose = BatchEngine(model, prm, rtol=STEPS_TO_FALL_TOL, atol=STEPS_TO_FALL_TOL).strides(2.0, A, B)
+    a_tight = BatchEngine(model, prm).strides(2.0, A, B)
+    np.testing.assert_array_equal(a_loose.status, a_tight.status)
+    ok = a_tight.status == CODES_OK
+    assert ok.sum() > 30
+    assert np.abs(a_loose.alpha_next[ok] - a_tight.alpha_next[ok]).max() < 1e-6
