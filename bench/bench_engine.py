@@ -129,15 +129,15 @@ def bench_model(model, k, n, repeat, rng):
     v = rng.uniform(1.5, 2.5, n)
     a = np.radians(rng.uniform(5, 85, n))
     b = np.radians(rng.uniform(5, 85, n))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     base = np.array([baseline_stride(model, params, v[i], a[i], b[i]) for i in range(n)])
-    t_base = (time.perf_counter() - t0) / n
+    t_base, c_base = (time.perf_counter() - t0) / n, (time.process_time() - c0) / n
     eng = BatchEngine(model, params, threads=1)
     eng.strides(v[:4], a[:4], b[:4])  # load the compiled kernel before timing
     V, A, B = np.tile(v, repeat), np.tile(a, repeat), np.tile(b, repeat)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     r = eng.strides(V, A, B)
-    t_eng = (time.perf_counter() - t0) / V.size
+    t_eng, c_eng = (time.perf_counter() - t0) / V.size, (time.process_time() - c0) / V.size
     # every core: threads over lane blocks of one batch (the compiled call releases the GIL)
     t0 = time.perf_counter()
     r_all = BatchEngine(model, params).strides(V, A, B)
@@ -152,7 +152,8 @@ def bench_model(model, k, n, repeat, rng):
             "same_outcome_share": same_outcome,
             "baseline_us_per_stride": t_base * 1e6, "engine_us_per_stride_one_core": t_eng * 1e6,
             "engine_us_per_stride_all_cores": t_all * 1e6, "ratio_one_core": t_base / t_eng,
-            "ratio_all_cores": t_base / t_all,
+            "ratio_all_cores": t_base / t_all, "baseline_cpu_us_per_stride": c_base * 1e6,
+            "engine_cpu_us_per_stride_one_core": c_eng * 1e6, "ratio_cpu_one_core": c_base / c_eng,
             "rhs_evaluations_per_stance": c["rhs_evaluations"] / max(c["stances"], 1),
             "trial_steps_per_stance": c["trial_steps"] / max(c["stances"], 1),
             "accepted_steps_per_stance": c["accepted_steps"] / max(c["stances"], 1),
@@ -179,14 +180,19 @@ def bench_cli(step, rng, n_base):
     params = params_for("rslip", 20.0)
     grid = np.radians(np.arange(step, 90, step))
     a, b = rng.choice(grid, n_base), rng.choice(grid, n_base)
-    t0 = time.perf_counter()
+    times = np.empty(n_base)
     for i in range(n_base):
+        t0 = time.perf_counter()
         baseline_stride("rslip", params, 2.0, a[i], b[i])
-    t_base = (time.perf_counter() - t0) / n_base
+        times[i] = time.perf_counter() - t0
+    ok = BatchEngine("rslip", params).strides(2.0, a, b).status == 0
+    t_base, t_easy = times.mean(), times[ok].mean()  # easy: the strides that lift off and fly
     per = wall / d["strides_simulated"]
     return {"step_deg": step, "wall_s": wall, "strides_simulated": d["strides_simulated"],
             "solver_s_reported": d["elapsed_s"], "cli_fixed_cost_s": fixed, "us_per_stride": per * 1e6,
-            "baseline_us_per_stride_panel_cells": t_base * 1e6, "ratio_panel_cells": t_base / per}
+            "baseline_us_per_stride_panel_cells": t_base * 1e6, "ratio_panel_cells": t_base / per,
+            "baseline_us_per_stride_easy_cells": t_easy * 1e6, "ratio_easy_cells": t_easy / per,
+            "easy_cells_sampled": int(ok.sum())}
 
 
 def bench_figure5():
@@ -250,11 +256,18 @@ def main(argv=None):
                   f"{r['engine_us_per_stride_all_cores']:20.2f} {r['ratio_all_cores']:6.0f} "
                   f"{r['max_alpha_difference_rad']:9.1e} {r['rhs_evaluations_per_stance']:10.0f} "
                   f"{lim['us_per_stance_one_core']:8.2f}")
+            print(f"{'':6s} CPU time: scipy {r['baseline_cpu_us_per_stride']:.0f} µs, engine 1 core "
+                  f"{r['engine_cpu_us_per_stride_one_core']:.2f} µs: {r['ratio_cpu_one_core']:.0f}x; "
+                  f"{r['accepted_steps_per_stance']:.1f} accepted of {r['trial_steps_per_stance']:.1f} trial steps "
+                  f"per stance; RHS {r['kernel']['rhs_operations']} operations, "
+                  f"{r['kernel']['rhs_transcendentals']} transcendental, {r['kernel']['rhs_hoisted_values']} hoisted")
         for c in out.get("cli", []):
             print(f"CLI rslip k=20 v=2 step {c['step_deg']}°: {c['wall_s']:.2f} s wall ({c['cli_fixed_cost_s']:.2f} s "
                   f"for a 3x3 grid), {c['strides_simulated']} strides, {c['us_per_stride']:.2f} µs/stride; "
                   f"scipy on the panel's cells {c['baseline_us_per_stride_panel_cells']:.0f} µs: "
-                  f"{c['ratio_panel_cells']:.0f}x; on the random set: {c['ratio_random_set']:.0f}x")
+                  f"{c['ratio_panel_cells']:.0f}x; on its easy cells (lift-off and flight) "
+                  f"{c['baseline_us_per_stride_easy_cells']:.0f} µs: {c['ratio_easy_cells']:.0f}x; "
+                  f"on the random set: {c['ratio_random_set']:.0f}x")
         if "figure5_1deg" in out:
             f5 = out["figure5_1deg"]
             print(f"figure 5 at 1°: {f5['wall_s_cli']:.1f} s wall (rslip figure 5, with plots), "
