@@ -83,8 +83,8 @@ class BatchEngine:
         model: model or name; params: its parameters.
         rtol, atol: DOP853 tolerances; by default chosen by the task: :data:`STRIDE_TOL` (1e-10)
             for single strides, :data:`STEPS_TO_FALL_TOL` (1e-8) for steps-to-fall (cap > 1).
-        lanes: cells per thread and call of the interpreted path (the compiled kernel runs
-            blocks of :data:`rslip.kernel.LANES` lanes).
+        lanes: kept for compatibility (the compiled kernel runs blocks of
+            :data:`rslip.kernel.LANES` lanes; the interpreted path one cell at a time).
         threads: threads sharing one batch (default: every core, at most one per 64 cells).
         compiled: False forces the interpreted path (same rules; for tests and comparisons).
     """

@@ -138,6 +138,8 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     def g(x):
         return float(guard(x, p)[0][0, 0])
 
+    if _singular(model, leg, p, x_td, time_unit) or not np.all(np.isfinite(rhs(0.0, x_td))):
+        return fl.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
     solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
     ts, pieces = [0.0], []
     g_prev = g(x_td)

@@ -244,3 +244,5 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
 def test_absurd_touchdown_speed_fails_without_hanging():
     r = stride("rslip", params_for("rslip", 20.0), 1e200, math.radians(10), math.radians(55))
     assert r.status == "singular_leg"
+    tr = trajectory("rslip", params_for("rslip", 20.0), 1e200, math.radians(10), math.radians(55), strides=2)
+    assert [x.status for x in tr.results] == ["singular_leg"] and tr.t.size == 0
