@@ -195,6 +195,34 @@ def bench_cli(step, rng, n_base):
             "easy_cells_sampled": int(ok.sum())}
 
 
+def bench_vector_math(model, k, n=20000):
+    """CPU time per stride of the kernel with vector math against the same kernel built scalar
+    (plain libm, no -march=native), single strides at 1e-10, one thread, best of 3."""
+    from rslip import compiled, kernel as kn
+    from rslip.model import load
+    m, params = load(model), params_for(model, k)
+    eng = BatchEngine(model, params, threads=1)
+    src, facts = kn.source(m, False)
+    scalar = kn.Kernel(m, compiled.build_source(f"{model}_stance_kernel", src, compiled.compiler(),
+                                                flags=kn.SCALAR_FLAGS, libs=("-lm",)), facts, False)
+    rng = np.random.default_rng(5)
+    v, a, b = rng.uniform(1.5, 2.5, n), np.radians(rng.uniform(5, 85, n)), np.radians(rng.uniform(5, 85, n))
+    res = {}
+    for name, ker in (("vector", eng.kernel), ("scalar", scalar)):
+        best = math.inf
+        for _ in range(3):
+            c0 = time.process_time()
+            out = ker.run(v, a, b, eng.p, eng.cfg(1), 1, threads=1)
+            best = min(best, time.process_time() - c0)
+        res[name] = (best / n * 1e6, out)
+    ok = (res["vector"][1]["status"] == 0) & (res["scalar"][1]["status"] == 0)
+    return {"model": model, "vectorised": bool(eng.kernel.vectorised), "vector_cpu_us": res["vector"][0],
+            "scalar_cpu_us": res["scalar"][0], "speedup": res["scalar"][0] / res["vector"][0],
+            "same_status": bool((res["vector"][1]["status"] == res["scalar"][1]["status"]).all()),
+            "max_alpha_difference_rad": float(np.abs(res["vector"][1]["alpha_next"]
+                                                     - res["scalar"][1]["alpha_next"])[ok].max())}
+
+
 def bench_figure5():
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -238,7 +266,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
     rng = np.random.default_rng(2014)
     rows = [bench_model(m, k, args.strides, args.repeat, rng) for m, k in (("rslip", 20.0), ("slip", 10.0))]
-    out = {"machine_cores": os.cpu_count(), "per_stride": rows, "limit": [limit(r) for r in rows]}
+    out = {"machine_cores": os.cpu_count(), "per_stride": rows, "limit": [limit(r) for r in rows],
+           "vector_math": [bench_vector_math(m, k) for m, k in (("rslip", 20.0), ("slip", 10.0))]}
     if not args.no_cli:
         out["cli"] = [bench_cli(s, rng, args.strides) for s in (0.5, 1.0)]
         for c in out["cli"]:
@@ -261,6 +290,10 @@ def main(argv=None):
                   f"{r['accepted_steps_per_stance']:.1f} accepted of {r['trial_steps_per_stance']:.1f} trial steps "
                   f"per stance; RHS {r['kernel']['rhs_operations']} operations, "
                   f"{r['kernel']['rhs_transcendentals']} transcendental, {r['kernel']['rhs_hoisted_values']} hoisted")
+        for vm in out["vector_math"]:
+            print(f"{vm['model']:6s} kernel with vector math {vm['vector_cpu_us']:.2f} µs, scalar libm "
+                  f"{vm['scalar_cpu_us']:.2f} µs CPU per stride: {vm['speedup']:.1f}x (same outcomes: "
+                  f"{vm['same_status']}, max |Δα| {vm['max_alpha_difference_rad']:.1e})")
         for c in out.get("cli", []):
             print(f"CLI rslip k=20 v=2 step {c['step_deg']}°: {c['wall_s']:.2f} s wall ({c['cli_fixed_cost_s']:.2f} s "
                   f"for a 3x3 grid), {c['strides_simulated']} strides, {c['us_per_stride']:.2f} µs/stride; "

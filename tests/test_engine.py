@@ -194,3 +194,11 @@ def test_the_steps_to_fall_tolerance_leaves_the_reference_panels_unchanged(model
     ok = a_tight.status == CODES_OK
     assert ok.sum() > 30
     assert np.abs(a_loose.alpha_next[ok] - a_tight.alpha_next[ok]).max() < 1e-6
+
+
+def test_parameter_only_terms_are_hoisted_out_of_the_lane_code():
+    from rslip.csource import emit
+    c = emit(load("rslip").stance_ode, "ode")
+    lane = c.source.split("void ode(")[1]
+    assert "acos" in c.source and "acos" not in lane  # acos(l / (2 r)): once per batch
+    assert c.n_hoisted > 0 and c.transcendentals == 6
