@@ -202,3 +202,21 @@ def test_parameter_only_terms_are_hoisted_out_of_the_lane_code():
     lane = c.source.split("void ode(")[1]
     assert "acos" in c.source and "acos" not in lane  # acos(l / (2 r)): once per batch
     assert c.n_hoisted > 0 and c.transcendentals == 6
+
+
+def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, monkeypatch):
+    from rslip import kernel as kn
+    monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
+    monkeypatch.setattr(kn, "FLAGS", ("-fno-such-flag-rslip",))
+    kn._load.cache_clear()
+    try:
+        k = kn.load(load("slip"))
+        assert k is not None and not k.vectorised
+        prm = params_for("slip", 10.0)
+        eng = BatchEngine("slip", prm)
+        eng.kernel = k
+        r = eng.strides(2.0, d(10), d(50))
+        assert r.reason(0) == fl.OK
+        assert abs(r.alpha_next[0] - stride("slip", prm, 2.0, d(10), d(50)).alpha_next) < 1e-9
+    finally:
+        kn._load.cache_clear()
