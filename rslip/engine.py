@@ -147,7 +147,7 @@ class BatchEngine:
                            stances=out["counters"]["stances"], counters=out["counters"])
 
 
-# -- the interpreted path: the kernel's algorithm (rslip/kernel_template.c) in Python ---------------
+# -- the interpreted path: the kernel's algorithm (rslip/kernel_template.py) in Python ---------------
 
 
 def _scalar(a) -> float:

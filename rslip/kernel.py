@@ -3,7 +3,7 @@
 :func:`source` writes the kernel's C for a model: the model's generated functions translated by
 :mod:`rslip.csource` (parameter-only subexpressions hoisted, computed once per call), the
 DOP853 stages of :mod:`rslip.dop853` unrolled with their non-zero coefficients, and the driver
-``rslip/kernel_template.c`` (step control, failure rules, lift-off on the dense output, flight,
+:data:`rslip.kernel_template.TEMPLATE` (step control, failure rules, lift-off on the dense output, flight,
 the next stride). :func:`load` compiles it with the system C compiler (cached by content hash
 in :func:`rslip.compiled.cache_dir`) and returns a :class:`Kernel`, or None without a compiler.
 
@@ -30,11 +30,11 @@ import numpy as np
 from rslip import compiled, dop853
 from rslip import flight as fl
 from rslip.csource import emit
+from rslip.kernel_template import TEMPLATE
 from rslip.model import Model
 
 log = logging.getLogger(__name__)
 
-TEMPLATE = Path(__file__).with_name("kernel_template.c")
 #: lanes per block (a multiple of 8: whole AVX-512 vectors)
 LANES = 64
 #: functions libmvec has had since glibc 2.22
@@ -146,7 +146,7 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
               "MAX_FACTOR": repr(dop853.MAX_FACTOR), "MIN_FACTOR": repr(dop853.MIN_FACTOR),
               "SAFETY": repr(dop853.SAFETY), "ERROR_EXPONENT": repr(dop853.ERROR_EXPONENT), **codes}
-    src = TEMPLATE.read_text()
+    src = TEMPLATE
     for k, val in fields.items():
         src = src.replace(f"@{k}@", str(val))
     if re.search(r"@[A-Z_]+@", src):

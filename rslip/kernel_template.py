@@ -1,4 +1,10 @@
-/* rslip stance kernel: whole strides of many lanes in one call (template; rslip/kernel.py fills
+"""The stance kernel's C driver, a template that :func:`rslip.kernel.source` fills (the @-delimited
+fields) from the model's generated functions and the DOP853 tableau of :mod:`rslip.dop853`.
+
+Kept as a Python string so that it installs with the package like any module.
+"""
+
+TEMPLATE = r"""/* rslip stance kernel: whole strides of many lanes in one call (template; rslip/kernel.py fills
    the @-delimited fields from the model's generated functions and the DOP853 tableau in rslip/dop853.py).
 
    A call takes cells from a queue shared by all threads (an atomic counter) and runs a block of
@@ -279,3 +285,4 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
   counters[4] += evals;
   return 0;
 }
+"""
