@@ -233,3 +233,17 @@ def test_trajectory_is_continuous_across_phases():
     fz = tr.fz[stance].reshape(3, -1)  # zero at touchdown and lift-off (eq. 14), positive between
     assert np.all(fz[:, 1:-1] > 0) and np.all(np.abs(fz[:, [0, -1]]) < 1e-12)
     assert np.all(np.diff(tr.t) >= 0)
+
+
+def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
+    """SLIP k̃ = 30, ṽ = 1.5, α = 67.5°, β = 37.5°: the mass reaches the ground at t = 0.50035 in the
+    step that also crosses lift-off (at z = -0.0158 before this rule): singular leg."""
+    r = stride(load("slip"), dimensionless("slip", 30.0), 1.5, math.radians(67.5), math.radians(37.5))
+    assert r.status == "singular_leg"
+
+
+def test_absurd_touchdown_speed_fails_without_hanging():
+    r = stride(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55))
+    assert r.status == "singular_leg"
+    tr = trajectory(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55), strides=2)
+    assert [x.status for x in tr.results] == ["singular_leg"] and tr.t.size == 0
