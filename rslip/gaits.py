@@ -25,29 +25,47 @@ SECTION7 = ((1.0, 20.0, 0.223), (1.25, 20.0, 0.225), (1.25, 10.0, 0.183), (1.5, 
 
 
 def fixed_point_curve(model: str, params: Params, v: float, betas, alpha_step_deg: float = 1.0) -> dict:
-    """Fixed points (α given β) for every β of ``betas`` (rad): arrays beta, alpha, slope, residual,
-    stance_time, flight_time (one entry per fixed point found), and the number of failed solves."""
+    """Fixed points (α given β) for every β of ``betas`` (rad), one per bracket of a batched
+    return-map scan over α at ``alpha_step_deg``.
+
+    Each seed is solved by collocation with mesh refinement, and by shooting on the same bracket
+    when collocation fails (:func:`rslip.collocation.solve_seed`). Returns arrays (one entry per
+    fixed point) beta, alpha (rad), slope, residual (rad), stance_time, flight_time, intervals,
+    degree, refinements, method (0 collocation, 1 shooting fallback); and one-element arrays
+    seeds, collocation, shooting, failed (counts), seconds (solver wall time, s),
+    refine_seconds (the part spent refining meshes, s).
+    """
     alphas = np.radians(np.arange(alpha_step_deg / 2, 90.0, alpha_step_deg))
     eng = BatchEngine(model, params)
     B, A = np.meshgrid(betas, alphas, indexing="ij")
     r = eng.strides(v, A.ravel(), B.ravel())
     resid = np.where(r.status == 0, r.alpha_next - A.ravel(), np.nan).reshape(A.shape)
-    rows, failed = [], 0
+    rows, counts, secs = [], {"seeds": 0, "collocation": 0, "shooting": 0, "failed": 0}, [0.0, 0.0]
     for j, beta in enumerate(betas):
         f = resid[j]
         for i in range(alphas.size - 1):
             if np.isfinite(f[i]) and np.isfinite(f[i + 1]) and f[i] * f[i + 1] < 0:
                 seed = alphas[i] - f[i] * (alphas[i + 1] - alphas[i]) / (f[i + 1] - f[i])
-                sol = co.solve(model, params, v, beta=float(beta), guess_alpha=float(seed))
+                sol = co.solve_seed(model, params, v, float(alphas[i]), float(alphas[i + 1]), float(seed),
+                                    beta=float(beta))
+                counts["seeds"] += 1
+                secs[0] += sol.seconds
+                secs[1] += sol.refine_seconds
                 if sol.success:
                     p = sol.point
-                    rows.append((p.beta, p.alpha, p.slope, p.residual, p.stance_time, p.flight_time))
+                    shoot = p.method == "shooting"
+                    counts["shooting" if shoot else "collocation"] += 1
+                    n, deg = p.mesh if p.mesh else (0, 0)
+                    rows.append((p.beta, p.alpha, p.slope, p.residual, p.stance_time, p.flight_time, n, deg,
+                                 p.refinements, float(shoot)))
                 else:
-                    failed += 1
-    arr = np.array(rows, dtype=float).reshape(-1, 6)
-    keys = ("beta", "alpha", "slope", "residual", "stance_time", "flight_time")
+                    counts["failed"] += 1
+    keys = ("beta", "alpha", "slope", "residual", "stance_time", "flight_time", "intervals", "degree", "refinements",
+            "method")
+    arr = np.array(rows, dtype=float).reshape(-1, len(keys))
     out = {k: arr[:, i] for i, k in enumerate(keys)}
-    out["failed"] = np.array([failed])
+    out.update({k: np.array([n]) for k, n in counts.items()})
+    out["seconds"], out["refine_seconds"] = np.array([secs[0]]), np.array([secs[1]])
     return out
 
 

@@ -26,7 +26,10 @@ class FixedPoint:
     """A periodic stride: α' = α at landing angle β.
 
     slope is dα_{i+1}/dα_i at the fixed point; stable when |slope| < 1 (eq. 23). residual is
-    |α' − α| of the accurate stride at the reported (α, β), rad.
+    |α' − α| of the accurate stride at the reported (α, β), rad (the re-simulation residual).
+    method is "collocation" or "shooting"; a collocation fixed point carries its final mesh
+    (intervals, degree) and the number of mesh refinements; a shooting one that stands in for a
+    failed collocation solve carries that failure's reason in ``collocation_failure``.
     """
 
     alpha: float
@@ -36,6 +39,14 @@ class FixedPoint:
     flight_time: float
     residual: float
     method: str
+    mesh: tuple[int, int] | None = None
+    refinements: int = 0
+    collocation_failure: str | None = None
+
+    @property
+    def resimulation_residual(self) -> float:
+        """|α' − α| of the accurate stride at (α, β), rad."""
+        return self.residual
 
     @property
     def stable(self) -> bool:
@@ -86,6 +97,28 @@ def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None
         res = np.where(r.status == 0, r.alpha_next - scan, np.nan)
     return [(scan[i], scan[i + 1], scan[i] - res[i] * (scan[i + 1] - scan[i]) / (res[i + 1] - res[i]))
             for i in _brackets(res)]
+
+
+def solve_bracket(model: Model | str, params: Params, v: float, lo: float, hi: float, *,
+                  alpha: float | None = None, beta: float | None = None) -> FixedPoint | None:
+    """The fixed point on one bracket [lo, hi] (rad) of the free angle by Brent's method on the
+    accurate stride: β given ``alpha``, or α given ``beta``. None when the accurate stride does
+    not change sign on the bracket (or fails at an end)."""
+    model = load(model) if isinstance(model, str) else model
+    if (alpha is None) == (beta is None):
+        raise ValueError("give exactly one of alpha and beta")
+    if alpha is not None:
+        f = lambda b: alpha_next(model, params, v, alpha, b) - alpha  # noqa: E731
+    else:
+        f = lambda a: alpha_next(model, params, v, a, beta) - a  # noqa: E731
+    try:
+        x = brentq(f, lo, hi, xtol=1e-14)
+    except ValueError:           # no sign change, or NaN (a failed stride) at an end
+        return None
+    if not math.isfinite(f(x)):
+        return None
+    a, b = (alpha, x) if alpha is not None else (x, beta)
+    return _finish(model, params, v, a, b, "shooting")
 
 
 def fixed_points_given_alpha(model: Model | str, params: Params, v: float, alpha: float, *,
