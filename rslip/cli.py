@@ -328,7 +328,10 @@ def cmd_figure(args):
 def _fp_dict(fp, eig=()) -> dict:
     return {"alpha_deg": math.degrees(fp.alpha), "beta_deg": math.degrees(fp.beta), "slope": fp.slope,
             "stable": fp.stable, "stance_time": fp.stance_time, "flight_time": fp.flight_time, "period": fp.period,
-            "residual": fp.residual, "eigenvalues": [[e.real, e.imag] for e in eig]}
+            "residual": fp.residual, "resimulation_residual": fp.resimulation_residual, "method": fp.method,
+            "mesh": None if fp.mesh is None else {"intervals": fp.mesh[0], "degree": fp.mesh[1]},
+            "refinements": fp.refinements, "collocation_failure": fp.collocation_failure,
+            "eigenvalues": [[e.real, e.imag] for e in eig]}
 
 
 def cmd_fixed_points(args):
@@ -341,7 +344,7 @@ def cmd_fixed_points(args):
     failed = []
     if args.method == "collocation":
         sols = collocation.fixed_points(s.model, s.params, s.v, alpha=a, beta=b)
-        fps = [_fp_dict(x.point, x.eigenvalues) for x in sols if x.success]
+        fps = [_fp_dict(x.point, x.eigenvalues if x.point.method == "collocation" else ()) for x in sols if x.success]
         failed = [x.status for x in sols if not x.success]
     else:
         found = (shooting.fixed_points_given_alpha(s.model, s.params, s.v, a) if a is not None else
@@ -349,7 +352,10 @@ def cmd_fixed_points(args):
         fps = [_fp_dict(x) for x in found]
     lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  slope {f['slope']:+.5f} "
              f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
-             f"flight {f['flight_time']:.5g} {s.time_unit}, residual {f['residual']:.1e}" for f in fps]
+             f"flight {f['flight_time']:.5g} {s.time_unit}, residual {f['residual']:.1e}, {f['method']}"
+             + (f" (mesh {f['mesh']['intervals']}x{f['mesh']['degree']}, {f['refinements']} refinements)" if f["mesh"]
+                else f" (collocation failed: {f['collocation_failure']})" if f["collocation_failure"] else "")
+             for f in fps]
     lines += [f"failed solve: {st}" for st in failed]
     emit(args, {"model": s.model, "method": args.method, "v": s.v, "fixed_points": fps, "failed_solves": failed,
                 "units": s.units(), "params": params_summary(s)},

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
+import scipy.sparse.linalg as spla
 
 from rslip import shooting
 from rslip.compiled import BUILD_LOCK
@@ -409,8 +410,7 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
             return Solution(None, False, fail_status, iters, w, (), seconds, mesh, rnd,
                             time.perf_counter() - t_start, 0.0, tuple(history))
         a, b = (a_free, beta) if free == "alpha" else (alpha, a_free)
-        acc = _accurate(model, params, v, a, b, dense=True)
-        check = acc.result
+        check = _accurate(model, params, v, a, b, dense=False).result
         residual = abs(check.alpha_next - a) if check.ok else math.inf
         slope, eig, d_free = sensitivities(model, params, v, a, b, w, mesh, free=free)
         history.append((mesh.intervals, mesh.degree, residual))
@@ -421,6 +421,7 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
         if (residual <= tol and angle_err <= tol) or rnd == max_refinements or not check.ok:
             break
         nxt = _next_shape(index, max(residual, angle_err), tol)
+        acc = _accurate(model, params, v, a, b, dense=True)
         if nxt == index and rnd > 0 and mesh == mesh_from_stance(acc, *SHAPES[index]):
             break
         index = nxt
@@ -452,8 +453,9 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
     """
     prob = _problem(model.name, *mesh.shape)
     p = params.vector(model.param_names)
-    Gw, Gu, Ow, Ou = (np.asarray(M) for M in prob.jac(w, [v, alpha, beta], p, mesh.fractions))
-    dw_du = -np.linalg.solve(Gw, Gu)
+    Gw, Gu, Ow, Ou = prob.jac(w, [v, alpha, beta], p, mesh.fractions)
+    Gu, Ow, Ou = np.asarray(Gu), np.asarray(Ow), np.asarray(Ou)
+    dw_du = -np.asarray(spla.splu(Gw.sparse().tocsc()).solve(Gu))   # G_w is sparse, banded by interval
     dout_du = Ow @ dw_du + Ou              # rows: alpha', xd', zd', Ts, tf; columns: v, alpha, beta
     slope = float(dout_du[0, 1])
     d_free = slope - 1 if free == "alpha" else float(dout_du[0, 2])
@@ -486,7 +488,7 @@ def solve_seed(model: Model | str, params: Params, v: float, lo: float, hi: floa
         return dataclasses.replace(sol, status=f"collocation: {sol.status}; shooting: no root on the bracket",
                                    seconds=seconds)
     fp = dataclasses.replace(fp, collocation_failure=sol.status)
-    return dataclasses.replace(sol, point=fp, success=True, seconds=seconds)
+    return dataclasses.replace(sol, point=fp, success=True, eigenvalues=(), seconds=seconds)
 
 
 def fixed_points(model: Model | str, params: Params, v: float, *, alpha: float | None = None,

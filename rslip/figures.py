@@ -72,18 +72,19 @@ def figure7(out: Path, *, step: float = 1.0, workers=None, scheduler=None, progr
     seconds = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
     fig = plots.figure7(settings, res, speeds=gaits.FIG7_V, stiffnesses=gaits.FIG7_K,
-                        beta_slip_to_rslip=beta_rslip_from_slip)
+                        beta_slip_to_rslip=beta_rslip_from_slip, domain=gaits.BETA_DOMAIN)
     return FigureResult(res, plots.save(fig, out / "figure7"), seconds, settings)
 
 
 def figure9(out: Path, *, step: float = 2.0, workers=None, scheduler=None, progress: bool = True) -> FigureResult:
-    """Figure 9: stable fixed points over the (k̃, ṽ) grid at ``step``-degree precision (paper: 2°)."""
+    """Figure 9: stable fixed points over the (k̃, ṽ) grid at ``step``-degree precision (paper: 2°),
+    landing angles on figure 7's domain (:data:`rslip.gaits.BETA_DOMAIN`)."""
     from rslip import gaits
     t0 = time.perf_counter()
     counts = gaits.figure9_data(step_deg=step, workers=workers, scheduler=scheduler, progress=progress)
     seconds = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
-    fig = plots.figure9(counts, ks=gaits.FIG9_K, vs=gaits.FIG9_V)
+    fig = plots.figure9(counts, ks=gaits.FIG9_K, vs=gaits.FIG9_V, domain=gaits.BETA_DOMAIN, step_deg=step)
     return FigureResult([counts], plots.save(fig, out / "figure9"), seconds, [gaits.FIG9_K, gaits.FIG9_V])
 
 
@@ -122,4 +123,17 @@ def figure13(out: Path, **kw) -> FigureResult:
     return _from_section(section7_figure13)(out, **kw)
 
 
-FIGURES = {"5": figure5, "6": figure6, "7": figure7, "9": figure9, "11": figure11, "12": figure12, "13": figure13}
+def figure8(out: Path, *, step: float = 1.0, **_ignored) -> FigureResult:
+    """Figure 8: the rolling-back stance of a stable R-SLIP gait at high touchdown and landing
+    angles (:mod:`rslip.figure8`; β scanned every ``step`` degrees from 60° at ṽ = 3, k̃10% = 20).
+    ``data`` holds the :class:`rslip.figure8.RollingBack` (None when no such gait is found)."""
+    from rslip import figure8 as f8
+    t0 = time.perf_counter()
+    prm = params_for("rslip", f8.K10)
+    rb = f8.rolling_back(prm, f8.V, beta_step_deg=step)
+    out.mkdir(parents=True, exist_ok=True)
+    files = [] if rb is None else plots.save(f8.figure(rb, prm), out / "figure8")
+    return FigureResult([rb], files, time.perf_counter() - t0, [("rslip", f8.K10, f8.V)])
+
+
+FIGURES = {"5": figure5, "6": figure6, "7": figure7, "8": figure8, "9": figure9, "11": figure11, "12": figure12, "13": figure13}

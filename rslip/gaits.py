@@ -13,7 +13,7 @@ import numpy as np
 from rslip import collocation as co
 from rslip import maps, sweep
 from rslip.engine import BatchEngine
-from rslip.params import Params, Robot
+from rslip.params import Params, Robot, beta_slip_from_rslip
 
 FIG7_K = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
 FIG7_V = (1.0, 2.0, 3.0)
@@ -69,15 +69,20 @@ def fixed_point_curve(model: str, params: Params, v: float, betas, alpha_step_de
     return out
 
 
-def stable_count(model: str, params: Params, v: float, step_deg: float = 2.0) -> dict:
-    """Number of stable fixed points on a step_deg × step_deg (β, α) return-map scan (figure 9)."""
+def stable_count(model: str, params: Params, v: float, step_deg: float = 2.0, betas=None) -> dict:
+    """Number of stable fixed points on a (β, α) return-map scan at step_deg precision (figure 9).
+
+    α runs over 0…90° every step_deg; β over ``betas`` (rad, shape (nb,); default the same grid
+    as α). A crossing of the identity line between neighbouring α counts when the secant slope
+    has magnitude below 1."""
     grid = maps.grid_deg(step_deg)
-    B, A = np.meshgrid(np.radians(grid), np.radians(grid), indexing="ij")
+    betas = np.radians(grid) if betas is None else np.asarray(betas, dtype=float)
+    B, A = np.meshgrid(betas, np.radians(grid), indexing="ij")
     r = BatchEngine(model, params).strides(v, A.ravel(), B.ravel())
     nxt = np.where(r.status == 0, r.alpha_next, np.nan).reshape(A.shape)
     f = nxt - A
     n = 0
-    for j in range(grid.size):
+    for j in range(betas.size):
         for i in range(grid.size - 1):
             if np.isfinite(f[j, i]) and np.isfinite(f[j, i + 1]) and (f[j, i] == 0 or f[j, i] * f[j, i + 1] < 0):
                 slope = (nxt[j, i + 1] - nxt[j, i]) / (A[j, i + 1] - A[j, i])
@@ -85,26 +90,43 @@ def stable_count(model: str, params: Params, v: float, step_deg: float = 2.0) ->
     return {"stable": np.array([n])}
 
 
+#: the landing-angle domain of figures 7 and 9, in the R-SLIP's notation: β_R-SLIP in (0°, 90°),
+#: i.e. β_SLIP = π/4 + β_R-SLIP/2 in (45°, 90°) for the SLIP (section 4.2)
+BETA_DOMAIN = "β_R-SLIP 0–90° (β_SLIP = 45° + β_R-SLIP/2: 45–90°)"
+
+
+def landing_angles(model: str, betas_rslip) -> np.ndarray:
+    """The landing angles (rad) a model is scanned at for R-SLIP-notation landing angles
+    ``betas_rslip`` (rad): themselves for the R-SLIP, β_SLIP = π/4 + β_R-SLIP/2 for the SLIP."""
+    b = np.asarray(betas_rslip, dtype=float)
+    return beta_slip_from_rslip(b) if model == "slip" else b
+
+
 def figure7_data(*, beta_step_deg: float = 1.0, alpha_step_deg: float = 1.0, workers=None, scheduler=None,
                  progress=True, settings=None):
     """Fixed points of both models for ṽ = 1, 2, 3 and k̃ = 5…30. SLIP landing angles are scanned
     in R-SLIP notation (β_SLIP = π/4 + β_RSLIP/2) so both share the figure's axis."""
-    from rslip.params import beta_slip_from_rslip, params_for
+    from rslip.params import params_for
     settings = settings or [(m, k, v) for m in ("slip", "rslip") for v in FIG7_V for k in FIG7_K]
     b_r = np.radians(np.arange(beta_step_deg, 90.0, beta_step_deg))
     chunks = []
     for i, (m, k, v) in enumerate(settings):
-        betas = beta_slip_from_rslip(b_r) if m == "slip" else b_r
+        betas = landing_angles(m, b_r)
         chunks.append(sweep.Chunk(i, fixed_point_curve, (m, params_for(m, k), v, betas, alpha_step_deg)))
     res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc="figure 7 fixed points")
     return settings, res
 
 
 def figure9_data(*, step_deg: float = 2.0, workers=None, scheduler=None, progress=True, ks=FIG9_K, vs=FIG9_V):
-    """Stable fixed-point counts over the (k̃, ṽ) grid for both models: {model: array (k, v)}."""
+    """Stable fixed-point counts over the (k̃, ṽ) grid for both models: {model: array (k, v)}.
+
+    Landing angles are scanned on figure 7's domain (:data:`BETA_DOMAIN`): β_R-SLIP = 0…90°
+    every step_deg, mapped to β_SLIP = 45…90° for the SLIP."""
     from rslip.params import params_for
     cells = [(m, k, v) for m in ("rslip", "slip") for k in ks for v in vs]
-    chunks = [sweep.Chunk(i, stable_count, (m, params_for(m, k), v, step_deg)) for i, (m, k, v) in enumerate(cells)]
+    b_r = np.radians(maps.grid_deg(step_deg))
+    chunks = [sweep.Chunk(i, stable_count, (m, params_for(m, k), v, step_deg, landing_angles(m, b_r)))
+              for i, (m, k, v) in enumerate(cells)]
     res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc="figure 9 counts")
     out = {m: np.zeros((len(ks), len(vs)), dtype=int) for m in ("rslip", "slip")}
     for (m, k, v), r in zip(cells, res):

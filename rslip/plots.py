@@ -143,9 +143,10 @@ def fixed_point_panel(ax, groups, *, label_fmt):
     ax.set_ylim(0, 90)
 
 
-def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
+def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip, domain: str | None = None):
     """Figure 7: fixed points of the SLIP (a)-(c) and the R-SLIP (d)-(f) for each speed; markers
-    by stiffness; SLIP landing angles shown in R-SLIP notation."""
+    by stiffness; SLIP landing angles shown in R-SLIP notation; ``domain`` (text) states the
+    scanned landing-angle domain under the figure."""
     fig, axes = plt.subplots(2, len(speeds), figsize=(4.0 * len(speeds), 7.6), sharex=True, sharey=True,
                              squeeze=False, constrained_layout=True)
     for row, model in enumerate(("slip", "rslip")):
@@ -165,11 +166,14 @@ def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
             if col == 0:
                 ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
             ax.legend(fontsize=7, loc="upper left", title="filled: stable", title_fontsize=7)
+    if domain:
+        fig.suptitle(f"landing angles scanned: {domain}", fontsize=9)
     return fig
 
 
-def figure9(counts, *, ks, vs):
-    """Figure 9: number of stable fixed points of the R-SLIP (a) and the SLIP (b) over (ṽ, k̃)."""
+def figure9(counts, *, ks, vs, domain: str | None = None, step_deg: float = 2.0):
+    """Figure 9: number of stable fixed points of the R-SLIP (a) and the SLIP (b) over (ṽ, k̃);
+    ``domain`` (text) states the scanned landing-angle domain."""
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
     vmax = max(int(c.max()) for c in counts.values()) or 1
     for i, model in enumerate(("rslip", "slip")):
@@ -185,7 +189,9 @@ def figure9(counts, *, ks, vs):
         ax.set_title(f"({'ab'[i]}) {_label(model)}")
         ax.set_xlabel(r"touchdown speed $\tilde v$")
         ax.set_ylabel(_k_label(model))
-    fig.colorbar(im, ax=axes, label="stable fixed points (2° precision)")
+    fig.colorbar(im, ax=axes, label=f"stable fixed points ({step_deg:g}° precision)")
+    if domain:
+        fig.suptitle(f"landing angles scanned: {domain}", fontsize=9)
     return fig
 
 

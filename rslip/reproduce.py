@@ -241,9 +241,45 @@ def figure7_section(out: Path, quick: bool) -> Section:
     rs = [n_stable("rslip", k, v) for v in (2.0, 3.0) for k in FIG7_K]
     s.rows.append(Row("(ii) R-SLIP at ṽ = 2, 3: stable fixed points at every stiffness", "all 12 settings",
                       f"{sum(x > 0 for x in rs)} of 12", "", all(x > 0 for x in rs)))
-    failed = sum(int(r["failed"][0]) for r in res.data)
-    s.text = (f"{sum(len(r['beta']) for r in res.data)} fixed points from collocation ({failed} seeds failed to "
-              f"solve) in {res.seconds:.1f} s; SLIP landing angles in R-SLIP notation.")
+    tot = {k: sum(int(r[k][0]) for r in res.data) for k in ("seeds", "collocation", "shooting", "failed")}
+    share = tot["collocation"] / max(tot["seeds"], 1)
+    s.rows.append(Row("every bracketed seed gives a fixed point; collocation alone solves ≥ 99.5%", "—",
+                      f"{tot['seeds']} seeds: {tot['collocation']} collocation ({100 * share:.2f}%), "
+                      f"{tot['shooting']} shooting fallback, {tot['failed']} failed", "",
+                      tot["failed"] == 0 and share >= 0.995))
+    solver_s = sum(float(r["seconds"][0]) for r in res.data)
+    refine_s = sum(float(r["refine_seconds"][0]) for r in res.data)
+    refined = sum(int((r["refinements"] > 0).sum()) for r in res.data)
+    worst = max((float(r["residual"].max()) for r in res.data if r["residual"].size), default=0.0)
+    from rslip.gaits import BETA_DOMAIN
+    s.text = (f"{sum(len(r['beta']) for r in res.data)} fixed points in {res.seconds:.1f} s wall: {tot['collocation']} "
+              f"by collocation with mesh refinement ({refined} of them refined), {tot['shooting']} by the shooting "
+              f"fallback, {tot['failed']} seeds failed both. Largest re-simulation residual {worst:.1e} rad. Solver "
+              f"time {solver_s:.1f} s summed over workers, of which mesh refinement {refine_s:.1f} s. Landing angles: "
+              f"{BETA_DOMAIN} (the SLIP's axis shown in R-SLIP notation).")
+    return s
+
+
+def figure8_section(out: Path, quick: bool) -> Section:
+    """Figure 8 and section 6 (v): a stable R-SLIP gait at high α and β whose contact point rolls back."""
+    from rslip.figures import figure8
+    step = 3.0 if quick else 1.0
+    res = figure8(out, step=step)
+    rb = res.data[0]
+    s = Section(f"Figure 8: the rolling-back stance (β from 60° every {step:g}°, ṽ = 3, k̃10% = 20)",
+                f"rslip figure 8 --step {step:g}")
+    s.figures += res.files
+    ours = ("none found" if rb is None else
+            f"α* = {math.degrees(rb.alpha):.3f}°, β = {math.degrees(rb.beta):.0f}°, slope {rb.slope:+.3f}")
+    s.rows.append(Row("(v) stable R-SLIP fixed points at high landing and touchdown angles (α, β ≥ 60°)", "yes",
+                      ours, "", rb is not None and abs(rb.slope) < 1))
+    if rb is not None:
+        s.rows.append(Row("the ground contact point moves backward in stance while the mass moves forward",
+                          "yes (figure 8(a))", f"{rb.backward:.4f} (at t = {rb.backward_time:.3f} after touchdown); "
+                          f"net roll over the stance {rb.net_roll:+.4f}", "l0", rb.backward > 0))
+        n_back = sum(c[3] > 0 for c in rb.candidates)
+        s.text = (f"{len(rb.candidates)} stable fixed points with α, β ≥ 60° at ṽ = 3, k̃10% = 20; {n_back} of them "
+                  f"roll back; the figure shows the one that rolls back furthest. {res.seconds:.1f} s.")
     return s
 
 
@@ -261,7 +297,14 @@ def figure9_section(out: Path, quick: bool) -> Section:
         low, high = int(c[model][:, 0].sum()), int(c[model][:, -1].sum())
         s.rows.append(Row(f"(i) {model}: a lower speed limit — stable points (all k̃) at ṽ = {FIG9_V[0]:g} "
                           f"vs ṽ = {FIG9_V[-1]:g}", "few at low speed", f"{low} vs {high}", "", low <= 0.1 * high))
-    s.text = f"{len(FIG9_K)} × {len(FIG9_V)} settings per model in {res.seconds:.1f} s (wall)."
+    ks, vs = list(FIG9_K), list(FIG9_V)
+    cells = [(5.0, 2.0), (5.0, 3.0), (10.0, 3.0)]
+    slip = [int(c["slip"][ks.index(k), vs.index(v)]) for k, v in cells]
+    s.rows.append(Row("(7 ii) SLIP at ṽ = 2, k̃ = 5 and ṽ = 3, k̃ = 5, 10: stable fixed points (figure 9's counts, "
+                      "figure 7's domain)", "none", ", ".join(map(str, slip)), "", sum(slip) == 0))
+    from rslip.gaits import BETA_DOMAIN
+    s.text = (f"{len(FIG9_K)} × {len(FIG9_V)} settings per model in {res.seconds:.1f} s (wall). Landing angles: "
+              f"{BETA_DOMAIN}, every {step:g}°, the same domain as figure 7.")
     return s
 
 
@@ -284,7 +327,7 @@ def _external_sections():
 
 
 SECTIONS = (table3, section6_strides, figure5_section, figure6_section, fixed_points_section, figure7_section,
-            figure9_section, robot_gaits_section, figure11_section, *_external_sections())
+            figure8_section, figure9_section, robot_gaits_section, figure11_section, *_external_sections())
 
 
 def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS) -> dict:

@@ -18,6 +18,17 @@ SETTINGS = [(m, k, v, given, val)
             for given, val in (("alpha", 10.0), ("beta", 55.0 if m == "rslip" else 50.0))]
 
 
+#: the issue's examples: shooting finds α* = 36.146° and 72.195° (R-SLIP k̃10% = 10, ṽ = 2.5,
+#: β = 50°) and α* = 54.565° (k̃10% = 20, ṽ = 3, β = 60°), which a fixed 16×4 mesh missed
+HARD = [("rslip", 10.0, 2.5, "beta", 50.0), ("rslip", 20.0, 3.0, "beta", 60.0),
+        ("rslip", 20.0, 3.0, "beta", 65.0), ("rslip", 20.0, 3.0, "beta", 85.0)]
+#: ≥ 50 settings of both models for the slow test: speeds, stiffnesses, both given angles
+SLOW = [(m, k, v, given, val)
+        for m, ks in (("rslip", (5.0, 10.0, 20.0, 30.0)), ("slip", (5.0, 10.0, 20.0, 30.0)))
+        for k in ks for v in (1.5, 2.0, 3.0)
+        for given, val in (("alpha", 20.0), ("beta", 60.0 if m == "rslip" else 55.0))] + HARD
+
+
 def _pairs(model, k, v, given, val):
     prm = params_for(model, k)
     if given == "alpha":
@@ -26,30 +37,84 @@ def _pairs(model, k, v, given, val):
     else:
         col = co.fixed_points(model, prm, v, beta=d(val))
         sh = shooting.fixed_points_given_beta(model, prm, v, d(val))
-    return [c for c in col if c.success], sh
+    return col, sh
 
 
-def test_collocation_agrees_with_shooting_on_24_settings():
+def _compare(settings):
+    """Every shooting fixed point is found, by collocation (not the fallback), to 1e-9 rad in α
+    and β and 1e-6 in the slope; returns the number compared."""
     compared = 0
-    for setting in SETTINGS:
+    for setting in settings:
         col, sh = _pairs(*setting)
-        assert len(col) == len(sh), setting  # every shooting fixed point is found by collocation
+        assert all(c.success for c in col), (setting, [c.status for c in col])
+        assert len(col) == len(sh), setting
         for c in col:
+            assert c.point.method == "collocation", (setting, c.point.collocation_failure)
             match = [s for s in sh if abs(s.alpha - c.point.alpha) < 1e-3 and abs(s.beta - c.point.beta) < 1e-3]
             assert match, (setting, c.point)
             s = match[0]
-            assert abs(s.alpha - c.point.alpha) < 1e-6 and abs(s.beta - c.point.beta) < 1e-6, setting
-            assert abs(s.slope - c.point.slope) < 1e-4, setting
-            assert c.point.residual < 1e-8
+            assert abs(s.alpha - c.point.alpha) < 1e-9 and abs(s.beta - c.point.beta) < 1e-9, (setting, c.history)
+            assert abs(s.slope - c.point.slope) < 1e-6, setting
+            assert c.point.resimulation_residual <= co.ACCEPT
+            assert c.point.mesh == c.mesh.shape and c.point.refinements == c.refinements
             compared += 1
-    assert compared >= 20
+    return compared
+
+
+def test_collocation_agrees_with_shooting_on_24_settings():
+    assert _compare(SETTINGS) >= 20
+
+
+def test_collocation_finds_the_gaits_a_fixed_mesh_missed():
+    assert _compare(HARD[:2]) >= 3
+    col, _ = _pairs(*HARD[0])
+    # these long stances need more than the fixed 16×4 mesh
+    assert any(c.point.mesh != (16, 4) or c.refinements > 0 for c in col)
+    assert sorted(round(math.degrees(c.point.alpha), 3) for c in col) == [36.146, 72.195]
+
+
+@pytest.mark.slow
+def test_collocation_agrees_with_shooting_on_50_settings_of_both_models():
+    n_settings = len({s[:4] + (s[4],) for s in SLOW})
+    assert n_settings >= 50 and {s[0] for s in SLOW} == {"rslip", "slip"}
+    assert _compare(SLOW) >= 50
+
+
+def test_first_mesh_follows_the_seed_stance():
+    m = co.load("rslip")
+    prm = params_for("rslip", 10.0)
+    acc = co._accurate(m, prm, 2.5, d(72.2), d(50), dense=True)
+    mesh = co.mesh_from_stance(acc, 16, 4)
+    h = np.asarray(mesh.fractions)
+    assert mesh.shape == (16, 4) and abs(h.sum() - 1) < 1e-12 and (h > 0).all()
+    assert h.max() / h.min() > 3             # not uniform: short intervals in the fast part
+    uniform = co.Mesh.uniform(16, 4)
+    u = [2.5, d(72.2), d(50)]
+    p = prm.vector(m.param_names)
+    # the equidistributed mesh has a far smaller collocation defect on the seed stance
+    assert co._defect(m, mesh, co._guess(acc, mesh), u, p).max() < 0.1 * co._defect(
+        m, uniform, co._guess(acc, uniform), u, p).max()
+
+
+def test_a_seed_collocation_cannot_solve_is_solved_by_shooting(monkeypatch):
+    prm = params_for("slip", 10.0)
+    (lo, hi, seed), *_ = shooting.scan_brackets(co.load("slip"), prm, 2.0, beta=d(50))
+    failing = co.Solution(None, False, "Maximum_Iterations_Exceeded on mesh 16x4", 60, None)
+    monkeypatch.setattr(co, "solve", lambda *a, **k: failing)
+    sol = co.solve_seed("slip", prm, 2.0, lo, hi, seed, beta=d(50))
+    assert sol.success and sol.point.method == "shooting"
+    assert sol.point.collocation_failure == failing.status and sol.point.mesh is None
+    assert abs(shooting.alpha_next("slip", prm, 2.0, sol.point.alpha, d(50)) - sol.point.alpha) < 1e-12
+    # both failing: not a fixed point, and the reason names both
+    sol = co.solve_seed("slip", prm, 2.0, lo, lo + 1e-3, lo, beta=d(50))
+    assert not sol.success and "shooting" in sol.status and "collocation" in sol.status
 
 
 @pytest.mark.parametrize("model, k, v, alpha", [("rslip", 20.0, 2.0, 10.0), ("slip", 10.0, 2.0, 10.0),
                                                  ("rslip", 10.0, 2.5, 30.0), ("slip", 20.0, 2.5, 20.0)])
 def test_exact_slope_agrees_with_finite_differences_at_two_steps(model, k, v, alpha):
     prm = params_for(model, k)
-    sols = [s for s in co.fixed_points(model, prm, v, alpha=d(alpha)) if s.success]
+    sols = [s for s in co.fixed_points(model, prm, v, alpha=d(alpha)) if s.success and s.method == "collocation"]
     assert sols
     sol = sols[0]
     fp = sol.point
@@ -95,7 +160,10 @@ def test_fixed_points_cli_json():
     d_ = json.loads(r.stdout)
     assert d_["method"] == "collocation" and d_["units"]["time"] == "s"
     fp = d_["fixed_points"][0]
-    assert {"alpha_deg", "beta_deg", "slope", "stable", "stance_time", "flight_time", "period", "residual"} <= set(fp)
+    assert {"alpha_deg", "beta_deg", "slope", "stable", "stance_time", "flight_time", "period", "residual",
+            "resimulation_residual", "method", "mesh", "refinements"} <= set(fp)
+    assert fp["method"] == "collocation" and fp["mesh"]["intervals"] >= 16 and fp["resimulation_residual"] < 1e-9
+    assert d_["failed_solves"] == []
     assert fp["stable"] and abs(fp["period"] - 0.175) < 0.005
     r = subprocess.run([sys.executable, "-m", "rslip.cli", "fixed-points", "--model", "slip", "--k", "10", "--v", "2",
                         "--beta", "50", "--method", "shooting", "--json"], capture_output=True, text=True, timeout=300,
