@@ -56,6 +56,9 @@ TOL = 1e-10
 ACCEPT = 1e-9
 #: the cap on refinement rounds (the mesh cap is the last of :data:`SHAPES`)
 MAX_REFINEMENTS = 6
+#: when the first mesh gives no solution that re-simulates, retry this many finer shapes from
+#: the seed stance (each counts as a refinement)
+MAX_RETRIES = 2
 _IPOPT_LOCK = threading.Lock()
 IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-10, "ipopt.max_iter": 60, "ipopt.mu_strategy": "adaptive"}
@@ -383,61 +386,80 @@ def solve(model: Model | str, params: Params, v: float, *, alpha: float | None =
     p = params.vector(model.param_names)
     given = alpha if alpha is not None else beta
     u0 = [v, a0, b0]
+    seed = None                  # the accurate stride at the guess angles, when computed
     if warm is not None and warm.w is not None and warm.mesh is not None:
         mesh, w0 = warm.mesh, warm.w
         index = SHAPES.index(mesh.shape) if mesh.shape in SHAPES else 0
     else:
-        acc = _accurate(model, params, v, a0, b0, dense=True)
-        if not acc.result.ok:
-            return Solution(None, False, f"initial guess: the simulated stride fails ({acc.result.status})", 0, None,
+        seed = _accurate(model, params, v, a0, b0, dense=True)
+        if not seed.result.ok:
+            return Solution(None, False, f"initial guess: the simulated stride fails ({seed.result.status})", 0, None,
                             seconds=time.perf_counter() - t_start)
         if mesh is None:
-            index = _first_shape(model, acc, u0, p)
-            mesh = mesh_from_stance(acc, *SHAPES[index])
+            index = _first_shape(model, seed, u0, p)
+            mesh = mesh_from_stance(seed, *SHAPES[index])
         else:
             index = SHAPES.index(mesh.shape) if mesh.shape in SHAPES else 0
-        w0 = _guess(acc, mesh)
-    a_guess = b0 if free == "beta" else a0
+        w0 = _guess(seed, mesh)
+    a_seed = b0 if free == "beta" else a0
+    a_guess = a_seed
     iters, history, t_first = 0, [], None
-    best, fail_status = None, None
-    for rnd in range(max_refinements + 1):
+    best, fail_status, retries, rnd = None, None, 0, -1
+    while rnd < max_refinements:
+        rnd += 1
         ok, status, it, w, a_free, seconds = _ipopt(model, free, mesh, p, v, given, w0, a_guess)
         iters += it
-        if not ok:
-            fail_status = f"{status} on mesh {mesh.intervals}x{mesh.degree}"
+        check = None
+        if ok:
+            a, b = (a_free, beta) if free == "alpha" else (alpha, a_free)
+            check = _accurate(model, params, v, a, b, dense=False).result
+        if not ok or not check.ok:
+            fail_status = (f"{status} on mesh {mesh.intervals}x{mesh.degree}" if not ok else
+                           f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}")
+            history.append((mesh.intervals, mesh.degree, math.inf))
             if best is not None:
-                break      # keep the last solved mesh
+                break      # keep the last mesh whose solution re-simulated
+            if retries < MAX_RETRIES and index < len(SHAPES) - 1:
+                # no solution yet: retry on the next, finer shape from the seed stance
+                retries += 1
+                seed = seed or _accurate(model, params, v, a0, b0, dense=True)
+                if not seed.result.ok:
+                    break
+                index += 1
+                mesh = mesh_from_stance(seed, *SHAPES[index])
+                w0, a_guess = _guess(seed, mesh), a_seed
+                continue
             return Solution(None, False, fail_status, iters, w, (), seconds, mesh, rnd,
                             time.perf_counter() - t_start, 0.0, tuple(history))
-        a, b = (a_free, beta) if free == "alpha" else (alpha, a_free)
-        check = _accurate(model, params, v, a, b, dense=False).result
-        residual = abs(check.alpha_next - a) if check.ok else math.inf
+        residual = abs(check.alpha_next - a)
         slope, eig, d_free = sensitivities(model, params, v, a, b, w, mesh, free=free)
         history.append((mesh.intervals, mesh.degree, residual))
         best = (w, mesh, a, b, check, residual, slope, eig, seconds, status, rnd)
         if t_first is None:
             t_first = time.perf_counter()
         angle_err = residual / max(abs(d_free), 1e-300)
-        if (residual <= tol and angle_err <= tol) or rnd == max_refinements or not check.ok:
+        if (residual <= tol and angle_err <= tol) or rnd == max_refinements:
             break
         nxt = _next_shape(index, max(residual, angle_err), tol)
         acc = _accurate(model, params, v, a, b, dense=True)
-        if nxt == index and rnd > 0 and mesh == mesh_from_stance(acc, *SHAPES[index]):
+        if nxt == index and mesh == mesh_from_stance(acc, *SHAPES[index]):
             break
         index = nxt
         # refine and move the mesh: the next shape, equidistributed over the stance of the last
         # solution, warm-started from the accurate stride at that solution
         mesh = mesh_from_stance(acc, *SHAPES[index])
         w0, a_guess = _guess(acc, mesh), a_free
+    if best is None:
+        return Solution(None, False, fail_status or "no solve", iters, None, (), math.nan, mesh, rnd,
+                        time.perf_counter() - t_start, 0.0, tuple(history))
     w, mesh, a, b, check, residual, slope, eig, seconds, status, rnd = best
     prob = _problem(model.name, *mesh.shape)
     o = np.asarray(prob.out(w, [v, a, b], p, mesh.fractions)).ravel()
     total = time.perf_counter() - t_start
     refine_s = total - (t_first - t_start)
-    good = check.ok and residual <= ACCEPT
     fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd)
-    if not good:
-        why = (f"re-simulation disagrees ({check.status}, residual {residual:.1e} rad after {rnd} refinements, "
+    if residual > ACCEPT:
+        why = (f"re-simulation disagrees (residual {residual:.1e} rad after {rnd} refinements, "
                f"mesh {mesh.intervals}x{mesh.degree})" + (f"; then {fail_status}" if fail_status else ""))
         return Solution(None, False, why, iters, w, eig, seconds, mesh, rnd, total, refine_s, tuple(history))
     return Solution(fp, True, status, iters, w, eig, seconds, mesh, rnd, total, refine_s, tuple(history))

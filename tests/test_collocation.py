@@ -169,3 +169,37 @@ def test_fixed_points_cli_json():
                         "--beta", "50", "--method", "shooting", "--json"], capture_output=True, text=True, timeout=300,
                        check=True)
     assert json.loads(r.stdout)["method"] == "shooting"
+
+
+def test_figures_7_and_9_scan_one_slip_landing_angle_domain():
+    from rslip import gaits
+    assert np.allclose(np.degrees(gaits.landing_angles("slip", np.radians([0.0, 90.0]))), [45.0, 90.0])
+    assert np.allclose(gaits.landing_angles("rslip", [0.1, 1.2]), [0.1, 1.2])
+    # the paper: no stable SLIP fixed point at ṽ = 3, k̃ = 10; figure 9 on figure 7's domain agrees,
+    # while the old 0–90° SLIP domain counted stable points at β_SLIP below 45°
+    counts = gaits.figure9_data(step_deg=2.0, ks=(10.0,), vs=(3.0,), workers=1, progress=False)
+    assert counts["slip"][0, 0] == 0
+    assert gaits.stable_count("slip", params_for("slip", 10.0), 3.0, 2.0)["stable"][0] > 0
+
+
+def test_rolling_back_stance_of_a_stable_high_angle_gait():
+    from rslip import figure8
+    prm = params_for("rslip", 20.0)
+    sol = co.solve("rslip", prm, 3.0, beta=d(65.0), guess_alpha=d(76.5))
+    assert sol.success and sol.point.stable and math.degrees(sol.point.alpha) > 60
+    m = co.load("rslip")
+    st, xc = figure8.stance_contact(m, prm, 3.0, sol.point.alpha, sol.point.beta)
+    assert xc[0] == 0 and xc.min() < -0.1 and xc[-1] > 0      # rolls back > 0.1 l0, then forward
+    assert (np.diff(st.x) > 0).all()                           # while the mass keeps moving forward
+    rig = figure8._rig(m, prm, st.state[len(st.t) // 2])       # the spring point lies on the rim
+    assert abs(np.hypot(*(rig["spring"] - rig["centre"])) - prm.r) < 1e-9
+
+
+@pytest.mark.slow
+def test_figure8(tmp_path):
+    from rslip.figures import figure8
+    res = figure8(tmp_path, step=1.0)
+    rb = res.data[0]
+    assert rb is not None and abs(rb.slope) < 1 and rb.backward > 0.1
+    assert math.degrees(rb.alpha) >= 60 and math.degrees(rb.beta) >= 60
+    assert all(f.endswith((".png", ".pdf")) for f in res.files) and len(res.files) == 2
