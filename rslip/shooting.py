@@ -63,9 +63,14 @@ def alpha_next(model, params, v, alpha, beta) -> float:
     return r.alpha_next if r.ok else math.nan
 
 
-def slope(model, params, v, alpha, beta, *, h: float = 1e-5) -> float:
-    """dα'/dα at (α, β) by a central difference of step h (rad)."""
-    return (alpha_next(model, params, v, alpha + h, beta) - alpha_next(model, params, v, alpha - h, beta)) / (2 * h)
+def slope(model, params, v, alpha, beta, *, h: float = 1e-4) -> float:
+    """dα'/dα at (α, β): central differences at steps h and h/2 (rad) combined by Richardson
+    extrapolation, (4 D(h/2) − D(h))/3, truncation error O(h⁴). (A plain central difference at
+    h = 1e-5 is off by 2e-6 on a return map of slope 47, SLIP k̃ = 5, ṽ = 1.5, β = 60°.)"""
+    def central(step):
+        return (alpha_next(model, params, v, alpha + step, beta) - alpha_next(model, params, v, alpha - step, beta)) / (
+            2 * step)
+    return (4 * central(h / 2) - central(h)) / 3
 
 
 def _finish(model, params, v, alpha, beta, method) -> FixedPoint:

@@ -22,11 +22,11 @@ SETTINGS = [(m, k, v, given, val)
 #: β = 50°) and α* = 54.565° (k̃10% = 20, ṽ = 3, β = 60°), which a fixed 16×4 mesh missed
 HARD = [("rslip", 10.0, 2.5, "beta", 50.0), ("rslip", 20.0, 3.0, "beta", 60.0),
         ("rslip", 20.0, 3.0, "beta", 65.0), ("rslip", 20.0, 3.0, "beta", 85.0)]
-#: ≥ 50 settings of both models for the slow test: speeds, stiffnesses, both given angles
+#: settings of both models for the slow test (≥ 50 of them with fixed points): speeds,
+#: stiffnesses, both given angles
 SLOW = [(m, k, v, given, val)
-        for m, ks in (("rslip", (5.0, 10.0, 20.0, 30.0)), ("slip", (5.0, 10.0, 20.0, 30.0)))
-        for k in ks for v in (1.5, 2.0, 3.0)
-        for given, val in (("alpha", 20.0), ("beta", 60.0 if m == "rslip" else 55.0))] + HARD
+        for m in ("rslip", "slip") for k in (5.0, 10.0, 15.0, 20.0, 25.0, 30.0) for v in (1.5, 2.0, 3.0)
+        for given, val in (("alpha", 10.0), ("alpha", 30.0), ("beta", 50.0 if m == "rslip" else 60.0))] + HARD
 
 
 def _pairs(model, k, v, given, val):
@@ -42,8 +42,9 @@ def _pairs(model, k, v, given, val):
 
 def _compare(settings):
     """Every shooting fixed point is found, by collocation (not the fallback), to 1e-9 rad in α
-    and β and 1e-6 in the slope; returns the number compared."""
-    compared = 0
+    and β and 1e-6 in the slope; returns the number of fixed points compared and of settings
+    with at least one."""
+    compared, with_points = 0, 0
     for setting in settings:
         col, sh = _pairs(*setting)
         assert all(c.success for c in col), (setting, [c.status for c in col])
@@ -54,19 +55,20 @@ def _compare(settings):
             assert match, (setting, c.point)
             s = match[0]
             assert abs(s.alpha - c.point.alpha) < 1e-9 and abs(s.beta - c.point.beta) < 1e-9, (setting, c.history)
-            assert abs(s.slope - c.point.slope) < 1e-6, setting
+            assert abs(s.slope - c.point.slope) < 1e-6, (setting, s.slope, c.point.slope)
             assert c.point.resimulation_residual <= co.ACCEPT
             assert c.point.mesh == c.mesh.shape and c.point.refinements == c.refinements
             compared += 1
-    return compared
+        with_points += bool(col)
+    return compared, with_points
 
 
 def test_collocation_agrees_with_shooting_on_24_settings():
-    assert _compare(SETTINGS) >= 20
+    assert _compare(SETTINGS)[0] >= 20
 
 
 def test_collocation_finds_the_gaits_a_fixed_mesh_missed():
-    assert _compare(HARD[:2]) >= 3
+    assert _compare(HARD[:2])[0] >= 3
     col, _ = _pairs(*HARD[0])
     # these long stances need more than the fixed 16×4 mesh
     assert any(c.point.mesh != (16, 4) or c.refinements > 0 for c in col)
@@ -75,9 +77,9 @@ def test_collocation_finds_the_gaits_a_fixed_mesh_missed():
 
 @pytest.mark.slow
 def test_collocation_agrees_with_shooting_on_50_settings_of_both_models():
-    n_settings = len({s[:4] + (s[4],) for s in SLOW})
-    assert n_settings >= 50 and {s[0] for s in SLOW} == {"rslip", "slip"}
-    assert _compare(SLOW) >= 50
+    for model in ("rslip", "slip"):
+        points, settings = _compare([s for s in SLOW if s[0] == model])
+        assert settings >= 25 and points >= settings, model
 
 
 def test_first_mesh_follows_the_seed_stance():
