@@ -232,20 +232,31 @@ class _Accurate:
     sol: object = None       # scipy OdeSolution over [0, T_s], or None
 
 
+#: DOP853 tolerance of the strides that seed a mesh and its initial guess (not of the
+#: re-simulation check, which uses the accurate stride's 1e-12): the NLP corrects the guess,
+#: and the step density that places the mesh has the same shape at 1e-9 with ~2.4x fewer steps
+SEED_RTOL = 1e-9
+
+
 def _accurate(model: Model, params: Params, v: float, alpha: float, beta: float, *, dense: bool) -> _Accurate:
-    res = stride(model, params, v, alpha, beta)
-    if not (res.ok and dense):
+    """The accurate stride at (α, β) (rtol = atol = 1e-12), or with ``dense`` a seed stride at
+    :data:`SEED_RTOL` with its dense stance (for meshes and initial guesses)."""
+    if not dense:
+        return _Accurate(stride(model, params, v, alpha, beta))
+    res = stride(model, params, v, alpha, beta, rtol=SEED_RTOL, atol=SEED_RTOL)
+    if not res.ok:
         return _Accurate(res)
     tu = time_scale(params)
     _, _, _, sol = integrate_stance(model, params.vector(model.param_names), res.touchdown_state,
-                                    t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
+                                    t_max=MAX_STANCE_TIME * tu, time_unit=tu, rtol=SEED_RTOL, atol=SEED_RTOL,
+                                    dense=True)
     return _Accurate(res, sol)
 
 
 def mesh_from_stance(acc: _Accurate, n: int = N_INTERVALS, degree: int = DEGREE) -> Mesh:
     """A mesh of ``n`` intervals equidistributed over a stance's arc length measured in the
-    accurate integrator's local error: the DOP853 steps of the accurate stride (rtol = atol =
-    1e-12) each carry the same local error, so their density is the stance's speed in the sense
+    integrator's local error: the DOP853 steps of the seed stride (rtol = atol =
+    :data:`SEED_RTOL`) each carry the same local error, so their density is the stance's speed in the sense
     that matters for collocation, and the mesh puts short intervals in the stance's fast parts
     (near-singular legs, the roll-back of figure 8). Each interval holds the same number of
     integrator steps (interpolated), shape-agnostic in the model."""
