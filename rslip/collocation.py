@@ -323,7 +323,8 @@ class Solution:
         eigenvalues: of the touchdown-velocity monodromy (collocation only).
         solve_seconds: IPOPT wall time of the last solve, s.
         mesh: the last mesh, or None.
-        refinements: mesh refinements after the first solve.
+        refinements: solves after the first: refinements, and retries on finer shapes when the
+            first mesh gave no solution that re-simulates (see :data:`MAX_RETRIES`).
         seconds: wall time of the whole call, s; refine_seconds: the part spent after the
             first mesh's solve and check (refinement), s.
         history: (intervals, degree, re-simulation residual rad) per solve.
