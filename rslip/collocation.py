@@ -46,7 +46,7 @@ from rslip.params import Params, time_scale
 from rslip.shooting import FixedPoint
 from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, integrate_stance, stride
 
-#: the first mesh: intervals and degree (equidistributed in arc length of the seed stance)
+#: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
 #: refinement stops when the re-simulated stride agrees with the fixed point to TOL (rad): the
 #: residual |α'(α*, β*) − α*| of the accurate stride, and its effect on the free angle
@@ -60,6 +60,7 @@ MAX_REFINEMENTS = 6
 #: the seed stance (each counts as a refinement)
 MAX_RETRIES = 2
 _IPOPT_LOCK = threading.Lock()
+#: IPOPT options; 60 iterations: a seed that needs more fails fast (a finer shape, or shooting, follows)
 IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-10, "ipopt.max_iter": 60, "ipopt.mu_strategy": "adaptive"}
 

@@ -221,6 +221,8 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
 
 
 def figure7_section(out: Path, quick: bool) -> Section:
+    import numpy as np
+
     from rslip.figures import figure7
     step = 3.0 if quick else 1.0
     res = figure7(out, step=step, progress=False)
@@ -241,6 +243,14 @@ def figure7_section(out: Path, quick: bool) -> Section:
     rs = [n_stable("rslip", k, v) for v in (2.0, 3.0) for k in FIG7_K]
     s.rows.append(Row("(ii) R-SLIP at ṽ = 2, 3: stable fixed points at every stiffness", "all 12 settings",
                       f"{sum(x > 0 for x in rs)} of 12", "", all(x > 0 for x in rs)))
+    r20 = by[("rslip", 20.0, 3.0)]
+    st_alpha = np.sort(np.degrees(r20["alpha"][np.abs(r20["slope"]) < 1]))
+    gap = 4 * step                       # α moves a few degrees per β step along a branch
+    cuts = np.flatnonzero(np.diff(st_alpha) > gap) if st_alpha.size else []
+    clusters = [(c[0], c[-1]) for c in np.split(st_alpha, np.asarray(cuts) + 1)] if st_alpha.size else []
+    s.rows.append(Row("(iii) R-SLIP k̃10% = 20, ṽ = 3: clusters of stable touchdown angles "
+                      f"(gaps > {gap:g}°)",
+                      "5–56° and 60–78°", ", ".join(f"{a:.0f}–{b:.0f}°" for a, b in clusters) or "none", "deg"))
     tot = {k: sum(int(r[k][0]) for r in res.data) for k in ("seeds", "collocation", "shooting", "failed")}
     share = tot["collocation"] / max(tot["seeds"], 1)
     s.rows.append(Row("every bracketed seed gives a fixed point; collocation alone solves ≥ 99.5%", "—",
