@@ -501,11 +501,17 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
     return slope, tuple(complex(e) for e in np.linalg.eigvals(M)), d_free
 
 
+#: a collocation fixed point may lie this far outside its seed's bracket (rad): the bracket comes
+#: from the batched engine, within 1e-8 rad of the accurate stride
+BRACKET_SLACK = 1e-6
+
+
 def solve_seed(model: Model | str, params: Params, v: float, lo: float, hi: float, seed: float, *,
                alpha: float | None = None, beta: float | None = None) -> Solution:
     """The fixed point of one bracket [lo, hi] of the free angle (rad) with its seed inside.
 
-    Collocation from the accurate stride at the seed; when collocation cannot solve it, shooting
+    Collocation from the accurate stride at the seed; when collocation cannot solve it (or
+    converges to a fixed point outside the bracket, another seed's), shooting
     (Brent's method on the accurate stride) on the same bracket, reported with method
     "shooting" and the collocation failure's reason. ``success`` is False only when both fail.
     """
@@ -516,7 +522,12 @@ def solve_seed(model: Model | str, params: Params, v: float, lo: float, hi: floa
     else:
         sol = solve(model, params, v, beta=beta, guess_alpha=seed)
     if sol.success:
-        return sol
+        x = sol.point.beta if alpha is not None else sol.point.alpha
+        if lo - BRACKET_SLACK <= x <= hi + BRACKET_SLACK:
+            return sol
+        sol = dataclasses.replace(sol, point=None, success=False,
+                                  status=f"converged outside the bracket ({math.degrees(x):.4f}° not in "
+                                         f"[{math.degrees(lo):.4f}°, {math.degrees(hi):.4f}°])")
     fp = shooting.solve_bracket(model, params, v, lo, hi, alpha=alpha, beta=beta)
     seconds = time.perf_counter() - t0
     if fp is None:

@@ -107,6 +107,14 @@ def test_a_seed_collocation_cannot_solve_is_solved_by_shooting(monkeypatch):
     assert sol.success and sol.point.method == "shooting"
     assert sol.point.collocation_failure == failing.status and sol.point.mesh is None
     assert abs(shooting.alpha_next("slip", prm, 2.0, sol.point.alpha, d(50)) - sol.point.alpha) < 1e-12
+    # a collocation fixed point outside the seed's bracket (another seed's) is not this seed's
+    other = co.Solution(shooting.FixedPoint(hi + 0.1, d(50), 0.5, 1.0, 1.0, 0.0, "collocation", (16, 4)), True,
+                        "Solve_Succeeded", 2, None)
+    monkeypatch.setattr(co, "solve", lambda *a, **k: other)
+    sol = co.solve_seed("slip", prm, 2.0, lo, hi, seed, beta=d(50))
+    assert sol.success and sol.point.method == "shooting" and lo <= sol.point.alpha <= hi
+    assert "outside the bracket" in sol.point.collocation_failure
+    monkeypatch.setattr(co, "solve", lambda *a, **k: failing)
     # both failing: not a fixed point, and the reason names both
     sol = co.solve_seed("slip", prm, 2.0, lo, lo + 1e-3, lo, beta=d(50))
     assert not sol.success and "shooting" in sol.status and "collocation" in sol.status
