@@ -75,8 +75,8 @@ def test_collocation_finds_the_gaits_a_fixed_mesh_missed():
     assert sorted(round(math.degrees(c.point.alpha), 3) for c in col) == [36.146, 72.195]
 
 
-@pytest.mark.slow
 def test_collocation_agrees_with_shooting_on_50_settings_of_both_models():
+    # 25 s on this 2-core machine (38 s under load): in the default suite
     for model in ("rslip", "slip"):
         points, settings = _compare([s for s in SLOW if s[0] == model])
         assert settings >= 25 and points >= settings, model
