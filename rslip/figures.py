@@ -136,4 +136,5 @@ def figure8(out: Path, *, step: float = 1.0, **_ignored) -> FigureResult:
     return FigureResult([rb], files, time.perf_counter() - t0, [("rslip", f8.K10, f8.V)])
 
 
-FIGURES = {"5": figure5, "6": figure6, "7": figure7, "8": figure8, "9": figure9, "11": figure11, "12": figure12, "13": figure13}
+FIGURES = {"5": figure5, "6": figure6, "7": figure7, "8": figure8, "9": figure9, "11": figure11, "12": figure12,
+           "13": figure13}
