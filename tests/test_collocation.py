@@ -73,6 +73,8 @@ def test_collocation_finds_the_gaits_a_fixed_mesh_missed():
     # these long stances need more than the fixed 16×4 mesh
     assert any(c.point.mesh != (16, 4) or c.refinements > 0 for c in col)
     assert sorted(round(math.degrees(c.point.alpha), 3) for c in col) == [36.146, 72.195]
+    col, _ = _pairs(*HARD[1])
+    assert 54.565 in [round(math.degrees(c.point.alpha), 3) for c in col]
 
 
 def test_collocation_agrees_with_shooting_on_50_settings_of_both_models():
