@@ -27,7 +27,10 @@ class FixedPoint:
     """A periodic stride: α' = α at landing angle β.
 
     slope is dα_{i+1}/dα_i at the fixed point; stable when |slope| < 1 (eq. 23). residual is
-    |α' − α| of the accurate stride at the reported (α, β), rad.
+    |α' − α| of the accurate stride at the reported (α, β), rad (the re-simulation residual).
+    method is "collocation" or "shooting"; a collocation fixed point carries its final mesh
+    (intervals, degree) and the number of mesh refinements; a shooting one that stands in for a
+    failed collocation solve carries that failure's reason in ``collocation_failure``.
     """
 
     alpha: float
@@ -37,6 +40,14 @@ class FixedPoint:
     flight_time: float
     residual: float
     method: str
+    mesh: tuple[int, int] | None = None
+    refinements: int = 0
+    collocation_failure: str | None = None
+
+    @property
+    def resimulation_residual(self) -> float:
+        """|α' − α| of the accurate stride at (α, β), rad."""
+        return self.residual
 
     @property
     def stable(self) -> bool:
@@ -53,9 +64,14 @@ def alpha_next(model, params, v, alpha, beta) -> float:
     return r.alpha_next if r.ok else math.nan
 
 
-def slope(model, params, v, alpha, beta, *, h: float = 1e-5) -> float:
-    """dα'/dα at (α, β) by a central difference of step h (rad)."""
-    return (alpha_next(model, params, v, alpha + h, beta) - alpha_next(model, params, v, alpha - h, beta)) / (2 * h)
+def slope(model, params, v, alpha, beta, *, h: float = 1e-4) -> float:
+    """dα'/dα at (α, β): central differences at steps h and h/2 (rad) combined by Richardson
+    extrapolation, (4 D(h/2) − D(h))/3, truncation error O(h⁴). (A plain central difference at
+    h = 1e-5 is off by 2e-6 on a return map of slope 47, SLIP k̃ = 5, ṽ = 1.5, β = 60°.)"""
+    def central(step):
+        return (alpha_next(model, params, v, alpha + step, beta) - alpha_next(model, params, v, alpha - step, beta)) / (
+            2 * step)
+    return (4 * central(h / 2) - central(h)) / 3
 
 
 def _finish(model, params, v, alpha, beta, method) -> FixedPoint:
@@ -79,21 +95,43 @@ def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None
     return [(c.lo, c.hi, c.seed) for c in crossings(scan, nxt, nxt - (alpha if alpha is not None else scan))]
 
 
+def solve_bracket(model: Model, params: Params, v: float, lo: float, hi: float, *,
+                  alpha: float | None = None, beta: float | None = None) -> FixedPoint | None:
+    """The fixed point on one bracket [lo, hi] (rad) of the free angle by Brent's method on the
+    accurate stride: β given ``alpha``, or α given ``beta``. None when the accurate stride does
+    not change sign on the bracket (or fails at an end)."""
+    if (alpha is None) == (beta is None):
+        raise ValueError("give exactly one of alpha and beta")
+    if alpha is not None:
+        f = lambda b: alpha_next(model, params, v, alpha, b) - alpha  # noqa: E731
+    else:
+        f = lambda a: alpha_next(model, params, v, a, beta) - a  # noqa: E731
+    try:
+        x = brentq(f, lo, hi, xtol=1e-14)
+    except ValueError:           # no sign change, or NaN (a failed stride) at an end
+        return None
+    if not math.isfinite(f(x)):
+        return None
+    a, b = (alpha, x) if alpha is not None else (x, beta)
+    return _finish(model, params, v, a, b, "shooting")
+
+
+def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
+                 scan: np.ndarray = SCAN) -> list[FixedPoint]:
+    """All fixed points on the scan grid's brackets: β given ``alpha`` (sorted by β), or α given
+    ``beta`` (sorted by α); rad."""
+    found = (solve_bracket(model, params, v, lo, hi, alpha=alpha, beta=beta)
+             for lo, hi, _ in scan_brackets(model, params, v, alpha=alpha, beta=beta, scan=scan))
+    return [fp for fp in found if fp is not None]
+
+
 def fixed_points_given_alpha(model: Model, params: Params, v: float, alpha: float, *,
                              scan: np.ndarray = SCAN) -> list[FixedPoint]:
-    """All β on the scan grid's brackets with f(α; β) = α (sorted by β)."""
-    out = []
-    for lo, hi, _ in scan_brackets(model, params, v, alpha=alpha, scan=scan):
-        b = brentq(lambda b: alpha_next(model, params, v, alpha, b) - alpha, lo, hi, xtol=1e-14)
-        out.append(_finish(model, params, v, alpha, b, "shooting"))
-    return out
+    """All β with f(α; β) = α on the scan grid's brackets (sorted by β)."""
+    return fixed_points(model, params, v, alpha=alpha, scan=scan)
 
 
 def fixed_points_given_beta(model: Model, params: Params, v: float, beta: float, *,
                             scan: np.ndarray = SCAN) -> list[FixedPoint]:
-    """All α on the scan grid's brackets with f(α; β) = α (sorted by α)."""
-    out = []
-    for lo, hi, _ in scan_brackets(model, params, v, beta=beta, scan=scan):
-        a = brentq(lambda a: alpha_next(model, params, v, a, beta) - a, lo, hi, xtol=1e-14)
-        out.append(_finish(model, params, v, a, beta, "shooting"))
-    return out
+    """All α with f(α; β) = α on the scan grid's brackets (sorted by α)."""
+    return fixed_points(model, params, v, beta=beta, scan=scan)

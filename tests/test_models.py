@@ -131,9 +131,9 @@ def test_collocation_agrees_with_shooting_at_a_fixed_point(name):
     p, v, beta, alpha = gait(name)
     sol = collocation.solve(p.model, p, v, beta=beta, guess_alpha=alpha)
     assert sol.success, sol.status
-    assert abs(sol.point.alpha - alpha) < 1e-6
+    assert abs(sol.point.alpha - alpha) < 1e-9
     sh = shooting.fixed_points_given_beta(p.model, p, v, beta)
-    assert min(abs(s.slope - sol.point.slope) for s in sh) < 1e-4
+    assert min(abs(s.slope - sol.point.slope) for s in sh) < 1e-6
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -148,7 +148,7 @@ def test_the_cli_runs_on_every_model(name, capsys):
     assert d["status"] == "ok" and abs(d["alpha_next_deg"] - math.degrees(alpha)) < 1e-6
     assert main(["fixed-points", *common, "--beta", f"{math.degrees(beta):.12f}"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert any(abs(f["alpha_deg"] - math.degrees(alpha)) < 1e-4 for f in d["fixed_points"])
+    assert any(abs(f["alpha_deg"] - math.degrees(alpha)) < 1e-7 for f in d["fixed_points"])
     assert main(["params", "--model", name, *sets, "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert set(d["parameters"]) == set(p.model.param_names) and set(d["groups"]) == set(p.model.group_names)

@@ -7,10 +7,11 @@ from rslip.cli.common import CliError, add_json, bounded, emit, writable_dir
 from rslip.cli.maps import add_sweep_opts
 
 #: figure numbers and what they show (the figures themselves live in rslip.paper.figures)
-FIGURES = {"5": "steps-to-fall", "6": "return maps", "7": "fixed points", "9": "stable fixed-point counts",
+FIGURES = {"5": "steps-to-fall", "6": "return maps", "7": "fixed points", "8": "the rolling-back stance",
+           "9": "stable fixed-point counts",
            "11": "robot fixed points", "12": "the simulated hexapod against the model",
            "13": "leg-driving profiles"}
-STEP_DEFAULTS = {"5": 1.0, "6": 0.5, "7": 1.0, "9": 2.0, "11": 1.0}
+STEP_DEFAULTS = {"5": 1.0, "6": 0.5, "7": 1.0, "8": 1.0, "9": 2.0, "11": 1.0}
 
 
 def cmd_figure(args):

@@ -13,6 +13,7 @@ from pathlib import Path
 from rslip import maps, plots
 from rslip.params import Setting
 from rslip.paper import anchor, sweeps
+from rslip.paper import figure8 as f8
 from rslip.paper import plots as paper_plots
 from rslip.paper.constants import (FIG5_K, FIG5_V, FIG6_BETAS, FIG6_PANELS, FIG7_K, FIG7_V, FIG9_K, FIG9_V, ROBOT,
                                    RSLIP, SLIP, beta_rslip_from_slip)
@@ -71,17 +72,31 @@ def figure7(out: Path, *, step: float = 1.0, workers=None, scheduler=None, progr
     seconds = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
     fig = paper_plots.figure7(settings, res, speeds=FIG7_V, stiffnesses=FIG7_K,
-                              beta_slip_to_rslip=beta_rslip_from_slip)
+                              beta_slip_to_rslip=beta_rslip_from_slip, domain=sweeps.BETA_DOMAIN)
     return FigureResult(res, plots.save(fig, out / "figure7"), seconds, settings)
 
 
+def figure8(out: Path, *, step: float = 1.0, **_sweep) -> FigureResult:
+    """Figure 8: the rolling-back stance of a stable R-SLIP gait at high touchdown and landing
+    angles (:mod:`rslip.paper.figure8`; β scanned every ``step`` degrees from 60° at ṽ = 3,
+    k̃10% = 20). ``data`` holds the :class:`rslip.paper.figure8.RollingBack` (None when no such
+    gait is found)."""
+    t0 = time.perf_counter()
+    prm = sweeps.dimensionless(RSLIP, f8.K10)
+    rb = f8.rolling_back(prm, f8.V, beta_step_deg=step)
+    out.mkdir(parents=True, exist_ok=True)
+    files = [] if rb is None else plots.save(f8.figure(rb, prm), out / "figure8")
+    return FigureResult([rb], files, time.perf_counter() - t0, [(RSLIP, f8.K10, f8.V)])
+
+
 def figure9(out: Path, *, step: float = 2.0, workers=None, scheduler=None, progress: bool = True) -> FigureResult:
-    """Figure 9: stable fixed points over the (k̃, ṽ) grid at ``step``-degree precision (paper: 2°)."""
+    """Figure 9: stable fixed points over the (k̃, ṽ) grid at ``step``-degree precision (paper: 2°),
+    landing angles on figure 7's domain (:data:`rslip.paper.sweeps.BETA_DOMAIN`)."""
     t0 = time.perf_counter()
     counts = sweeps.figure9_data(step_deg=step, workers=workers, scheduler=scheduler, progress=progress)
     seconds = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
-    fig = paper_plots.figure9(counts, ks=FIG9_K, vs=FIG9_V, step_deg=step)
+    fig = paper_plots.figure9(counts, ks=FIG9_K, vs=FIG9_V, step_deg=step, domain=sweeps.BETA_DOMAIN)
     return FigureResult([counts], plots.save(fig, out / "figure9"), seconds, [FIG9_K, FIG9_V])
 
 
@@ -110,6 +125,5 @@ def figure13(out: Path, *, quick: bool = False, **_sweep) -> FigureResult:
 
 
 #: figure number → function; a figure without a grid takes no --step
-FIGURES = {"5": figure5, "6": figure6, "7": figure7, "9": figure9, "11": figure11, "12": figure12, "13": figure13}
-#: the figures whose data come from an angle grid (``--step``), and its default in degrees
-STEP_DEFAULTS = {"5": 1.0, "6": 0.5, "7": 1.0, "9": 2.0, "11": 1.0}
+FIGURES = {"5": figure5, "6": figure6, "7": figure7, "8": figure8, "9": figure9, "11": figure11, "12": figure12,
+           "13": figure13}

@@ -7,7 +7,7 @@ from rslip.paper.constants import RSLIP, SLIP
 from rslip.plots import LETTERS, fixed_point_panel, k_label, model_label, plt
 
 
-def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
+def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip, domain: str | None = None):
     """Figure 7: fixed points of the SLIP (a)-(c) and the R-SLIP (d)-(f) for each speed; markers
     by stiffness; SLIP landing angles shown in R-SLIP notation (β_SLIP = 45° + β_R/2)."""
     fig, axes = plt.subplots(2, len(speeds), figsize=(4.0 * len(speeds), 7.6), sharex=True, sharey=True,
@@ -30,10 +30,12 @@ def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip):
             if col == 0:
                 ax.set_ylabel(r"touchdown angle $\alpha$ [deg]")
             ax.legend(fontsize=7, loc="upper left", title="filled: stable", title_fontsize=7)
+    if domain:
+        fig.suptitle(f"landing angles scanned: {domain}", fontsize=9)
     return fig
 
 
-def figure9(counts, *, ks, vs, step_deg: float = 2.0):
+def figure9(counts, *, ks, vs, step_deg: float = 2.0, domain: str | None = None):
     """Figure 9: number of stable fixed points of the R-SLIP (a) and the SLIP (b) over (ṽ, k̃)."""
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
     vmax = max(int(c.max()) for c in counts.values()) or 1
@@ -51,8 +53,8 @@ def figure9(counts, *, ks, vs, step_deg: float = 2.0):
         ax.set_xlabel(r"touchdown speed $\tilde v$")
         ax.set_ylabel(k_label(model))
     fig.colorbar(im, ax=axes, label=f"stable fixed points ({step_deg:g}° precision)")
-    fig.suptitle(r"landing angles of figure 7: $\beta_{R-SLIP}$ in [0°, 90°], $\beta_{SLIP} = 45° + \beta_{R-SLIP}/2$",
-                 fontsize=9)
+    if domain:
+        fig.suptitle(f"landing angles scanned: {domain}", fontsize=9)
     return fig
 
 

@@ -24,6 +24,10 @@ def dimensionless(model: str, k: float) -> Params:
     return Params.dimensionless(load(model), figure_k=k)
 
 
+#: the landing-angle domain of figures 7 and 9, in the R-SLIP's notation (section 4.2)
+BETA_DOMAIN = "β_R-SLIP 0–90° (β_SLIP = 45° + β_R-SLIP/2: 45–90°)"
+
+
 def landing_angles(model: str, betas_rslip):
     """The landing angles a sweep scans for ``model``: R-SLIP notation mapped for the SLIP, rad."""
     return beta_slip_from_rslip(betas_rslip) if model == SLIP else np.asarray(betas_rslip)
