@@ -39,12 +39,13 @@ import casadi as ca
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from rslip import flight as fl
 from rslip import shooting
 from rslip.compiled import BUILD_LOCK
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.shooting import FixedPoint
-from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, integrate_stance, stride
+from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
@@ -180,8 +181,8 @@ def _problem_unlocked(model_name: str, N: int, d: int) -> _Problem:
     pos, vel = m.com(x_lo, p)
     z, xd, zd = pos[1], vel[0], vel[1]
     h_td = m.touchdown_height(beta, p)
-    res.append(z + zd * tf - 0.5 * g_grav * tf**2 - h_td)
-    zd_next = zd - g_grav * tf
+    z_next, zd_next = fl.ballistic(z, zd, g_grav, tf)
+    res.append(z_next - h_td)
     ineq += [xd, -zd_next, tf, Ts]
     alpha_next = ca.atan2(-zd_next, xd)
     Gv, Hv = ca.vertcat(*res), ca.vertcat(*ineq)
@@ -244,14 +245,8 @@ def _accurate(model: Model, params: Params, v: float, alpha: float, beta: float,
     :data:`SEED_RTOL` with its dense stance (for meshes and initial guesses)."""
     if not dense:
         return _Accurate(stride(model, params, v, alpha, beta))
-    res = stride(model, params, v, alpha, beta, rtol=SEED_RTOL, atol=SEED_RTOL)
-    if not res.ok:
-        return _Accurate(res)
-    tu = params.time_scale
-    _, _, _, sol = integrate_stance(model, params.vector(), res.touchdown_state,
-                                    t_max=MAX_STANCE_TIME * tu, time_unit=tu, rtol=SEED_RTOL, atol=SEED_RTOL,
-                                    dense=True)
-    return _Accurate(res, sol)
+    res = stride(model, params, v, alpha, beta, rtol=SEED_RTOL, atol=SEED_RTOL, dense=True)
+    return _Accurate(res, res.stance) if res.ok else _Accurate(res)
 
 
 def mesh_from_stance(acc: _Accurate, n: int = N_INTERVALS, degree: int = DEGREE) -> Mesh:

@@ -51,7 +51,7 @@ from rslip.model import Model, available, load
 from rslip.params import Params, positive, si_unit
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
-from rslip.stride import MAX_STANCE_TIME, integrate_stance, stride
+from rslip.stride import stride
 
 #: the most samples a gait may hold unless the caller says otherwise (13 columns of 17 digits:
 #: about 250 bytes a row in the CSV)
@@ -353,15 +353,11 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     beta_anchor = float(np.asarray(model.functions["anchor_landing_angle"](beta, rv)).ravel()[0])
 
     pv = params.vector()
-    res = stride(model, params, speed, alpha, beta)
+    res = stride(model, params, speed, alpha, beta, dense=True)
     if not res.ok:  # pragma: no cover - a fixed point's stride succeeds
         raise ValueError(f"the {model.name} stride at the fixed point failed: {res.status}")
-    x_td = res.touchdown_state
-    tu = params.time_scale
-    status, t_lo, x_lo, sol = integrate_stance(model, pv, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
-    if status != "ok":  # pragma: no cover
-        raise ValueError(f"the {model.name} stance at the fixed point failed: {status}")
-    t_s, t_f = float(t_lo), float(res.flight_time)
+    x_td, x_lo, sol = res.touchdown_state, res.liftoff_state, res.stance
+    t_s, t_f = float(res.stance_time), float(res.flight_time)
     T = t_s + t_f
     if rate * t_s < MIN_STANCE_SAMPLES:
         raise ExportError("rate", f"rate must give at least {MIN_STANCE_SAMPLES} samples per stance ({t_s:.4g} s): "

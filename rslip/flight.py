@@ -17,6 +17,12 @@ OK = "ok"
 REASONS = (OK, SPRING_TENSION, SINGULAR_LEG, NO_LIFTOFF, BACKWARD_LIFTOFF, APEX_TOO_LOW)
 
 
+def ballistic(z, zd, g, t):
+    """Height and vertical speed at time t after lift-off at height z with vertical speed zd
+    (eq. 12). Plain arithmetic: numpy arrays and CasADi expressions alike."""
+    return z + zd * t - 0.5 * g * t**2, zd - g * t
+
+
 def apex_height(z, zd, g):
     """Highest mass height of the flight after lift-off at height z with vertical speed zd."""
     zd = np.asarray(zd, dtype=float)
@@ -34,7 +40,7 @@ def flight(z, xd, zd, g, h_td):
     apex = apex_height(z, zd, g)
     ok_apex = apex > h_td
     disc = np.where(ok_apex, zd**2 + 2 * g * (z - h_td), 0.0)
-    zd_td = -np.sqrt(np.maximum(disc, 0.0))
+    zd_td = -np.sqrt(np.maximum(disc, 0.0))  # the descending root: ballistic(z, zd, g, t_f) = (h_td, zd_td)
     t_f = np.where(ok_apex, (zd - zd_td) / g, np.nan)
     alpha = np.where(ok_apex, np.arctan2(-zd_td, xd), np.nan)
     status = np.where(xd <= 0, BACKWARD_LIFTOFF, np.where(ok_apex, OK, APEX_TOO_LOW))

@@ -65,6 +65,9 @@ class StrideResult:
         apex_height: highest mass height in flight (NaN without lift-off).
         energy_rel_error: |E(lift-off) − E(touchdown)| / |E(touchdown)| (NaN without lift-off).
         liftoff_guard: the lift-off guard at the located lift-off (≈ 0).
+        stance: with ``stride(..., dense=True)``, the stance's dense solution (a scipy
+            OdeSolution, x(t) of shape (nx,) or (nx, N), over the integrated span: to lift-off, or
+            to where the stance failed), else None.
     """
 
     status: str
@@ -77,6 +80,7 @@ class StrideResult:
     apex_height: float
     energy_rel_error: float
     liftoff_guard: float = math.nan
+    stance: object = field(default=None, repr=False, compare=False)
 
     @property
     def ok(self) -> bool:
@@ -174,7 +178,7 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
 
 
 def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
-           rtol: float = 1e-12, atol: float = 1e-12) -> StrideResult:
+           rtol: float = 1e-12, atol: float = 1e-12, dense: bool = False) -> StrideResult:
     """One stride of ``model`` from touchdown speed v, touchdown angle alpha, landing angle beta.
 
     Args:
@@ -183,6 +187,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
         v: touchdown speed (parameters' units).
         alpha, beta: touchdown and landing angles, rad, in [0, π/2].
         rtol, atol: DOP853 tolerances.
+        dense: also return the stance's dense solution (``StrideResult.stance``).
     """
     model, p = _model_and_p(model, params)
     x_td = _touchdown(model, p, v, alpha, beta)
@@ -198,10 +203,10 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.stance_ode, x_td, p)))
             and max_rate <= MAX_RATE / tu):
         return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
-    status, t_lo, x_lo, _ = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
-                                             rtol=rtol, atol=atol)
+    status, t_lo, x_lo, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
+                                               rtol=rtol, atol=atol, dense=dense)
     if status != fl.OK:
-        return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan)
+        return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan, stance=sol)
     pos, vel = (np.asarray(a, dtype=float).ravel() for a in model.com(x_lo, p))
     x0 = float(model.contact(x_td, p))
     lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
@@ -210,7 +215,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
                         float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
-                        float(model.liftoff_guard(x_lo, p)[0]))
+                        float(model.liftoff_guard(x_lo, p)[0]), stance=sol)
 
 
 @dataclass(frozen=True)
@@ -280,16 +285,13 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
     parts, results = [], []
     t0 = x_off = 0.0
     for k in range(int(strides)):
-        res = stride(model, params, v, alpha, beta)
+        res = stride(model, params, v, alpha, beta, dense=True)
         results.append(res)
-        if res.status == fl.SPRING_TENSION:
+        x_td, sol = res.touchdown_state, res.stance
+        if sol is None:  # failed at touchdown
             break
-        x_td = res.touchdown_state
-        tu = params.time_scale
-        _, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu, dense=True)
-        if sol is None:
-            break
-        t_end = t_lo if math.isfinite(t_lo) else float(sol.t_max)  # to lift-off, or to where the stance failed
+        # to lift-off, or to where the stance failed
+        t_end = res.stance_time if math.isfinite(res.stance_time) else float(sol.t_max)
         ts = np.linspace(0.0, t_end, samples)
         X = sol(ts)
         pos, vel = (np.asarray(a) for a in com(X, p))
@@ -302,10 +304,10 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
         lo = res.liftoff
         tf = np.linspace(0.0, res.flight_time, samples)
         xf = x_off + lo.x + lo.xd * tf
-        zf = lo.z + lo.zd * tf - 0.5 * params.gravity * tf**2
+        zf, zdf = fl.ballistic(lo.z, lo.zd, params.gravity, tf)
         parts.append(dict(t=t0 + res.stance_time + tf, phase=np.ones(samples), stride=np.full(samples, k),
                           state=np.full((samples, nx), np.nan), x=xf, z=zf, xd=np.full(samples, lo.xd),
-                          zd=lo.zd - params.gravity * tf, fx=np.zeros(samples), fz=np.zeros(samples)))
+                          zd=zdf, fx=np.zeros(samples), fz=np.zeros(samples)))
         # next touchdown: the new contact point lies where the model's geometry puts it
         alpha = res.alpha_next
         x_next = _touchdown(model, p, v, alpha, beta)
