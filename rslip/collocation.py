@@ -41,7 +41,7 @@ import scipy.sparse.linalg as spla
 
 from rslip import flight as fl
 from rslip import shooting
-from rslip.compiled import BUILD_LOCK
+from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.shooting import FixedPoint
@@ -138,13 +138,8 @@ class _Problem:
     slices: dict
 
 
+@built_once
 def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
-    with BUILD_LOCK:
-        return _problem_unlocked(model_name, N, d)
-
-
-@functools.cache
-def _problem_unlocked(model_name: str, N: int, d: int) -> _Problem:
     m = load(model_name)
     nx, npar = m.nx, len(m.param_names)
     tau, C, D = _collocation_matrices(d)
@@ -197,16 +192,11 @@ def _problem_unlocked(model_name: str, N: int, d: int) -> _Problem:
     return _Problem(w.numel(), G, H, out, jac, defect, {"npts": npts, "nx": nx, "N": N, "d": d, "tau": tau})
 
 
+@built_once
 def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     """IPOPT solver of the fixed-point NLP on an (N, d) mesh shape; ``free`` is the unknown
     angle ('alpha' or 'beta'). Cached per (model, free angle, N, d): the interval fractions are
     NLP parameters, so a moved mesh of the same shape reuses the solver."""
-    with BUILD_LOCK:
-        return _solver_unlocked(model_name, free, N, d)
-
-
-@functools.cache
-def _solver_unlocked(model_name: str, free: str, N: int, d: int):
     prob = _problem(model_name, N, d)
     m = load(model_name)
     npar = len(m.param_names)

@@ -11,6 +11,7 @@ compiler is found, or ``RSLIP_NO_COMPILE=1``, the interpreted casadi.Function is
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import logging
 import os
@@ -147,14 +148,25 @@ def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
 BUILD_LOCK = threading.RLock()
 
 
+def built_once(fn):
+    """Decorate a builder: its result is cached per arguments, and built under :data:`BUILD_LOCK`
+    (so threads that ask at once build it once, and never build CasADi graphs concurrently)."""
+    cached = functools.cache(fn)
+
+    @functools.wraps(fn)
+    def build(*args):
+        with BUILD_LOCK:
+            return cached(*args)
+
+    build.cache_clear = cached.cache_clear
+    return build
+
+
 def native(f: ca.Function):
-    """``f`` compiled and loaded (cached), or interpreted when no compiler is available."""
+    """``f`` compiled and loaded (the library cached on disk), or interpreted when no compiler is
+    available."""
     with BUILD_LOCK:
-        return _native(f)
-
-
-def _native(f: ca.Function):
-    return _load(_dense(f), Native, _Interpreted)
+        return _load(_dense(f), Native, _Interpreted)
 
 
 def _load(f: ca.Function, compiled, interpreted, driver: str = ""):
@@ -261,13 +273,10 @@ class NativeBatch:
 
 
 def batched(f: ca.Function):
-    """``f`` evaluated over many lanes per call: compiled C loop (cached) or interpreted map."""
+    """``f`` evaluated over many lanes per call: compiled C loop (the library cached on disk) or
+    interpreted map."""
     with BUILD_LOCK:
-        return _batched(f)
-
-
-def _batched(f: ca.Function):
-    f = _dense(f)
-    driver = _DRIVER.format(name=f.name(), sz_arg=max(f.sz_arg(), 1), sz_res=max(f.sz_res(), 1),
-                            n_in=f.n_in(), n_out=f.n_out())
-    return _load(f, NativeBatch, _InterpretedBatch, driver)
+        f = _dense(f)
+        driver = _DRIVER.format(name=f.name(), sz_arg=max(f.sz_arg(), 1), sz_res=max(f.sz_res(), 1),
+                                n_in=f.n_in(), n_out=f.n_out())
+        return _load(f, NativeBatch, _InterpretedBatch, driver)

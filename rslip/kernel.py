@@ -234,11 +234,9 @@ class Kernel:
         return out
 
 
-_LOCK = threading.Lock()
-
-
-@functools.cache
-def _load(m: Model) -> Kernel | None:
+@compiled.built_once
+def load(m: Model) -> Kernel | None:
+    """The compiled kernel of model ``m`` (built once, cached on disk), or None without a compiler."""
     cc = compiled.compiler()
     if cc is None:
         return None
@@ -255,9 +253,3 @@ def _load(m: Model) -> Kernel | None:
             log.warning("building the %s stance kernel (%s) failed: %s %s", m.name,
                         "vector math" if vector else "scalar", e, err.decode(errors="replace")[-2000:])
     return None
-
-
-def load(m: Model) -> Kernel | None:
-    """The compiled kernel of model ``m`` (built once, cached on disk), or None without a compiler."""
-    with _LOCK, compiled.BUILD_LOCK:
-        return _load(m)

@@ -209,7 +209,7 @@ def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, 
     from rslip import kernel as kn
     monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
     monkeypatch.setattr(kn, "FLAGS", ("-fno-such-flag-rslip",))
-    kn._load.cache_clear()
+    kn.load.cache_clear()
     try:
         k = kn.load(load("slip"))
         assert k is not None and not k.vectorised
@@ -220,4 +220,4 @@ def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, 
         assert r.reason(0) == fl.OK
         assert abs(r.alpha_next[0] - stride(load("slip"), prm, 2.0, d(10), d(50)).alpha_next) < 1e-9
     finally:
-        kn._load.cache_clear()
+        kn.load.cache_clear()
