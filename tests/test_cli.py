@@ -107,6 +107,8 @@ BAD = [
     (["steps-to-fall", "--k", "20", "--v", "2", "--out", "/proc/x.nc"], "--out"),
     (["return-map", "--k", "20", "--v", "2", "--beta", "50", "--plot", "/"], "--plot"),
     (["figure", "13", "--step", "2"], "--step"),
+    (["steps-to-fall", "--k", "20", "--v", "2", "--scheduler", "localhost"], "--scheduler"),
+    (["return-map", "--k", "20", "--v", "2", "--beta", *["50"] * 1001], "--beta"),
     (["figure", "4"], "figure"),
     (["continue", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55", "--param", "snail", "--to", "1"],
      "--param"),

@@ -20,6 +20,23 @@ def add_sweep_opts(p) -> None:
     g.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
+def check_scheduler(args) -> None:
+    """``--scheduler`` must be a dask.distributed address (``tcp://host:port``, ``tls://…``)."""
+    addr = getattr(args, "scheduler", None)
+    if addr is not None and ("://" not in addr or not addr.split("://", 1)[1]):
+        raise CliError(f"--scheduler: expected an address such as tcp://host:8786, got {addr!r}")
+
+
+def run_sweep(args, fn, *a, **kw):
+    """``fn(*a, **kw)``, with a cluster that cannot be reached named as ``--scheduler``."""
+    try:
+        return fn(*a, **kw)
+    except (OSError, TimeoutError) as e:
+        if getattr(args, "scheduler", None) is None:
+            raise
+        raise CliError(f"--scheduler: {args.scheduler}: {e}") from None
+
+
 def cmd_steps_to_fall(args):
     from rslip import maps
     if args.resume and not args.out:
@@ -33,12 +50,13 @@ def cmd_steps_to_fall(args):
     if grid.size**2 * args.strides > MAX_WORK:
         raise CliError(f"--step/--strides: {grid.size ** 2} cells × {args.strides} strides exceeds the cap of "
                        f"{MAX_WORK:.0e} strides")
+    check_scheduler(args)
     s = resolve(args)
     t0 = time.perf_counter()
     try:
-        ds = maps.steps_to_fall(s, alpha_deg=grid, beta_deg=grid, cap=args.strides, out=out, resume=args.resume,
-                                workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
-                                chunk=args.chunk)
+        ds = run_sweep(args, maps.steps_to_fall, s, alpha_deg=grid, beta_deg=grid, cap=args.strides, out=out,
+                       resume=args.resume, workers=args.workers, scheduler=args.scheduler,
+                       progress=not args.no_progress, chunk=args.chunk)
     except ValueError as e:
         msg = str(e)
         raise CliError(msg if msg.startswith("--") else f"--out: {msg}") from None
@@ -68,9 +86,12 @@ def cmd_return_map(args):
         alphas = maps.grid_deg(args.step)
     except ValueError as e:
         raise CliError(f"--step: {e}") from None
+    if len(args.beta) > 1000:
+        raise CliError(f"--beta: at most 1000 landing angles, got {len(args.beta)}")
+    check_scheduler(args)
     s = resolve(args)
-    ds = maps.return_map(s, beta_deg=args.beta, alpha_deg=alphas, workers=args.workers, scheduler=args.scheduler,
-                         progress=not args.no_progress)
+    ds = run_sweep(args, maps.return_map, s, beta_deg=args.beta, alpha_deg=alphas, workers=args.workers,
+                   scheduler=args.scheduler, progress=not args.no_progress)
     cands = maps.candidates(ds)
     per_beta = []
     lines = []

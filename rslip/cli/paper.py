@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 
 from rslip.cli.common import CliError, add_json, bounded, emit, writable_dir
-from rslip.cli.maps import add_sweep_opts
+from rslip.cli.maps import add_sweep_opts, check_scheduler, run_sweep
 
 #: figure numbers and what they show (the figures themselves live in rslip.paper.figures)
 FIGURES = {"5": "steps-to-fall", "6": "return maps", "7": "fixed points", "8": "the rolling-back stance",
@@ -20,13 +20,14 @@ def cmd_figure(args):
     if args.step is not None and args.number not in STEP_DEFAULTS:
         raise CliError(f"--step: figure {args.number} has no angle grid (figures with one: "
                        f"{', '.join(STEP_DEFAULTS)})")
+    check_scheduler(args)
     out = writable_dir(args.out, "--out")
     from rslip.paper.figures import FIGURES as DRAW
     kw = {"workers": args.workers, "scheduler": args.scheduler, "progress": not args.no_progress}
     if args.step is not None:
         kw["step"] = args.step
     try:
-        res = DRAW[args.number](out, **kw)
+        res = run_sweep(args, DRAW[args.number], out, **kw)
     except ValueError as e:
         raise CliError(f"--step: {e}" if args.step is not None else str(e)) from None
     emit(args, {"figure": args.number, "files": res.files, "elapsed_s": res.seconds},
