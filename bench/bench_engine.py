@@ -26,7 +26,9 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from rslip import maps
 from rslip.engine import BatchEngine
+from rslip.paper.figures import figure5_settings
 from rslip.model import load
 from rslip.params import Params
 
@@ -233,8 +235,6 @@ def bench_figure5():
         subprocess.run(CLI + ["figure", "5", "--out", tmp, "--json", "--no-progress"], capture_output=True,
                        check=True)
         wall = time.perf_counter() - t0
-    from rslip import maps
-    from rslip.paper.figures import figure5_settings
     t0 = time.perf_counter()
     grid = maps.grid_deg(1.0)
     data = maps.steps_to_fall_many(figure5_settings(), alpha_deg=grid, beta_deg=grid, progress=False)

@@ -16,12 +16,15 @@ import argparse
 import json
 import math
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
 
 from rslip import collocation as co
+from rslip.paper.figures import figure7, figure9
 from rslip.model import load
 from rslip.params import Params
 from rslip.shooting import alpha_next
@@ -63,15 +66,9 @@ def main(argv=None):
     rows = [bench("rslip", 20.0, 2.0, 55.0, 9.3, args.solves), bench("slip", 10.0, 2.0, 50.0, 9.3, args.solves)]
     out = {"warm_started": rows}
     if not args.no_figure9:
-        import tempfile
-        from pathlib import Path
-        from rslip.figures import figure9
         with tempfile.TemporaryDirectory() as tmp:
             out["figure9_seconds"] = figure9(Path(tmp), step=2.0, progress=False).seconds
     if args.figure7:
-        import tempfile
-        from pathlib import Path
-        from rslip.figures import figure7
         with tempfile.TemporaryDirectory() as tmp:
             res = figure7(Path(tmp), step=1.0, progress=False)
         tot = {k: int(sum(int(r[k][0]) for r in res.data)) for k in ("seeds", "collocation", "shooting", "failed")}
