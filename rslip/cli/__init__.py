@@ -1,9 +1,9 @@
-"""The ``rslip`` command line. Angles are in degrees here (radians in the library).
+"""The `rslip` command line. Angles are in degrees here (radians in the library).
 
-Every command that reports numbers takes ``--json``. Dimensionless runs (``--k``, ``--set``,
-``--v``) start from the model's declared defaults (m = g = 1, length scale 1) and report times
-in units of sqrt(l0/g); robot runs (``--robot NAME --speed V``) use SI and report seconds.
-``rslip models`` lists the models and their parameters.
+Every command that reports numbers takes `--json`. Dimensionless runs (`--k`, `--set`,
+`--v`) start from the model's declared defaults (m = g = 1, length scale 1) and report times
+in units of sqrt(l0/g); robot runs (`--robot NAME --speed V`) use SI and report seconds.
+`rslip models` lists the models and their parameters.
 
 Errors are one line naming the flag, file or field, with exit status 2 (bad input) or 1
 (a file system or internal error); Ctrl-C ends a sweep with its parts kept (status 130).
