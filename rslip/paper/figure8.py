@@ -92,7 +92,7 @@ def rolling_back(params: Params | None = None, v: float = V, *, beta_step_deg: f
     m = load(model)
     params = params or dimensionless(model, K10)
     betas = np.radians(np.arange(beta_min_deg, 90.0, beta_step_deg))
-    fp = fixed_point_curve(model, params, v, betas)
+    fp = fixed_point_curve(m, params, v, betas)
     keep = (np.abs(fp["slope"]) < 1) & (fp["alpha"] >= math.radians(alpha_min_deg))
     cands, best = [], None
     for a, b, s in zip(fp["alpha"][keep], fp["beta"][keep], fp["slope"][keep]):
