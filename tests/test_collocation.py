@@ -219,3 +219,25 @@ def test_figure8(tmp_path):
     assert rb is not None and abs(rb.slope) < 1 and rb.backward > 0.1
     assert math.degrees(rb.alpha) >= 60 and math.degrees(rb.beta) >= 60
     assert all(f.endswith((".png", ".pdf")) for f in res.files) and len(res.files) == 2
+
+
+def test_continuation_in_a_parameter_changes_only_that_parameter():
+    """At l/r = 1.5 (not the default): following k̃10% keeps l/r, following l/r keeps k_t; each
+    branch point equals a direct solve at parameters built the same way (the old default rebuilt
+    the parameters from k alone and lost l/r: α = 7.746° instead of 11.751°)."""
+    m = load("rslip")
+    prm = dimensionless("rslip", 20.0, l_over_r=1.5)
+    start = co.solve(m, prm, 2.0, beta=d(55), guess_alpha=d(10))
+    assert start.success, start.status
+    br = co.continuation(m, prm, 2.0, start, parameter="k10_tilde", values=[21.0, 22.0])
+    assert br.end == "completed" and len(br.points) == 3
+    direct = co.solve(m, dimensionless("rslip", 22.0, l_over_r=1.5), 2.0, beta=d(55),
+                      guess_alpha=br.points[-1].point.alpha)
+    assert abs(br.points[-1].point.alpha - direct.point.alpha) < 1e-9
+    default_lr = co.solve(m, dimensionless("rslip", 22.0), 2.0, beta=d(55), guess_alpha=br.points[-1].point.alpha)
+    assert abs(br.points[-1].point.alpha - default_lr.point.alpha) > 1e-3  # l/r matters: the test can fail
+    br = co.continuation(m, prm, 2.0, start, parameter="l_over_r", values=[1.45, 1.4])
+    assert br.end == "completed"
+    direct = co.solve(m, prm.replace(l_over_r=1.4), 2.0, beta=d(55), guess_alpha=br.points[-1].point.alpha)
+    assert prm.replace(l_over_r=1.4).k_t == prm.k_t
+    assert abs(br.points[-1].point.alpha - direct.point.alpha) < 1e-9
