@@ -17,12 +17,22 @@ from rslip.model import load
 from rslip.params import Params
 from rslip.paper.constants import (FIG5_K, FIG5_V, FIG7_K, FIG9_K, FIG9_V, FLIGHT_SHARE_MODEL, ROBOT, RSLIP,
                                    SECTION7, SLIP, TABLE3)
-from rslip.paper.figures import figure5, figure6, figure7, figure8, figure9, figure11
+from rslip.paper.figures import FIGURES
 from rslip.paper.report import Row, Section
 from rslip.paper.sweeps import BETA_DOMAIN, dimensionless, robot_gait
 from rslip.plots import save, stride_figure
 from rslip.robot import robot
 from rslip.stride import stride, trajectory
+
+
+def _figure(number: str, out: Path, quick: bool, steps: tuple[float, float], title: str, **kw):
+    """Run figure ``number`` at its quick or full grid step (degrees); the section that reports it,
+    with the command that reproduces it. ``title`` is formatted with ``step``."""
+    step = steps[0] if quick else steps[1]
+    res = FIGURES[number](out, step=step, **kw)
+    s = Section(f"Figure {number}: " + title.format(step=step), f"rslip figure {number} --step {step:g}")
+    s.figures += res.files
+    return step, res, s
 
 
 def _k(setting) -> float:
@@ -80,10 +90,7 @@ def _stable_cells(d) -> int:
 
 def figure5_section(out: Path, quick: bool) -> Section:
     """Figure 5 and section 5's statements, checked on our steps-to-fall grids."""
-    step = 5.0 if quick else 1.0
-    res = figure5(out, step=step, progress=False)
-    s = Section(f"Figure 5: steps-to-fall ({step:g}° grid)", f"rslip figure 5 --step {step:g}")
-    s.figures += res.files
+    step, res, s = _figure("5", out, quick, (5.0, 1.0), "steps-to-fall ({step:g}° grid)", progress=False)
     panels = {(st.model.name, _k(st), st.v): d for st, d in zip(res.settings, res.data)}
     # (v) the R-SLIP's region is larger than the SLIP's at the same settings
     bigger = [(k, v) for k in FIG5_K for v in FIG5_V
@@ -123,10 +130,7 @@ def figure5_section(out: Path, quick: bool) -> Section:
 
 def figure6_section(out: Path, quick: bool) -> Section:
     """Figure 6 and section 6's return-map statements."""
-    step = 1.0 if quick else 0.5
-    res = figure6(out, step=step, progress=False)
-    s = Section(f"Figure 6: return maps (α step {step:g}°)", f"rslip figure 6 --step {step:g}")
-    s.figures += res.files
+    step, res, s = _figure("6", out, quick, (1.0, 0.5), "return maps (α step {step:g}°)", progress=False)
     panels = {(st.model.name, _k(st), st.v): d for st, d in zip(res.settings, res.data)}
 
     def near(model, k, beta, alpha=10.0, tol=3.0):
@@ -204,10 +208,7 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
 
 
 def figure7_section(out: Path, quick: bool) -> Section:
-    step = 3.0 if quick else 1.0
-    res = figure7(out, step=step, progress=False)
-    s = Section(f"Figure 7: fixed points (β every {step:g}°)", f"rslip figure 7 --step {step:g}")
-    s.figures += res.files
+    step, res, s = _figure("7", out, quick, (3.0, 1.0), "fixed points (β every {step:g}°)", progress=False)
     by = {st: r for st, r in zip(res.settings, res.data)}
 
     def n_stable(model, k, v):
@@ -250,12 +251,9 @@ def figure7_section(out: Path, quick: bool) -> Section:
 
 def figure8_section(out: Path, quick: bool) -> Section:
     """Figure 8 and section 6 (v): a stable R-SLIP gait at high α and β whose contact point rolls back."""
-    step = 3.0 if quick else 1.0
-    res = figure8(out, step=step)
+    step, res, s = _figure("8", out, quick, (3.0, 1.0), "the rolling-back stance (β from 60° every {step:g}°, "
+                           "ṽ = 3, k̃10% = 20)")
     rb = res.data[0]
-    s = Section(f"Figure 8: the rolling-back stance (β from 60° every {step:g}°, ṽ = 3, k̃10% = 20)",
-                f"rslip figure 8 --step {step:g}")
-    s.figures += res.files
     ours = ("none found" if rb is None else
             f"α* = {math.degrees(rb.alpha):.3f}°, β = {math.degrees(rb.beta):.0f}°, slope {rb.slope:+.3f}")
     s.rows.append(Row("(v) stable R-SLIP fixed points at high landing and touchdown angles (α, β ≥ 60°)", "yes",
@@ -271,11 +269,9 @@ def figure8_section(out: Path, quick: bool) -> Section:
 
 
 def figure9_section(out: Path, quick: bool) -> Section:
-    step = 6.0 if quick else 2.0
-    res = figure9(out, step=step, progress=False)
+    step, res, s = _figure("9", out, quick, (6.0, 2.0), "stable fixed points over (k̃, ṽ), {step:g}° precision",
+                           progress=False)
     c = res.data[0]
-    s = Section(f"Figure 9: stable fixed points over (k̃, ṽ), {step:g}° precision", f"rslip figure 9 --step {step:g}")
-    s.figures += res.files
     s.rows.append(Row("(iii) R-SLIP has more stable fixed points than the SLIP (sum over the grid)", "larger",
                       f"{int(c[RSLIP].sum())} vs {int(c[SLIP].sum())}", "", c[RSLIP].sum() > c[SLIP].sum()))
     for model in (RSLIP, SLIP):
@@ -293,10 +289,8 @@ def figure9_section(out: Path, quick: bool) -> Section:
 
 
 def figure11_section(out: Path, quick: bool) -> Section:
-    step = 3.0 if quick else 1.0
-    res = figure11(out, step=step, progress=False)
-    s = Section(f"Figure 11: robot fixed points (β every {step:g}°)", f"rslip figure 11 --step {step:g}")
-    s.figures += res.files
+    step, res, s = _figure("11", out, quick, (3.0, 1.0), "robot fixed points (β every {step:g}°)",
+                           progress=False)
     for v, r in zip(res.settings, res.data):
         n = int((abs(r["slope"]) < 1).sum())
         want = v >= 1.5
