@@ -98,7 +98,7 @@ class BatchEngine:
             if tol is not None and not (math.isfinite(tol) and tol > 0):
                 raise ValueError(f"{name} must be a positive number, got {tol!r}")
         self.params = params
-        self.p = params.vector(self.model.param_names)
+        self.p = params.vector()
         self.rtol, self.atol = rtol, atol
         self.lanes = int(lanes)
         self.threads = threads

@@ -290,16 +290,6 @@ class Params:
         return out
 
 
-def time_scale(params: Params) -> float:
-    """sqrt(L/g) of ``params`` (see :attr:`Params.time_scale`)."""
-    return params.time_scale
-
-
-def speed_scale(params: Params) -> float:
-    """sqrt(g L) of ``params`` (see :attr:`Params.speed_scale`)."""
-    return params.speed_scale
-
-
 @dataclass(frozen=True)
 class Setting:
     """A model setting shared by every tool: parameters, touchdown speed, and the units of results.
