@@ -178,7 +178,8 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
 
 
 def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
-           rtol: float = 1e-12, atol: float = 1e-12, dense: bool = False) -> StrideResult:
+           rtol: float = 1e-12, atol: float = 1e-12, dense: bool = False,
+           ground_step: float = 0.0) -> StrideResult:
     """One stride of ``model`` from touchdown speed v, touchdown angle alpha, landing angle beta.
 
     Args:
@@ -188,6 +189,8 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
         alpha, beta: touchdown and landing angles, rad, in [0, π/2].
         rtol, atol: DOP853 tolerances.
         dense: also return the stance's dense solution (``StrideResult.stance``).
+        ground_step: the next touchdown's ground height minus this one's (parameters' length
+            unit): the flight ends at ``touchdown_height(beta) + ground_step`` above this ground.
     """
     model, p = _model_and_p(model, params)
     x_td = _touchdown(model, p, v, alpha, beta)
@@ -211,7 +214,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     x0 = float(model.contact(x_td, p))
     lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
     e_td, e_lo = float(model.energy(x_td, p)[0]), float(model.energy(x_lo, p)[0])
-    h_td = float(model.touchdown_height(beta, p))
+    h_td = float(model.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
                         float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
