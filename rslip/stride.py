@@ -117,7 +117,7 @@ def _singular(model: Model, leg, p, x: np.ndarray, time_unit: float) -> bool:
 
 
 def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_unit: float = 1.0,
-                     rtol=1e-12, atol=1e-12, dense: bool = False):
+                     rtol=1e-12, atol=1e-12, dense: bool = False, augmented=None):
     """Integrate one stance from x_td until lift-off, a leg guard, a stall, or t_max.
 
     DOP853 steps; after each step the guards are checked, and the lift-off time is the root of
@@ -132,16 +132,24 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
 
     Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
     or ``"no_liftoff"``; sol is a scipy OdeSolution over the integrated span when ``dense``.
+
+    ``augmented``: the right-hand side ``f(xa) -> xa'`` of a longer state whose first nx entries
+    are the stance state (e.g. with its variational equations, :func:`rslip.control.section_step`);
+    x_td, x_lo and sol are then that state, and the guards read its first nx entries.
     """
     ode, guard, leg = model.native("stance_ode"), model.native("liftoff_guard"), model.native("leg_guard")
+    nx = model.nx
 
     def rhs(t, x):
-        return ode(x, p)[0].ravel()
+        return augmented(x) if augmented is not None else ode(x, p)[0].ravel()
 
     def g(x):
-        return float(guard(x, p)[0][0, 0])
+        return float(guard(x[:nx], p)[0][0, 0])
 
-    if _singular(model, leg, p, x_td, time_unit) or not np.all(np.isfinite(rhs(0.0, x_td))):
+    def singular(x):
+        return _singular(model, leg, p, x[:nx], time_unit)
+
+    if singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
         return fl.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
     solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
     ts, pieces = [0.0], []
@@ -164,12 +172,12 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
             x_root = interp(t_root)
             # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
             # the stance equations no longer hold), so a lift-off below ground is a fall in stance
-            if _singular(model, leg, p, x_root, time_unit):
+            if singular(x_root):
                 status = fl.SINGULAR_LEG
             else:
                 status, t_lo, x_lo = fl.OK, t_root, x_root
             break
-        if _singular(model, leg, p, x, time_unit):
+        if singular(x):
             status = fl.SINGULAR_LEG
             break
         g_prev = g_new
