@@ -1,0 +1,631 @@
+r"""Stride-to-stride landing-angle control of a template gait (any generated model).
+
+The controlled quantity is the touchdown angle α of a target periodic gait (α*, β*) at its
+touchdown height h* = ``touchdown_height(β*)``. Between two stances the mass flies ballistically;
+the robot reads its flight (IMU and leg encoders give the lift-off state relative to the ground
+it left) as the *observed touchdown state* (ṽ, α): the speed and angle below the horizontal with
+which the mass crosses the height h* above that ground, descending. On the target gait and flat
+ground that is the touchdown state itself. A policy maps it to the landing angle β of the next
+touchdown; the leg then meets the ground when the mass is at ``touchdown_height(β)`` above the
+ground actually there (rough terrain: an unknown offset), which fixes the actual touchdown
+speed and angle. So a different β changes the touchdown height, angle and speed together, and
+energy is conserved throughout (the model is conservative): with the observed state at h* the
+stride map is the paper's return map f(α; β*) when β = β*.
+
+Policies (:class:`Policy`):
+
+* ``open``: β = β* always (the exported open-loop gait).
+* ``deadbeat``: β such that the next observed α equals the target α* on flat ground; a β table
+  of the batched engine (:mod:`rslip.engine`) brackets the roots (the bracket nearest the last
+  β is taken), Illinois regula falsi on the engine refines it, and with ``accurate`` Newton on
+  the accurate stride finishes it with the exact dα'/dβ (variational equations of the stance
+  integrated with it, :func:`section_step`). When no β reaches α*, the β whose next α is
+  nearest α* is taken and the reachable interval is reported (:class:`Choice`).
+* ``linear``: β = β* + K (α − α*) with the one-stride deadbeat gain K = −(∂f/∂α)/(∂f/∂β) from
+  the exact derivatives at the fixed point (:attr:`Target.deadbeat_gain`), or a user gain.
+
+Disturbances (:func:`run`): per-touchdown ground heights (rough terrain: independent uniform in
+±h, in the parameters' length unit, metres for a robot) and horizontal speed kicks in flight.
+
+Units: the parameters' (dimensionless m = g = l0 = 1, or SI); angles in rad; heights above the
+ground of the current stance.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+from scipy.optimize import brentq
+
+from rslip import flight as fl
+from rslip.compiled import BUILD_LOCK, native
+from rslip.engine import CODES, BatchEngine
+from rslip.model import Model
+from rslip.params import Params
+from rslip.shooting import fixed_points_given_alpha
+from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
+
+#: landing angles of the deadbeat table, rad (0 and 90° are degenerate touchdowns)
+BETA_TABLE = np.radians(np.arange(1.0, 90.0, 1.0))
+#: the deadbeat's tolerance on the next observed α, rad
+DEADBEAT_TOL = 1e-12
+#: a deadbeat whose predicted next α is this close to the target (rad) reached it
+REACHED_TOL = 1e-9
+#: caps of the simulation helpers
+MAX_STRIDES, MAX_TRIALS = 10_000, 10_000
+
+
+# --- the CasADi pieces of the exact derivative ------------------------------------------------
+
+@dataclass(frozen=True)
+class _Pieces:
+    aug: object      # (xa, p) -> xa': stance ODE with its variational equations, xa = (x, vec S), S (nx, 3)
+    td: object       # (v, alpha, beta, p) -> x_td, dx_td/d(v, alpha, beta)
+    guard: object    # (x, p) -> g, dg/dx (1, nx)
+    ode: object      # (x, p) -> f
+    leg: object      # (x, p) -> leg guards
+    post: object     # (x_lo, H, p) -> (alpha', v', z, xd, zd), d(alpha', v')/dx_lo (2, nx)
+    pre: object      # (v, alpha, H, beta, p) -> (v_td, alpha_td, h_td), d(v_td, alpha_td)/d(v, alpha, beta) (2, 3)
+
+
+def _pieces(model: Model) -> _Pieces:
+    with BUILD_LOCK:
+        return _pieces_cached(model)
+
+
+@functools.cache
+def _pieces_cached(model: Model) -> _Pieces:
+    m = model
+    nx, npar = m.nx, len(m.param_names)
+    x, p = ca.SX.sym("x", nx), ca.SX.sym("p", npar)
+    S = ca.SX.sym("S", nx, 3)
+    f = m.stance_ode(x, p)
+    aug = ca.Function(f"{m.name}_variational", [ca.vertcat(x, ca.vec(S)), p],
+                      [ca.vertcat(f, ca.vec(ca.jacobian(f, x) @ S))])
+    u = ca.SX.sym("u", 3)
+    xtd = m.touchdown(u[0], u[1], u[2], p)
+    td = ca.Function(f"{m.name}_td_jac", [u, p], [xtd, ca.jacobian(xtd, u)])
+    gx = m.liftoff_guard(x, p)[0]
+    guard = ca.Function(f"{m.name}_guard_grad", [x, p], [gx, ca.jacobian(gx, x)])
+    H = ca.SX.sym("H")
+    pos, vel = m.com(x, p)
+    grav = m.functions["scales"](p)[1]   # (mass, gravity, length scale) of p
+    zd_h = -ca.sqrt(ca.fmax(vel[1] ** 2 + 2 * grav * (pos[1] - H), 0))
+    out = ca.vertcat(ca.atan2(-zd_h, vel[0]), ca.sqrt(vel[0] ** 2 + zd_h ** 2))
+    post = ca.Function(f"{m.name}_post", [x, H, p], [ca.vertcat(out, pos[1], vel[0], vel[1]), ca.jacobian(out, x)])
+    s = ca.SX.sym("s", 3)   # section state (v, alpha) and beta
+    h_td = m.touchdown_height(s[2], p)
+    xd, zd = s[0] * ca.cos(s[1]), -s[0] * ca.sin(s[1])
+    zd_td = -ca.sqrt(ca.fmax(zd ** 2 + 2 * grav * (H - h_td), 0))
+    o = ca.vertcat(ca.sqrt(xd ** 2 + zd_td ** 2), ca.atan2(-zd_td, xd))
+    pre = ca.Function(f"{m.name}_pre", [s, H, p], [ca.vertcat(o, h_td), ca.jacobian(o, s)])
+    return _Pieces(native(aug), native(td), native(guard), model.native("stance_ode"), model.native("leg_guard"),
+                   native(post), native(pre))
+
+
+@dataclass(frozen=True)
+class SectionStep:
+    """One stride between two crossings of the section height (see :func:`section_step`).
+
+    Attributes:
+        status: ``"ok"`` or the failure reason (:data:`rslip.flight.REASONS`).
+        alpha, v: the next crossing's angle (rad) and speed (NaN unless ok).
+        jacobian: d(alpha, v)/d(v0, alpha0, beta), shape (2, 3) (NaN unless ok).
+        alpha_td, v_td: the actual touchdown angle (rad) and speed of this stride.
+    """
+
+    status: str
+    alpha: float
+    v: float
+    jacobian: np.ndarray = field(repr=False)
+    alpha_td: float = math.nan
+    v_td: float = math.nan
+
+
+def section_step(model: Model, params: Params, v: float, alpha: float, beta: float, height: float, *,
+                 next_height: float | None = None, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
+    """From crossing the height ``height`` (descending, speed v, angle alpha) to the next crossing
+    of ``next_height`` (default ``height``) after one stance at landing angle beta, with its exact
+    derivative.
+
+    The stance is integrated with DOP853 together with its variational equations S' = f_x S,
+    S(0) = ∂x_td/∂(v, α, β); at the located lift-off the lift-off-time correction (saltation)
+    dx_lo = S − f (g_x S)/(g_x f) is applied; the ballistic pieces are differentiated by CasADi.
+    The failure rules are those of :func:`rslip.stride.stride`. Heights in the parameters' length
+    unit above the stance ground; angles rad.
+    """
+    pc = _pieces(model)
+    p = params.vector()
+    nx = model.nx
+    H1 = height if next_height is None else next_height
+    pre, dpre = pc.pre(np.array([v, alpha, beta]), height, p)
+    pre = pre.ravel()
+    v_td, a_td, h_td = float(pre[0]), float(pre[1]), float(pre[2])
+    nan2 = np.full((2, 3), np.nan)
+    zs = v * math.sin(alpha)
+    if zs ** 2 + 2 * params.gravity * (height - h_td) <= 0:
+        return SectionStep(fl.APEX_TOO_LOW, math.nan, math.nan, nan2, math.nan, math.nan)
+    x_td, dx_du = pc.td(np.array([v_td, a_td, beta]), p)
+    x_td = x_td.ravel()
+    rate = float(model.liftoff_guard(x_td, p)[1])
+    if rate > TENSION_EPS * max(1.0, float(np.abs(x_td[model.nq:]).max())):
+        return SectionStep(fl.SPRING_TENSION, math.nan, math.nan, nan2, a_td, v_td)
+    if np.min(pc.leg(x_td, p)[0]) <= LEG_GUARD_EPS:
+        return SectionStep(fl.SINGULAR_LEG, math.nan, math.nan, nan2, a_td, v_td)
+    # chain: d u_td/d(v, alpha, beta) where u_td = (v_td, alpha_td, beta)
+    S0 = dx_du @ np.vstack([dpre, [0.0, 0.0, 1.0]])
+    tu = params.time_scale
+    status, _, xa_lo, _ = integrate_stance(model, p, np.concatenate([x_td, S0.ravel(order="F")]),
+                                           t_max=MAX_STANCE_TIME * tu, time_unit=tu, rtol=rtol, atol=atol,
+                                           augmented=lambda xa: pc.aug(xa, p)[0].ravel())
+    if status != fl.OK:
+        return SectionStep(status, math.nan, math.nan, nan2, a_td, v_td)
+    x_lo, S = xa_lo[:nx], xa_lo[nx:].reshape(nx, 3, order="F")
+    f_lo = pc.ode(x_lo, p)[0].ravel()
+    _, gx = pc.guard(x_lo, p)
+    gx = gx.ravel()
+    dt_du = -(gx @ S) / (gx @ f_lo)
+    dxlo = S + np.outer(f_lo, dt_du)
+    out, dout = pc.post(x_lo, H1, p)
+    out = out.ravel()
+    z, xd, zd = out[2], out[3], out[4]
+    if xd <= 0:
+        return SectionStep(fl.BACKWARD_LIFTOFF, math.nan, math.nan, nan2, a_td, v_td)
+    if fl.apex_height(z, zd, params.gravity) <= H1:
+        return SectionStep(fl.APEX_TOO_LOW, math.nan, math.nan, nan2, a_td, v_td)
+    return SectionStep(fl.OK, float(out[0]), float(out[1]), dout @ dxlo, a_td, v_td)
+
+
+# --- the target gait ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Target:
+    """A target periodic gait with the derivatives of its stride map.
+
+    Attributes:
+        alpha, beta: fixed point α* = f(α*; β*), rad.
+        v: touchdown speed ṽ* (parameters' unit).
+        height: its touchdown height h* = touchdown_height(β*), the section of the observed state.
+        energy: specific energy v*²/2 + g h* (per unit mass).
+        slope: ∂f/∂α at the fixed point (exact; |slope| < 1 is open-loop stable).
+        dbeta: ∂f/∂β of the controlled map at the fixed point (exact; the touchdown height moves with β).
+        stance_time, flight_time: the gait's phases, parameters' time unit.
+    """
+
+    alpha: float
+    beta: float
+    v: float
+    height: float
+    energy: float
+    slope: float
+    dbeta: float
+    stance_time: float
+    flight_time: float
+
+    @property
+    def deadbeat_gain(self) -> float:
+        """K = −(∂f/∂α)/(∂f/∂β): the linear policy that is deadbeat to first order."""
+        return -self.slope / self.dbeta
+
+    @property
+    def stable(self) -> bool:
+        return abs(self.slope) < 1
+
+
+def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:
+    """touchdown_height(β) for landing angles β (rad, any shape), shape (n,), the parameters' length unit."""
+    p = params.vector()
+    return np.asarray(model.touchdown_height.map(np.size(beta))(np.atleast_1d(beta), p), dtype=float).ravel()
+
+
+def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float, beta: float) -> Target:
+    """The :class:`Target` of a known fixed point (α, β) at touchdown speed v."""
+    h = float(touchdown_heights(model, params, beta)[0])
+    st = section_step(model, params, v, alpha, beta, h)
+    if st.status != fl.OK:
+        raise ValueError(f"the stride at the target (alpha {math.degrees(alpha):.4g} deg, beta "
+                         f"{math.degrees(beta):.4g} deg) fails: {st.status}")
+    res = stride(model, params, v, alpha, beta)
+    return Target(alpha, beta, v, h, 0.5 * v * v + params.gravity * h, float(st.jacobian[0, 1]),
+                  float(st.jacobian[0, 2]), res.stance_time, res.flight_time)
+
+
+def target_gait(model: Model, params: Params, v: float, alpha: float, *, beta_guess: float | None = None) -> Target:
+    """The periodic gait with touchdown angle alpha at speed v (rad; v in the parameters' unit).
+
+    Of several fixed points the one nearest ``beta_guess`` is taken, else the first stable one
+    by β, else the first. ValueError when there is none.
+    """
+    fps = fixed_points_given_alpha(model, params, v, alpha)
+    if not fps:
+        raise ValueError(f"no periodic gait at v = {v:g}, alpha = {math.degrees(alpha):g} deg")
+    if beta_guess is not None:
+        fp = min(fps, key=lambda f: abs(f.beta - beta_guess))
+    else:
+        fp = next((f for f in fps if f.stable), fps[0])
+    return target_from_fixed_point(model, params, v, fp.alpha, fp.beta)
+
+
+def target_at_energy(model: Model, params: Params, energy: float, alpha: float, *,
+                     beta_guess: float | None = None) -> Target:
+    """The periodic gait with touchdown angle alpha at specific energy v²/2 + g h_td(β).
+
+    A transition between gaits of a conservative model keeps the energy, so its targets are
+    fixed points at one energy: β solves f(α; β, v(β)) = α with v(β) = sqrt(2 (E − g h_td(β))),
+    bracketed on the batched engine and refined by Brent's method on the accurate stride.
+    """
+    h = touchdown_heights(model, params, BETA_TABLE)
+    v2 = 2 * (energy - params.gravity * h)
+    ok = v2 > 0
+    eng = BatchEngine(model, params)
+    r = eng.strides(np.sqrt(np.where(ok, v2, 1.0)), alpha, BETA_TABLE)
+    res = np.where(ok & (r.status == CODES[fl.OK]), r.alpha_next - alpha, np.nan)
+    br = [i for i in range(res.size - 1) if np.isfinite(res[i]) and np.isfinite(res[i + 1])
+          and res[i] * res[i + 1] < 0]
+    if not br:
+        raise ValueError(f"no periodic gait at energy {energy:g} with alpha = {math.degrees(alpha):g} deg")
+    guess = BETA_TABLE[br[0]] if beta_guess is None else beta_guess
+    i = min(br, key=lambda j: abs(BETA_TABLE[j] - guess))
+
+    def resid(b):
+        vb = math.sqrt(2 * (energy - params.gravity * float(touchdown_heights(model, params, b)[0])))
+        s = stride(model, params, vb, alpha, b)
+        return s.alpha_next - alpha if s.ok else math.nan
+
+    b = brentq(resid, BETA_TABLE[i], BETA_TABLE[i + 1], xtol=1e-14)
+    vb = math.sqrt(2 * (energy - params.gravity * float(touchdown_heights(model, params, b)[0])))
+    return target_from_fixed_point(model, params, vb, alpha, b)
+
+
+# --- policies ----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Policy:
+    """A landing-angle policy: ``kind`` ``"open"``, ``"deadbeat"`` or ``"linear"``.
+
+    ``gain``: the linear policy's K (dimensionless, dβ/dα); None means the deadbeat gain.
+    ``accurate``: the deadbeat finishes with Newton on the accurate stride (else the engine's root).
+    ``table``: the deadbeat's β table, rad.
+    """
+
+    kind: str = "deadbeat"
+    gain: float | None = None
+    accurate: bool = True
+    table: np.ndarray = field(default_factory=lambda: BETA_TABLE, repr=False)
+
+    def __post_init__(self):
+        if self.kind not in ("open", "deadbeat", "linear"):
+            raise ValueError(f"policy must be 'open', 'deadbeat' or 'linear', got {self.kind!r}")
+        if self.gain is not None and not math.isfinite(self.gain):
+            raise ValueError(f"gain must be finite, got {self.gain!r}")
+
+
+@dataclass(frozen=True)
+class Choice:
+    """The landing angles chosen for a batch of observed states, arrays of shape (n,).
+
+    beta: rad. predicted: the next observed α on flat ground (rad; NaN if the stride fails).
+    reached: the deadbeat reached its target (|predicted − α*| ≤ tol). reach_lo, reach_hi: the
+    smallest and largest next α over the β table's successful strides (the one-stride reachable
+    set's hull, rad; NaN for the other policies).
+    """
+
+    beta: np.ndarray
+    predicted: np.ndarray
+    reached: np.ndarray
+    reach_lo: np.ndarray
+    reach_hi: np.ndarray
+
+
+def descending_crossing(g, z, xd, zd, tmin, height):
+    """Descending crossing of ``height`` by flights (z, xd, zd; arrays) at times ≥ tmin after
+    them: (ok, v, alpha), the crossing's speed and angle below the horizontal (rad)."""
+    disc = zd ** 2 + 2 * g * (z - height)
+    ok = disc > 0
+    zdt = -np.sqrt(np.where(ok, disc, 0.0))
+    t = (zd - zdt) / g
+    ok &= t >= tmin
+    return ok, np.hypot(xd, zdt), np.arctan2(-zdt, xd)
+
+
+def _next_alpha_engine(eng: BatchEngine, g, z, xd, zd, tmin, beta, height_beta, section):
+    """Next observed α (at ``section`` above the same ground) per flight and β, on the engine."""
+    ok, v, a = descending_crossing(g, z, xd, zd, tmin, height_beta)
+    out = np.full(z.shape, np.nan)
+    idx = np.flatnonzero(ok & (a > 0) & (a <= math.pi / 2))
+    if idx.size:
+        r = eng.strides(v[idx], a[idx], beta[idx])
+        lo = r.liftoff
+        _, a_next, st = fl.flight(lo[:, 1], lo[:, 2], lo[:, 3], g, section[idx] if np.ndim(section) else section)
+        good = (r.status == CODES[fl.OK]) & (st == fl.OK) & (a_next >= 0) & (a_next <= math.pi / 2)
+        out[idx[good]] = a_next[good]
+    return out
+
+
+def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, *, guess=None,
+             accurate: bool = True, table: np.ndarray = BETA_TABLE, engine: BatchEngine | None = None) -> Choice:
+    """Deadbeat landing angles for flights (shape (n, 4): z, xd, zd above the current ground,
+    t_min the earliest admissible touchdown time, −inf for a flight given by its state there).
+
+    The next observed α (at ``target.height`` on flat ground) equals ``target.alpha`` to
+    :data:`DEADBEAT_TOL` where reachable; otherwise the table's β nearest the target is taken.
+    ``guess``: β per flight (rad) whose bracket is preferred (default β*).
+    """
+    eng = engine or BatchEngine(model, params)
+    F = np.atleast_2d(np.asarray(flights, dtype=float))
+    n, m = F.shape[0], table.size
+    g = params.gravity
+    guess = np.full(n, target.beta) if guess is None else np.broadcast_to(np.asarray(guess, dtype=float), (n,))
+    hb = touchdown_heights(model, params, table)
+    rep = lambda col: np.repeat(F[:, col], m)  # noqa: E731
+    A = _next_alpha_engine(eng, g, rep(0), rep(1), rep(2), rep(3), np.tile(table, n), np.tile(hb, n),
+                           target.height).reshape(n, m)
+    R = A - target.alpha
+    beta = np.full(n, np.nan)
+    lo_b, hi_b, r_lo, r_hi = (np.full(n, np.nan) for _ in range(4))
+    reached = np.zeros(n, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        reach_lo, reach_hi = np.nanmin(np.where(np.isfinite(A), A, np.inf), axis=1), np.nanmax(
+            np.where(np.isfinite(A), A, -np.inf), axis=1)
+    reach_lo[~np.isfinite(reach_lo)] = np.nan
+    reach_hi[~np.isfinite(reach_hi)] = np.nan
+    for i in range(n):
+        r = R[i]
+        fin = np.isfinite(r)
+        br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
+        if br.size:
+            j = br[np.argmin(np.abs(0.5 * (table[br] + table[br + 1]) - guess[i]))]
+            lo_b[i], hi_b[i], r_lo[i], r_hi[i] = table[j], table[j + 1], r[j], r[j + 1]
+            reached[i] = True
+        elif fin.any():
+            beta[i] = table[np.nanargmin(np.abs(r))]
+    # Illinois regula falsi on the engine, all bracketed flights at once
+    act = np.flatnonzero(reached)
+    b_cur = np.where(reached, lo_b, beta)
+    if act.size:
+        a, b, fa, fb = lo_b[act], hi_b[act], r_lo[act], r_hi[act]
+        side = np.zeros(act.size)
+        x = a.copy()
+        for _ in range(60):
+            with np.errstate(invalid="ignore", divide="ignore"):
+                x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
+            x = np.where((x > np.minimum(a, b)) & (x < np.maximum(a, b)), x, 0.5 * (a + b))
+            fx = _next_alpha_engine(eng, g, F[act, 0], F[act, 1], F[act, 2], F[act, 3], x,
+                                    touchdown_heights(model, params, x), target.height) - target.alpha
+            fx = np.where(np.isfinite(fx), fx, 0.0)  # a failing interior point: stop there (rare)
+            left = fx * fb < 0            # root in [x, b]
+            a, fa, b, fb = (np.where(left, b, a), np.where(left, fb, fa), x, fx)
+            fa = np.where(~left & (side == -1), fa / 2, fa)
+            side = np.where(left, 1, -1)
+            if np.all(np.abs(fx) <= DEADBEAT_TOL):
+                break
+        b_cur[act] = x
+    pred = np.full(n, np.nan)
+    for i in range(n):
+        if not np.isfinite(b_cur[i]):
+            continue
+        if accurate and reached[i]:
+            b_cur[i], pred[i] = _newton_accurate(model, params, target, F[i], b_cur[i], lo_b[i], hi_b[i])
+        else:
+            bi = b_cur[i:i + 1]
+            pred[i] = _next_alpha_engine(eng, g, F[i:i + 1, 0], F[i:i + 1, 1], F[i:i + 1, 2], F[i:i + 1, 3],
+                                         bi, touchdown_heights(model, params, bi), target.height)[0]
+    reached &= np.abs(pred - target.alpha) <= REACHED_TOL
+    return Choice(b_cur, pred, reached, reach_lo, reach_hi)
+
+
+def observed_next(model: Model, params: Params, target: Target, v: float, alpha: float, beta: float, *,
+                  step: float = 0.0):
+    """The accurate stride from the touchdown (v, alpha, beta) with its flight ending at the
+    target's height above the next ground, ``step`` higher than this one: its ``alpha_next`` is
+    the next observed touchdown angle (rad). Returns the :class:`rslip.stride.StrideResult`."""
+    h = float(touchdown_heights(model, params, beta)[0])
+    return stride(model, params, v, alpha, beta, ground_step=target.height + step - h)
+
+
+def _section_of(g, flight, height):
+    z, xd, zd, tmin = flight
+    ok, v, a = descending_crossing(g, np.array([z]), np.array([xd]), np.array([zd]), np.array([tmin]), height)
+    return bool(ok[0]), float(v[0]), float(a[0])
+
+
+def _newton_accurate(model, params, target, flight, beta, lo, hi):
+    """Newton on the accurate stride with the exact dα'/dβ, kept inside [lo, hi].
+
+    The flight enters :func:`section_step` as its crossing of ``touchdown_height(beta)`` at the
+    starting β (a height it reaches, unlike h* after a large rise of the ground)."""
+    h_s = float(touchdown_heights(model, params, np.array([beta]))[0])
+    ok, v, a = _section_of(params.gravity, flight, h_s)
+    if not ok:
+        return beta, math.nan
+    best = (beta, math.nan)
+    for _ in range(8):
+        st = section_step(model, params, v, a, beta, h_s, next_height=target.height)
+        if st.status != fl.OK:
+            break
+        r = st.alpha - target.alpha
+        best = (beta, st.alpha)
+        if abs(r) <= DEADBEAT_TOL:
+            break
+        nb = beta - r / st.jacobian[0, 2]
+        if not (min(lo, hi) - 1e-9 <= nb <= max(lo, hi) + 1e-9):
+            break
+        beta = nb
+    return best
+
+
+def choose(model: Model, params: Params, target: Target, policy: Policy, flights: np.ndarray, *,
+           guess=None, engine: BatchEngine | None = None) -> Choice:
+    """Apply ``policy`` to flights (shape (n, 4), see :func:`deadbeat`)."""
+    F = np.atleast_2d(np.asarray(flights, dtype=float))
+    n = F.shape[0]
+    nan = np.full(n, np.nan)
+    if policy.kind == "deadbeat":
+        return deadbeat(model, params, target, F, guess=guess, accurate=policy.accurate, table=policy.table,
+                        engine=engine)
+    if policy.kind == "open":
+        return Choice(np.full(n, target.beta), nan, np.zeros(n, dtype=bool), nan, nan)
+    ok, _, a = descending_crossing(params.gravity, F[:, 0], F[:, 1], F[:, 2], F[:, 3], target.height)
+    k = target.deadbeat_gain if policy.gain is None else policy.gain
+    beta = np.clip(target.beta + k * (np.where(ok, a, target.alpha) - target.alpha), 1e-6, math.pi / 2 - 1e-6)
+    return Choice(beta, nan, np.zeros(n, dtype=bool), nan, nan)
+
+
+# --- closed-loop runs --------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Run:
+    """Strides of n trials, stride index i = 0 … N−1 (arrays NaN after a trial's fall).
+
+    Attributes:
+        observed: observed touchdown angle before stride i (at stride i's target height above
+            the ground it will land on, or with ``terrain="blind"`` the ground it left; the last
+            entry at the last target's), rad, shape (n, N + 1).
+        alpha_td, v_td: actual touchdown angle (rad) and speed of stride i, (n, N).
+        beta: landing angle of stride i, rad, (n, N).
+        ground: ground height under touchdown i, (n, N + 1) (length unit of the parameters); the
+            ground of the last entry is never stood on.
+        steps: successful strides per trial, (n,); status: why each trial ended (``"ok"``: all N).
+        reached: the deadbeat reached its target at stride i, (n, N); reach_lo, reach_hi: its
+            reachable hull, rad, (n, N).
+    """
+
+    observed: np.ndarray
+    alpha_td: np.ndarray
+    v_td: np.ndarray
+    beta: np.ndarray
+    ground: np.ndarray
+    steps: np.ndarray
+    status: tuple[str, ...]
+    reached: np.ndarray
+    reach_lo: np.ndarray
+    reach_hi: np.ndarray
+
+    @property
+    def survival(self) -> float:
+        """Share of trials that completed every stride."""
+        return float(np.mean(self.steps == self.beta.shape[1]))
+
+    @property
+    def mean_strides(self) -> float:
+        return float(np.mean(self.steps))
+
+
+def rough_ground(n: int, strides: int, h: float, seed: int) -> np.ndarray:
+    """Ground heights under touchdowns 0 … strides, shape (n, strides + 1): the first is 0, the
+    others independent uniform in [−h, h] (a seeded numpy Generator)."""
+    if not (math.isfinite(h) and h >= 0):
+        raise ValueError(f"terrain height h must be non-negative, got {h!r}")
+    G = np.random.default_rng(seed).uniform(-h, h, size=(n, strides + 1))
+    G[:, 0] = 0.0
+    return G
+
+
+def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0: float | None = None,
+        v0: float | None = None, strides: int = 50, trials: int = 1, ground: np.ndarray | None = None,
+        kicks: np.ndarray | None = None, plant: str = "accurate", targets=None, terrain: str = "seen") -> Run:
+    """Simulate ``trials`` runs of ``strides`` strides under ``policy``.
+
+    Args:
+        model, params: the model and its parameters.
+        target: the target gait (:class:`Target`); ``targets`` optionally gives one per stride
+            (a planned sequence, length ``strides``), each observed at its own height.
+        alpha0, v0: the initial observed touchdown state at the (first) target's height (rad;
+            parameters' speed unit); defaults α*, v*.
+        ground: ground heights under touchdowns 0 … N, shape (trials, N + 1) (default flat).
+        kicks: horizontal speed added in the flight before touchdown i, shape (trials, N)
+            (parameters' speed unit; the first is applied to the initial flight).
+        plant: ``"accurate"`` (:func:`rslip.stride.stride` per stride) or ``"engine"`` (the
+            batched engine for all trials at once, within ~1e-10 rad of it).
+        terrain: ``"seen"``: the policy observes its flight above the ground it will land on (the
+            next foothold's height is perceived, e.g. by a range sensor or a terrain map);
+            ``"blind"``: above the ground it left (IMU and encoders only). The open loop is
+            blind either way.
+    """
+    if terrain not in ("seen", "blind"):
+        raise ValueError(f"terrain must be 'seen' or 'blind', got {terrain!r}")
+    strides, trials = _count("strides", strides, MAX_STRIDES), _count("trials", trials, MAX_TRIALS)
+    if plant not in ("accurate", "engine"):
+        raise ValueError(f"plant must be 'accurate' or 'engine', got {plant!r}")
+    tg = list(targets) if targets is not None else [target] * strides
+    if len(tg) != strides:
+        raise ValueError(f"targets: need one per stride ({strides}), got {len(tg)}")
+    G = np.zeros((trials, strides + 1)) if ground is None else np.asarray(ground, dtype=float)
+    K = np.zeros((trials, strides)) if kicks is None else np.asarray(kicks, dtype=float)
+    if G.shape != (trials, strides + 1):
+        raise ValueError(f"ground must have shape ({trials}, {strides + 1}), got {G.shape}")
+    if K.shape != (trials, strides):
+        raise ValueError(f"kicks must have shape ({trials}, {strides}), got {K.shape}")
+    a0 = tg[0].alpha if alpha0 is None else float(alpha0)
+    s0 = tg[0].v if v0 is None else float(v0)
+    g = params.gravity
+    eng = BatchEngine(model, params)
+    # flights relative to the current ground: (z, xd, zd, t_min)
+    F = np.tile([tg[0].height, s0 * math.cos(a0), -s0 * math.sin(a0), -np.inf], (trials, 1))
+    nanN = lambda: np.full((trials, strides), np.nan)  # noqa: E731
+    obs = np.full((trials, strides + 1), np.nan)
+    a_td, v_td, betas, lo_r, hi_r = nanN(), nanN(), nanN(), nanN(), nanN()
+    reached = np.zeros((trials, strides), dtype=bool)
+    alive = np.ones(trials, dtype=bool)
+    steps = np.zeros(trials, dtype=np.int64)
+    status = ["ok"] * trials
+    for i in range(strides):
+        t = tg[i]
+        idx = np.flatnonzero(alive)
+        if not idx.size:
+            break
+        F[idx, 1] += K[idx, i]
+        Fn = F[idx].copy()                      # the flight above the ground it will land on
+        if i:
+            Fn[:, 0] -= G[idx, i] - G[idx, i - 1]
+        seen = Fn if terrain == "seen" else F[idx]
+        ok_s, _, a_s = descending_crossing(g, seen[:, 0], seen[:, 1], seen[:, 2], seen[:, 3], t.height)
+        obs[idx, i] = np.where(ok_s, a_s, np.nan)
+        ch = choose(model, params, t, policy, seen, engine=eng)
+        betas[idx, i] = ch.beta
+        reached[idx, i] = ch.reached
+        lo_r[idx, i], hi_r[idx, i] = ch.reach_lo, ch.reach_hi
+        hb = touchdown_heights(model, params, np.where(np.isfinite(ch.beta), ch.beta, t.beta))
+        ok, v, a = descending_crossing(g, Fn[:, 0], Fn[:, 1], Fn[:, 2], Fn[:, 3], hb)
+        ok &= np.isfinite(ch.beta)
+        a_td[idx, i], v_td[idx, i] = np.where(ok, a, np.nan), np.where(ok, v, np.nan)
+        lift = np.full((idx.size, 3), np.nan)
+        st = np.array([fl.APEX_TOO_LOW] * idx.size, dtype=object)
+        go = np.flatnonzero(ok)
+        if plant == "engine" and go.size:
+            r = eng.strides(v[go], a[go], ch.beta[go])
+            for k, j in enumerate(go):
+                st[j] = fl.REASONS[int(r.status[k])] if r.status[k] != CODES[fl.OK] else fl.OK
+            lift[go] = r.liftoff[:, 1:]
+        else:
+            for j in go:
+                res = stride(model, params, float(v[j]), float(a[j]), float(ch.beta[j]))
+                st[j] = res.status
+                if res.ok:
+                    lift[j] = (res.liftoff.z, res.liftoff.xd, res.liftoff.zd)
+        for k, j in enumerate(idx):
+            if st[k] == fl.OK and lift[k, 1] <= 0:
+                st[k] = fl.BACKWARD_LIFTOFF
+            if st[k] != fl.OK:
+                alive[j], status[j] = False, str(st[k])
+                continue
+            steps[j] += 1
+            F[j] = (lift[k, 0], lift[k, 1], lift[k, 2], 0.0)
+    # the observed state after the last stride
+    idx = np.flatnonzero(alive)
+    if idx.size:
+        Fn = F[idx].copy()
+        if terrain == "seen":
+            Fn[:, 0] -= G[idx, strides] - G[idx, strides - 1]
+        ok_s, _, a_s = descending_crossing(g, Fn[:, 0], Fn[:, 1], Fn[:, 2], Fn[:, 3], tg[-1].height)
+        obs[idx, strides] = np.where(ok_s, a_s, np.nan)
+    return Run(obs, a_td, v_td, betas, G, steps, tuple(status), reached, lo_r, hi_r)
+
+
+def _count(name: str, value, cap: int) -> int:
+    if int(value) != value or not 1 <= int(value) <= cap:
+        raise ValueError(f"{name} must be a whole number in [1, {cap}], got {value!r}")
+    return int(value)
