@@ -16,6 +16,7 @@ The model is the template's anchor of section 7 (geometry: :mod:`rslip.hexapod.d
   angle and a velocity actuator ``vel_<joint>`` (kv) on the commanded rate,
   τ = kp (q_c − q) + kv (q̇_c − q̇).
 * contacts: friction and solref/solimp of :class:`~rslip.hexapod.design.HexapodSpec` on every geom.
+* the floor ``floor``: a plane, or a height field ``terrain`` (:class:`rslip.hexapod.terrain.HeightField`).
 
 Tags: FL, ML, RL, FR, MR, RR (:data:`rslip.hexapod.design.LEG_TAGS`).
 """
@@ -31,6 +32,7 @@ import mujoco  # noqa: E402
 
 from rslip.gaitfile import JOINTS, TRIPOD_OF  # noqa: E402
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec, arc_points, hip_positions  # noqa: E402
+from rslip.hexapod.terrain import HeightField  # noqa: E402
 from rslip.hexapod.warn import mujoco_warnings_as_errors  # noqa: E402
 from rslip.robot import Robot  # noqa: E402
 
@@ -60,19 +62,35 @@ def _add_leg(torso, joint: str, pos: np.ndarray, robot: Robot, spec: HexapodSpec
                      condim=3, friction=_friction(spec), rgba=_COLOURS[TRIPOD_OF[joint]])
 
 
-def _add_scene(s: mujoco.MjSpec, spec: HexapodSpec) -> None:
+def _add_floor(s: mujoco.MjSpec, spec: HexapodSpec, floor: HeightField | None) -> None:
+    """The plane, or the height field: MuJoCo scales its normalised elevations (row 0 at
+    y = −half_width) to [0, hi − lo] and the geom sits at the lowest node's height."""
+    kw = dict(name="floor", material="grid", contype=FLOOR_BITS, conaffinity=ARC_BITS | TORSO_BITS,
+              friction=_friction(spec))
+    if floor is None:
+        s.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], **kw)
+        return
+    lo, hi = floor.relief
+    ny, nx = floor.heights.shape
+    s.add_hfield(name="terrain", nrow=ny, ncol=nx, size=[floor.half_length, floor.half_width, hi - lo, 0.05],
+                 userdata=((floor.heights - lo) / (hi - lo)).ravel().tolist())
+    s.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="terrain",
+                         pos=[floor.x0 + floor.half_length, 0, lo], **kw)
+
+
+def _add_scene(s: mujoco.MjSpec, spec: HexapodSpec, floor: HeightField | None = None) -> None:
     s.visual.global_.offwidth, s.visual.global_.offheight = 1280, 720
     s.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
                   width=512, height=512, rgb1=[0.82, 0.84, 0.86], rgb2=[0.62, 0.64, 0.68])
     mat = s.add_material(name="grid", texrepeat=[4, 4], texuniform=True)
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
     s.worldbody.add_light(name="sun", pos=[0, 0, 3], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
-    s.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], material="grid",
-                         contype=FLOOR_BITS, conaffinity=ARC_BITS | TORSO_BITS, friction=_friction(spec))
+    _add_floor(s, spec, floor)
 
 
-def build_spec(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> mujoco.MjSpec:
-    """The hexapod of ``robot`` as an editable ``mujoco.MjSpec`` (names in the module docstring).
+def build_spec(robot: Robot, spec: HexapodSpec = HexapodSpec(), floor: HeightField | None = None) -> mujoco.MjSpec:
+    """The hexapod of ``robot`` as an editable ``mujoco.MjSpec`` (names in the module docstring);
+    ``floor``: a height field instead of the plane.
 
     Raises ValueError when the legs outweigh the robot (6 · leg mass ≥ robot mass).
     """
@@ -87,7 +105,7 @@ def build_spec(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> mujoco.MjSpec
     s.option.gravity = [0, 0, -robot.g]
     s.default.geom.solref = list(spec.solref)
     s.default.geom.solimp = list(spec.solimp) + [0.5, 2.0]
-    _add_scene(s, spec)
+    _add_scene(s, spec, floor)
     torso = s.worldbody.add_body(name="torso", pos=[0, 0, 0.3])
     torso.add_freejoint(name="root")
     cam = torso.add_camera(name="side", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM, pos=[0, -1.4, 0.25])
@@ -105,7 +123,7 @@ def build_spec(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> mujoco.MjSpec
     return s
 
 
-def build_model(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> mujoco.MjModel:
+def build_model(robot: Robot, spec: HexapodSpec = HexapodSpec(), floor: HeightField | None = None) -> mujoco.MjModel:
     """The compiled MuJoCo model of :func:`build_spec` (MuJoCo warnings raised as errors)."""
     with mujoco_warnings_as_errors("building the hexapod"):
-        return build_spec(robot, spec).compile()
+        return build_spec(robot, spec, floor).compile()

@@ -23,6 +23,7 @@ from rslip.hexapod import stats
 from rslip.hexapod.build import build_model, mujoco
 from rslip.hexapod.command import command_at
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec
+from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
 from rslip.params import positive
@@ -225,25 +226,29 @@ def _check_options(duration, settle_periods, log_every, min_flight, max_duration
 
 
 def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
-           recorder: Recorder | None, frame_every: int) -> tuple[bool, float, float, float]:
-    """Step the physics ``n_steps`` times on the gait's command, logging every ``log_every`` steps and
-    rendering every ``frame_every``; stop at a fall or a MuJoCo warning.
+           recorder: Recorder | None, frame_every: int, command=None) -> tuple[bool, float, float, float]:
+    """Step the physics ``n_steps`` times on the gait's command (or the feedback ``command``),
+    logging every ``log_every`` steps and rendering every ``frame_every``; stop at a fall or a
+    MuJoCo warning.
 
     Returns (fell, fall time [s] or NaN, wall time of the physics and logging [s], render time [s]).
     """
     dt = model.opt.timestep
     render_time, wall0 = 0.0, time.perf_counter()
     for i in range(n_steps):
-        if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
-            q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
-        j = i % COMMAND_CHUNK
-        data.ctrl[ids.pos_act] = q_cmd[j]
-        data.ctrl[ids.vel_act] = qd_cmd[j]
+        if command is not None:  # feedback: the command of this step's end time from the state now
+            qc, qdc = command((i + 1) * dt, model, data)
+        else:
+            if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
+                q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
+            qc, qdc = q_cmd[i % COMMAND_CHUNK], qd_cmd[i % COMMAND_CHUNK]
+        data.ctrl[ids.pos_act] = qc
+        data.ctrl[ids.vel_act] = qdc
         mujoco.mj_step(model, data)
         watch.check(f"t = {data.time:.4f} s")
         if (i + 1) % log_every == 0 and log.n < len(log.t):
             con = contacts(model, data, ids)
-            log.record(data, ids, q_cmd[j], con)
+            log.record(data, ids, qc, con)
             if _fallen(data, con):
                 return True, float(data.time), time.perf_counter() - wall0 - render_time, render_time
         if recorder is not None and (i + 1) % frame_every == 0:
@@ -255,7 +260,8 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
 
 def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
              min_flight: float = 2e-3, log_every: int = 1, video=None, video_fps: int = 30,
-             video_size: tuple[int, int] = (640, 368), max_duration: float = MAX_DURATION) -> HexapodRun:
+             video_size: tuple[int, int] = (640, 368), max_duration: float = MAX_DURATION,
+             floor: HeightField | None = None, command=None) -> HexapodRun:
     """Run the hexapod open-loop on a gait CSV (and its JSON sidecar) for ``duration`` s.
 
     Args:
@@ -268,6 +274,11 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
         log_every: log every n-th physics step.
         video: optional .mp4 or .gif path (:class:`rslip.hexapod.video.Recorder`).
         max_duration: the cap on ``duration``, s.
+        floor: a rough floor (:class:`rslip.hexapod.terrain.HeightField`) instead of the plane.
+        command: a feedback command ``command(t, model, data) -> (q, q̇)`` (shape (6,) each,
+            :data:`rslip.gaitfile.JOINTS` order, rad and rad/s), called before each physics step
+            for the step's end time t (e.g. :class:`rslip.feedback.TemplateController`);
+            the gait file then gives only the initial state.
 
     Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
     ``mean_speed``, ``model_speed`` (the template's mean speed), ``speed_ratio``,
@@ -290,7 +301,7 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
                                      f"not more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + "
                                      f"arc_mass)")
     try:
-        model = build_model(robot, spec)
+        model = build_model(robot, spec, floor)
     except ValueError as e:  # MuJoCo's compiler refuses the robot's numbers
         raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot': MuJoCo cannot build this "
                                      f"robot: {' '.join(str(e).split())}") from None
@@ -307,7 +318,8 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
             q0, qd0 = command_at(gait, [0.0])
             raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
             fell, fall_time, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
-                                                        recorder, max(1, int(round(1.0 / (video_fps * dt)))))
+                                                        recorder, max(1, int(round(1.0 / (video_fps * dt)))),
+                                                        command)
     finally:
         if recorder is not None:
             recorder.close()
