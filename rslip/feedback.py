@@ -1,0 +1,284 @@
+r"""Landing-angle feedback on the simulated hexapod: the template's policy closes the loop per stride.
+
+The open-loop export (:mod:`rslip.export`) plays one periodic gait of a template on both tripods.
+Here the hip commands are planned stride by stride instead (:class:`TemplateController`):
+
+1. At the planned lift-off of the stance tripod (its template stance has ended), the flight state
+   is estimated from the simulated body as a robot would: the body velocity (IMU) and the hip
+   height above the stance feet from the leg kinematics (hip encoders, spring deflection and the
+   body attitude: the rim centres' height below the hips, plus r).
+2. The policy of :mod:`rslip.control` (deadbeat by default) picks the other tripod's landing
+   angle β from that state; the template predicts its touchdown: the ballistic flight to
+   ``touchdown_height(β)`` gives the touchdown time, speed and angle.
+3. The other tripod's swing is re-planned from its current commanded angle, rate and acceleration
+   to the new stance's first hip angle, rate and acceleration at the predicted touchdown time (a
+   quintic, as in the export); its stance is the template's stance from the predicted touchdown
+   state (the model's hip map of the accurate stride's dense stance, sampled every
+   :data:`STANCE_SAMPLE` s and interpolated by cubic Hermite), and after it a placeholder swing
+   to the nominal next touchdown, re-planned at the next decision. The stance is planned at the
+   target's energy: planned at the measured speed, the hips fed the speed back and the robot ran
+   away (to 1.7 m/s at a 1.5 m/s gait).
+
+The observation is blind to the floor ahead unless the controller is given the floor
+(``terrain_map``: a terrain map or range sensor; the flight is then observed above the next
+tripod's predicted footholds). A failed prediction (no touchdown, a failing template stance)
+falls back to the nominal gait for that stride. Units SI (s, m, rad); summaries in degrees where
+the key says ``_deg``.
+"""
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rslip import control as C
+from rslip.export import Gait, export_gait, hip_angles, quintic, write_gait
+from rslip.gaitfile import JOINTS, TRIPODS
+from rslip.hexapod.command import hermite
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
+from rslip.hexapod.simulate import HexapodRun, simulate
+from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
+from rslip.model import Model
+from rslip.robot import Robot
+from rslip.stride import MAX_STANCE_TIME, integrate_stance
+
+TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
+#: sample spacing of a planned stance's hip angle, s
+STANCE_SAMPLE = 2.5e-4
+#: keys of a run's summary reported by :func:`compare`
+KEYS = ("fell", "fall_time", "duration", "mean_speed", "model_speed", "speed_ratio", "flight_share",
+        "model_flight_share", "periods_with_flight", "pitch_std_deg", "roll_std_deg", "wall_time")
+
+
+@dataclass
+class _Stance:
+    """A planned stance: start time [s], duration [s], its hip angle as ``fn(t) -> (q, q̇, q̈)``
+    (before the cycle offset) and the lift-off state."""
+
+    t0: float
+    duration: float
+    hip: object
+    x_lo: np.ndarray
+
+
+class TemplateController:
+    """The feedback command of :func:`rslip.hexapod.simulate.simulate` (``command(t, model, data)``).
+
+    Args:
+        gait: the exported nominal gait (its template, parameters and robot).
+        policy: the landing-angle policy (:class:`rslip.control.Policy`).
+        spec: the hexapod's modelling choices (unused by the estimate beyond the robot's geometry).
+        terrain_map: the floor as the robot perceives it, or None (blind).
+    """
+
+    def __init__(self, gait: Gait, policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
+                 terrain_map: HeightField | None = None):
+        self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
+        self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
+        self.p = self.prm.vector()
+        self.target = C.target_from_fixed_point(self.model, self.prm, gait.speed, gait.alpha, gait.beta)
+        self.engine = C.BatchEngine(self.model, self.prm)
+        T, Ts = gait.period, gait.stance_time
+        # per tripod: list of (start time, fn(t) -> (q, qd, qdd)); the last one started applies
+        self.plan = {"A": [(-math.inf, lambda t: gait.leg(t, acceleration=True))],
+                     "B": [(-math.inf, lambda t: gait.leg(t - T, acceleration=True))]}
+        self.cycles = {"A": 0, "B": -1}   # completed touchdowns − 1 (B's first touchdown is at T)
+        self.next_event = ("A", Ts)        # (stance tripod, its planned lift-off time)
+        self.decisions: list[dict] = []
+        self._ids = {}
+        cx, cz = rim_center(self.robot)
+        self._center_local = np.array([cx, 0.0, cz])
+
+    # -- the command ------------------------------------------------------------------------------
+    def __call__(self, t: float, model, data):
+        X, t_lo = self.next_event
+        if t >= t_lo:
+            self._decide(X, t_lo, model, data)
+        q, qd = np.zeros(6), np.zeros(6)
+        for name, idx in TRIPOD_INDEX.items():
+            q[idx], qd[idx], _ = self._eval(name, t)
+        return q, qd
+
+    def _eval(self, name, t):
+        fn = next(f for t0, f in reversed(self.plan[name]) if t >= t0)
+        return tuple(float(np.ravel(a)[0]) for a in fn(np.array([t])))
+
+    # -- estimation -------------------------------------------------------------------------------
+    def estimate(self, model, data, tripod: str) -> tuple[float, float, float]:
+        """(z, xd, zd): hip height above the stance feet (leg kinematics), forward and vertical
+        body velocity (IMU), m and m/s."""
+        zs = [data.xpos[self._body(model, j)[1]][2] - self._foot(model, data, j)[2] for j in TRIPODS[tripod]]
+        return float(np.mean(zs)), float(data.qvel[0]), float(data.qvel[2])
+
+    def _body(self, model, joint):
+        tag = LEG_TAGS[joint]
+        if tag not in self._ids:
+            self._ids[tag] = (model.body(f"arc_{tag}").id, model.body(f"leg_{tag}").id)
+        return self._ids[tag]
+
+    def _foot(self, model, data, joint) -> np.ndarray:
+        """The rim's lowest point of a leg (world, m): r below its centre (leg kinematics)."""
+        arc, _ = self._body(model, joint)
+        centre = data.xpos[arc] + data.xmat[arc].reshape(3, 3) @ self._center_local
+        return centre - np.array([0.0, 0.0, self.robot.radius])
+
+    def _foothold_step(self, model, data, X, Y, flight, beta) -> float:
+        """The perceived floor under Y's next footholds minus under X's feet, m: Y's hips one
+        predicted flight ahead, the contact r cos β before them."""
+        z, xd, zd = flight
+        g = self.prm.gravity
+        hb = float(C.touchdown_heights(self.model, self.prm, beta)[0])
+        disc = zd ** 2 + 2 * g * (z - hb)
+        t_f = (zd + math.sqrt(disc)) / g if disc > 0 else self.gait.flight_time
+        ahead = np.array([xd * t_f + self.robot.radius * math.cos(beta), 0.0])
+        here = [floor_height(self.terrain_map, *self._foot(model, data, j)[:2]) for j in TRIPODS[X]]
+        there = [floor_height(self.terrain_map, *(data.xpos[self._body(model, j)[1]][:2] + ahead)) for j in TRIPODS[Y]]
+        return float(np.mean(there) - np.mean(here))
+
+    # -- the decision at a lift-off ---------------------------------------------------------------
+    def _choose(self, flight) -> float:
+        ch = C.choose(self.model, self.prm, self.target, self.policy, np.array([[*flight, 0.0]]), engine=self.engine)
+        return float(ch.beta[0])
+
+    def _decide(self, X: str, t_lo: float, model, data):
+        Y = "B" if X == "A" else "A"
+        g = self.prm.gravity
+        z, xd, zd = self.estimate(model, data, X)
+        beta = self._choose((z, xd, zd))
+        step = 0.0
+        if self.terrain_map is not None and math.isfinite(beta):
+            step = self._foothold_step(model, data, X, Y, (z, xd, zd), beta)
+            z -= step
+            beta = self._choose((z, xd, zd))
+        ok_obs, _, a_obs = C.descending_crossing(g, z, xd, zd, -np.inf, self.target.height)
+        rec = {"t": t_lo, "tripod": Y, "z": z, "xd": xd, "zd": zd, "step": step,
+               "observed_alpha_deg": math.degrees(float(a_obs)) if ok_obs else None,
+               "beta_deg": math.degrees(beta) if math.isfinite(beta) else None, "fallback": False}
+        stance = None
+        if math.isfinite(beta):
+            hb = float(C.touchdown_heights(self.model, self.prm, beta)[0])
+            ok, v, a = C.descending_crossing(g, z, xd, zd, 0.0, hb)
+            if ok and 0 < a < math.pi / 2:
+                t_f = (zd + math.sqrt(zd ** 2 + 2 * g * (z - hb))) / g
+                v_plan = math.sqrt(max(2 * (self.target.energy - g * hb), 1e-12))   # the target's energy
+                stance = self._stance(v_plan, float(a), beta, t_lo + t_f)
+                rec.update(touchdown_alpha_deg=math.degrees(float(a)), touchdown_speed=float(v), flight_time=t_f)
+        if stance is None:  # the nominal stride: the fixed point's touchdown one flight time later
+            rec["fallback"] = True
+            stance = self._stance(self.gait.speed, self.gait.alpha, self.gait.beta, t_lo + self.gait.flight_time)
+        self.decisions.append(rec)
+        self.cycles[Y] += 1
+        off = -2 * math.pi * self.cycles[Y]
+        # Y's swing, re-planned from its current command to the new touchdown
+        q_td = tuple(float(a[0]) for a in stance.hip(np.array([stance.t0])))
+        swing = quintic(t_lo, stance.t0, self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:]))
+        t_end = stance.t0 + stance.duration
+
+        def stance_fn(t, st=stance, off=off):
+            q, qd, qdd = st.hip(t)
+            return q + off, qd, qdd
+
+        # after the stance: a placeholder swing to the nominal next touchdown (re-planned later)
+        q_lo = tuple(float(a[0]) for a in stance.hip(np.array([t_end])))
+        nominal = hip_angles(self.model, self.prm, self.robot, self.gait.beta, self.gait.touchdown_state)
+        t_next = t_end + self.gait.stance_time + 2 * self.gait.flight_time
+        q_next = float(nominal[0][0]) + off - 2 * math.pi
+        after = quintic(t_end, t_next, (q_lo[0] + off, *q_lo[1:]), (q_next, float(nominal[1][0]), float(nominal[2][0])))
+        hold_rate = float(nominal[1][0])
+
+        def hold(t):
+            t = np.asarray(t, dtype=float)
+            return q_next + hold_rate * (t - t_next), np.full(t.shape, hold_rate), np.zeros(t.shape)
+
+        self.plan[Y] = [p for p in self.plan[Y] if p[0] < t_lo] + [(t_lo, swing), (stance.t0, stance_fn),
+                                                                    (t_end, after), (t_next, hold)]
+        self.next_event = (Y, t_end)
+
+    def _stance(self, v, alpha, beta, t0) -> _Stance | None:
+        x_td = np.asarray(self.model.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
+        tu = self.prm.time_scale
+        status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
+                                                   time_unit=tu, dense=True)
+        if status != "ok":
+            return None
+        n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
+        u = np.linspace(0.0, float(t_lo), n)
+        q, qd, qdd = hip_angles(self.model, self.prm, self.robot, beta, sol(u))
+        tk = t0 + u
+
+        def hip(t):
+            t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), tk[0], tk[-1])
+            a, ad = hermite(t, tk, q[:, None], qd[:, None])
+            return a[:, 0], ad[:, 0], np.interp(t, tk, qdd)
+
+        return _Stance(t0, float(t_lo), hip, np.asarray(x_lo, dtype=float))
+
+
+@dataclass
+class ControlRun:
+    """A hexapod run under feedback: the simulation and the controller's decisions."""
+
+    run: HexapodRun
+    decisions: list = field(default_factory=list)
+
+
+def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "gait.csv"
+        write_gait(gait, path)
+        return simulate(path, duration, **kw)
+
+
+def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
+                         policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
+                         log_every: int = 5, perceive: bool = False) -> ControlRun:
+    """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
+    (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
+    ctl = TemplateController(gait, policy, spec, floor if perceive else None)
+    run = _simulate(gait, duration, spec=spec, floor=floor, command=ctl, log_every=log_every)
+    return ControlRun(run, ctl.decisions)
+
+
+def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
+                       spec: HexapodSpec = HexapodSpec(), log_every: int = 5) -> HexapodRun:
+    """The open-loop export on the same floor (for comparison)."""
+    return _simulate(gait, duration, spec=spec, floor=floor, log_every=log_every)
+
+
+def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
+            seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+            perceive: bool = False) -> dict:
+    """Open-loop export against the closed loop on a flat (terrain = 0) or rough floor (node
+    heights uniform in ±terrain m on a 0.1 m grid, :func:`rslip.hexapod.terrain.rough_floor`).
+    Returns a JSON-ready dict (speed m/s, angles deg, times s)."""
+    gait = export_gait(model, robot, speed, alpha, cycles=2)
+    floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
+    out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
+           "beta_deg": math.degrees(gait.beta), "duration": duration, "policy": policy.kind,
+           "terrain": {"h": terrain, "unit": "m", "seed": seed, "perceived": perceive,
+                       "spacing": None if floor is None else floor.spacing}}
+    if open_loop:
+        r = simulate_open_loop(gait, duration, floor=floor)
+        out["open_loop"] = {k: r.summary.get(k) for k in KEYS}
+    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
+    out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
+    betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]
+    out["closed_loop"].update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
+                              beta_deg_range=[min(betas), max(betas)] if betas else None)
+    return out
+
+
+def summary_text(out: dict) -> str:
+    """A few lines of :func:`compare`'s result."""
+    lines = [f"hexapod {out['robot']} at {out['speed']:g} m/s, alpha {out['alpha_deg']:g}°, floor "
+             f"±{out['terrain']['h']:g} m (seed {out['terrain']['seed']})"]
+    for k in ("open_loop", "closed_loop"):
+        if k in out:
+            s = out[k]
+            lines.append(f"  {k.replace('_', ' ')}: " + (f"fell at {s['fall_time']:.2f} s" if s["fell"] else "no fall")
+                         + f", speed {s['mean_speed']:.3f} m/s (model {s['model_speed']:.3f}), flight share "
+                           f"{s['flight_share']:.3f} (model {s['model_flight_share']:.3f})")
+    return "\n".join(lines)
