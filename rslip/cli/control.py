@@ -1,0 +1,193 @@
+"""Landing-angle control: ``rslip control`` (the template, open loop against closed loop) and
+``rslip control-hexapod`` (the simulated hexapod under the same feedback).
+
+Angles are degrees here, heights in l0 (dimensionless) or metres (``--robot``). The library
+(rslip.control, rslip.feedback) and the figures are imported inside the commands.
+"""
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+
+from rslip.cli.common import (CliError, add_json, add_model_args, bounded, count, emit, finite, model_of,
+                              output_path, params_summary, resolve)
+from rslip.robot import ROBOTS, robot
+
+#: caps on the run sizes of ``rslip control``
+MAX_STRIDES, MAX_TRIALS, MAX_TRIAL_STRIDES = 1000, 1000, 100_000
+#: caps of ``control-hexapod``: floor relief (m), simulated time (s), speed (m/s)
+MAX_FLOOR, MAX_DURATION, MAX_SPEED = 0.05, 60.0, 20.0
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def _stride_lists(run, i: int = 0) -> dict:
+    n = int(run.steps[i])
+    deg = lambda a: [math.degrees(float(x)) for x in a]  # noqa: E731
+    obs = run.observed[i, :n + 1]
+    return {"alpha_deg": deg(run.alpha_td[i, :n]), "beta_deg": deg(run.beta[i, :n]),
+            "observed_alpha_deg": deg(obs[np.isfinite(obs)]), "touchdown_speed": [float(x) for x in run.v_td[i, :n]],
+            "strides": n, "status": run.status[i]}
+
+
+def _summary(run) -> dict:
+    return {"survival": run.survival, "mean_strides": run.mean_strides, "statuses": dict(Counter(run.status))}
+
+
+def _check_control(args) -> None:
+    for flag, v in (("--target-alpha", args.target_alpha), ("--alpha0", args.alpha0)):
+        if v is not None and not v < 90:
+            raise CliError(f"{flag}: must be below 90 degrees, got {v:g}")
+    if args.gain is not None and args.policy != "linear":
+        raise CliError("--gain needs --policy linear")
+    if args.terrain is None and (args.trials is not None or args.seed is not None or args.blind):
+        raise CliError("--trials, --seed and --blind need --terrain")
+    if args.terrain is not None and args.alpha0 is not None:
+        raise CliError("--alpha0 cannot be combined with --terrain (terrain trials start on the target gait)")
+    trials = 20 if args.trials is None else args.trials
+    if args.terrain is not None and trials * args.strides > MAX_TRIAL_STRIDES:
+        raise CliError(f"--trials/--strides: {trials} x {args.strides} strides is more than the cap of "
+                       f"{MAX_TRIAL_STRIDES}")
+
+
+def cmd_control(args) -> None:
+    """``rslip control``: the target gait, then the open and the closed loop (from a disturbed start
+    or over seeded rough-terrain trials)."""
+    from rslip import control as C
+    _check_control(args)
+    plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
+    s = resolve(args)
+    model, prm = s.model, s.params
+    try:
+        target = C.target_gait(model, prm, s.v, math.radians(args.target_alpha))
+    except ValueError as e:
+        raise CliError(f"--target-alpha: {e}") from None
+    unit = s.length_unit
+    if args.terrain is not None and not args.terrain < 0.5 * target.height:
+        raise CliError(f"--terrain: must be below {0.5 * target.height:.4g} {unit} (half the gait's touchdown "
+                       f"height), got {args.terrain:g}")
+    policy = C.Policy(args.policy, gain=args.gain, accurate=args.plant == "accurate")
+    tgt = {"alpha_deg": math.degrees(target.alpha), "beta_deg": math.degrees(target.beta), "slope": target.slope,
+           "stable": target.stable, "v": target.v, "touchdown_height": target.height,
+           "dalpha_dbeta": target.dbeta, "deadbeat_gain": target.deadbeat_gain,
+           "gain": target.deadbeat_gain if args.gain is None else args.gain}
+    data = {"model": model.name, "policy": args.policy, "plant": args.plant, "target": tgt, "units": s.units(),
+            "params": params_summary(s)}
+    pols = (("open_loop", C.Policy("open")), ("closed_loop", policy))
+    if args.terrain is None:
+        a0 = None if args.alpha0 is None else math.radians(args.alpha0)
+        runs = {k: C.run(model, prm, target, pol, alpha0=a0, strides=args.strides, plant=args.plant) for k, pol in pols}
+        for k, r in runs.items():
+            data[k] = _stride_lists(r)
+        cl = runs["closed_loop"]
+        dev = np.abs(np.degrees(cl.alpha_td[0, 1:int(cl.steps[0])]) - args.target_alpha)
+        data["closed_loop"]["max_deviation_from_stride_2_deg"] = float(dev.max()) if dev.size else None
+        lines = [f"target: alpha {tgt['alpha_deg']:g}°, beta {tgt['beta_deg']:.4f}°, slope {target.slope:+.4f} "
+                 f"({'stable' if target.stable else 'unstable'} open loop), deadbeat gain {target.deadbeat_gain:+.4f}"]
+        for k in ("open_loop", "closed_loop"):
+            d = data[k]
+            lines.append(f"{k.replace('_', ' ')}: {d['strides']} of {args.strides} strides ({d['status']}); "
+                         "touchdown alpha " + " ".join(f"{a:.4f}" for a in d["alpha_deg"][:6])
+                         + (" ..." if len(d["alpha_deg"]) > 6 else ""))
+    else:
+        trials, seed = (20 if args.trials is None else args.trials), (0 if args.seed is None else args.seed)
+        G = C.rough_ground(trials, args.strides, args.terrain, seed=seed)
+        terrain = "blind" if args.blind else "seen"
+        runs = {k: C.run(model, prm, target, pol, strides=args.strides, trials=trials, ground=G, plant=args.plant,
+                         terrain=terrain) for k, pol in pols}
+        data["terrain"] = {"h": args.terrain, "unit": unit, "trials": trials, "strides": args.strides, "seed": seed,
+                           "observation": terrain}
+        for k, r in runs.items():
+            data[k] = _summary(r)
+        lines = [f"rough terrain ±{args.terrain:g} {unit}, {trials} trials of {args.strides} strides "
+                 f"({terrain} next foothold)"]
+        lines += [f"{k.replace('_', ' ')}: survival {data[k]['survival']:.2f}, mean strides "
+                  f"{data[k]['mean_strides']:.1f}" for k in ("open_loop", "closed_loop")]
+    if plot is not None:
+        from rslip.paper import control as figs
+        fig = (figs.convergence_figure(runs["open_loop"], runs["closed_loop"], target) if args.terrain is None
+               else figs.survival_runs_figure(runs["open_loop"], runs["closed_loop"]))
+        fig.savefig(plot, dpi=150)
+        data["plot"] = str(plot)
+        lines.append(f"wrote {plot}")
+    emit(args, data, "\n".join(lines))
+
+
+def cmd_control_hexapod(args) -> None:
+    """``rslip control-hexapod``: the export and the feedback on the same floor."""
+    from rslip import control as C
+    from rslip.export import ExportError, check_hip_map
+    from rslip.feedback import compare, summary_text
+    if args.perceive and args.terrain == 0:
+        raise CliError("--perceive needs --terrain (a flat floor has nothing to perceive)")
+    if not args.alpha < 90:
+        raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
+    model = model_of(args)
+    try:
+        rob = robot(args.robot)
+        check_hip_map(model)
+    except ExportError as e:
+        raise CliError(f"--model: {e}") from None
+    except ValueError as e:
+        raise CliError(f"--robot: {e}") from None
+    try:
+        out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
+                      seed=args.seed, open_loop=not args.closed_only, policy=C.Policy(args.policy),
+                      perceive=args.perceive)
+    except ExportError as e:
+        raise CliError(f"--speed/--alpha: {e}") from None
+    emit(args, out, summary_text(out))
+
+
+def register(sub) -> None:
+    """Add ``control`` and ``control-hexapod`` to an argparse subparsers object."""
+    desc = ("landing-angle feedback of a periodic gait: deadbeat or linear policy against the open loop, "
+            "from a disturbed start or over seeded rough-terrain trials (docs/control.md)")
+    p = sub.add_parser("control", help=desc, description=desc)
+    add_model_args(p)
+    p.add_argument("--target-alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
+                   help="the target gait's touchdown angle α*, degrees (0 < α* < 90)")
+    p.add_argument("--alpha0", type=bounded(0.0, 90.0, unit="degrees"), metavar="DEG",
+                   help="initial touchdown angle, degrees (default: the target's)")
+    p.add_argument("--policy", choices=("deadbeat", "linear"), default="deadbeat", help="closed-loop policy")
+    p.add_argument("--gain", type=finite, metavar="K",
+                   help="linear gain dβ/dα (default: the one-stride deadbeat gain)")
+    p.add_argument("--strides", type=count(MAX_STRIDES), default=50, metavar="N",
+                   help=f"strides per run (default 50, at most {MAX_STRIDES})")
+    p.add_argument("--terrain", type=bounded(0.0, open_lo=False), metavar="H",
+                   help="rough terrain: the ground under each touchdown uniform in ±H (l0, or m with --robot)")
+    p.add_argument("--trials", type=count(MAX_TRIALS), metavar="T",
+                   help=f"terrain trials (default 20, at most {MAX_TRIALS}; trials x strides at most "
+                        f"{MAX_TRIAL_STRIDES})")
+    p.add_argument("--seed", type=count(2**32 - 1, lo=0), metavar="S", help="terrain seed (default 0)")
+    p.add_argument("--blind", action="store_true",
+                   help="the closed loop does not perceive the next foothold's height (default: it does)")
+    p.add_argument("--plant", choices=("accurate", "engine"), default="accurate",
+                   help="simulate strides with the accurate stride (default) or the batched engine")
+    p.add_argument("--plot", metavar="FILE.png", help="draw α and β per stride (survival per stride with --terrain)")
+    add_json(p)
+    p.set_defaults(fn=cmd_control)
+
+    desc = ("the simulated hexapod (MuJoCo) under per-stride landing-angle feedback against the open-loop "
+            "export, on a flat or rough floor (a MuJoCo height field)")
+    p = sub.add_parser("control-hexapod", help=desc, description=desc)
+    p.add_argument("--model", "--template", dest="model", default="rslip", metavar="NAME",
+                   help="the template: a model with a hip map and a robot mapping (default rslip)")
+    p.add_argument("--robot", default="rhex2014", metavar="NAME", help=f"robot preset: {', '.join(ROBOTS)}")
+    p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), required=True, metavar="M_PER_S",
+                   help="gait touchdown speed, m/s")
+    p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
+                   help="gait touchdown angle, degrees")
+    p.add_argument("--policy", choices=("deadbeat", "linear"), default="deadbeat", help="the landing-angle policy")
+    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
+                   help=f"simulated time, s (default 20, at most {MAX_DURATION:g})")
+    p.add_argument("--terrain", type=bounded(0.0, MAX_FLOOR, open_lo=False, unit="m"), default=0.0, metavar="H",
+                   help=f"rough floor: node heights uniform in ±H m on a 0.1 m grid (default 0: flat; at most "
+                        f"{MAX_FLOOR:g})")
+    p.add_argument("--seed", type=count(2**32 - 1, lo=0), default=0, metavar="S", help="floor seed (default 0)")
+    p.add_argument("--perceive", action="store_true",
+                   help="the controller knows the floor height under the next footholds (terrain map)")
+    p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
+    add_json(p)
+    p.set_defaults(fn=cmd_control_hexapod)

@@ -1,0 +1,255 @@
+"""Landing-angle control: the deadbeat step against a brute-force β scan on the accurate stride,
+the exact derivatives against finite differences, the rough-terrain touchdown against a
+hand-computed case, the CLI, and (slow) the acceptance runs."""
+import json
+import math
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rslip import control as C
+from rslip.cli import main
+from rslip.model import load
+from rslip.params import Params
+from rslip.robot import robot
+from rslip.stride import stride
+
+MODEL = load("rslip")
+ROBOT = Params.from_robot(MODEL, robot("rhex2014"))
+
+
+@pytest.fixture(scope="module")
+def gait20():
+    """The robot's 1 m/s, α = 20° gait (open-loop unstable, slope +1.54)."""
+    return C.target_gait(MODEL, ROBOT, 1.0, math.radians(20))
+
+
+def _touchdown(prm, target, v, alpha, beta):
+    """Hand ballistics: from crossing the target height at (v, alpha) down (or up) to h_td(beta)."""
+    h = float(C.touchdown_heights(MODEL, prm, beta)[0])
+    xd, zd = v * math.cos(alpha), -v * math.sin(alpha)
+    disc = zd ** 2 + 2 * prm.gravity * (target.height - h)
+    if disc <= 0:
+        return None  # the leg at beta cannot reach the ground: the apex lies below h_td(beta)
+    zd_td = -math.sqrt(disc)
+    return math.hypot(xd, zd_td), math.atan2(-zd_td, xd)
+
+
+def test_deadbeat_against_brute_force_scan(gait20):
+    t = gait20
+    a0 = math.radians(25)
+    F = np.array([[t.height, t.v * math.cos(a0), -t.v * math.sin(a0), -np.inf]])
+    ch = C.deadbeat(MODEL, ROBOT, t, F)
+    assert ch.reached[0]
+    b = float(ch.beta[0])
+
+    def next_alpha(beta):
+        td = _touchdown(ROBOT, t, t.v, a0, beta)
+        if td is None:
+            return math.nan
+        v, a = td
+        r = C.observed_next(MODEL, ROBOT, t, v, a, beta)
+        return r.alpha_next if r.ok else math.nan
+
+    assert abs(next_alpha(b) - t.alpha) < 1e-10
+    # brute force: every 0.02° within ±1° of the deadbeat β; the scan's sign change brackets it
+    scan = b + np.radians(np.arange(-1.0, 1.0001, 0.02))
+    res = np.array([next_alpha(x) for x in scan]) - t.alpha
+    k = int(np.flatnonzero(res[:-1] * res[1:] < 0)[0])
+    assert scan[k] <= b <= scan[k + 1]
+    assert np.nanmin(np.abs(res)) >= abs(next_alpha(b) - t.alpha)
+    # the coarse scan on even degrees lies inside the reported reachable hull (the table has every degree)
+    coarse = np.radians(np.arange(2.0, 89.0, 8.0))
+    vals = np.array([next_alpha(x) for x in coarse])
+    vals = vals[np.isfinite(vals)]
+    assert vals.min() >= ch.reach_lo[0] - 1e-8 and vals.max() <= ch.reach_hi[0] + 1e-8
+
+
+def test_unreachable_target_reports_the_reachable_set(gait20):
+    t = gait20
+    F = np.array([[t.height, t.v * math.cos(t.alpha), -t.v * math.sin(t.alpha), -np.inf]])
+    hull = C.deadbeat(MODEL, ROBOT, t, F)
+    assert 0 < hull.reach_lo[0] < t.alpha < hull.reach_hi[0]
+    far = C.Target(0.5 * hull.reach_lo[0], t.beta, t.v, t.height, t.energy, t.slope, t.dbeta, t.stance_time,
+                   t.flight_time)
+    F = np.array([[t.height, t.v * math.cos(t.alpha), -t.v * math.sin(t.alpha), -np.inf]])
+    ch = C.deadbeat(MODEL, ROBOT, far, F)
+    assert not ch.reached[0]
+    assert ch.reach_lo[0] > far.alpha
+    assert ch.predicted[0] == pytest.approx(ch.reach_lo[0], abs=1e-9)
+
+
+def test_exact_derivatives_against_finite_differences(gait20):
+    t = gait20
+    h = 1e-5
+    f = lambda a: stride(MODEL, ROBOT, t.v, a, t.beta).alpha_next  # noqa: E731
+    slope_fd = (f(t.alpha + h) - f(t.alpha - h)) / (2 * h)
+
+    def g(beta):
+        v, a = _touchdown(ROBOT, t, t.v, t.alpha, beta)
+        return C.observed_next(MODEL, ROBOT, t, v, a, beta).alpha_next
+
+    dbeta_fd = (g(t.beta + h) - g(t.beta - h)) / (2 * h)
+    assert t.slope == pytest.approx(slope_fd, rel=1e-6)
+    assert t.dbeta == pytest.approx(dbeta_fd, rel=1e-6)
+    assert t.deadbeat_gain == pytest.approx(-slope_fd / dbeta_fd, rel=1e-6)
+    # the speed column of the section map as well
+    st = C.section_step(MODEL, ROBOT, t.v, t.alpha, t.beta, t.height)
+    fv = lambda v: stride(MODEL, ROBOT, v, t.alpha, t.beta).alpha_next  # noqa: E731
+    assert st.jacobian[0, 0] == pytest.approx((fv(t.v + h) - fv(t.v - h)) / (2 * h), rel=1e-6)
+
+
+def test_ground_step_flight_hand_computed():
+    prm = Params.dimensionless(MODEL, figure_k=20)
+    a, b, step = math.radians(10), math.radians(55), 0.03
+    flat = stride(MODEL, prm, 2.0, a, b)
+    up = stride(MODEL, prm, 2.0, a, b, ground_step=step)
+    lo = flat.liftoff
+    h_td = float(MODEL.touchdown_height(b, prm.vector()))
+    zd_td = -math.sqrt(lo.zd ** 2 + 2 * prm.gravity * (lo.z - h_td - step))
+    assert up.alpha_next == pytest.approx(math.atan2(-zd_td, lo.xd), abs=1e-14)
+    assert up.flight_time == pytest.approx((lo.zd - zd_td) / prm.gravity, abs=1e-14)
+    assert up.stance_time == flat.stance_time
+    assert stride(MODEL, prm, 2.0, a, b, ground_step=1.0).status == "apex_too_low"
+
+
+def test_terrain_touchdown_hand_computed(gait20):
+    """Open loop over one raised touchdown: the second touchdown's angle and speed by hand."""
+    t = gait20
+    step = 0.004  # m, the ground under the second touchdown
+    G = np.array([[0.0, step, step]])
+    r = C.run(MODEL, ROBOT, t, C.Policy("open"), strides=2, ground=G)
+    lo = stride(MODEL, ROBOT, t.v, t.alpha, t.beta).liftoff
+    zd_td = -math.sqrt(lo.zd ** 2 + 2 * ROBOT.gravity * (lo.z - step - t.height))
+    assert r.alpha_td[0, 1] == pytest.approx(math.atan2(-zd_td, lo.xd), abs=1e-12)
+    assert r.v_td[0, 1] == pytest.approx(math.hypot(lo.xd, zd_td), abs=1e-12)
+    assert r.alpha_td[0, 1] == pytest.approx(stride(MODEL, ROBOT, t.v, t.alpha, t.beta, ground_step=step).alpha_next,
+                                             abs=1e-12)
+    g = C.rough_ground(3, 4, 0.01, seed=7)
+    assert g.shape == (3, 5) and np.all(g[:, 0] == 0) and np.abs(g).max() <= 0.01
+    assert np.array_equal(g, C.rough_ground(3, 4, 0.01, seed=7))
+
+
+def test_deadbeat_converges_in_one_stride_short(gait20):
+    r = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), alpha0=math.radians(25), strides=4)
+    assert r.status == ("ok",)
+    assert np.max(np.abs(np.degrees(r.alpha_td[0, 1:]) - 20)) < 1e-6
+    lin = C.run(MODEL, ROBOT, gait20, C.Policy("linear"), alpha0=math.radians(22), strides=6)
+    assert lin.status == ("ok",) and abs(math.degrees(lin.alpha_td[0, -1]) - 20) < 1e-3
+
+
+def test_speed_kick_recovered_in_one_stride(gait20):
+    """+0.1 m/s forward in the flight before stride 4 of the unstable 1 m/s gait: the deadbeat's
+    next observed α is back on 20° (at the kicked energy); the open loop falls."""
+    K = np.zeros((1, 8))
+    K[0, 4] = 0.1
+    cl = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), strides=8, kicks=K)
+    op = C.run(MODEL, ROBOT, gait20, C.Policy("open"), strides=8, kicks=K)
+    assert cl.status == ("ok",) and op.status[0] != "ok"
+    assert abs(math.degrees(cl.observed[0, 4]) - 20) > 1            # the kick's effect
+    assert np.all(np.abs(np.degrees(cl.observed[0, 5:]) - 20) < 1e-6)
+
+
+def test_policy_validation():
+    with pytest.raises(ValueError, match="policy"):
+        C.Policy("pid")
+    with pytest.raises(ValueError, match="terrain height"):
+        C.rough_ground(2, 2, -1.0, 0)
+
+
+def _cli(capsys, *argv):
+    try:
+        code = main(list(argv))
+    except SystemExit as e:  # argparse's own refusals
+        code = e.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_cli_control_json(capsys):
+    code, out, _ = _cli(capsys, "control", "--robot", "rhex2014", "--speed", "1", "--target-alpha", "20",
+                        "--alpha0", "25", "--strides", "4", "--json")
+    assert code == 0
+    d = json.loads(out)
+    assert set(d["target"]) >= {"alpha_deg", "beta_deg", "slope"}
+    assert d["target"]["slope"] == pytest.approx(1.542, abs=1e-3)
+    for k in ("open_loop", "closed_loop"):
+        assert set(d[k]) >= {"alpha_deg", "beta_deg", "status"}
+    assert d["closed_loop"]["status"] == "ok" and len(d["closed_loop"]["alpha_deg"]) == 4
+    assert abs(d["closed_loop"]["alpha_deg"][2] - 20) < 1e-6
+
+
+def test_cli_control_terrain_json(capsys):
+    code, out, _ = _cli(capsys, "control", "--model", "rslip", "--k", "20", "--v", "2", "--target-alpha", "10",
+                        "--strides", "3", "--terrain", "0.002", "--trials", "2", "--seed", "1", "--plant", "engine",
+                        "--json")
+    assert code == 0
+    d = json.loads(out)
+    for k in ("open_loop", "closed_loop"):
+        assert set(d[k]) >= {"survival", "mean_strides"}
+    assert d["terrain"]["trials"] == 2 and d["terrain"]["unit"] == "l0"
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (("--terrain", "-0.01"), "--terrain"),
+    (("--gain", "0.3"), "--gain"),
+    (("--strides", "5000"), "--strides"),
+    (("--trials", "3"), "--trials"),
+    (("--target-alpha", "95"), "--target-alpha"),
+    (("--target-alpha", "90"), "--target-alpha"),
+    (("--plot", "conv.txt"), "--plot"),
+    (("--terrain", "0.01", "--alpha0", "25"), "--alpha0"),
+])
+def test_cli_control_errors_name_the_flag(capsys, argv, flag, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    base = ["control", "--robot", "rhex2014", "--speed", "1", "--target-alpha", "20"]
+    if "--target-alpha" in argv:
+        base = base[:-2]
+    code, _, err = _cli(capsys, *base, *argv)
+    assert code == 2
+    assert flag in err and len(err.strip().splitlines()) == 1
+    assert not list(tmp_path.iterdir())
+
+
+# --- acceptance (slow) --------------------------------------------------------------------------
+
+@pytest.mark.slow
+def test_acceptance_deadbeat_unstable_gait(gait20):
+    cl = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), alpha0=math.radians(25), strides=50)
+    assert cl.status == ("ok",) and cl.steps[0] == 50
+    assert np.max(np.abs(np.degrees(cl.alpha_td[0, 1:]) - 20)) < 1e-6
+    op = C.run(MODEL, ROBOT, gait20, C.Policy("open"), alpha0=math.radians(25), strides=50)
+    assert op.steps[0] < 50
+
+
+@pytest.mark.slow
+def test_acceptance_rough_terrain():
+    t = C.target_gait(MODEL, ROBOT, 1.5, math.radians(10))
+    G = C.rough_ground(50, 100, 0.01, seed=1)
+    cl = C.run(MODEL, ROBOT, t, C.Policy("deadbeat"), strides=100, trials=50, ground=G)
+    op = C.run(MODEL, ROBOT, t, C.Policy("open"), strides=100, trials=50, ground=G)
+    assert cl.survival >= 0.95 and cl.survival > op.survival, (Counter(cl.status), Counter(op.status))
+
+
+@pytest.mark.slow
+def test_acceptance_transition_figure7f():
+    prm = Params.dimensionless(MODEL, figure_k=20)
+    A = C.target_gait(MODEL, prm, 3.0, math.radians(10))
+    B = C.target_at_energy(MODEL, prm, A.energy, math.radians(70), beta_guess=math.radians(60))
+    plan = [A] * 3 + [B] * 10 + [A] * 10
+    r = C.run(MODEL, prm, A, C.Policy("deadbeat"), strides=len(plan), targets=plan)
+    assert r.status == ("ok",)
+    obs = np.degrees(r.observed[0])
+    assert np.all(np.abs(obs[3 + 6:13] - 70) < 1e-6)         # on B within 6 strides (obs[k]: at target k's height)
+    assert np.all(np.abs(obs[13 + 6:] - 10) < 1e-6)          # back on A within 6 strides
+
+
+@pytest.mark.slow
+def test_report_section_quick(tmp_path):
+    from rslip.paper.control import section_control
+    sec = section_control(tmp_path, True)
+    model_rows = [r for r in sec.rows if not r.quantity.lstrip().startswith(("hexapod", "closed loop:"))]
+    assert all(r.holds in (True, None) for r in model_rows), [r for r in model_rows if r.holds is False]
+    assert all(Path(f).exists() for f in sec.figures)
