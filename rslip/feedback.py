@@ -248,22 +248,43 @@ def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None
     return _simulate(gait, duration, spec=spec, floor=floor, log_every=log_every)
 
 
+@dataclass
+class Pair:
+    """The export and the feedback on one floor: the gait, the floor, the open-loop run (or None)
+    and the closed-loop run."""
+
+    gait: Gait
+    floor: HeightField | None
+    open_loop: HexapodRun | None
+    closed_loop: ControlRun
+
+
+def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
+             seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+             perceive: bool = False) -> Pair:
+    """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
+    (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
+    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``), ``duration`` s each."""
+    gait = export_gait(model, robot, speed, alpha, cycles=2)
+    floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
+    op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
+    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
+    return Pair(gait, floor, op, cl)
+
+
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
             perceive: bool = False) -> dict:
-    """Open-loop export against the closed loop on a flat (terrain = 0) or rough floor (node
-    heights uniform in ±terrain m on a 0.1 m grid, :func:`rslip.hexapod.terrain.rough_floor`).
-    Returns a JSON-ready dict (speed m/s, angles deg, times s)."""
-    gait = export_gait(model, robot, speed, alpha, cycles=2)
-    floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
+    """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
+    pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
+                    policy=policy, perceive=perceive)
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
-           "beta_deg": math.degrees(gait.beta), "duration": duration, "policy": policy.kind,
+           "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
            "terrain": {"h": terrain, "unit": "m", "seed": seed, "perceived": perceive,
-                       "spacing": None if floor is None else floor.spacing}}
-    if open_loop:
-        r = simulate_open_loop(gait, duration, floor=floor)
-        out["open_loop"] = {k: r.summary.get(k) for k in KEYS}
-    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
+                       "spacing": None if pair.floor is None else pair.floor.spacing}}
+    if pair.open_loop is not None:
+        out["open_loop"] = {k: pair.open_loop.summary.get(k) for k in KEYS}
+    cl = pair.closed_loop
     out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
     betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]
     out["closed_loop"].update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
