@@ -3,10 +3,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rslip.paper import anchor, claims, leg, report
+from rslip.paper import anchor, claims, control, leg, report
 
 #: the report's sections in order
-SECTIONS = (*claims.SECTIONS, *leg.SECTIONS, *anchor.SECTIONS)
+SECTIONS = (*claims.SECTIONS, *leg.SECTIONS, *anchor.SECTIONS, *control.SECTIONS)
 
 
 def reproduce(out: Path, *, quick: bool = False, sections=SECTIONS, progress=None) -> dict:

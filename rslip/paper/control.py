@@ -1,0 +1,281 @@
+"""Beyond the paper: template-based closed-loop control (issue 11; the paper proposes it in
+sections 6 and 8). Figures of :mod:`rslip.control` and :mod:`rslip.feedback` runs, and the
+report section :func:`section_control` of ``rslip reproduce``.
+
+Each figure function takes results and returns a Figure (saving is the caller's). The settings
+and acceptance thresholds of the section are the constants below. Angles are drawn in degrees;
+robot quantities in SI.
+"""
+from __future__ import annotations
+
+import math
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from rslip import control as C
+from rslip import feedback as FB
+from rslip.model import load
+from rslip.paper.constants import PAPER_FLIGHT_SHARE, ROBOT, RSLIP
+from rslip.paper.report import Row, Section
+from rslip.params import Params
+from rslip.plots import plt, save
+from rslip.robot import robot
+
+#: the deadbeat case: the robot's open-loop unstable gait (m/s, deg), the start (deg), strides, tolerance (deg)
+DEADBEAT = {"speed": 1.0, "alpha": 20.0, "alpha0": 25.0, "strides": 50, "tol_deg": 1e-6}
+#: rough terrain: gait (m/s, deg), h (m), seed; trials × strides (full, quick); survival required
+TERRAIN = {"speed": 1.5, "alpha": 10.0, "h": 0.01, "seed": 1, "full": (50, 100), "quick": (20, 50),
+           "survival": 0.95}
+#: the figure-7(f) transition: k̃10%, ṽ at the running gait, the two clusters (deg), β guess of the
+#: hopping gait (deg), strides at each target, the stated bound (strides)
+TRANSITION = {"k": 20.0, "v": 3.0, "running": 10.0, "hopping": 70.0, "hopping_beta_guess": 60.0, "dwell": 10,
+              "bound": 6}
+#: the hexapod: gait (m/s, deg), rough floor ±h (m), seeds and durations (s), full and quick
+HEXAPOD = {"speed": 1.5, "alpha": 10.0, "h": 0.004, "seeds": tuple(range(9)), "quick_seeds": (0,),
+           "duration": 20.0, "quick_duration": 3.0}
+
+
+# --- figures ---------------------------------------------------------------------------------------
+
+def convergence_figure(open_run, closed_run, target, *, title: str = ""):
+    """Touchdown angle per stride from a disturbed start, open loop (β = β*) against closed loop,
+    with the landing angles below (``*_run``: :class:`rslip.control.Run`, trial 0)."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, constrained_layout=True)
+    for run, label, colour in ((open_run, "open loop (β = β*)", "tab:red"), (closed_run, "closed loop", "tab:blue")):
+        n = max(int(run.steps[0]), 1)
+        k = np.arange(n)
+        ax1.plot(k, np.degrees(run.alpha_td[0, :n]), "o-", ms=3, color=colour,
+                 label=f"{label}: {int(run.steps[0])} strides, {run.status[0]}")
+        ax2.plot(k, np.degrees(run.beta[0, :n]), "o-", ms=3, color=colour)
+    ax1.axhline(np.degrees(target.alpha), color="k", lw=0.8, ls="--", label="target α*")
+    ax1.set_ylabel("touchdown angle α [deg]")
+    ax1.legend()
+    ax1.set_title(title or f"α* = {np.degrees(target.alpha):g}°, slope {target.slope:+.3f}")
+    ax2.axhline(np.degrees(target.beta), color="k", lw=0.8, ls="--")
+    ax2.set_ylabel("landing angle β [deg]")
+    ax2.set_xlabel("stride")
+    return fig
+
+
+def survival_runs_figure(open_run, closed_run, *, title: str = ""):
+    """Share of trials still running after each stride, open and closed loop."""
+    fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
+    for run, label, colour in ((open_run, "open loop", "tab:red"), (closed_run, "closed loop", "tab:blue")):
+        N = run.beta.shape[1]
+        alive = [(run.steps >= k).mean() for k in range(N + 1)]
+        ax.step(np.arange(N + 1), alive, where="post", color=colour, label=f"{label}: survival {run.survival:.2f}")
+    ax.set_xlabel("stride")
+    ax.set_ylabel("share of trials running")
+    ax.set_ylim(-0.02, 1.02)
+    ax.legend()
+    ax.set_title(title)
+    return fig
+
+
+def survival_figure(heights_mm, curves: dict, *, title: str = ""):
+    """Survival (share of trials completing every stride) against the terrain height h (mm);
+    ``curves``: label → survival per height."""
+    fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
+    for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-")):
+        ax.plot(heights_mm, surv, style, label=label)
+    ax.axhline(0.5, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("terrain height h [mm] (ground under each touchdown uniform in ±h)")
+    ax.set_ylabel("survival")
+    ax.set_ylim(-0.02, 1.02)
+    ax.legend()
+    ax.set_title(title)
+    return fig
+
+
+def transition_figure(run, targets, *, title: str = ""):
+    """A planned gait transition: touchdown α and β per stride, with the targets'."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, constrained_layout=True)
+    n = int(run.steps[0])
+    k = np.arange(n)
+    for ax, got, want, name in ((ax1, run.alpha_td, [t.alpha for t in targets[:n]], "α"),
+                                (ax2, run.beta, [t.beta for t in targets[:n]], "β")):
+        ax.plot(k, np.degrees(got[0, :n]), "o-", ms=3, label=f"touchdown {name}" if name == "α" else name)
+        ax.step(k, np.degrees(want), where="mid", color="k", ls="--", lw=0.8, label=f"target {name}")
+        ax.set_ylabel(f"{name} [deg]")
+        ax.legend()
+    ax1.set_title(title)
+    ax2.set_xlabel("stride")
+    return fig
+
+
+def hexapod_figure(runs: dict, *, title: str = ""):
+    """Hexapod runs: body height and forward speed (0.2 s mean) against time, one line per run
+    (``runs``: label → :class:`rslip.hexapod.simulate.HexapodRun`)."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True)
+    for label, r in runs.items():
+        ax1.plot(r.t, r.pos[:, 2], lw=0.8, label=label)
+        w = max(1, int(round(0.2 / max(float(np.median(np.diff(r.t))), 1e-9))))
+        ax2.plot(r.t, np.convolve(r.vel[:, 0], np.ones(w) / w, mode="same"), lw=0.8, label=label)
+    ax1.set_ylabel("body height [m]")
+    ax1.legend()
+    ax1.set_title(title)
+    ax2.set_ylabel("forward speed [m/s]")
+    ax2.set_xlabel("t [s]")
+    return fig
+
+
+# --- the report section --------------------------------------------------------------------------
+
+def _half_survival(f, lo: float, hi: float, iterations: int) -> float:
+    """The h in [lo, hi] where the decreasing survival f(h) crosses 0.5, by bisection."""
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) >= 0.5 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
+    d = DEADBEAT
+    t = C.target_gait(model, rob, d["speed"], math.radians(d["alpha"]))
+    a0 = math.radians(d["alpha0"])
+    runs = {k: C.run(model, rob, t, C.Policy(k), alpha0=a0, strides=d["strides"])
+            for k in ("deadbeat", "open", "linear")}
+    cl, op, li = runs["deadbeat"], runs["open"], runs["linear"]
+    dev = float(np.max(np.abs(np.degrees(cl.alpha_td[0, 1:]) - d["alpha"])))
+    sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}° (slope {t.slope:+.3f}): deadbeat from α0 = "
+                        f"{d['alpha0']:g}°, max |α − α*| from stride 2 on, {d['strides']} strides",
+                        f"< {d['tol_deg']:g} (issue 11)", f"{dev:.1e}", "deg",
+                        cl.status == ("ok",) and dev < d["tol_deg"], f"{int(cl.steps[0])} strides, {cl.status[0]}"))
+    n = int(op.steps[0])
+    sec.rows.append(Row("same start, open loop (β = β*)", "leaves the gait", f"{n} strides", "", n < d["strides"],
+                        f"ends {op.status[0]}; α {math.degrees(op.alpha_td[0, 0]):.1f}° → "
+                        f"{math.degrees(op.alpha_td[0, max(n - 1, 0)]):.1f}°"))
+    sec.rows.append(Row(f"same start, linear policy K = −f_α/f_β = {t.deadbeat_gain:+.4f}", "converges",
+                        f"{abs(math.degrees(li.alpha_td[0, -1]) - d['alpha']):.1e}", "deg", li.status == ("ok",),
+                        f"|α − α*| at stride {d['strides']}"))
+    sec.figures += save(convergence_figure(op, cl, t, title=f"robot {d['speed']:g} m/s, α* = {d['alpha']:g}°: "
+                                                            "open loop vs deadbeat"), out / "control_convergence")
+
+
+def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
+    d = TERRAIN
+    t = C.target_gait(model, rob, d["speed"], math.radians(d["alpha"]))
+    trials, strides = d["quick"] if quick else d["full"]
+    fast = C.Policy("deadbeat", accurate=False)
+
+    def survival(h, policy, terrain="seen"):
+        G = C.rough_ground(trials, strides, h, seed=d["seed"])
+        return C.run(model, rob, t, policy, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+
+    op, seen, blind = survival(d["h"], C.Policy("open")), survival(d["h"], fast), survival(d["h"], fast, "blind")
+    sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}°, h = {100 * d['h']:g} cm, {trials} trials of "
+                        f"{strides} strides: closed-loop survival (next foothold perceived)",
+                        f"≥ {d['survival']:g} (issue 11)", f"{seen.survival:.2f}", "",
+                        seen.survival >= d["survival"] and seen.survival > op.survival,
+                        f"open loop {op.survival:.2f} ({dict(Counter(op.status))}); blind closed loop "
+                        f"{blind.survival:.2f}"))
+    h_half = _half_survival(lambda h: survival(h, C.Policy("open")).survival, 0.0, d["h"], 6 if quick else 9)
+    apex = (t.v * math.sin(t.alpha)) ** 2 / (2 * rob.gravity)
+    sec.rows.append(Row("terrain height where the open loop survives half the trials", "", f"{1000 * h_half:.2f}",
+                        "mm", None, f"bisection, seed {d['seed']}; the gait's flight apex is {1000 * apex:.1f} mm "
+                                    "above its touchdown height"))
+    hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
+    curves = {"open loop (β = β*)": [survival(h, C.Policy("open")).survival for h in hs],
+              "closed loop, foothold perceived": [survival(h, fast).survival for h in hs],
+              "closed loop, blind": [survival(h, fast, "blind").survival for h in hs]}
+    sec.figures += save(survival_figure([1000 * h for h in hs], curves, title=f"{d['speed']:g} m/s, α* = "
+                                        f"{d['alpha']:g}°: {trials} trials of {strides} strides"),
+                        out / "control_survival")
+
+
+def _transition_rows(sec: Section, out: Path, model) -> None:
+    d = TRANSITION
+    prm = Params.dimensionless(model, figure_k=d["k"])
+    A = C.target_gait(model, prm, d["v"], math.radians(d["running"]))
+    B = C.target_at_energy(model, prm, A.energy, math.radians(d["hopping"]),
+                           beta_guess=math.radians(d["hopping_beta_guess"]))
+    n = d["dwell"]
+    plan = [A] * 3 + [B] * n + [A] * n
+    tr = C.run(model, prm, A, C.Policy("deadbeat"), strides=len(plan), targets=plan)
+    obs = np.degrees(tr.observed[0])  # obs[k]: observed at target k's height (B's for k = 3 … n + 2)
+    on_b = next((k - 3 for k in range(3, n + 3) if np.all(np.abs(obs[k:n + 3] - d["hopping"]) < 1e-6)), None)
+    on_a = next((k - n - 3 for k in range(n + 3, len(plan) + 1) if np.all(np.abs(obs[k:] - d["running"]) < 1e-6)),
+                None)
+    ok = tr.status == ("ok",)
+    sec.rows.append(Row(f"R-SLIP k̃10% = {d['k']:g}, ṽ = {d['v']:g}: running (α = {d['running']:g}°) → hopping "
+                        f"(α = {d['hopping']:g}°) at one energy, strides to reach it", f"≤ {d['bound']} (stated)",
+                        f"{on_b}", "strides", ok and on_b is not None and on_b <= d["bound"],
+                        f"β* {math.degrees(A.beta):.2f}° → {math.degrees(B.beta):.2f}° (ṽ {B.v:.4f}); all "
+                        f"{int(tr.steps[0])} strides {'ok' if ok else tr.status[0]}"))
+    sec.rows.append(Row("hopping → running, strides to reach it", f"≤ {d['bound']} (stated)", f"{on_a}", "strides",
+                        ok and on_a is not None and on_a <= d["bound"], "within 1e-6° of the target from then on"))
+    sec.figures += save(transition_figure(tr, plan, title=f"k̃10% = {d['k']:g}, the energy of ṽ = {d['v']:g} at "
+                                          f"α = {d['running']:g}°: {d['running']:g}° → {d['hopping']:g}° → "
+                                          f"{d['running']:g}°"), out / "control_transition")
+
+
+def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
+    d = HEXAPOD
+    rob = robot(ROBOT)
+    dur = d["quick_duration"] if quick else d["duration"]
+    gait = (d["speed"], math.radians(d["alpha"]))
+    flat = FB.run_pair(model, rob, *gait, duration=dur)
+    c, o = flat.closed_loop.run.summary, flat.open_loop.summary
+    share, share_std = PAPER_FLIGHT_SHARE["robot"]
+    sec.rows.append(Row(f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, flat floor, {dur:g} s: closed loop "
+                        "runs without a fall", "yes", "no" if c["fell"] else "yes", "", not c["fell"],
+                        f"open loop: {'fell' if o['fell'] else 'no fall'}"))
+    sec.rows.append(Row("  closed loop on the flat floor: speed ratio, flight share",
+                        f"1 ± 0.05; table 4's robots {share} ± {share_std}",
+                        f"{c['speed_ratio']:.3f}, {c['flight_share']:.3f}", "",
+                        abs(c["flight_share"] - share) <= 2 * share_std and abs(c["speed_ratio"] - 1) < 0.05,
+                        f"{c['mean_speed']:.3f} m/s (model {c['model_speed']:.3f}), model share "
+                        f"{c['model_flight_share']:.3f}; open loop {o['mean_speed']:.3f} m/s, {o['flight_share']:.3f}; "
+                        f"pitch/roll std {c['pitch_std_deg']:.2f}°/{c['roll_std_deg']:.2f}°"))
+    seeds = d["quick_seeds"] if quick else d["seeds"]
+    fell = {"open": [], "closed": []}
+    shown = None
+    for sd in seeds:
+        pair = FB.run_pair(model, rob, *gait, duration=dur, terrain=d["h"], seed=sd)
+        for k, s in (("open", pair.open_loop.summary), ("closed", pair.closed_loop.run.summary)):
+            fell[k].append(s["fall_time"] if s["fell"] else None)
+        if shown is None:
+            shown = {f"open loop, seed {sd}": pair.open_loop, f"closed loop, seed {sd}": pair.closed_loop.run}
+    fmt = lambda xs: ", ".join("—" if x is None else f"{x:.1f} s" for x in xs)  # noqa: E731
+    n_o, n_c = (sum(x is None for x in fell[k]) for k in ("open", "closed"))
+    only_closed = [sd for sd, a, b in zip(seeds, fell["open"], fell["closed"]) if a is not None and b is None]
+    sec.rows.append(Row(f"hexapod on a rough floor ±{1000 * d['h']:g} mm (0.1 m grid), {dur:g} s, seeds "
+                        f"{seeds[0]}–{seeds[-1]}: runs without a fall, closed loop (open loop)",
+                        "all, where the export falls (issue 11)", f"{n_c} of {len(seeds)} ({n_o} of {len(seeds)})", "",
+                        n_c == len(seeds) and n_c > n_o,
+                        f"falls per seed, closed: {fmt(fell['closed'])}; open: {fmt(fell['open'])} (— no fall); "
+                        f"the closed loop survives where the export falls on seeds {only_closed or 'none'}"))
+    sec.figures += save(hexapod_figure(shown, title=f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, floor "
+                                                    f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
+
+
+def section_control(out: Path, quick: bool) -> Section:
+    """Landing-angle control: deadbeat on an unstable gait, rough terrain, a gait transition, the hexapod."""
+    sec = Section("Template-based closed-loop control (beyond the paper: its sections 6 and 8 propose it)",
+                  "rslip control --robot rhex2014 --speed 1 --target-alpha 20 --alpha0 25 --json; "
+                  "rslip control --robot rhex2014 --speed 1.5 --target-alpha 10 --strides 100 --terrain 0.01 "
+                  "--trials 50 --seed 1 --json; rslip control-hexapod --speed 1.5 --alpha 10 --terrain 0.004 "
+                  "--seed S --json")
+    model, rob = load(RSLIP), Params.from_robot(load(RSLIP), robot(ROBOT))
+    _deadbeat_rows(sec, out, model, rob)
+    _terrain_rows(sec, out, model, rob, quick)
+    _transition_rows(sec, out, model)
+    _hexapod_rows(sec, out, model, quick)
+    sec.text = ("The policy observes the touchdown state at the target's touchdown height h* above the ground; "
+                "the deadbeat β makes the next observed α equal α* on flat ground (engine table, regula falsi, "
+                "Newton on the accurate stride with the exact dα'/dβ of the stance's variational equations). On "
+                "rough terrain the perceiving closed loop knows the next foothold's height; blind, it cannot clear "
+                "a rise of the ground above the flight's apex, like the open loop. Terrain rows use the batched "
+                "engine as the plant (the accurate stride gives the same survival: `python -m pytest -m slow "
+                "tests/test_control.py`). The hexapod rows do not hold: the feedback does not beat the open-loop "
+                "export on rough floors. Its falls follow a trip (a sudden loss of forward speed at an arc's "
+                "contact with the floor), which the template's landing angle does not see, and the robot's own α "
+                "at β* differs from the template's, so each one-stride correction acts on a mismatched map "
+                "(docs/control.md).")
+    return sec
+
+
+#: the report sections of this module
+SECTIONS = (section_control,)
