@@ -213,6 +213,14 @@ def test_cli_control_errors_name_the_flag(capsys, argv, flag, tmp_path, monkeypa
     assert not list(tmp_path.iterdir())
 
 
+def test_cli_control_plot(capsys, tmp_path):
+    plot = tmp_path / "conv.png"
+    code, out, _ = _cli(capsys, "control", "--robot", "rhex2014", "--speed", "1", "--target-alpha", "20",
+                        "--alpha0", "25", "--strides", "3", "--plot", str(plot), "--json")
+    assert code == 0 and json.loads(out)["plot"] == str(plot)
+    assert plot.stat().st_size > 10_000
+
+
 # --- acceptance (slow) --------------------------------------------------------------------------
 
 @pytest.mark.slow
@@ -253,3 +261,4 @@ def test_report_section_quick(tmp_path):
     model_rows = [r for r in sec.rows if not r.quantity.lstrip().startswith(("hexapod", "closed loop:"))]
     assert all(r.holds in (True, None) for r in model_rows), [r for r in model_rows if r.holds is False]
     assert all(Path(f).exists() for f in sec.figures)
+
