@@ -66,8 +66,12 @@ def survival_runs_figure(open_run, closed_run, *, title: str = ""):
         N = run.beta.shape[1]
         alive = [(run.steps >= k).mean() for k in range(N + 1)]
         ax.step(np.arange(N + 1), alive, where="post", color=colour, label=f"{label}: survival {run.survival:.2f}")
-    ax.set_xlabel("stride")
-    ax.set_ylabel("share of trials running")
+    return _share_axes(fig, ax, "stride", "share of trials running", title)
+
+
+def _share_axes(fig, ax, xlabel: str, ylabel: str, title: str):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.set_ylim(-0.02, 1.02)
     ax.legend()
     ax.set_title(title)
@@ -81,12 +85,7 @@ def survival_figure(heights_mm, curves: dict, *, title: str = ""):
     for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-")):
         ax.plot(heights_mm, surv, style, label=label)
     ax.axhline(0.5, color="k", lw=0.6, ls=":")
-    ax.set_xlabel("terrain height h [mm] (ground under each touchdown uniform in ±h)")
-    ax.set_ylabel("survival")
-    ax.set_ylim(-0.02, 1.02)
-    ax.legend()
-    ax.set_title(title)
-    return fig
+    return _share_axes(fig, ax, "terrain height h [mm] (ground under each touchdown uniform in ±h)", "survival", title)
 
 
 def transition_figure(run, targets, *, title: str = ""):
