@@ -105,13 +105,12 @@ def transition_figure(run, targets, *, title: str = ""):
 
 
 def hexapod_figure(runs: dict, *, title: str = ""):
-    """Hexapod runs: body height and forward speed (0.2 s mean) against time, one line per run
+    """Hexapod runs: body height and forward speed against time, one line per run
     (``runs``: label → :class:`rslip.hexapod.simulate.HexapodRun`)."""
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True)
     for label, r in runs.items():
         ax1.plot(r.t, r.pos[:, 2], lw=0.8, label=label)
-        w = max(1, int(round(0.2 / max(float(np.median(np.diff(r.t))), 1e-9))))
-        ax2.plot(r.t, np.convolve(r.vel[:, 0], np.ones(w) / w, mode="same"), lw=0.8, label=label)
+        ax2.plot(r.t, r.vel[:, 0], lw=0.5, label=label)
     ax1.set_ylabel("body height [m]")
     ax1.legend()
     ax1.set_title(title)
