@@ -287,8 +287,12 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     cl = pair.closed_loop
     out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
     betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]
+    late = [d["observed_alpha_deg"] for d in cl.decisions
+            if d["t"] >= cl.run.summary["duration"] / 2 and d["observed_alpha_deg"] is not None]
     out["closed_loop"].update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
-                              beta_deg_range=[min(betas), max(betas)] if betas else None)
+                              beta_deg_range=[min(betas), max(betas)] if betas else None,
+                              observed_alpha_deg_second_half=({"mean": float(np.mean(late)), "std": float(np.std(late)),
+                                                               "n": len(late)} if late else None))
     return out
 
 

@@ -20,6 +20,8 @@ MAX_STRIDES, MAX_TRIALS, MAX_TRIAL_STRIDES = 1000, 1000, 100_000
 #: caps of ``control-hexapod``: floor relief (m), simulated time (s), speed (m/s)
 MAX_FLOOR, MAX_DURATION, MAX_SPEED = 0.05, 60.0, 20.0
 PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+#: ``control-hexapod --policy`` → rslip.control.Policy kind
+HEXAPOD_POLICIES = {"deadbeat": "deadbeat", "linear": "linear", "fixed-beta": "open"}
 
 
 def _stride_lists(run, i: int = 0) -> dict:
@@ -133,7 +135,7 @@ def cmd_control_hexapod(args) -> None:
         raise CliError(f"--robot: {e}") from None
     try:
         out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
-                      seed=args.seed, open_loop=not args.closed_only, policy=C.Policy(args.policy),
+                      seed=args.seed, open_loop=not args.closed_only, policy=C.Policy(HEXAPOD_POLICIES[args.policy]),
                       perceive=args.perceive)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
@@ -179,7 +181,9 @@ def register(sub) -> None:
                    help="gait touchdown speed, m/s")
     p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
                    help="gait touchdown angle, degrees")
-    p.add_argument("--policy", choices=("deadbeat", "linear"), default="deadbeat", help="the landing-angle policy")
+    p.add_argument("--policy", choices=tuple(HEXAPOD_POLICIES), default="deadbeat",
+                   help="the landing-angle policy (fixed-beta: β = β*, only the touchdown timing and the stance "
+                        "re-planned)")
     p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
                    help=f"simulated time, s (default 20, at most {MAX_DURATION:g})")
     p.add_argument("--terrain", type=bounded(0.0, MAX_FLOOR, open_lo=False, unit="m"), default=0.0, metavar="H",
