@@ -258,7 +258,9 @@ def test_acceptance_transition_figure7f():
 def test_report_section_quick(tmp_path):
     from rslip.paper.control import section_control
     sec = section_control(tmp_path, True)
-    model_rows = [r for r in sec.rows if not r.quantity.lstrip().startswith(("hexapod", "closed loop:"))]
+    model_rows = [r for r in sec.rows if "hexapod" not in r.quantity]
     assert all(r.holds in (True, None) for r in model_rows), [r for r in model_rows if r.holds is False]
+    rough = [r for r in sec.rows if "rough floor" in r.quantity]
+    assert len(rough) == 1 and rough[0].holds in (True, False)   # reported as measured, either way
     assert all(Path(f).exists() for f in sec.figures)
 

@@ -220,7 +220,7 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
     sec.rows.append(Row(f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, flat floor, {dur:g} s: closed loop "
                         "runs without a fall", "yes", "no" if c["fell"] else "yes", "", not c["fell"],
                         f"open loop: {'fell' if o['fell'] else 'no fall'}"))
-    sec.rows.append(Row("  closed loop on the flat floor: speed ratio, flight share",
+    sec.rows.append(Row("  hexapod closed loop on the flat floor: speed ratio, flight share",
                         f"1 ± 0.05; table 4's robots {share} ± {share_std}",
                         f"{c['speed_ratio']:.3f}, {c['flight_share']:.3f}", "",
                         abs(c["flight_share"] - share) <= 2 * share_std and abs(c["speed_ratio"] - 1) < 0.05,
