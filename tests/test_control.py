@@ -221,6 +221,16 @@ def test_cli_control_plot(capsys, tmp_path):
     assert plot.stat().st_size > 10_000
 
 
+@pytest.mark.parametrize("name, k, v, alpha", [("slip", 20.0, 2.0, 20.0), ("rolling_slip", 20.0, 2.0, 15.0)])
+def test_deadbeat_is_generic_over_models(name, k, v, alpha):
+    model = load(name)
+    prm = Params.dimensionless(model, figure_k=k)
+    t = C.target_gait(model, prm, v, math.radians(alpha))
+    r = C.run(model, prm, t, C.Policy("deadbeat"), alpha0=math.radians(alpha + 2), strides=4)
+    assert r.status == ("ok",)
+    assert np.max(np.abs(np.degrees(r.alpha_td[0, 1:]) - alpha)) < 1e-6
+
+
 # --- acceptance (slow) --------------------------------------------------------------------------
 
 @pytest.mark.slow
