@@ -70,7 +70,7 @@ class TemplateController:
     Args:
         gait: the exported nominal gait (its template, parameters and robot).
         policy: the landing-angle policy (:class:`rslip.control.Policy`).
-        spec: the hexapod's modelling choices (unused by the estimate beyond the robot's geometry).
+        spec: the simulated hexapod's modelling choices (the estimate reads only the robot's geometry).
         terrain_map: the floor as the robot perceives it, or None (blind).
     """
 
