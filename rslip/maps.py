@@ -17,7 +17,7 @@ import xarray as xr
 from rslip import __version__
 from rslip import flight as fl
 from rslip import sweep
-from rslip.crossings import crossings
+from rslip.crossings import Crossing, crossings
 from rslip.engine import BatchEngine
 from rslip.params import Setting
 
@@ -132,16 +132,16 @@ def _return_chunk(model, params, v, alpha, beta):
 
 
 @dataclass(frozen=True)
-class Candidate:
-    """A crossing of the return-map curve with the identity line: α* (deg) and the curve's slope."""
+class Candidate(Crossing):
+    """A crossing of one β's return-map curve with the identity line (a :class:`Crossing` on the
+    α grid, degrees), at landing angle ``beta_deg``."""
 
-    beta_deg: float
-    alpha_deg: float
-    slope: float
+    beta_deg: float = math.nan
 
     @property
-    def stable(self) -> bool:
-        return abs(self.slope) < 1
+    def alpha_deg(self) -> float:
+        """α* by linear interpolation of the residual, degrees."""
+        return self.seed
 
 
 def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = None,
@@ -170,5 +170,5 @@ def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = N
 def candidates(ds: xr.Dataset) -> list[Candidate]:
     """Crossings of each β's curve with α_{i+1} = α_i, with the curve's slope there."""
     a = ds.alpha.values
-    return [Candidate(float(beta), c.seed, c.slope)
+    return [Candidate(**vars(c), beta_deg=float(beta))
             for j, beta in enumerate(ds.beta.values) for c in crossings(a, ds.alpha_next.values[j])]
