@@ -1,39 +1,11 @@
-"""generated/: every CasADi function equals its sympy expression at random points."""
-import numpy as np
+"""generated/: the banner and the contract of a generated module; no sympy in the runtime.
+
+(Every model's functions are checked against sympy at random points in tests/test_models.py.)"""
 import pytest
 
 sp = pytest.importorskip("sympy")
 
 import casadi as ca  # noqa: E402
-from derive.mechanics import derive  # noqa: E402
-from derive.models import rslip as rslip_model  # noqa: E402
-from derive.models import slip as slip_model  # noqa: E402
-from rslip.model import load  # noqa: E402
-
-
-@pytest.mark.parametrize("decl", [rslip_model.MODEL, slip_model.MODEL], ids=["rslip", "slip"])
-def test_generated_functions_equal_sympy(decl, rng):
-    derived = derive(decl)
-    model = load(decl.name)
-    assert set(f.name for f in derived.functions) == set(model.functions)
-    for fn in derived.functions:
-        cas = model.functions[fn.name]
-        assert cas.name_in() == [n for n, _ in fn.inputs]
-        assert cas.name_out() == [n for n, _ in fn.outputs]
-        syms = [s for _, group in fn.inputs for s in group]
-        lam = [sp.lambdify(syms, mat, "numpy") for _, mat in fn.outputs]
-        for _ in range(10):
-            vals = rng.uniform(0.4, 0.8, size=len(syms))  # keeps l < 2r (the acos of phi0 is real)
-            groups, k = [], 0
-            for _, group in fn.inputs:
-                groups.append(vals[k:k + len(group)])
-                k += len(group)
-            outs = cas(*groups)
-            outs = outs if isinstance(outs, (list, tuple)) else [outs]
-            for got, f in zip(outs, lam):
-                want = np.asarray(f(*vals), dtype=float)
-                np.testing.assert_allclose(np.asarray(got).reshape(want.shape), want, rtol=1e-12, atol=1e-12,
-                                           err_msg=fn.name)
 
 
 def test_generated_modules_carry_the_banner_and_the_contract():
