@@ -87,6 +87,18 @@ def _bound_text(b) -> str:
     return {"positive": "> 0", "nonnegative": ">= 0", None: "any"}[b]
 
 
+def length_unit_name(model) -> str:
+    """How outputs name the length unit: the group equal to the length scale (the R-SLIP's l0 =
+    2r), else the length scale itself (``l0``, ``l1 + l2``); "length" for a scale of 1."""
+    scale = sp.sympify(model.length_scale)
+    if scale == 1:
+        return "length"
+    for g in model.groups:
+        if sp.simplify(g.expr - scale) == 0:
+            return g.name
+    return _code(scale).replace("*", " ")
+
+
 def metadata_lines(model) -> list[str]:
     """The declaration's metadata as Python constants of the generated module."""
     params = tuple((q.name, q.unit, q.effective_bound, None if q.default is None else float(q.default), q.description)
@@ -101,6 +113,8 @@ def metadata_lines(model) -> list[str]:
         f"RELATIONS = {tuple(r.description for r in model.relations)!r}",
         "#: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order",
         f"GROUPS = {groups!r}",
+        "#: the name of the length unit of the dimensionless analysis (a group or the length scale's expression)",
+        f"LENGTH_UNIT = {length_unit_name(model)!r}",
         f"FIGURE_STIFFNESS = {model.figure_stiffness!r}",
         f"FIGURE_STIFFNESS_TEX = {model.figure_stiffness_tex!r}",
         f"HIP_MAP = {(None if model.hip is None else model.hip.description)!r}",

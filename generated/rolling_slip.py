@@ -101,6 +101,8 @@ PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', '
 RELATIONS = ('rho < l0 (the mass outside the foot at rest)',)
 #: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
 GROUPS = (('k_tilde', '1', 'dimensionless leg stiffness k l0 / (m g)', 'k'), ('rho_over_l0', '1', 'foot radius over leg rest length', 'rho'))
+#: the name of the length unit of the dimensionless analysis (a group or the length scale's expression)
+LENGTH_UNIT = 'l0'
 FIGURE_STIFFNESS = 'k_tilde'
 FIGURE_STIFFNESS_TEX = '$\\tilde k$'
 HIP_MAP = None

@@ -93,6 +93,8 @@ PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', '
 RELATIONS = ('l < 2 r (the mass lies on the rim in the natural configuration)',)
 #: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
 GROUPS = (('l_over_r', '1', 'bar length over rim radius', 'l'), ('phi0', 'rad', 'natural spring angle, cos(phi0) = l / (2 r)', None), ('l0', 'length', 'rest length of the equivalent linear spring, 2 r', None), ('kt_tilde', '1', 'dimensionless torsion stiffness k_t / (m g l0)', 'k_t'), ('k10', 'mass/time^2', 'equivalent linear stiffness k10% (eq. 18-20)', None), ('k10_tilde', '1', "dimensionless k10% l0 / (m g), the paper's figure axes", 'k_t'))
+#: the name of the length unit of the dimensionless analysis (a group or the length scale's expression)
+LENGTH_UNIT = 'l0'
 FIGURE_STIFFNESS = 'k10_tilde'
 FIGURE_STIFFNESS_TEX = '$\\tilde k_{10\\%}$'
 HIP_MAP = 'q = theta (the bar angle of the R-SLIP); body level (section 7)'

@@ -110,6 +110,8 @@ PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', '
 RELATIONS = ('phi0 < pi (a bent rest knee)',)
 #: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
 GROUPS = (('l0', 'length', 'rest length, hip -> foot at the rest knee angle', None), ('c_tilde', '1', 'dimensionless knee stiffness c / (m g (l1 + l2))', 'c'), ('k_eq', 'mass/time^2', 'equivalent linear leg stiffness at rest, c (l0 / (l1 l2 sin phi0))^2', None), ('k_tilde', '1', 'dimensionless equivalent stiffness k_eq l0 / (m g)', 'c'))
+#: the name of the length unit of the dimensionless analysis (a group or the length scale's expression)
+LENGTH_UNIT = 'l1 + l2'
 FIGURE_STIFFNESS = 'k_tilde'
 FIGURE_STIFFNESS_TEX = '$\\tilde k_{eq}$'
 HIP_MAP = None

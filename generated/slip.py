@@ -78,6 +78,8 @@ PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', '
 RELATIONS = ()
 #: (name, unit, description, parameter it sets or None) per derived group; groups(p) in this order
 GROUPS = (('k_tilde', '1', 'dimensionless leg stiffness k l0 / (m g)', 'k'),)
+#: the name of the length unit of the dimensionless analysis (a group or the length scale's expression)
+LENGTH_UNIT = 'l0'
 FIGURE_STIFFNESS = 'k_tilde'
 FIGURE_STIFFNESS_TEX = '$\\tilde k$'
 HIP_MAP = 'q = pi - phi0 - beta_R - (psi - beta_SLIP), qdot = -psi_dot: the hip follows the SLIP leg angle psi one to one from the touchdown angle of equal touchdown geometry (beta_SLIP = pi/4 + beta_R/2, section 4.2)'

@@ -549,6 +549,10 @@ class Branch:
     end_value: float | None = None
 
 
+#: continuation: the most solves spent reaching one value of the parameter
+MAX_SOLVES_PER_STEP = 30
+
+
 def continuation(model: Model, params: Params, v: float, start: Solution, *, parameter: str,
                  values) -> Branch:
     """Follow ``start`` as ``parameter`` runs through ``values``, changing only that parameter.
@@ -568,27 +572,34 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     cur, w, end, end_value = start.point, start, "completed", None
     prev_val = pts[0].value
     for target in values:
-        val = prev_val
-        step = target - prev_val
-        for _ in range(6):
-            trial = val + step
-            sol = _solve_at(model, params, v, parameter, trial, cur, w)
-            if sol.success:
+        # towards the target, halving the step on a failed solve (at most 6 halvings per step,
+        # at most MAX_SOLVES_PER_STEP solves in all: a fold slows the branch down geometrically)
+        solves = 0
+        while abs(target - prev_val) > 1e-12 * max(1.0, abs(target)):
+            if solves >= MAX_SOLVES_PER_STEP:
+                sol = Solution(None, False, "no progress towards the next value", 0, None)
+                trial = prev_val
+                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
+                if prev_val != pts[-1].value:
+                    pts.append(BranchPoint(prev_val, cur, ()))
                 break
-            step /= 2
-        if not sol.success:
-            end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
-            break
-        if abs(trial - target) > 1e-12 * max(1, abs(target)):
-            # the half step worked: go on towards the target from there
-            cur, w, prev_val = sol.point, sol, trial
-            sol = _solve_at(model, params, v, parameter, target, cur, w)
+            step = target - prev_val
+            for _ in range(7):
+                trial = prev_val + step
+                sol = _solve_at(model, params, v, parameter, trial, cur, w)
+                solves += 1
+                if sol.success:
+                    break
+                step /= 2
             if not sol.success:
-                pts.append(BranchPoint(trial, cur, ()))
-                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", target
+                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
+                if prev_val != pts[-1].value:
+                    pts.append(BranchPoint(prev_val, cur, ()))
                 break
-        pts.append(BranchPoint(target, sol.point, sol.eigenvalues))
-        cur, w, prev_val = sol.point, sol, target
+            cur, w, prev_val = sol.point, sol, trial
+        if end != "completed":
+            break
+        pts.append(BranchPoint(target, cur, w.eigenvalues))
     changes = [0.5 * (a.value + b.value) for a, b in zip(pts, pts[1:]) if a.point.stable != b.point.stable]
     return Branch(parameter, pts, end, changes, end_value)
 

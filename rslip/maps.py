@@ -38,9 +38,10 @@ def grid_deg(step: float, lo: float = 0.0, hi: float = 90.0) -> np.ndarray:
 
 def _attrs(s: Setting) -> dict:
     """NetCDF attributes of a panel: the model, speed, units, every parameter and group with its unit."""
-    a = {"model": s.model.name, "v": s.v, "v_unit": s.units()["speed"], "rslip_version": __version__,
-         "units": "SI" if s.si else "dimensionless (m = g = 1, lengths in the model's length scale, "
-                                    "time in sqrt(l0/g))"}
+    u = s.units()
+    a = {"model": s.model.name, "v": s.v, "v_unit": u["speed"], "rslip_version": __version__,
+         "units": "SI" if s.si else (f"dimensionless (m = g = 1, lengths in {u['length']}, time in {u['time']})"
+                                    if s.dimensionless else u["note"])}
     for name, d in s.params.describe(si=s.si).items():
         a[f"param_{name}"] = float(d["value"])
         a[f"param_{name}_unit"] = d["unit"]

@@ -61,6 +61,7 @@ class Model:
         relations: descriptions of the conditions on p (``relations(p) > 0``).
         groups: the derived groups (``groups(p)``).
         figure_stiffness: the settable group on the paper's figure axes, or None.
+        length_unit: the name of the dimensionless analysis's length unit (``l0``, ``l1 + l2``).
         hip_map: description of the template-to-anchor hip map, or None.
         robot_fields: (name, SI unit, description) of the robot quantities, empty without a
             robot mapping.
@@ -78,6 +79,7 @@ class Model:
     groups: tuple[GroupSpec, ...]
     figure_stiffness: str | None
     figure_stiffness_tex: str
+    length_unit: str
     hip_map: str | None
     robot_fields: tuple[tuple[str, str, str], ...]
     leg_guards: tuple[str, ...]
@@ -202,6 +204,7 @@ def _load(name: str, folder: Path | None) -> Model:
                  groups=tuple(GroupSpec(*row) for row in mod.GROUPS),
                  figure_stiffness=getattr(mod, "FIGURE_STIFFNESS", None),
                  figure_stiffness_tex=getattr(mod, "FIGURE_STIFFNESS_TEX", ""),
+                 length_unit=getattr(mod, "LENGTH_UNIT", "length"),
                  hip_map=getattr(mod, "HIP_MAP", None), robot_fields=tuple(getattr(mod, "ROBOT_FIELDS", ())),
                  leg_guards=tuple(mod.LEG_GUARDS), functions={f: getattr(mod, f) for f in mod.FUNCTIONS},
                  doc=mod.__doc__ or "")

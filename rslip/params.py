@@ -8,7 +8,8 @@ gets a parameter type without a line of code here (docs/models.md).
 
 Units: values are in any consistent unit system. The dimensionless analysis (section 4.3) is
 the declared defaults: m = g = 1 and a length scale of 1 (R-SLIP: l0 = 2r = 1; SLIP: l0 = 1);
-speeds are then in sqrt(g l0) and times in sqrt(l0/g). Robot parameters are SI.
+speeds are then in sqrt(g l0) and times in sqrt(l0/g) (:meth:`Setting.units`). Robot
+parameters are SI.
 """
 from __future__ import annotations
 
@@ -67,6 +68,51 @@ def _vec(fn, *args) -> np.ndarray:
     return np.asarray(fn(*args), dtype=float).ravel()
 
 
+def _check_bound(model: Model, spec, v: float) -> None:
+    if (spec.bound == "positive" and v <= 0) or (spec.bound == "nonnegative" and v < 0):
+        what = f" ({spec.description})" if spec.description else ""
+        raise ValueError(f"model {model.name}: parameter {spec.name}{what} must be {spec.bound}, got {v:.10g}")
+
+
+def _apply(model: Model, base: dict, given: dict) -> dict:
+    """``base`` (parameter name → value or None) changed by ``given`` (parameters and settable
+    groups): parameters first, checked against their bounds and the relations, then settable
+    groups in declared order. Returns every parameter's value (None where still unknown is an
+    error naming it)."""
+    settable = model.settable
+    unknown = sorted(set(given) - set(model.param_names) - set(settable))
+    if unknown:
+        names = ", ".join(list(model.param_names) + list(settable))
+        raise ValueError(f"model {model.name} has no parameter or settable group {', '.join(unknown)}; "
+                         f"it has: {names}")
+    sets = {}
+    for g, p in settable.items():
+        if g in given:
+            if p in given:
+                raise ValueError(f"model {model.name}: {g} sets {p}; give one of them")
+            if p in sets:
+                raise ValueError(f"model {model.name}: {sets[p]} and {g} both set {p}; give one of them")
+            sets[p] = g
+    vals = dict(base)
+    for spec in model.params:
+        if spec.name in given:
+            vals[spec.name] = _number(model, f"parameter {spec.name}", given[spec.name])
+            _check_bound(model, spec, vals[spec.name])
+    _check_relations(model, [math.nan if sets.get(n) or vals[n] is None else float(vals[n])
+                             for n in model.param_names])
+    for g in settable:  # declared order
+        if g in given:
+            vals[settable[g]] = Params._solve(model, g, given[g], vals)
+    missing = [n for n, v in vals.items() if v is None]
+    if missing:
+        hint = {}
+        for g, p in settable.items():
+            hint.setdefault(p, []).append(g)
+        parts = [n + (f" (or {', '.join(hint[n])})" if n in hint else "") for n in missing]
+        raise ValueError(f"model {model.name}: parameter {', '.join(parts)} has no default; give it")
+    return vals
+
+
 def _check_relations(model: Model, vals) -> None:
     """ValueError naming the first declared relation that ``vals`` break (NaN entries: unknown,
     and a relation that depends on them is not judged)."""
@@ -76,7 +122,7 @@ def _check_relations(model: Model, vals) -> None:
         c = _vec(model.functions["relations"], [float(v) for v in vals])
     for desc, ci in zip(model.relations, c):
         if math.isfinite(ci) and not ci > 0:
-            now = ", ".join(f"{n} = {v:g}" for n, v in zip(model.param_names, vals) if math.isfinite(v))
+            now = ", ".join(f"{n} = {v:.10g}" for n, v in zip(model.param_names, vals) if math.isfinite(v))
             raise ValueError(f"model {model.name}: the parameters must satisfy {desc}; got {now}")
 
 
@@ -107,9 +153,7 @@ class Params:
         vals = tuple(_number(m, f"parameter {s.name}", v) for s, v in zip(m.params, self.values))
         object.__setattr__(self, "values", vals)
         for s, v in zip(m.params, vals):
-            if (s.bound == "positive" and v <= 0) or (s.bound == "nonnegative" and v < 0):
-                what = f" ({s.description})" if s.description else ""
-                raise ValueError(f"model {m.name}: parameter {s.name}{what} must be {s.bound}, got {v:g}")
+            _check_bound(m, s, v)
         _check_relations(m, vals)
 
     # --- construction ---------------------------------------------------------------------
@@ -143,30 +187,8 @@ class Params:
             if model.figure_stiffness in given:
                 raise ValueError(f"model {model.name}: the figure stiffness is {model.figure_stiffness}; give it once")
             given[model.figure_stiffness] = figure_k
-        settable = model.settable
-        unknown = sorted(set(given) - set(model.param_names) - set(settable))
-        if unknown:
-            names = ", ".join(list(model.param_names) + list(settable))
-            raise ValueError(f"model {model.name} has no parameter or settable group {', '.join(unknown)}; "
-                             f"it has: {names}")
-        sets = {}
-        for g, p in settable.items():
-            if g in given:
-                if p in given:
-                    raise ValueError(f"model {model.name}: {g} sets {p}; give one of them")
-                if p in sets:
-                    raise ValueError(f"model {model.name}: {sets[p]} and {g} both set {p}; give one of them")
-                sets[p] = g
-        vals = {s.name: given.get(s.name, s.default) for s in model.params}
-        for g in settable:  # declared order
-            if g in given:
-                vals[settable[g]] = cls._solve(model, g, given[g], vals)
-        missing = [n for n, v in vals.items() if v is None]
-        if missing:
-            hint = {p: g for g, p in settable.items()}
-            parts = [f"{n}" + (f" (or {hint[n]})" if n in hint else "") for n in missing]
-            raise ValueError(f"model {model.name}: parameter {', '.join(parts)} has no default; give it")
-        return cls.of(model, **vals)
+        base = {s.name: s.default for s in model.params}
+        return cls.of(model, **_apply(model, base, given))
 
     @staticmethod
     def _solve(model: Model, group: str, value, vals: dict) -> float:
@@ -176,7 +198,7 @@ class Params:
             out = float(_vec(model.functions[f"solve_{group}"], v, p)[0])
         if not math.isfinite(out):
             _check_relations(model, p)  # a relation the other values break names itself
-            now = ", ".join(f"{n} = {x:g}" for n, x in vals.items() if x is not None and n != model.settable[group])
+            now = ", ".join(f"{n} = {x:.10g}" for n, x in vals.items() if x is not None and n != model.settable[group])
             raise ValueError(f"model {model.name}: {group} = {v:g} does not determine {model.settable[group]} "
                              f"with {now}")
         target = model.params[model.param_names.index(model.settable[group])]
@@ -197,19 +219,13 @@ class Params:
         return cls(model, tuple(_vec(model.functions["from_robot"], r)))
 
     def replace(self, **changes) -> "Params":
-        """A copy with parameters or settable groups changed (the others kept as they are)."""
-        m = self.model
-        vals = dict(zip(m.param_names, self.values))
-        settable = m.settable
-        for name, value in changes.items():
-            if name in vals:
-                vals[name] = value
-            elif name in settable:
-                vals[settable[name]] = self._solve(m, name, value, vals)
-            else:
-                raise ValueError(f"model {m.name} has no parameter or settable group {name!r}; it has: "
-                                 f"{', '.join(list(m.param_names) + list(settable))}")
-        return Params.of(m, **vals)
+        """A copy with parameters or settable groups changed, the others kept as they are.
+
+        The same rules as :meth:`dimensionless`: parameters first, then settable groups in their
+        declared order; a group and the parameter it sets, or two groups setting one parameter,
+        are refused.
+        """
+        return Params.of(self.model, **_apply(self.model, self.as_dict(), changes))
 
     # --- reading ------------------------------------------------------------------------------
 
@@ -309,13 +325,31 @@ class Setting:
         return self.params.model
 
     @property
+    def dimensionless(self) -> bool:
+        """True when the parameters are the dimensionless analysis's (m = g = 1, length scale 1)."""
+        p = self.params
+        return not self.si and all(abs(x - 1) < 1e-12 for x in (p.mass, p.gravity, p.length_scale))
+
+    def units(self) -> dict:
+        """The units of results: SI for a robot; the model's scales in the dimensionless analysis
+        (``l0``, ``sqrt(l0/g)``, ``mg``); else the parameters' own units."""
+        if self.si:
+            return {"time": "s", "length": "m", "speed": "m/s", "force": "N", "angle": "deg"}
+        if self.dimensionless:
+            L = self.model.length_unit
+            L = f"({L})" if " " in L else L
+            return {"time": f"sqrt({L}/g)", "length": L, "speed": f"sqrt(g {L})", "force": "mg", "angle": "deg"}
+        return {"time": "time", "length": "length", "speed": "length/time", "force": "mass length/time^2",
+                "angle": "deg", "note": "the parameters' own units (m, g or the length scale set away from 1)"}
+
+    @property
     def time_unit(self) -> str:
-        return "s" if self.si else "sqrt(l0/g)"
+        return self.units()["time"]
 
     @property
     def length_unit(self) -> str:
-        return "m" if self.si else "l0"
+        return self.units()["length"]
 
-    def units(self) -> dict:
-        return {"time": self.time_unit, "length": self.length_unit,
-                "speed": "m/s" if self.si else "sqrt(g l0)", "angle": "deg"}
+    @property
+    def force_unit(self) -> str:
+        return self.units()["force"]

@@ -198,3 +198,24 @@ def test_help_starts_without_the_heavy_libraries():
             "print(sorted(m for m in ('scipy', 'matplotlib', 'mujoco', 'xarray', 'distributed') if m in sys.modules))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr
+
+
+def test_continue_in_alpha_solves_for_beta(capsys):
+    code, out, _ = run(capsys, "continue", "--model", "rslip", "--k", "20", "--v", "2", "--alpha", "10", "--beta", "55",
+                       "--param", "alpha", "--to", "12", "--steps", "2", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["end"] == "completed"
+    alphas = [p["alpha_deg"] for p in d["branch"]]  # from the fixed point at β = 55° (α* = 9.24°) to 12°
+    assert len(alphas) == 3 and alphas[-1] == pytest.approx(12) and alphas[0] == pytest.approx(9.2377, abs=1e-3)
+    assert d["branch"][0]["beta_deg"] == pytest.approx(55) and len({round(p["beta_deg"], 6) for p in d["branch"]}) == 3
+
+
+def test_units_say_what_the_numbers_are_in(capsys):
+    args = ["stride", "--k", "10", "--v", "2", "--alpha", "10", "--beta", "50", "--json", "--model", "slip"]
+    d = json.loads(run(capsys, *args)[1])
+    assert d["units"]["time"] == "sqrt(l0/g)" and d["params"]["units"] == "dimensionless"
+    d = json.loads(run(capsys, *args, "--set", "g=4")[1])
+    assert d["units"]["time"] == "time" and d["params"]["units"] == "declared"
+    d = json.loads(run(capsys, "stride", "--model", "segmented_slip", "--k", "40", "--v", "1.2", "--alpha", "16.49",
+                       "--beta", "64", "--json")[1])
+    assert d["units"]["length"] == "(l1 + l2)" and d["units"]["speed"] == "sqrt(g (l1 + l2))"

@@ -127,3 +127,13 @@ def test_every_model_builds_from_its_defaults_and_figure_stiffness(name):
     assert p.figure_k == pytest.approx(7.5, rel=1e-12)
     assert p.vector().shape == (len(m.param_names),)
     assert p.time_scale > 0 and p.speed_scale > 0
+
+
+def test_replace_applies_parameters_then_groups_in_declared_order_and_refuses_conflicts():
+    p = dimensionless("rslip", 20)
+    a, b = p.replace(k10_tilde=20, l_over_r=1.5), p.replace(l_over_r=1.5, k10_tilde=20)
+    assert a == b and a.l_over_r == pytest.approx(1.5) and a.k10_tilde == pytest.approx(20)
+    with pytest.raises(ValueError, match="kt_tilde sets k_t"):
+        p.replace(k_t=1, kt_tilde=3)
+    with pytest.raises(ValueError, match="parameter g .*positive"):  # the bad value is named, not the group
+        dimensionless("slip", 10, g=-1)

@@ -181,7 +181,10 @@ def add_model_args(ap, *, speed: bool = True) -> None:
                         "dimensionless runs start from the declared defaults")
     g.add_argument("--robot", metavar="NAME", help=f"a robot preset in SI units instead: {', '.join(ROBOTS)}")
     if speed:
-        g.add_argument("--v", type=positive_group, metavar="V", help="dimensionless touchdown speed ṽ = v/sqrt(g l0)")
+        g.add_argument("--v", type=positive_group, metavar="V",
+                       help="touchdown speed: ṽ = v/sqrt(g L) with the declared defaults (L the model's length "
+                            "unit, l0 for the R-SLIP and the SLIP; see `rslip models`), else in the parameters' "
+                            "own units")
         g.add_argument("--speed", type=bounded(0.0, 1e3, unit="m/s"), metavar="M_PER_S",
                        help="touchdown speed in m/s (with --robot)")
 
@@ -239,7 +242,8 @@ def params_summary(setting: Setting) -> dict:
     """Every parameter and derived group with its value, unit (SI for a robot) and description."""
     p = setting.params
     d = p.describe(si=setting.si)
-    return {"model": p.model.name, "units": "SI" if setting.si else "dimensionless",
+    return {"model": p.model.name, "units": "SI" if setting.si else "dimensionless" if setting.dimensionless
+            else "declared",
             "parameters": {n: d[n] for n in p.model.param_names},
             "groups": {n: d[n] for n in p.model.group_names}}
 

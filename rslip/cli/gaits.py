@@ -47,9 +47,10 @@ def cmd_fixed_points(args):
 
 
 def _parameter(args, s) -> str:
-    """The continued parameter's library name (``k`` is the model's figure stiffness)."""
+    """The continued parameter's library name: a parameter or settable group by its name; ``k``
+    is the figure stiffness unless the model has a parameter named k."""
     p = args.param
-    if p == "k":
+    if p == "k" and "k" not in s.model.param_names:
         if s.model.figure_stiffness is None:
             raise CliError(f"--param k: model {s.model.name} declares no figure stiffness; name a parameter")
         p = s.model.figure_stiffness
@@ -80,7 +81,7 @@ def cmd_continue(args):
         raise CliError(f"--alpha/--beta: no fixed point near α = {args.alpha}°, β = {args.beta}° ({start.status})")
     if param == "alpha":
         start = collocation.solve(s.model, s.params, s.v, alpha=start.point.alpha, guess_beta=start.point.beta,
-                                  warm=start.w)
+                                  warm=start)
     deg = param in ("beta", "alpha")
     start_val = math.degrees(getattr(start.point, param)) if deg else (s.v if param == "v" else
                                                                         float(getattr(s.params, param)))
@@ -120,9 +121,10 @@ def register(sub) -> None:
     p.add_argument("--alpha", type=angle, required=True, metavar="DEG", help="guess of the start's α, degrees")
     p.add_argument("--beta", type=angle, required=True, metavar="DEG", help="the start's landing angle β, degrees")
     p.add_argument("--param", default="beta", metavar="NAME",
-                   help="the parameter to vary: beta or alpha (degrees), v (ṽ, or m/s with --robot), k (the figure "
-                        "stiffness), or any parameter or settable group of the model in its declared units "
-                        "(see `rslip models`); only that parameter changes")
+                   help="the parameter to vary: beta or alpha (degrees), v (ṽ, or m/s with --robot), or any "
+                        "parameter or settable group of the model in its declared units (see `rslip models`; k is "
+                        "the figure stiffness unless the model has a parameter named k); only that parameter "
+                        "changes")
     p.add_argument("--to", type=finite, required=True, help="final value of the parameter (angles in degrees)")
     p.add_argument("--steps", type=count(10_000), default=20, help="continuation steps (default 20)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")

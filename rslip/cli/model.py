@@ -37,6 +37,7 @@ def model_entry(name: str) -> dict:
         "relations": list(m.relations),
         "groups": [{"name": g.name, "unit": g.unit, "description": g.description, "sets": g.sets}
                    for g in m.groups],
+        "length_unit": m.length_unit,
         "supports": {"figure_stiffness": m.figure_stiffness, "hip_map": m.hip_map is not None,
                      "robot_mapping": m.has_robot},
         "hip_map": m.hip_map, "robot_fields": [{"name": n, "unit": u, "description": d} for n, u, d in m.robot_fields],
@@ -131,7 +132,7 @@ def cmd_trajectory(args):
     from rslip.stride import trajectory
     a, b = _ic(args)
     tr = trajectory(s.model, s.params, s.v, a, b, strides=args.strides, samples=args.samples)
-    force_unit = "N" if s.si else "mg"
+    force_unit = s.force_unit
     cols = ["t", "stride", "phase", *tr.state_names, "x", "z", "xd", "zd", "fx", "fz"]
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "w", newline="") as fh:
