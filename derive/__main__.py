@@ -103,8 +103,10 @@ def _note_installed(out: Path) -> None:
     seen = Path(spec.origin).parent.resolve() if spec and spec.origin else None
     if seen != out.resolve():
         where = f"the installed {seen}" if seen else "no installed generated package"
-        print(f"note: rslip reads {where}; run `RSLIP_GENERATED={out} rslip ...`, or install this checkout "
-              f"with `python3 -m pip install -e .` so that rslip reads {out}", file=sys.stderr)
+        also = (" or install this checkout with `python3 -m pip install -e .`"
+                if out.resolve() == (ROOT / "generated").resolve() else "")
+        print(f"note: rslip reads {where}; to use what was written here, run `RSLIP_GENERATED={out} rslip ...`"
+              f"{also}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -106,6 +106,10 @@ class GaitFile:
         return _get(self.meta, dotted)
 
 
+#: the highest start of the body above the floor a gait file may ask for, m (the legs touch at ~0.15 m)
+MAX_START_HEIGHT = 2.0
+
+
 def _get(meta: dict, dotted: str):
     v = meta
     for part in dotted.split("."):
@@ -127,6 +131,8 @@ def _check_field(where: str, dotted: str, kind: str, v) -> None:
         return
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
         raise GaitFileError(f"{bad} must be a finite number, got {v!r}")
+    if dotted == "initial_state.height" and v > MAX_START_HEIGHT:
+        raise GaitFileError(f"{bad}: the body starts at most {MAX_START_HEIGHT:g} m above the floor, got {v!r}")
     if (kind == "positive" and v <= 0) or (kind == "nonnegative" and v < 0):
         raise GaitFileError(f"{bad} must be {kind}, got {v!r}")
 
@@ -212,7 +218,7 @@ def _check_samples(where: str, a: np.ndarray, header: list[str]) -> None:
     if np.any(steps <= 0):
         i = int(np.flatnonzero(steps <= 0)[0]) + 1
         raise GaitFileError(f"{where}: row {i + 2}, column 't': times must increase strictly "
-                            f"({a[i - 1, 0]!r} then {a[i, 0]!r})")
+                            f"({float(a[i - 1, 0])!r} then {float(a[i, 0])!r})")
 
 
 def _read_meta(side: Path) -> dict:

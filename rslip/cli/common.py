@@ -231,8 +231,10 @@ def resolve(args, *, need_speed: bool = True) -> Setting:
     try:
         params = Params.dimensionless(model, figure_k=args.k, **given)
     except ValueError as e:
+        flags = [f for f, val in (("--k", args.k), ("--kt-tilde", args.kt_tilde), ("--l-over-r", args.l_over_r),
+                                  ("--set", args.set or None)) if val is not None] or ["--set"]
         hint = (f" (--k sets {model.figure_stiffness})" if model.figure_stiffness and args.k is None else "")
-        raise CliError(f"--k/--set: {e}{hint}") from None
+        raise CliError(f"{'/'.join(flags)}: {e}{hint}") from None
     if need_speed and v is None:
         raise CliError("--v (dimensionless touchdown speed) is required")
     return Setting(params, v if v is not None else math.nan)

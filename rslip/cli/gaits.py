@@ -126,7 +126,7 @@ def register(sub) -> None:
                         "the figure stiffness unless the model has a parameter named k); only that parameter "
                         "changes")
     p.add_argument("--to", type=finite, required=True, help="final value of the parameter (angles in degrees)")
-    p.add_argument("--steps", type=count(10_000), default=20, help="continuation steps (default 20)")
+    p.add_argument("--steps", type=count(1000), default=20, help="continuation steps (default 20, at most 1000)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
     add_json(p)
     p.set_defaults(fn=cmd_continue)

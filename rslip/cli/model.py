@@ -12,7 +12,7 @@ from rslip.cli.common import (CliError, add_json, add_model_args, angle, count, 
 from rslip.model import available, load
 
 #: caps on the work of one command (overridable only by running the library)
-MAX_STEPS_STRIDES = 100_000
+MAX_STEPS_STRIDES = 10_000  # about 40 s of the accurate stride
 MAX_TRAJ_STRIDES = 1_000
 MAX_TRAJ_SAMPLES = 2_000_000  # strides × samples × 2 phases
 

@@ -138,6 +138,8 @@ def cmd_hexapod(args) -> None:
     from rslip.hexapod.simulate import MAX_DURATION, simulate
     from rslip.hexapod.video import VideoError, check_video_path
     from rslip.hexapod.warn import MujocoWarning
+    if str(args.gait).lower().endswith(".json"):
+        raise CliError(f"GAIT.csv: {args.gait} is a sidecar; give the gait CSV beside it")
     cap = args.max_duration if args.max_duration is not None else MAX_DURATION
     if args.duration > cap:
         raise CliError(f"--duration: must be at most {cap:g} s (the cap on work and memory; raise it with "

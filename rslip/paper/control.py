@@ -268,10 +268,10 @@ def section_control(out: Path, quick: bool) -> Section:
                 "a rise of the ground above the flight's apex, like the open loop. Terrain rows use the batched "
                 "engine as the plant (the accurate stride gives the same survival: `python -m pytest -m slow "
                 "tests/test_control.py`). The hexapod rows do not hold: the feedback does not beat the open-loop "
-                "export on rough floors. Its falls follow a trip (a sudden loss of forward speed at an arc's "
-                "contact with the floor), which the template's landing angle does not see, and the robot's own α "
-                "at β* differs from the template's, so each one-stride correction acts on a mismatched map "
-                "(docs/control.md).")
+                "export on rough floors. The robot's own α at β* differs from the template's (12.55° against 10° "
+                "on a flat floor), so each one-stride correction acts on a mismatched map; on the earlier hexapod "
+                "the falls followed a trip at an arc's contact with the floor (not re-measured here; "
+                "docs/control.md).")
     return sec
 
 
