@@ -32,7 +32,6 @@ ground of the current stance.
 """
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
@@ -41,7 +40,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import flight as fl
-from rslip.compiled import BUILD_LOCK, native
+from rslip.compiled import built_once, native
 from rslip.engine import CODES, BatchEngine
 from rslip.model import Model
 from rslip.params import Params
@@ -71,13 +70,8 @@ class _Pieces:
     pre: object      # (v, alpha, H, beta, p) -> (v_td, alpha_td, h_td), d(v_td, alpha_td)/d(v, alpha, beta) (2, 3)
 
 
+@built_once
 def _pieces(model: Model) -> _Pieces:
-    with BUILD_LOCK:
-        return _pieces_cached(model)
-
-
-@functools.cache
-def _pieces_cached(model: Model) -> _Pieces:
     m = model
     nx, npar = m.nx, len(m.param_names)
     x, p = ca.SX.sym("x", nx), ca.SX.sym("p", npar)
@@ -323,10 +317,7 @@ class Choice:
 def descending_crossing(g, z, xd, zd, tmin, height):
     """Descending crossing of ``height`` by flights (z, xd, zd; arrays) at times ≥ tmin after
     them: (ok, v, alpha), the crossing's speed and angle below the horizontal (rad)."""
-    disc = zd ** 2 + 2 * g * (z - height)
-    ok = disc > 0
-    zdt = -np.sqrt(np.where(ok, disc, 0.0))
-    t = (zd - zdt) / g
+    ok, t, zdt = fl.descent(z, zd, g, height)
     ok &= t >= tmin
     return ok, np.hypot(xd, zdt), np.arctan2(-zdt, xd)
 

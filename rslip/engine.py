@@ -83,14 +83,12 @@ class BatchEngine:
         model: model or name; params: its parameters.
         rtol, atol: DOP853 tolerances; by default chosen by the task: :data:`STRIDE_TOL` (1e-10)
             for single strides, :data:`STEPS_TO_FALL_TOL` (1e-8) for steps-to-fall (cap > 1).
-        lanes: kept for compatibility (the compiled kernel runs blocks of
-            :data:`rslip.kernel.LANES` lanes; the interpreted path one cell at a time).
         threads: threads sharing one batch (default: every core, at most one per 64 cells).
         compiled: False forces the interpreted path (same rules; for tests and comparisons).
     """
 
     def __init__(self, model: Model, params: Params, *, rtol: float | None = None,
-                 atol: float | None = None, lanes: int = 2048, threads: int | None = None, compiled: bool = True):
+                 atol: float | None = None, threads: int | None = None, compiled: bool = True):
         self.model = model
         if params.model != model:
             raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
@@ -100,7 +98,6 @@ class BatchEngine:
         self.params = params
         self.p = params.vector()
         self.rtol, self.atol = rtol, atol
-        self.lanes = int(lanes)
         self.threads = threads
         tu = params.time_scale
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from rslip import control as C
+from rslip import flight as fl
 from rslip.export import Gait, export_gait, hip_angles, quintic, write_gait
 from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
@@ -131,8 +132,8 @@ class TemplateController:
         z, xd, zd = flight
         g = self.prm.gravity
         hb = float(C.touchdown_heights(self.model, self.prm, beta)[0])
-        disc = zd ** 2 + 2 * g * (z - hb)
-        t_f = (zd + math.sqrt(disc)) / g if disc > 0 else self.gait.flight_time
+        ok, t_down, _ = fl.descent(z, zd, g, hb)
+        t_f = float(t_down) if ok else self.gait.flight_time
         ahead = np.array([xd * t_f + self.robot.radius * math.cos(beta), 0.0])
         here = [floor_height(self.terrain_map, *self._foot(model, data, j)[:2]) for j in TRIPODS[X]]
         there = [floor_height(self.terrain_map, *(data.xpos[self._body(model, j)[1]][:2] + ahead)) for j in TRIPODS[Y]]
@@ -162,7 +163,7 @@ class TemplateController:
             hb = float(C.touchdown_heights(self.model, self.prm, beta)[0])
             ok, v, a = C.descending_crossing(g, z, xd, zd, 0.0, hb)
             if ok and 0 < a < math.pi / 2:
-                t_f = (zd + math.sqrt(zd ** 2 + 2 * g * (z - hb))) / g
+                t_f = float(fl.descent(z, zd, g, hb)[1])
                 v_plan = math.sqrt(max(2 * (self.target.energy - g * hb), 1e-12))   # the target's energy
                 stance = self._stance(v_plan, float(a), beta, t_lo + t_f)
                 rec.update(touchdown_alpha_deg=math.degrees(float(a)), touchdown_speed=float(v), flight_time=t_f)

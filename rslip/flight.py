@@ -23,6 +23,18 @@ def ballistic(z, zd, g, t):
     return z + zd * t - 0.5 * g * t**2, zd - g * t
 
 
+def descent(z, zd, g, h):
+    """The descending crossing of height h by a flight from height z with vertical speed zd:
+    (ok, t, zd_h), whether it exists (zd² + 2 g (z − h) > 0), its time and the vertical speed
+    there (the descending root of eq. 12; t < 0 when the mass is already below h and falling).
+    Vectorised."""
+    z, zd = np.asarray(z, dtype=float), np.asarray(zd, dtype=float)
+    disc = zd**2 + 2 * g * (z - h)
+    ok = disc > 0
+    zd_h = -np.sqrt(np.where(ok, disc, 0.0))
+    return ok, (zd - zd_h) / g, zd_h
+
+
 def apex_height(z, zd, g):
     """Highest mass height of the flight after lift-off at height z with vertical speed zd."""
     zd = np.asarray(zd, dtype=float)
@@ -39,9 +51,8 @@ def flight(z, xd, zd, g, h_td):
     z, xd, zd = (np.asarray(a, dtype=float) for a in (z, xd, zd))
     apex = apex_height(z, zd, g)
     ok_apex = apex > h_td
-    disc = np.where(ok_apex, zd**2 + 2 * g * (z - h_td), 0.0)
-    zd_td = -np.sqrt(np.maximum(disc, 0.0))  # the descending root: ballistic(z, zd, g, t_f) = (h_td, zd_td)
-    t_f = np.where(ok_apex, (zd - zd_td) / g, np.nan)
+    _, t_down, zd_td = descent(z, zd, g, h_td)  # exists where the apex clears h_td
+    t_f = np.where(ok_apex, t_down, np.nan)
     alpha = np.where(ok_apex, np.arctan2(-zd_td, xd), np.nan)
     status = np.where(xd <= 0, BACKWARD_LIFTOFF, np.where(ok_apex, OK, APEX_TOO_LOW))
     bad = status != OK

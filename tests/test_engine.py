@@ -92,7 +92,7 @@ def test_failures_keep_their_reason():
 
 def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
     prm = dimensionless("rslip", 20.0)
-    r = BatchEngine(load("rslip"), prm, lanes=2).steps_to_fall(2.0, d(10), d(1) * np.array([55.0, 65.0, 60.0]), cap=24)
+    r = BatchEngine(load("rslip"), prm).steps_to_fall(2.0, d(10), d(1) * np.array([55.0, 65.0, 60.0]), cap=24)
     for i, beta in enumerate((55.0, 65.0, 60.0)):
         s = steps_to_fall(load("rslip"), prm, 2.0, d(10), d(beta))
         assert r.steps[i] == s.steps
