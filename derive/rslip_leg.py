@@ -43,6 +43,14 @@ psi_t = sp.Symbol("psi_t", positive=True)  # spring angle from the hip about O
 SPRING_ANGLE = 2 * sp.asin(l / (2 * r))
 #: the bar length whose spring point lies at psi_t (the inverse of SPRING_ANGLE)
 BAR_LENGTH = 2 * r * sp.sin(psi_t / 2)
+#: the natural spring angle: the angle at P_T between the bar and the line to the rim's center
+#: when the rim passes through the hip (the chord l of a circle of radius r), cos(phi0) = l / (2 r)
+NATURAL_ANGLE = sp.acos(l / (2 * r))
+q = sp.Symbol("q", real=True)  # hip angle of the bar P_T -> hip from the body's forward axis
+#: the hip height at which the undeformed leg at hip angle q (body level) just touches a flat
+#: floor: the hip lies on the rim at beta = pi - phi0 - q above the horizontal behind the rim's
+#: center, as the R-SLIP's mass at touchdown (eq. 13), r (1 + sin beta) above the lowest rim point
+TOUCHING_HEIGHT = r * (1 + sp.sin(sp.pi - NATURAL_ANGLE - q))
 
 
 def _cross(a: sp.Matrix, b: sp.Matrix) -> sp.Expr:
@@ -105,6 +113,11 @@ def functions() -> tuple[Function, ...]:
                  (("l", (l,)), ("r", (r,))), (("psi_t", m([SPRING_ANGLE])),)),
         Function("bar_length", "psi_t [rad] spring angle, r [length]; l [length] the bar whose spring point "
                  "lies at psi_t, 2 r sin(psi_t / 2)", (("psi_t", (psi_t,)), ("r", (r,))), (("l", m([BAR_LENGTH])),)),
+        Function("natural_angle", "l, r [length]; phi0 [rad] the natural spring angle, cos(phi0) = l / (2 r)",
+                 (("l", (l,)), ("r", (r,))), (("phi0", m([NATURAL_ANGLE])),)),
+        Function("touching_height", "q [rad] hip angle (body level), l, r [length]; z [length] the hip's "
+                 "height at which the undeformed leg just touches a flat floor, r (1 + sin(pi - phi0 - q))",
+                 (("q", (q,)), ("l", (l,)), ("r", (r,))), (("z", m([TOUCHING_HEIGHT])),)),
         Function("hip_direction", "theta_t [rad] contact angle from the hip; u (2x1) unit vector from the "
                  "contact point towards the hip, fixed axes", (("theta_t", (theta_t,)),), (("u", s["u"]),)),
         Function("chord", "theta_t [rad], l, r [length]; a [length] distance of the spring point from the "
@@ -130,7 +143,7 @@ l, a rigid arc P_T -> P_c with the contact point P_c at theta_t (psi_T < theta_t
 held at the hip. A force F at P_c along u (P_c -> P_H); small deflections.
 """
 
-UNITS = {"theta_t": "rad", "psi_t": "rad", "l": "length", "r": "length", "F": "force",
+UNITS = {"q": "rad", "phi0": "rad", "z": "length", "theta_t": "rad", "psi_t": "rad", "l": "length", "r": "length", "F": "force",
          "k_t": "force length/rad", "u": "1", "a": "length", "h": "length", "n": "1", "delta": "length"}
 
 

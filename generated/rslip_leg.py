@@ -1,5 +1,5 @@
 # generated from derive/rslip_leg.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 6277a1a878a363c56c5b03f2a811b5a0f0427490322bbf4543b253d4994f4786
+# regenerate with `python -m derive`. Source sha256: 87a0681beded0b5e5506906e4ea427ddf0d5b157c62fe9a3589053f8c951ca10
 r"""Statics of the R-SLIP leg (Huang et al. 2014, section 2): a torsion spring on the rim.
 
 The half-circular leg of radius r in the fixed axes of generated/arc.py (P_H = (0, r) the hip,
@@ -11,6 +11,8 @@ held at the hip. A force F at P_c along u (P_c -> P_H); small deflections.
 Functions (casadi.Function, named inputs and outputs):
     spring_angle(l, r) -> psi_t: l [length] bar length, r [length] rim radius (0 < l < 2 r); psi_t [rad] angle of the spring point P_T from the hip about the rim's center, 2 asin(l / 2r)
     bar_length(psi_t, r) -> l: psi_t [rad] spring angle, r [length]; l [length] the bar whose spring point lies at psi_t, 2 r sin(psi_t / 2)
+    natural_angle(l, r) -> phi0: l, r [length]; phi0 [rad] the natural spring angle, cos(phi0) = l / (2 r)
+    touching_height(q, l, r) -> z: q [rad] hip angle (body level), l, r [length]; z [length] the hip's height at which the undeformed leg just touches a flat floor, r (1 + sin(pi - phi0 - q))
     hip_direction(theta_t) -> u: theta_t [rad] contact angle from the hip; u (2x1) unit vector from the contact point towards the hip, fixed axes
     chord(theta_t, l, r) -> a: theta_t [rad], l, r [length]; a [length] distance of the spring point from the contact point
     moment_arm(theta_t, l, r) -> h: theta_t [rad], l, r [length]; h [length] moment arm about P_T of a force along u (P_c -> P_H)
@@ -20,8 +22,8 @@ Functions (casadi.Function, named inputs and outputs):
 import casadi as ca
 
 NAME = "rslip_leg"
-UNITS = {'theta_t': 'rad', 'psi_t': 'rad', 'l': 'length', 'r': 'length', 'F': 'force', 'k_t': 'force length/rad', 'u': '1', 'a': 'length', 'h': 'length', 'n': '1', 'delta': 'length'}
-FUNCTIONS = ('spring_angle', 'bar_length', 'hip_direction', 'chord', 'moment_arm', 'deflection_direction', 'deflection')
+UNITS = {'q': 'rad', 'phi0': 'rad', 'z': 'length', 'theta_t': 'rad', 'psi_t': 'rad', 'l': 'length', 'r': 'length', 'F': 'force', 'k_t': 'force length/rad', 'u': '1', 'a': 'length', 'h': 'length', 'n': '1', 'delta': 'length'}
+FUNCTIONS = ('spring_angle', 'bar_length', 'natural_angle', 'touching_height', 'hip_direction', 'chord', 'moment_arm', 'deflection_direction', 'deflection')
 
 
 def _build(name, inputs, outputs, body):
@@ -45,6 +47,24 @@ def _bar_length(psi_t, r):
 
 
 bar_length = _build("bar_length", [("psi_t", 1), ("r", 1)], ["l"], _bar_length)
+
+
+def _natural_angle(l, r):
+    """l, r [length]; phi0 [rad] the natural spring angle, cos(phi0) = l / (2 r)"""
+    phi0 = ca.vertcat(ca.acos(l/(2*r)))
+    return [phi0]
+
+
+natural_angle = _build("natural_angle", [("l", 1), ("r", 1)], ["phi0"], _natural_angle)
+
+
+def _touching_height(q, l, r):
+    """q [rad] hip angle (body level), l, r [length]; z [length] the hip's height at which the undeformed leg just touches a flat floor, r (1 + sin(pi - phi0 - q))"""
+    z = ca.vertcat(r*(1 + ca.sin(q + ca.acos(l/(2*r)))))
+    return [z]
+
+
+touching_height = _build("touching_height", [("q", 1), ("l", 1), ("r", 1)], ["z"], _touching_height)
 
 
 def _hip_direction(theta_t):

@@ -236,3 +236,20 @@ def test_acceptance_five_seconds_at_1_5_m_s(tmp_path, template):
         assert s["speed_ratio"] == pytest.approx(1.006, abs=0.002)
         assert s["pitch_std_deg"] < 5
     assert gaitfile.read(path).meta["gait"]["template"] == template
+
+
+def test_the_robot_legs_touching_height_is_the_rslip_touchdown_height():
+    """The hexapod's leg geometry (generated/rslip_leg.py) agrees with the R-SLIP's touchdown
+    geometry (eq. 13): the hip at hip angle q is the mass at landing angle β = π − φ0 − q."""
+    import math
+
+    from rslip.hexapod.design import natural_angle, touching_height
+    from rslip.model import load
+    from rslip.params import Params
+    from rslip.robot import robot
+    rob, m = robot("rhex2014"), load("rslip")
+    p = Params.from_robot(m, rob)
+    assert natural_angle(rob) == pytest.approx(p.phi0, rel=1e-14)
+    for q in (1.2, 1.6, 2.0):
+        beta = math.pi - p.phi0 - q
+        assert touching_height(rob, q) == pytest.approx(float(m.touchdown_height(beta, p.vector())), rel=1e-13)

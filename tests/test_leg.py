@@ -110,7 +110,8 @@ def test_generated_rslip_leg_functions_equal_sympy(rng):
         f = sp.lambdify(syms, exprs, "numpy")
         for _ in range(10):
             vals = {"theta_t": rng.uniform(2.0, 6.0), "psi_t": rng.uniform(0.1, 1.9), "l": rng.uniform(0.1, 0.9),
-                    "r": rng.uniform(0.5, 2.0), "F": rng.uniform(0.1, 10), "k_t": rng.uniform(0.1, 10)}
+                    "r": rng.uniform(0.5, 2.0), "F": rng.uniform(0.1, 10), "k_t": rng.uniform(0.1, 10),
+                    "q": rng.uniform(0.5, 2.5)}
             args = [vals[s.name] for s in syms]
             ours = getattr(g, fn.name)(*args)
             ours = ours if isinstance(ours, tuple) else (ours,)

@@ -26,8 +26,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from rslip.gaitfile import JOINTS
+from rslip.model import generated_module
 from rslip.params import positive
 from rslip.robot import Robot
+
+#: the R-SLIP leg's geometry and statics, derived in derive/rslip_leg.py
+_LEG = generated_module("rslip_leg")
 
 #: short leg tags used in MuJoCo names, by joint
 LEG_TAGS = {"hip_front_left": "FL", "hip_middle_left": "ML", "hip_rear_left": "RL",
@@ -93,10 +97,15 @@ class HexapodSpec:
         return self.bar_mass + self.arc_mass
 
 
+def _leg(fn: str, *args) -> float:
+    return float(np.asarray(getattr(_LEG, fn)(*args), dtype=float).ravel()[0])
+
+
 def natural_angle(robot: Robot) -> float:
     """φ0 of the robot's leg, rad: the angle at P_T between the bar and the line to the rim
-    center when the spring is at rest and the rim passes through the hip, cos φ0 = l/(2r)."""
-    return math.acos(robot.bar / (2 * robot.radius))
+    center when the spring is at rest and the rim passes through the hip, cos φ0 = l/(2r)
+    (generated/rslip_leg.py)."""
+    return _leg("natural_angle", robot.bar, robot.radius)
 
 
 def rim_center(robot: Robot) -> np.ndarray:
@@ -128,6 +137,5 @@ def arc_points(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> np.ndarray:
 def touching_height(robot: Robot, q: float) -> float:
     """Hip height [m] at which an undeformed leg at hip angle q [rad] (body level) just touches a
     flat floor: the hip lies on the rim at β = π − φ0 − q above the horizontal behind the rim
-    center, so it is r (1 + sin β) above the floor (the lowest rim point)."""
-    beta = math.pi - natural_angle(robot) - q
-    return robot.radius * (1 + math.sin(beta))
+    center, so it is r (1 + sin β) above the floor (the lowest rim point; generated/rslip_leg.py)."""
+    return _leg("touching_height", q, robot.bar, robot.radius)
