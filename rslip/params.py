@@ -30,38 +30,38 @@ def si_unit(unit: str) -> str:
     return re.sub(r"\b(mass|length|time)\b", lambda m: _SI[m.group(1)], unit)
 
 
-def check_angle(name: str, value: float, *, degrees: bool = False) -> float:
-    """Validate a touchdown or landing angle in [0, π/2] (or [0°, 90°] with ``degrees``)."""
+def finite(name: str, value) -> float:
+    """``value`` as a finite float; ValueError naming ``name`` otherwise."""
     try:
         v = float(value)
+        ok = math.isfinite(v)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+        ok = False
+    if not ok:
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
+    return v
+
+
+def check_angle(name: str, value: float, *, degrees: bool = False) -> float:
+    """Validate a touchdown or landing angle in [0, π/2] (or [0°, 90°] with ``degrees``)."""
+    v = finite(name, value)
     hi = 90.0 if degrees else math.pi / 2
     unit = "°" if degrees else " rad"
-    if not math.isfinite(v) or v < 0 or v > hi + 1e-12:
+    if v < 0 or v > hi + 1e-12:
         raise ValueError(f"{name} must lie in [0, {hi:g}]{unit}, got {value!r}")
     return v
 
 
 def positive(name: str, value) -> float:
     """``value`` as a positive finite float; ValueError naming ``name`` otherwise."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v) or v <= 0:
+    v = finite(name, value)
+    if v <= 0:
         raise ValueError(f"{name} must be a positive finite number, got {value!r}")
     return v
 
 
 def _number(model: Model, name: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"model {model.name}: {name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"model {model.name}: {name} must be finite, got {value!r}")
-    return v
+    return finite(f"model {model.name}: {name}", value)
 
 
 def _vec(fn, *args) -> np.ndarray:

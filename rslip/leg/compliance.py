@@ -23,7 +23,7 @@ from typing import NamedTuple
 import numpy as np
 
 from rslip.model import generated_module
-from rslip.params import positive
+from rslip.params import finite, positive
 
 # generated/arc.py and generated/rslip_leg.py (written by `python -m derive`), through rslip.model
 _arc = generated_module("arc")
@@ -35,18 +35,6 @@ COMPLIANCE_UNIT = "r^3/(2EI)"
 
 
 # --- validators ---------------------------------------------------------------------------
-
-def finite(name: str, value) -> float:
-    """``value`` as a finite float; ValueError naming ``name`` otherwise."""
-    try:
-        v = float(value)
-        ok = math.isfinite(v)
-    except (TypeError, ValueError):
-        ok = False
-    if not ok:
-        raise ValueError(f"{name} must be a finite number, got {value!r}")
-    return v
-
 
 def contact_angle(name: str, value) -> float:
     """A contact angle of the half circle, in (0, π] rad; ValueError naming ``name`` otherwise."""
