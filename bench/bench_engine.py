@@ -28,8 +28,8 @@ from scipy.integrate import solve_ivp
 
 from rslip import maps
 from rslip.engine import BatchEngine
-from rslip.paper.figures import figure5_settings
 from rslip.model import load
+from rslip.paper.figures import figure5_settings
 from rslip.params import Params
 
 # --- the baseline: hand-written equations, independent of derive/ and generated/ ---------------
@@ -205,7 +205,8 @@ def bench_cli(step, rng, n_base):
 def bench_vector_math(name, k, n=20000):
     """CPU time per stride of the kernel with vector math against the same kernel built scalar
     (plain libm, no -march=native), single strides at 1e-10, one thread, best of 3."""
-    from rslip import compiled, kernel as kn
+    from rslip import compiled
+    from rslip import kernel as kn
     m, params = load(name), dimensionless(name, k)
     eng = BatchEngine(m, params, threads=1)
     src, facts = kn.source(m, False)

@@ -24,8 +24,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import collocation as co
-from rslip.paper.figures import figure7, figure9
 from rslip.model import load
+from rslip.paper.figures import figure7, figure9
 from rslip.params import Params
 from rslip.shooting import alpha_next
 
@@ -48,7 +48,7 @@ def bench(name, k, v, beta_deg, alpha_guess_deg, n):
     t0 = time.perf_counter()
     for b in betas[: max(5, n // 4)]:
         a0 = cur.point.alpha
-        brentq(lambda a: alpha_next(model, prm, v, a, b) - a, a0 - math.radians(3), a0 + math.radians(3), xtol=1e-12)
+        brentq(lambda a: alpha_next(model, prm, v, a, b) - a, a0 - math.radians(3), a0 + math.radians(3), xtol=1e-12)  # noqa: B023 called within its iteration
     shoot = (time.perf_counter() - t0) / max(5, n // 4)
     return {"model": name, "k": k, "v": v, "solves": n, "nlp_ms_median": 1e3 * float(np.median(nlp_times)),
             "nlp_ms_max": 1e3 * float(np.max(nlp_times)), "with_checks_ms_median": 1e3 * float(np.median(total_times)),
@@ -78,9 +78,11 @@ def main(argv=None):
     if args.json:
         print(json.dumps(out, indent=2))
     else:
-        print(f"{'model':6s} {'NLP ms (median/max)':>20s} {'+checks ms':>11s} {'iters':>6s} {'shooting ms':>12s} {'ratio':>6s}")
+        print(f"{'model':6s} {'NLP ms (median/max)':>20s} {'+checks ms':>11s} {'iters':>6s} "
+              f"{'shooting ms':>12s} {'ratio':>6s}")
         for r in rows:
-            print(f"{r['model']:6s} {r['nlp_ms_median']:9.1f} / {r['nlp_ms_max']:7.1f} {r['with_checks_ms_median']:11.1f} "
+            print(f"{r['model']:6s} {r['nlp_ms_median']:9.1f} / {r['nlp_ms_max']:7.1f} "
+                  f"{r['with_checks_ms_median']:11.1f} "
                   f"{r['iterations_median']:6.0f} {r['shooting_ms']:12.1f} {r['ratio_shooting_over_nlp']:6.1f}")
         if "figure9_seconds" in out:
             print(f"figure 9 sweep (2° precision, 2 × 99 settings): {out['figure9_seconds']:.1f} s wall")

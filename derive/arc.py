@@ -30,7 +30,7 @@ derived below and must agree; at theta_t = pi the matrix is eq. (4), [[3 pi, -4]
 '''
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -69,7 +69,7 @@ def _castigliano(U) -> sp.Matrix:
     return (delta.jacobian(F) / UNIT).applyfunc(lambda e: sp.simplify(sp.expand(e)))
 
 
-@lru_cache(maxsize=None)
+@cache
 def compliance_fixed_axes() -> sp.Matrix:
     """C(theta_t) from the moment written directly in the fixed axes (units r^3/(2 EI))."""
     arm = rim_point(theta_t) - rim_point(psi)  # from P_a to the loaded point P_c
@@ -78,7 +78,7 @@ def compliance_fixed_axes() -> sp.Matrix:
     return _castigliano(U)
 
 
-@lru_cache(maxsize=None)
+@cache
 def compliance_local() -> sp.Matrix:
     """C'(theta_t) in eq. (1)'s local frame at the loaded point (units r^3/(2 EI))."""
     Fl_h, Fl_v = sp.symbols("Fl_h Fl_v", real=True)
@@ -87,14 +87,14 @@ def compliance_local() -> sp.Matrix:
     return (sp.hessian(U, (Fl_h, Fl_v)) / UNIT).applyfunc(sp.simplify)
 
 
-@lru_cache(maxsize=None)
+@cache
 def compliance_paper_route() -> sp.Matrix:
     """C(theta_t) by the paper's route: eq. (1)-(2) locally, then the coordinate rotation."""
     R = local_axes(theta_t)
     return (R * compliance_local() * R.T).applyfunc(sp.simplify)
 
 
-@lru_cache(maxsize=None)
+@cache
 def compliance() -> sp.Matrix:
     """The 2x2 compliance matrix of the arc at contact angle theta_t, fixed axes, units r^3/(2 EI).
 

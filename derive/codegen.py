@@ -159,7 +159,8 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
     model = derived.model
     states = model.coordinates + model.rates
     guards = "\n".join(f"    {i:2d}  {g.description}" for i, g in enumerate(model.leg_guards))
-    bounds = "\n".join(f"    {q.name:<10s} {_bound_text(q.effective_bound):5s} default {q.default}" for q in model.params)
+    bounds = "\n".join(f"    {q.name:<10s} {_bound_text(q.effective_bound):5s} default {q.default}"
+                       for q in model.params)
     rels = "\n".join(f"    {r.description}" for r in model.relations) or "    (none)"
     grps = "\n".join(f"    {g.name:<10s} [{g.unit}]  {g.description}" + (f" (sets {g.sets})" if g.sets else "")
                       for g in model.groups) or "    (none)"

@@ -88,8 +88,8 @@ def metadata_functions(model: Model) -> tuple[Function, ...]:
     value = sp.Symbol("value")
     for g in model.groups:
         if g.sets is not None:
-            out.append(f(f"solve_{g.name}", f"the parameter {g.sets} that gives {g.name} = value", (("value", (value,)),) + P,
-                         ((g.sets.name, sp.Matrix([solve_group(model, g)])),)))
+            out.append(f(f"solve_{g.name}", f"the parameter {g.sets} that gives {g.name} = value",
+                         (("value", (value,)),) + P, ((g.sets.name, sp.Matrix([solve_group(model, g)])),)))
     if model.robot is not None:
         rs = tuple(q.symbol for q in model.robot.fields)
         out.append(f("from_robot", "model parameters p from the robot's quantities (ROBOT_FIELDS, SI)",

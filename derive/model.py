@@ -211,7 +211,8 @@ class Model:
                 raise ValueError(f"model {self.name}: group {g.name} sets {g.sets}, which is not a parameter")
         for rel in self.relations:
             if not rel.expr.free_symbols <= psyms:
-                raise ValueError(f"model {self.name}: relation {rel.description!r} uses symbols that are not parameters")
+                raise ValueError(f"model {self.name}: relation {rel.description!r} uses symbols "
+                                 "that are not parameters")
         if not sp.sympify(self.length_scale).free_symbols <= psyms:
             raise ValueError(f"model {self.name}: length_scale must be an expression of the parameters")
         if self.figure_stiffness is not None:

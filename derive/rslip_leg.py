@@ -27,7 +27,7 @@ a = 2 r sin((theta_t - psi_T)/2) and h = l sin((theta_t - psi_T)/2) (inscribed-a
 '''
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -65,7 +65,7 @@ def _identity(expr) -> bool:
     return sp.simplify(sp.expand_trig(sp.expand(expr.subs({theta_t: 2 * _a, psi_t: 2 * _b})))) == 0
 
 
-@lru_cache(maxsize=None)
+@cache
 def statics() -> dict[str, sp.Expr | sp.Matrix]:
     """The leg's statics in sympy, in terms of theta_t, psi_t and r (l = BAR_LENGTH).
 
@@ -143,8 +143,8 @@ l, a rigid arc P_T -> P_c with the contact point P_c at theta_t (psi_T < theta_t
 held at the hip. A force F at P_c along u (P_c -> P_H); small deflections.
 """
 
-UNITS = {"q": "rad", "phi0": "rad", "z": "length", "theta_t": "rad", "psi_t": "rad", "l": "length", "r": "length", "F": "force",
-         "k_t": "force length/rad", "u": "1", "a": "length", "h": "length", "n": "1", "delta": "length"}
+UNITS = {"q": "rad", "phi0": "rad", "z": "length", "theta_t": "rad", "psi_t": "rad", "l": "length", "r": "length",
+         "F": "force", "k_t": "force length/rad", "u": "1", "a": "length", "h": "length", "n": "1", "delta": "length"}
 
 
 def module_source(root: Path) -> str:

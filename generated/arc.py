@@ -1,5 +1,5 @@
 # generated from derive/arc.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: fe58597e1a825811b8b22e15fa9e2d951425a2bdef57bbac7aecdf78de5a7342
+# regenerate with `python -m derive`. Source sha256: 3d10ee5985884a614574bcee9e24ff2d7d701d63ae842bccd452820a1f2345ec
 r"""Compliance of the half-circular leg (Huang et al. 2014, section 2, eq. 1-4).
 
 A thin elastic circular arc of radius r and bending stiffness EI, clamped at the hip P_H and

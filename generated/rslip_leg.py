@@ -1,5 +1,5 @@
 # generated from derive/rslip_leg.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 87a0681beded0b5e5506906e4ea427ddf0d5b157c62fe9a3589053f8c951ca10
+# regenerate with `python -m derive`. Source sha256: 62c93f894fec4db87b0cc401aa599e57c445c62ec52f3b374c0ed7bac85c0c86
 r"""Statics of the R-SLIP leg (Huang et al. 2014, section 2): a torsion spring on the rim.
 
 The half-circular leg of radius r in the fixed axes of generated/arc.py (P_H = (0, r) the hip,

@@ -45,7 +45,7 @@ from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.shooting import FixedPoint
-from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
+from rslip.stride import LEG_GUARD_EPS, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
@@ -92,7 +92,7 @@ class Mesh:
         return np.append(t, 1.0) * ts
 
     @staticmethod
-    def uniform(n: int, degree: int) -> "Mesh":
+    def uniform(n: int, degree: int) -> Mesh:
         return Mesh(tuple(np.full(n, 1.0 / n)), degree)
 
 
@@ -350,7 +350,7 @@ def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0):
 
 
 def solve(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
-          guess_alpha: float | None = None, guess_beta: float | None = None, warm: "Solution | None" = None,
+          guess_alpha: float | None = None, guess_beta: float | None = None, warm: Solution | None = None,
           mesh: Mesh | None = None, tol: float = TOL, max_refinements: int = MAX_REFINEMENTS) -> Solution:
     """One fixed point by collocation: given ``alpha`` find β, or given ``beta`` find α (rad).
 

@@ -38,13 +38,12 @@ Library angles are radians; SI units throughout.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
-from rslip import __version__
-from rslip import gaitfile
+from rslip import __version__, gaitfile
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load

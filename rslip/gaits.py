@@ -7,8 +7,6 @@ Angles in rad unless the name says deg.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from rslip import collocation as co

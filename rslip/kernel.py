@@ -81,7 +81,7 @@ def _stages(nx: int) -> str:
         body = [f"y[{i}] = b->X[{i}][k] + b->HS[k] * {_lin(A[s, :s], lambda j: f'b->K[{j}][{i}][k]')};"
                 for i in range(nx)]
         body += ["ode(y, p, hc->c_ode, f);"] + [f"b->K[{s}][{i}][k] = f[{i}];" for i in range(nx)]
-        out += ["#pragma GCC ivdep", "for (k = 0; k < nv; ++k) {", f"  double y[NX], f[NX];",
+        out += ["#pragma GCC ivdep", "for (k = 0; k < nv; ++k) {", "  double y[NX], f[NX];",
                 *("  " + line for line in body), "}"]
     body = [f"yn[{i}] = b->X[{i}][k] + b->HS[k] * {_lin(B, lambda j: f'b->K[{j}][{i}][k]')};" for i in range(nx)]
     body += ["ode(yn, p, hc->c_ode, f);"] + [f"b->K[12][{i}][k] = f[{i}];" for i in range(nx)]

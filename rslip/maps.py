@@ -14,9 +14,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from rslip import __version__
+from rslip import __version__, sweep
 from rslip import flight as fl
-from rslip import sweep
 from rslip.crossings import Crossing, crossings
 from rslip.engine import BatchEngine
 from rslip.params import Setting

@@ -159,7 +159,7 @@ class Params:
     # --- construction ---------------------------------------------------------------------
 
     @classmethod
-    def of(cls, model: Model, **values) -> "Params":
+    def of(cls, model: Model, **values) -> Params:
         """Every parameter of ``model`` by name, in its declared units."""
         unknown = sorted(set(values) - set(model.param_names))
         if unknown:
@@ -171,7 +171,7 @@ class Params:
         return cls(model, tuple(values[n] for n in model.param_names))
 
     @classmethod
-    def dimensionless(cls, model: Model, *, figure_k: float | None = None, **given) -> "Params":
+    def dimensionless(cls, model: Model, *, figure_k: float | None = None, **given) -> Params:
         """The declared dimensionless defaults, changed by ``given`` and the figure stiffness ``figure_k``.
 
         ``given`` holds parameters and settable groups by name (R-SLIP: ``l_over_r``,
@@ -208,7 +208,7 @@ class Params:
         return out
 
     @classmethod
-    def from_robot(cls, model: Model, robot) -> "Params":
+    def from_robot(cls, model: Model, robot) -> Params:
         """The model's parameters of a physical robot (SI), by the declared robot mapping."""
         if not model.has_robot:
             raise ValueError(f"model {model.name} declares no robot mapping; robots run on models with one")
@@ -218,7 +218,7 @@ class Params:
             raise ValueError(f"model {model.name}: the robot has no quantity {e.name!r}") from None
         return cls(model, tuple(_vec(model.functions["from_robot"], r)))
 
-    def replace(self, **changes) -> "Params":
+    def replace(self, **changes) -> Params:
         """A copy with parameters or settable groups changed, the others kept as they are.
 
         The same rules as :meth:`dimensionless`: parameters first, then settable groups in their

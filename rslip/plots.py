@@ -102,8 +102,8 @@ def return_map_panels(datasets, *, rows: int = 1):
     """Return maps α_{i+1}(α_i), one curve per landing angle β, with the identity line (figure
     6's layout). ``datasets``: return-map datasets in panel order, on ``rows`` rows."""
     ncol = int(np.ceil(len(datasets) / rows))
-    fig, axes = plt.subplots(rows, ncol, figsize=(3.0 * ncol + 0.8, 3.2 * rows), sharex=True, sharey=True, squeeze=False,
-                             constrained_layout=True)
+    fig, axes = plt.subplots(rows, ncol, figsize=(3.0 * ncol + 0.8, 3.2 * rows), sharex=True, sharey=True,
+                             squeeze=False, constrained_layout=True)
     betas = datasets[0].beta.values
     cmap = plt.get_cmap("viridis")
     norm = matplotlib.colors.Normalize(vmin=betas.min(), vmax=betas.max())

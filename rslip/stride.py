@@ -167,7 +167,7 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
         g_new = g(x)
         if g_prev < 0 <= g_new:
             interp = pieces[-1] if dense else solver.dense_output()
-            t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,
+            t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,  # noqa: B023 called within its iteration
                             rtol=4 * np.finfo(float).eps)
             x_root = interp(t_root)
             # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where

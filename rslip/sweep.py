@@ -21,15 +21,15 @@ import hashlib
 import io
 import json
 import logging
+import multiprocessing as mp
 import os
 import shutil
 import tempfile
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
-import multiprocessing as mp
 import numpy as np
 from tqdm.auto import tqdm
 
@@ -182,7 +182,8 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
 
 
 def _run_dask(todo: list[Chunk], scheduler, finish) -> None:
-    from distributed import Client, as_completed as dask_completed
+    from distributed import Client
+    from distributed import as_completed as dask_completed
 
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     try:

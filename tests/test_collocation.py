@@ -12,6 +12,7 @@ from rslip import shooting
 from rslip.model import load
 from rslip.params import Params
 from rslip.robot import robot
+
 from support import dimensionless
 
 d = math.radians
@@ -161,7 +162,8 @@ def test_section6_and_section7_statements():
 def test_continuation_in_beta_finds_the_loss_of_stability():
     prm = dimensionless("rslip", 20.0)
     start = co.solve(load("rslip"), prm, 2.0, beta=d(55), guess_alpha=d(9.3))
-    br = co.continuation(load("rslip"), prm, 2.0, start, parameter="beta", values=np.radians(np.arange(55.5, 62.1, 0.5)))
+    br = co.continuation(load("rslip"), prm, 2.0, start, parameter="beta",
+                         values=np.radians(np.arange(55.5, 62.1, 0.5)))
     assert len(br.points) >= 10
     assert br.points[0].point.stable and not br.points[-1].point.stable
     assert len(br.stability_changes) == 1 and 57 < math.degrees(br.stability_changes[0]) < 61

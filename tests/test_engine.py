@@ -8,8 +8,9 @@ from rslip import compiled
 from rslip import flight as fl
 from rslip.engine import BatchEngine
 from rslip.model import load
-from support import dimensionless
 from rslip.stride import steps_to_fall, stride
+
+from support import dimensionless
 
 d = math.radians
 CODES_OK = fl.REASONS.index(fl.OK)
@@ -129,13 +130,15 @@ def test_engine_runs_interpreted_without_a_compiler(tmp_path):
     import sys
     code = ("import json, math; from rslip.engine import BatchEngine; from rslip.model import load; "
             "from rslip.params import Params; "
-            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), figure_k=20.0)).strides(2.0, math.radians(10), "
+            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), figure_k=20.0))"
+            ".strides(2.0, math.radians(10), "
             "[math.radians(b) for b in (50, 55, 60)]); print(json.dumps([float(x) for x in r.alpha_next]))")
     env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)
     interp = json.loads(out.stdout)
     assert not list(tmp_path.glob("*.so"))
-    r = BatchEngine(load("rslip"), dimensionless("rslip", 20.0)).strides(2.0, d(10), d(1) * np.array([50.0, 55.0, 60.0]))
+    r = BatchEngine(load("rslip"), dimensionless("rslip", 20.0)).strides(2.0, d(10),
+                                                                          d(1) * np.array([50.0, 55.0, 60.0]))
     np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-12)
 
 

@@ -10,18 +10,27 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import set_cell
 from rslip import gaitfile
 from rslip.cli import robot as robot_cli
 from rslip.cli.common import CliError, Parser
-from rslip.export import (ExportError, check_hip_map, export_gait, hip_angles, hip_map_models, quintic, sidecar,
-                          write_gait)
+from rslip.export import (
+    ExportError,
+    check_hip_map,
+    export_gait,
+    hip_angles,
+    hip_map_models,
+    quintic,
+    sidecar,
+    write_gait,
+)
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS, GaitFileError, read
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import available, load
 from rslip.params import Params
 from rslip.robot import Robot, robot
 from rslip.stride import integrate_stance
+
+from conftest import set_cell
 
 ROBOT = robot("rhex2014")
 RSLIP, SLIP = load("rslip"), load("slip")

@@ -6,7 +6,6 @@ import time
 import numpy as np
 import pytest
 
-from conftest import set_cell
 from rslip import gaitfile
 from rslip.cli import robot as robot_cli
 from rslip.cli.common import CliError, Parser
@@ -21,6 +20,8 @@ from rslip.hexapod.video import VideoError
 from rslip.hexapod.warn import MujocoWarning, mujoco_warnings_as_errors
 from rslip.model import load
 from rslip.robot import robot
+
+from conftest import set_cell
 
 ROBOT = robot("rhex2014")
 KEYS = {"fell", "mean_speed", "model_speed", "flight_share", "model_flight_share", "periods_with_flight",

@@ -11,8 +11,8 @@ import pytest
 import xarray as xr
 
 from rslip import maps
-from rslip.model import load
 from rslip.params import Setting
+
 from support import dimensionless
 
 

@@ -1,14 +1,16 @@
 """Parameters: one generic type from the declarations; table 3, the k10% rule (eq. 18-20),
 validation naming the parameter, and the landing-angle map of section 4.2."""
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
 from rslip.model import available, load
-from rslip.params import Params, si_unit
 from rslip.paper.constants import beta_rslip_from_slip, beta_slip_from_rslip
+from rslip.params import Params, si_unit
 from rslip.robot import robot
+
 from support import dimensionless
 
 RSLIP = load("rslip")
@@ -107,7 +109,7 @@ def test_bad_physical_parameters_and_presets():
 
 def test_params_are_frozen_and_hashable():
     p = dimensionless("slip", 10)
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         p.values = (1.0,)
     assert hash(p) == hash(dimensionless("slip", 10)) and p == dimensionless("slip", 10)
 

@@ -7,8 +7,9 @@ import pytest
 
 from rslip import flight as fl
 from rslip.model import load
-from support import dimensionless
 from rslip.stride import steps_to_fall, stride, trajectory
+
+from support import dimensionless
 
 d = math.radians
 SETTINGS = [("rslip", 20.0), ("rslip", 10.0), ("slip", 10.0), ("slip", 20.0)]

@@ -13,9 +13,8 @@ import pytest
 
 sp = pytest.importorskip("sympy")
 
-from derive.mechanics import derive, kinetic_energy_from_kinematics  # noqa: E402
+from derive.mechanics import derive  # noqa: E402
 from derive.models import rolling_slip as rolling_decl  # noqa: E402
-from derive.models import segmented_slip as segmented_decl  # noqa: E402
 from derive.models import slip as slip_decl  # noqa: E402
 from rslip.model import load  # noqa: E402
 

@@ -11,8 +11,19 @@ from collections import Counter
 
 import numpy as np
 
-from rslip.cli.common import (CliError, add_json, add_model_args, bounded, count, emit, finite, model_of,
-                              output_path, params_summary, resolve)
+from rslip.cli.common import (
+    CliError,
+    add_json,
+    add_model_args,
+    bounded,
+    count,
+    emit,
+    finite,
+    model_of,
+    output_path,
+    params_summary,
+    resolve,
+)
 from rslip.robot import ROBOTS, robot
 
 #: caps on the run sizes of ``rslip control``

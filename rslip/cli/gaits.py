@@ -5,8 +5,18 @@ import math
 
 import numpy as np
 
-from rslip.cli.common import (CliError, add_json, add_model_args, angle, count, emit, finite, output_path,
-                              params_summary, resolve)
+from rslip.cli.common import (
+    CliError,
+    add_json,
+    add_model_args,
+    angle,
+    count,
+    emit,
+    finite,
+    output_path,
+    params_summary,
+    resolve,
+)
 
 
 def fp_dict(fp, eig=()) -> dict:

@@ -3,8 +3,18 @@ from __future__ import annotations
 
 import time
 
-from rslip.cli.common import (CliError, add_json, add_model_args, angle, bounded, count, emit, output_path,
-                              params_summary, resolve)
+from rslip.cli.common import (
+    CliError,
+    add_json,
+    add_model_args,
+    angle,
+    bounded,
+    count,
+    emit,
+    output_path,
+    params_summary,
+    resolve,
+)
 
 MAX_WORKERS = 256
 #: cells × stride cap of one steps-to-fall run

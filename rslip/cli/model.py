@@ -7,8 +7,17 @@ import math
 import numpy as np
 
 from rslip import __version__
-from rslip.cli.common import (CliError, add_json, add_model_args, angle, count, emit, output_path, params_summary,
-                              resolve)
+from rslip.cli.common import (
+    CliError,
+    add_json,
+    add_model_args,
+    angle,
+    count,
+    emit,
+    output_path,
+    params_summary,
+    resolve,
+)
 from rslip.model import available, load
 
 #: caps on the work of one command (overridable only by running the library)
@@ -50,7 +59,8 @@ def _models_text(entries) -> str:
     for e in entries:
         sup = e["supports"]
         lines.append(f"{e['name']} ({e['label']}): figure stiffness {sup['figure_stiffness'] or '-'}, "
-                     f"hip map {'yes' if sup['hip_map'] else 'no'}, robot mapping {'yes' if sup['robot_mapping'] else 'no'}")
+                     f"hip map {'yes' if sup['hip_map'] else 'no'}, "
+                     f"robot mapping {'yes' if sup['robot_mapping'] else 'no'}")
         for p in e["parameters"]:
             bound = {"positive": "> 0", "nonnegative": ">= 0"}.get(p["bound"], "")
             default = "-" if p["default"] is None else f"{p['default']:g}"

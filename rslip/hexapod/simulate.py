@@ -101,7 +101,7 @@ class _Ids:
     seg_of_geom: np.ndarray  # geom id → arc segment index, −1 for non-arc geoms
 
     @classmethod
-    def of(cls, model) -> "_Ids":
+    def of(cls, model) -> _Ids:
         leg_of, seg_of = np.full(model.ngeom, -1), np.full(model.ngeom, -1)
         prefix = {f"arc_{LEG_TAGS[j]}_": k for k, j in enumerate(JOINTS)}
         for g in range(model.ngeom):

@@ -22,8 +22,7 @@ from rslip.hexapod.design import HexapodSpec
 from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.stats import period_profiles
 from rslip.model import load
-from rslip.paper.constants import (FIGURE13, GAITS, PAPER_FLIGHT_SHARE, PAPER_PERIODS, PAPER_TABLE4, ROBOT, RSLIP,
-                                   SLIP)
+from rslip.paper.constants import FIGURE13, GAITS, PAPER_FLIGHT_SHARE, PAPER_PERIODS, PAPER_TABLE4, ROBOT, RSLIP, SLIP
 from rslip.paper.report import Row, Section
 from rslip.plots import plt, save
 from rslip.robot import robot
@@ -263,7 +262,8 @@ def section7_gaits(out: Path, quick: bool) -> Section:
     sec.text = (f"Simulated for {duration:g} s each (MuJoCo, {ref.run.summary['timestep'] * 1e3:g} ms step), "
                 "open-loop on the exported hip commands, statistics after the first two model periods. Flight share = "
                 "time share with no leg on the floor (the paper: force plates, zero vertical force). The simulated "
-                "body is far steadier than the robot of table 4 (pitch and roll stds of tenths of a degree against 1-2°): identical legs, "
+                "body is far steadier than the robot of table 4 (pitch and roll stds of tenths of a degree against "
+                "1-2°): identical legs, "
                 "flat rigid floor, exact timing, no slip.\n\n" + _table(runs))
     return sec
 

@@ -14,12 +14,23 @@ import numpy as np
 
 from rslip import collocation, maps, shooting
 from rslip.model import load
-from rslip.params import Params
-from rslip.paper.constants import (FIG5_K, FIG5_V, FIG7_K, FIG9_K, FIG9_V, FLIGHT_SHARE_MODEL, ROBOT, RSLIP,
-                                   SECTION7, SLIP, TABLE3)
+from rslip.paper.constants import (
+    FIG5_K,
+    FIG5_V,
+    FIG7_K,
+    FIG9_K,
+    FIG9_V,
+    FLIGHT_SHARE_MODEL,
+    ROBOT,
+    RSLIP,
+    SECTION7,
+    SLIP,
+    TABLE3,
+)
 from rslip.paper.figures import FIGURES
 from rslip.paper.report import Row, Section
 from rslip.paper.sweeps import BETA_DOMAIN, dimensionless, robot_gait
+from rslip.params import Params
 from rslip.plots import save, stride_figure
 from rslip.robot import robot
 from rslip.stride import stride, trajectory
@@ -202,7 +213,8 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
         sd = float(np.std(shares, ddof=1)) if len(shares) > 1 else float("nan")
         s.rows.append(Row("flight-time share of one model period, mean (sample std) over the five gaits",
                           f"{FLIGHT_SHARE_MODEL[0]} ({FLIGHT_SHARE_MODEL[1]})", f"{np.mean(shares):.3f} ({sd:.3f})", "",
-                          abs(np.mean(shares) - FLIGHT_SHARE_MODEL[0]) < 0.02 and abs(sd - FLIGHT_SHARE_MODEL[1]) < 0.02))
+                          abs(np.mean(shares) - FLIGHT_SHARE_MODEL[0]) < 0.02
+                          and abs(sd - FLIGHT_SHARE_MODEL[1]) < 0.02))
     s.text = "\n".join(lines)
     return s
 

@@ -25,9 +25,9 @@ import numpy as np
 
 from rslip.gaits import fixed_point_curve
 from rslip.model import Model, load
-from rslip.params import Params
 from rslip.paper.constants import RSLIP
 from rslip.paper.sweeps import dimensionless
+from rslip.params import Params
 from rslip.plots import plt
 from rslip.stride import Trajectory, trajectory
 

@@ -11,12 +11,24 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rslip import maps, plots
-from rslip.params import Setting
 from rslip.paper import anchor, sweeps
 from rslip.paper import figure8 as f8
 from rslip.paper import plots as paper_plots
-from rslip.paper.constants import (FIG5_K, FIG5_V, FIG6_BETAS, FIG6_PANELS, FIG7_K, FIG7_V, FIG9_K, FIG9_V, ROBOT,
-                                   RSLIP, SLIP, beta_rslip_from_slip)
+from rslip.paper.constants import (
+    FIG5_K,
+    FIG5_V,
+    FIG6_BETAS,
+    FIG6_PANELS,
+    FIG7_K,
+    FIG7_V,
+    FIG9_K,
+    FIG9_V,
+    ROBOT,
+    RSLIP,
+    SLIP,
+    beta_rslip_from_slip,
+)
+from rslip.params import Setting
 from rslip.robot import robot
 
 

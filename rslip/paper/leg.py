@@ -33,8 +33,17 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from rslip.leg.compliance import (STIFFNESS_UNIT, arc_along_hip, arc_stiffness, bar_length, finite, hip_direction,
-                                  rim_point, rslip_statics, spring_angle)
+from rslip.leg.compliance import (
+    STIFFNESS_UNIT,
+    arc_along_hip,
+    arc_stiffness,
+    bar_length,
+    finite,
+    hip_direction,
+    rim_point,
+    rslip_statics,
+    spring_angle,
+)
 from rslip.paper.constants import ROBOT as ROBOT_NAME
 from rslip.paper.report import Row, Section
 from rslip.robot import robot
@@ -162,7 +171,7 @@ def paper_table2_spring_angle() -> dict:
 
     out = {}
     for key, k, col in (("delta", 1, 2), ("kt", 0, 1)):
-        res = minimize_scalar(lambda p: float(np.sum((cols(p)[k] - paper[:, col]) ** 2)),
+        res = minimize_scalar(lambda p: float(np.sum((cols(p)[k] - paper[:, col]) ** 2)),  # noqa: B023 called within its iteration
                               bounds=(40.0, 85.0), method="bounded", options={"xatol": 1e-4})
         out[f"psi_t_deg_from_{key}"] = float(res.x)
         out[f"l_over_r_from_{key}"] = bar_length(math.radians(res.x), 1.0)

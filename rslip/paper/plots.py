@@ -1,8 +1,6 @@
 """The paper's fixed-point figures 7, 9 and 11 (matplotlib, Agg); each returns a Figure."""
 from __future__ import annotations
 
-import numpy as np
-
 from rslip.paper.constants import RSLIP, SLIP
 from rslip.plots import LETTERS, fixed_point_panel, k_label, model_label, plt
 
@@ -22,7 +20,7 @@ def figure7(settings, results, *, speeds, stiffnesses, beta_slip_to_rslip, domai
                     if m == SLIP:
                         rr["beta"] = beta_slip_to_rslip(r["beta"])
                     groups.append((k, rr))
-            fixed_point_panel(ax, groups, label_fmt=lambda k: f"{k_label(model)}={k:g}")
+            fixed_point_panel(ax, groups, label_fmt=lambda k: f"{k_label(model)}={k:g}")  # noqa: B023 called within its iteration
             ax.set_title(f"({LETTERS[row * len(speeds) + col]}) {model_label(model)}, " rf"$\tilde v$={v:g}",
                          fontsize=10)
             if row == 1:

@@ -13,9 +13,8 @@ import numpy as np
 from rslip import collocation as co
 from rslip import gaits, maps, sweep
 from rslip.model import load
+from rslip.paper.constants import FIG7_K, FIG7_V, FIG9_K, FIG9_V, FIG11_SPEEDS, RSLIP, SLIP, beta_slip_from_rslip
 from rslip.params import Params
-from rslip.paper.constants import (FIG7_K, FIG7_V, FIG9_K, FIG9_V, FIG11_SPEEDS, RSLIP, SLIP,
-                                   beta_slip_from_rslip)
 from rslip.robot import Robot
 
 
