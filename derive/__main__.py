@@ -31,6 +31,7 @@ def _declaration(folder: Path, name: str):
     if folder == MODELS_DIR:
         return importlib.import_module(f"derive.models.{name}").MODEL
     spec = importlib.util.spec_from_file_location(f"_derive_user_models.{name}", folder / f"{name}.py")
+    assert spec is not None and spec.loader is not None  # a .py file has a loader
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     if not hasattr(mod, "MODEL"):

@@ -34,6 +34,7 @@ import math
 import threading
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -45,7 +46,7 @@ from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.shooting import FixedPoint
-from rslip.stride import LEG_GUARD_EPS, stride
+from rslip.stride import LEG_GUARD_EPS, StrideResult, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
@@ -62,7 +63,7 @@ MAX_REFINEMENTS = 6
 MAX_RETRIES = 2
 _IPOPT_LOCK = threading.Lock()
 #: IPOPT options; 60 iterations: a seed that needs more fails fast (a finer shape, or shooting, follows)
-IPOPT = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
+IPOPT: dict[str, Any] = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-10, "ipopt.max_iter": 60, "ipopt.mu_strategy": "adaptive"}
 
 
@@ -220,8 +221,8 @@ def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
 class _Accurate:
     """The accurate stride from one touchdown: its result and (optionally) the dense stance."""
 
-    result: object           # rslip.stride.StrideResult
-    sol: object = None       # scipy OdeSolution over [0, T_s], or None
+    result: StrideResult
+    sol: Any = None          # scipy OdeSolution over [0, T_s], or None
 
 
 #: DOP853 tolerance of the strides that seed a mesh and its initial guess (not of the
@@ -409,10 +410,11 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
         check = None
         if ok:
             a, b = (a_free, beta) if free == "alpha" else (alpha, a_free)
+            assert a is not None and b is not None  # the given angle and the solved one
             check = _accurate(model, params, v, a, b, dense=False).result
-        if not ok or not check.ok:
+        if not ok or not check.ok:  # type: ignore[union-attr]  # check is set when ok
             fail_status = (f"{status} on mesh {mesh.intervals}x{mesh.degree}" if not ok else
-                           f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}")
+                           f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}")  # type: ignore[union-attr]
             history.append((mesh.intervals, mesh.degree, math.inf))
             if best is not None:
                 break      # keep the last mesh whose solution re-simulated
@@ -428,6 +430,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
                 continue
             return Solution(None, False, fail_status, iters, w, (), seconds, mesh, rnd,
                             time.perf_counter() - t_start, 0.0, tuple(history))
+        assert check is not None and a is not None and b is not None  # solved and re-simulated
         residual = abs(check.alpha_next - a)
         slope, eig, d_free = sensitivities(model, params, v, a, b, w, mesh, free=free)
         history.append((mesh.intervals, mesh.degree, residual))
@@ -453,6 +456,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     prob = _problem(model.name, *mesh.shape)
     o = np.asarray(prob.out(w, [v, a, b], p, mesh.fractions)).ravel()
     total = time.perf_counter() - t_start
+    assert t_first is not None  # set with best
     refine_s = total - (t_first - t_start)
     fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd)
     if residual > ACCEPT:
@@ -505,6 +509,7 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     else:
         sol = solve(model, params, v, beta=beta, guess_alpha=seed)
     if sol.success:
+        assert sol.point is not None  # a successful solution has its point
         x = sol.point.beta if alpha is not None else sol.point.alpha
         if lo - BRACKET_SLACK <= x <= hi + BRACKET_SLACK:
             return sol
@@ -596,6 +601,7 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
                 if prev_val != pts[-1].value:
                     pts.append(BranchPoint(prev_val, cur, ()))
                 break
+            assert sol.point is not None  # a successful solution has its point
             cur, w, prev_val = sol.point, sol, trial
         if end != "completed":
             break

@@ -44,7 +44,7 @@ def _dense(f: ca.Function) -> ca.Function:
     ins = [ca.SX.sym(f.name_in(i), f.size_in(i)) for i in range(f.n_in())] if f.is_a("SXFunction") else \
         [ca.MX.sym(f.name_in(i), f.size_in(i)) for i in range(f.n_in())]
     outs = f(*ins)
-    outs = outs if isinstance(outs, (list, tuple)) else [outs]
+    outs = outs if isinstance(outs, (list, tuple)) else [outs]  # type: ignore[assignment]  # stub: __call__ -> DM
     return ca.Function(f.name(), ins, [ca.densify(o) for o in outs], f.name_in(), f.name_out())
 
 
@@ -158,7 +158,7 @@ def built_once(fn):
         with BUILD_LOCK:
             return cached(*args)
 
-    build.cache_clear = cached.cache_clear
+    build.cache_clear = cached.cache_clear  # type: ignore[attr-defined]  # a function attribute
     return build
 
 

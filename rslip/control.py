@@ -596,6 +596,7 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
                 res = stride(model, params, float(v[j]), float(a[j]), float(ch.beta[j]))
                 st[j] = res.status
                 if res.ok:
+                    assert res.liftoff is not None  # an ok stride lifts off
                     lift[j] = (res.liftoff.z, res.liftoff.xd, res.liftoff.zd)
         for k, j in enumerate(idx):
             if st[k] == fl.OK and lift[k, 1] <= 0:

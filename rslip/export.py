@@ -356,6 +356,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     if not res.ok:  # pragma: no cover - a fixed point's stride succeeds
         raise ValueError(f"the {model.name} stride at the fixed point failed: {res.status}")
     x_td, x_lo, sol = res.touchdown_state, res.liftoff_state, res.stance
+    assert x_lo is not None and res.liftoff is not None  # an ok stride lifts off
     t_s, t_f = float(res.stance_time), float(res.flight_time)
     T = t_s + t_f
     if rate * t_s < MIN_STANCE_SAMPLES:

@@ -29,8 +29,10 @@ from __future__ import annotations
 
 import math
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -61,7 +63,7 @@ class _Stance:
 
     t0: float
     duration: float
-    hip: object
+    hip: Callable
     x_lo: np.ndarray
 
 
@@ -89,7 +91,7 @@ class TemplateController:
         self.cycles = {"A": 0, "B": -1}   # completed touchdowns − 1 (B's first touchdown is at T)
         self.next_event = ("A", Ts)        # (stance tripod, its planned lift-off time)
         self.decisions: list[dict] = []
-        self._ids = {}
+        self._ids: dict[str, tuple[int, int]] = {}
         cx, cz = rim_center(self.robot)
         self._center_local = np.array([cx, 0.0, cz])
 
@@ -135,6 +137,7 @@ class TemplateController:
         ok, t_down, _ = fl.descent(z, zd, g, hb)
         t_f = float(t_down) if ok else self.gait.flight_time
         ahead = np.array([xd * t_f + self.robot.radius * math.cos(beta), 0.0])
+        assert self.terrain_map is not None  # called only with a map
         here = [floor_height(self.terrain_map, *self._foot(model, data, j)[:2]) for j in TRIPODS[X]]
         there = [floor_height(self.terrain_map, *(data.xpos[self._body(model, j)[1]][:2] + ahead)) for j in TRIPODS[Y]]
         return float(np.mean(there) - np.mean(here))
@@ -170,6 +173,7 @@ class TemplateController:
         if stance is None:  # the nominal stride: the fixed point's touchdown one flight time later
             rec["fallback"] = True
             stance = self._stance(self.gait.speed, self.gait.alpha, self.gait.beta, t_lo + self.gait.flight_time)
+        assert stance is not None  # the gait's own touchdown has a stance
         self.decisions.append(rec)
         self.cycles[Y] += 1
         off = -2 * math.pi * self.cycles[Y]
@@ -279,6 +283,7 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
                     policy=policy, perceive=perceive)
+    out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
            "terrain": {"h": terrain, "unit": "m", "seed": seed, "perceived": perceive,

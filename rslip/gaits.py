@@ -44,6 +44,7 @@ def fixed_point_curve(model: Model, params: Params, v: float, betas, alpha_step_
                 counts["failed"] += 1
                 continue
             p = sol.point
+            assert p is not None  # a successful solution has its point
             shoot = p.method == "shooting"
             counts["shooting" if shoot else "collocation"] += 1
             n, deg = p.mesh if p.mesh else (0, 0)

@@ -80,7 +80,8 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
     a, b = np.asarray(alpha_deg, dtype=float), np.asarray(beta_deg, dtype=float)
     A, B = np.meshgrid(np.radians(a), np.radians(b))
     fa, fb = A.ravel(), B.ravel()
-    chunks, owner = [], []
+    chunks: list[sweep.Chunk] = []
+    owner: list[int] = []
     for k, s in enumerate(settings):
         for start in range(0, fa.size, chunk):
             chunks.append(sweep.Chunk(len(chunks), _steps_chunk, (s.model, s.params, s.v, fa[start:start + chunk],

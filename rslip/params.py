@@ -85,7 +85,7 @@ def _apply(model: Model, base: dict, given: dict) -> dict:
         names = ", ".join(list(model.param_names) + list(settable))
         raise ValueError(f"model {model.name} has no parameter or settable group {', '.join(unknown)}; "
                          f"it has: {names}")
-    sets = {}
+    sets: dict[str, str] = {}
     for g, p in settable.items():
         if g in given:
             if p in given:
@@ -105,7 +105,7 @@ def _apply(model: Model, base: dict, given: dict) -> dict:
             vals[settable[g]] = Params._solve(model, g, given[g], vals)
     missing = [n for n, v in vals.items() if v is None]
     if missing:
-        hint = {}
+        hint: dict[str, list[str]] = {}
         for g, p in settable.items():
             hint.setdefault(p, []).append(g)
         parts = [n + (f" (or {', '.join(hint[n])})" if n in hint else "") for n in missing]

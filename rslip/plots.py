@@ -93,6 +93,7 @@ def steps_panels(datasets, *, cap: int = 24):
         ax.set_xlabel(r"touchdown angle $\alpha$ [deg]")
     for ax in axes[:, 0]:
         ax.set_ylabel(r"landing angle $\beta$ [deg]")
+    assert im is not None  # at least one dataset
     cb = fig.colorbar(im, ax=axes, location="bottom", shrink=0.6, aspect=40, ticks=range(0, cap + 1, 4))
     cb.set_label("steps before falling")
     return fig

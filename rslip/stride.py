@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from scipy.integrate import DOP853, OdeSolution
@@ -80,7 +81,7 @@ class StrideResult:
     apex_height: float
     energy_rel_error: float
     liftoff_guard: float = math.nan
-    stance: object = field(default=None, repr=False, compare=False)
+    stance: Any = field(default=None, repr=False, compare=False)
 
     @property
     def ok(self) -> bool:
@@ -313,6 +314,7 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
         if not res.ok:
             break
         lo = res.liftoff
+        assert lo is not None  # an ok stride lifts off
         tf = np.linspace(0.0, res.flight_time, samples)
         xf = x_off + lo.x + lo.xd * tf
         zf, zdf = fl.ballistic(lo.z, lo.zd, params.gravity, tf)

@@ -38,11 +38,11 @@ def cmd_fixed_points(args):
     failed = []
     if args.method == "collocation":
         sols = collocation.fixed_points(s.model, s.params, s.v, alpha=a, beta=b)
-        fps = [fp_dict(x.point, x.eigenvalues if x.point.method == "collocation" else ()) for x in sols if x.success]
+        fps = [fp_dict(x.point, x.eigenvalues if x.point.method == "collocation" else ()) for x in sols if x.success]  # type: ignore[union-attr]
         failed = [x.status for x in sols if not x.success]
     else:
         found = (shooting.fixed_points_given_alpha(s.model, s.params, s.v, a) if a is not None else
-                 shooting.fixed_points_given_beta(s.model, s.params, s.v, b))
+                 shooting.fixed_points_given_beta(s.model, s.params, s.v, b))  # type: ignore[arg-type]  # b given
         fps = [fp_dict(x) for x in found]
     lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  slope {f['slope']:+.5f} "
              f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
@@ -89,6 +89,7 @@ def cmd_continue(args):
                               guess_alpha=math.radians(args.alpha))
     if not start.success:
         raise CliError(f"--alpha/--beta: no fixed point near α = {args.alpha}°, β = {args.beta}° ({start.status})")
+    assert start.point is not None  # a successful solution has its point
     if param == "alpha":
         start = collocation.solve(s.model, s.params, s.v, alpha=start.point.alpha, guess_beta=start.point.beta,
                                   warm=start)

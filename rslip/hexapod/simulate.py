@@ -200,7 +200,7 @@ class _Log:
         pitch, roll, yaw = stats.euler(a["quat"][:n])
         contact = self.contact[:n]
         run = HexapodRun(t=self.t[:n], pos=a["pos"][:n], vel=a["vel"][:n], pitch=pitch, roll=roll, yaw=yaw,
-                         contact=contact, grf=a["grf"][:n], leg_fz=a["leg_fz"][:n], flight=~contact.any(axis=1),
+                         contact=contact, grf=a["grf"][:n], leg_fz=a["leg_fz"][:n], flight=~contact.any(axis=1),  # type: ignore[arg-type]  # numpy's stub: any(axis=) -> bool | ndarray
                          q=a["q"][:n], q_cmd=a["qc"][:n], spring=a["spring"][:n], torque=a["tau"][:n], meta=meta)
         run.flights = stats.intervals(run.flight, run.t)
         return run

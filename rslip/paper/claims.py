@@ -170,11 +170,12 @@ def fixed_points_section(out: Path, quick: bool) -> Section:
         prm = dimensionless(model, k)
         col = [x for x in collocation.fixed_points(load(model), prm, 2.0, alpha=math.radians(10)) if x.success]
         sh = shooting.fixed_points_given_alpha(load(model), prm, 2.0, math.radians(10))
-        near = [x for x in col if abs(math.degrees(x.point.beta) - beta_paper) < 3]
-        ours = "; ".join(f"β = {math.degrees(x.point.beta):.4f}°, slope {x.point.slope:+.4f}" for x in near) or "none"
+        near = [x for x in col if abs(math.degrees(x.point.beta) - beta_paper) < 3]  # type: ignore[union-attr]
+        ours = "; ".join(f"β = {math.degrees(x.point.beta):.4f}°, slope {x.point.slope:+.4f}" for x in near) or "none"  # type: ignore[union-attr]
         s.rows.append(Row(f"{model} k̃ = {k:g}, ṽ = 2, α = 10°: stable fixed point near β = {beta_paper:g}°",
-                          f"β ≈ {beta_paper:g}°, stable", ours, "", any(x.point.stable for x in near)))
+                          f"β ≈ {beta_paper:g}°, stable", ours, "", any(x.point.stable for x in near)))  # type: ignore[union-attr]
         for x in near:
+            assert x.point is not None  # near holds successful solutions
             m = [y for y in sh if abs(y.beta - x.point.beta) < 1e-3]
             if m:
                 s.rows.append(Row(f"{model}: collocation − shooting (β, slope)", "—",
@@ -199,7 +200,8 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
         if not sols:
             s.rows.append(Row(f"{v} m/s, α = {a:g}°: period", f"{period}", "no fixed point", "s", False))
             continue
-        fp = min(sols, key=lambda x: abs(x.point.period - period)).point
+        fp = min(sols, key=lambda x: abs(x.point.period - period)).point  # type: ignore[union-attr]
+        assert fp is not None  # sols holds successful solutions
         share = fp.flight_time / fp.period
         shares.append(share)
         lines.append(f"| {v} | {a:g} | {math.degrees(fp.beta):.3f} | {fp.stance_time:.4f} | {fp.flight_time:.4f} | "
@@ -213,8 +215,8 @@ def robot_gaits_section(out: Path, quick: bool) -> Section:
         sd = float(np.std(shares, ddof=1)) if len(shares) > 1 else float("nan")
         s.rows.append(Row("flight-time share of one model period, mean (sample std) over the five gaits",
                           f"{FLIGHT_SHARE_MODEL[0]} ({FLIGHT_SHARE_MODEL[1]})", f"{np.mean(shares):.3f} ({sd:.3f})", "",
-                          abs(np.mean(shares) - FLIGHT_SHARE_MODEL[0]) < 0.02
-                          and abs(sd - FLIGHT_SHARE_MODEL[1]) < 0.02))
+                          bool(abs(np.mean(shares) - FLIGHT_SHARE_MODEL[0]) < 0.02
+                               and abs(sd - FLIGHT_SHARE_MODEL[1]) < 0.02)))
     s.text = "\n".join(lines)
     return s
 
@@ -238,7 +240,7 @@ def figure7_section(out: Path, quick: bool) -> Section:
     r20 = by[(RSLIP, 20.0, 3.0)]
     st_alpha = np.sort(np.degrees(r20["alpha"][np.abs(r20["slope"]) < 1]))
     gap = 4 * step                       # α moves a few degrees per β step along a branch
-    cuts = np.flatnonzero(np.diff(st_alpha) > gap) if st_alpha.size else []
+    cuts: np.ndarray | list[int] = np.flatnonzero(np.diff(st_alpha) > gap) if st_alpha.size else []
     clusters = [(c[0], c[-1]) for c in np.split(st_alpha, np.asarray(cuts) + 1)] if st_alpha.size else []
     s.rows.append(Row("(iii) R-SLIP k̃10% = 20, ṽ = 3: clusters of stable touchdown angles "
                       f"(gaps > {gap:g}°)",

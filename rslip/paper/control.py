@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections import Counter
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -24,17 +25,17 @@ from rslip.plots import plt, save
 from rslip.robot import robot
 
 #: the deadbeat case: the robot's open-loop unstable gait (m/s, deg), the start (deg), strides, tolerance (deg)
-DEADBEAT = {"speed": 1.0, "alpha": 20.0, "alpha0": 25.0, "strides": 50, "tol_deg": 1e-6}
+DEADBEAT: dict[str, Any] = {"speed": 1.0, "alpha": 20.0, "alpha0": 25.0, "strides": 50, "tol_deg": 1e-6}
 #: rough terrain: gait (m/s, deg), h (m), seed; trials × strides (full, quick); survival required
-TERRAIN = {"speed": 1.5, "alpha": 10.0, "h": 0.01, "seed": 1, "full": (50, 100), "quick": (20, 50),
-           "survival": 0.95}
+TERRAIN: dict[str, Any] = {"speed": 1.5, "alpha": 10.0, "h": 0.01, "seed": 1, "full": (50, 100), "quick": (20, 50),
+                           "survival": 0.95}
 #: the figure-7(f) transition: k̃10%, ṽ at the running gait, the two clusters (deg), β guess of the
 #: hopping gait (deg), strides at each target, the stated bound (strides)
-TRANSITION = {"k": 20.0, "v": 3.0, "running": 10.0, "hopping": 70.0, "hopping_beta_guess": 60.0, "dwell": 10,
-              "bound": 6}
+TRANSITION: dict[str, Any] = {"k": 20.0, "v": 3.0, "running": 10.0, "hopping": 70.0, "hopping_beta_guess": 60.0,
+                              "dwell": 10, "bound": 6}
 #: the hexapod: gait (m/s, deg), rough floor ±h (m), seeds and durations (s), full and quick
-HEXAPOD = {"speed": 1.5, "alpha": 10.0, "h": 0.004, "seeds": tuple(range(9)), "quick_seeds": (0,),
-           "duration": 20.0, "quick_duration": 3.0}
+HEXAPOD: dict[str, Any] = {"speed": 1.5, "alpha": 10.0, "h": 0.004, "seeds": tuple(range(9)), "quick_seeds": (0,),
+                           "duration": 20.0, "quick_duration": 3.0}
 
 
 # --- figures ---------------------------------------------------------------------------------------
@@ -215,6 +216,7 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
     dur = d["quick_duration"] if quick else d["duration"]
     gait = (d["speed"], math.radians(d["alpha"]))
     flat = FB.run_pair(model, rob, *gait, duration=dur)
+    assert flat.open_loop is not None  # run_pair runs the open loop by default
     c, o = flat.closed_loop.run.summary, flat.open_loop.summary
     share, share_std = PAPER_FLIGHT_SHARE["robot"]
     sec.rows.append(Row(f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, flat floor, {dur:g} s: closed loop "
@@ -228,10 +230,11 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"{c['model_flight_share']:.3f}; open loop {o['mean_speed']:.3f} m/s, {o['flight_share']:.3f}; "
                         f"pitch/roll std {c['pitch_std_deg']:.2f}°/{c['roll_std_deg']:.2f}°"))
     seeds = d["quick_seeds"] if quick else d["seeds"]
-    fell = {"open": [], "closed": []}
+    fell: dict[str, list[float | None]] = {"open": [], "closed": []}
     shown = None
     for sd in seeds:
         pair = FB.run_pair(model, rob, *gait, duration=dur, terrain=d["h"], seed=sd)
+        assert pair.open_loop is not None  # run_pair runs the open loop by default
         for k, s in (("open", pair.open_loop.summary), ("closed", pair.closed_loop.run.summary)):
             fell[k].append(s["fall_time"] if s["fell"] else None)
         if shown is None:
@@ -245,6 +248,7 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         n_c == len(seeds) and n_c > n_o,
                         f"falls per seed, closed: {fmt(fell['closed'])}; open: {fmt(fell['open'])} (— no fall); "
                         f"the closed loop survives where the export falls on seeds {only_closed or 'none'}"))
+    assert shown is not None  # at least one seed
     sec.figures += save(hexapod_figure(shown, title=f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, floor "
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
 

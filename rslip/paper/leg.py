@@ -59,7 +59,7 @@ PAPER_TABLE1 = {
 }
 
 #: the paper's table 2: θ_t (deg) → (k_s/k_s,180, k_t/k_t,180, δ in degrees)
-PAPER_TABLE2 = {
+PAPER_TABLE2: dict[float, tuple[float, float, float]] = {
     180: (1.0, 1.0, -3.6), 165: (1.18, 1.11, -0.1), 150: (1.44, 1.27, 3.3), 135: (1.82, 1.51, 6.6),
     120: (2.42, 1.91, 9.9), 105: (3.39, 2.67, 13.1), 90: (5.10, 4.52, 16.2),
 }
@@ -150,7 +150,7 @@ def table2(l_over_r: float = L_OVER_R, theta_t_deg=THETA_T_DEG) -> list[Table2Ro
             raise ValueError(f"theta_t_deg: {deg!r}° is not beyond the spring at {math.degrees(psi_t):.4g}°")
         raw = _table2_raw(t, l_over_r)
         paper = PAPER_TABLE2.get(round(float(deg), 9), (None, None, None))
-        rows.append(Table2Row(float(deg), *(float(raw[i] / ref[i]) for i in range(4)), float(raw[4]), *paper))
+        rows.append(Table2Row(float(deg), *(float(raw[i] / ref[i]) for i in range(4)), float(raw[4]), *paper))  # type: ignore[call-arg]  # starred generator
     return rows
 
 
@@ -211,8 +211,7 @@ def draw_figure2(out: Path, l_over_r: float = L_OVER_R) -> list[str]:
         s = arc_stiffness(t)
         for ax in axes:
             ax.plot(*pc, "o", color="red", ms=5)
-        for d, c in ((s.dir_s, "tab:blue"), (s.dir_h, "c")):
-            d = np.array(d)
+        for d, c in ((np.array(s.dir_s), "tab:blue"), (np.array(s.dir_h), "c")):
             axes[0].plot(*np.column_stack([pc - L * d, pc + L * d]), "--", color=c, lw=1)
         D = arc_along_hip(t)
         D = D / np.linalg.norm(D)
@@ -271,6 +270,7 @@ def table2_section(out: Path, quick: bool) -> Section:
     t2 = table2(lr)
     for row in t2:
         tag = f"θ_t = {row.theta_t_deg:g}°"
+        assert row.paper_ks_ratio is not None and row.paper_delta_deg is not None  # the paper's angles
         ok = round(row.ks_ratio, 2) == round(row.paper_ks_ratio, 2)
         gap = abs(row.ks_ratio - row.paper_ks_ratio) - 0.005
         s.rows.append(Row(f"k_s/k_s,180 at {tag}", f"{row.paper_ks_ratio:g}", f"{row.ks_ratio:.5f}", "1", None,
