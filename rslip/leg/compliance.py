@@ -126,13 +126,13 @@ def arc_stiffness(theta_t: float) -> ArcStiffness:
 
 
 def rim_point(angle, r: float = 1.0) -> np.ndarray:
-    """The rim's point at ``angle`` [rad] from P_H about the center, r (sin, cos): shape (*angle, 2)."""
+    """The rim's point at ``angle`` [rad] from P_H about the center, r (sin, cos): shape ``(*angle, 2)``."""
     angle = np.asarray(angle, dtype=float)
     return r * np.stack([np.sin(angle), np.cos(angle)], axis=-1)
 
 
 def hip_direction(theta_t) -> np.ndarray:
-    """u: the unit vector from the contact point at ``theta_t`` [rad] towards the hip P_H, (*theta_t, 2)."""
+    """u: the unit vector from the contact point at ``theta_t`` [rad] towards the hip P_H, ``(*theta_t, 2)``."""
     return _evaluate(_leg, "hip_direction", theta_t)
 
 
