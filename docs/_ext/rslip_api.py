@@ -24,6 +24,7 @@ from docutils.statemachine import StringList
 from sphinx import addnodes
 from sphinx.util import logging
 from sphinx.ext import napoleon
+from sphinx.pycode import ModuleAnalyzer
 from sphinx.transforms import SphinxTransform
 from sphinx.util.docutils import SphinxDirective
 
@@ -68,16 +69,22 @@ class RslipApi(SphinxDirective):
         self.env.note_dependency(inspect.getfile(package))
         names = getattr(package, "__all__", None)
         if names is None:
-            text = [f"``{PACKAGE}`` declares no ``__all__``: its API is the modules below."]
+            table, docs = [f"``{PACKAGE}`` declares no ``__all__``: its API is the modules below."], []
         else:
-            text = self._render(package, list(names))
-        node = nodes.container()
-        self.state.nested_parse(StringList(text, source=self.get_source_info()[0]), self.content_offset, node)
-        for ref in node.findall(addnodes.pending_xref):
-            ref["refwarn"] = True  # a name that links nowhere is an error, nitpicky or not
-        return node.children
+            table, docs = self._render(package, list(names))
+        table_node, docs_node = nodes.container(), nodes.container()
+        self._parse(table, table_node)
+        for ref in table_node.findall(addnodes.pending_xref):
+            ref["refwarn"] = True  # a name of __all__ that links nowhere is an error, nitpicky or not
+        self._parse(docs, docs_node)
+        return table_node.children + docs_node.children
 
-    def _render(self, package, names: list[str]) -> list[str]:
+    def _parse(self, text: list[str], node: nodes.Element) -> None:
+        self.state.nested_parse(StringList(text, source=self.get_source_info()[0]), self.content_offset, node)
+
+    def _render(self, package, names: list[str]) -> tuple[list[str], list[str]]:
+        """The table's reST and that of the names documented on this page."""
+        comments = ModuleAnalyzer.for_module(PACKAGE).find_attr_docs()  # the ``#:`` comments
         rows, here = [], []
         for name in names:
             try:
@@ -86,22 +93,35 @@ class RslipApi(SphinxDirective):
                 logger.warning("%s.__all__ names %r, which the package does not define", PACKAGE, name,
                                location=self.get_location())
                 continue
+            comment = list(comments.get(("", name), []))
             target = _defined_at(obj)
             role = "py:mod" if inspect.ismodule(obj) else "py:obj"
             if target is None:
                 target = f"{PACKAGE}.{name}"
-                here.append((name, obj))
-            rows += [f"   * - :{role}:`{PACKAGE}.{name} <{target}>`", f"     - {_summary(obj) or '..'}"]
-        text = [".. list-table::", "   :widths: 30 70", ""] + rows + [""]
-        for name, obj in here:
+                here.append((name, obj, comment))
+            summary = _summary(obj) if _documented(obj) else " ".join(" ".join(comment).split())
+            rows += [f"   * - :{role}:`{PACKAGE}.{name} <{target}>`", f"     - {summary or '..'}"]
+        table = [".. list-table::", "   :widths: 30 70", ""] + rows + [""]
+        text = []
+        for name, obj, comment in here:
             if inspect.isclass(obj):
-                kind = "autoclass"
-            elif callable(obj):
-                kind = "autofunction"
-            else:
-                kind = "autodata"
-            text += [f".. {kind}:: {PACKAGE}.{name}", ""]
-        return text
+                text += [f".. autoclass:: {PACKAGE}.{name}", "   :members:", ""]
+            elif _documented(obj):
+                text += [f".. autofunction:: {PACKAGE}.{name}", ""]
+            else:  # a value: its ``#:`` comment, not its type's docstring
+                text += [f".. py:data:: {PACKAGE}.{name}", f"   :value: {_value(obj)}", ""]
+                text += ["   " + line for line in comment] + [""]
+        return table, text
+
+
+def _documented(obj) -> bool:
+    """Whether ``obj`` carries its own docstring (a module, class or function), not its type's."""
+    return inspect.ismodule(obj) or inspect.isclass(obj) or inspect.isroutine(obj) or callable(obj)
+
+
+def _value(obj) -> str:
+    text = " ".join(repr(obj).split())
+    return text if len(text) <= 80 else text[:77] + "..."
 
 
 class AbsoluteValues(SphinxTransform):
