@@ -61,8 +61,6 @@ autoclass_content = "class"
 napoleon_google_docstring = True
 napoleon_numpy_docstring = False
 napoleon_use_rtype = False
-# derive.model.Model lists its fields in two blocks: the required ones and the optional ones.
-napoleon_custom_sections = [("Required attributes", "Attributes"), ("Optional attributes", "Attributes")]
 python_display_short_literal_types = True
 
 html_theme = "alabaster"

@@ -11,7 +11,10 @@
   reST substitution: a substitution reference that no page defines is kept as that text.
 * napoleon reads the Google sections of every docstring, but not the first line of a constant's
   or a property's docstring as ``type: description``: the library writes ``#: the smallest mesh:
-  intervals and degree``, where the text before the colon is no type.
+  intervals and degree``, where the text before the colon is no type. A class may split its
+  attributes into blocks (``Required attributes:``, ``Optional attributes:``): each is an
+  Attributes section under its own heading.
+* ``Bases: object`` is not shown.
 """
 from __future__ import annotations
 
@@ -158,11 +161,23 @@ def _check_reference(app, env) -> None:
                            "docs/reference/", name, type="rslip", subtype="reference")
 
 
+#: headings of attribute blocks in class docstrings, each read as an Attributes section
+ATTRIBUTE_BLOCKS = ("Required attributes:", "Optional attributes:")
+
+
 def _napoleon(app, what, name, obj, options, lines) -> None:
     """napoleon's docstring processing, with constants and properties read as plain docstrings."""
     if what in ("attribute", "data", "property"):
         what = "object"
+    for i in reversed(range(len(lines))):
+        if lines[i] in ATTRIBUTE_BLOCKS:
+            lines[i:i + 1] = [f".. rubric:: {lines[i][:-1]}", "", "Attributes:"]
     napoleon._process_docstring(app, what, name, obj, options, lines)
+
+
+def _no_object_base(app, name, obj, options, bases: list) -> None:
+    if bases == [object]:
+        bases.clear()
 
 
 def setup(app):
@@ -171,6 +186,7 @@ def setup(app):
         if listener.handler is napoleon._process_docstring:
             app.disconnect(listener.id)
             app.connect("autodoc-process-docstring", _napoleon, priority=listener.priority)
+    app.connect("autodoc-process-bases", _no_object_base)
     app.add_directive("rslip-api", RslipApi)
     app.add_transform(AbsoluteValues)
     app.connect("env-check-consistency", _check_reference)
