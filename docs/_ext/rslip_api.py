@@ -27,6 +27,7 @@ from docutils.statemachine import StringList
 from sphinx import addnodes
 from sphinx.util import logging
 from sphinx.ext import napoleon
+from sphinx.locale import _
 from sphinx.pycode import ModuleAnalyzer
 from sphinx.transforms import SphinxTransform
 from sphinx.util.docutils import SphinxDirective
@@ -177,7 +178,16 @@ def _napoleon(app, what, name, obj, options, lines) -> None:
 
 def _no_object_base(app, name, obj, options, bases: list) -> None:
     if bases == [object]:
-        bases.clear()
+        bases.clear()  # autodoc still writes "Bases:" with nothing after it: removed below
+
+
+def _no_empty_bases(app, doctree) -> None:
+    empty = _("Bases: %s") % ""
+    for content in doctree.findall(addnodes.desc_content):
+        for paragraph in content.findall(nodes.paragraph):
+            if paragraph.astext().strip() == empty.strip():
+                paragraph.parent.remove(paragraph)
+            break  # only the first paragraph is autodoc's "Bases:" line
 
 
 def setup(app):
@@ -187,6 +197,7 @@ def setup(app):
             app.disconnect(listener.id)
             app.connect("autodoc-process-docstring", _napoleon, priority=listener.priority)
     app.connect("autodoc-process-bases", _no_object_base)
+    app.connect("doctree-read", _no_empty_bases)
     app.add_directive("rslip-api", RslipApi)
     app.add_transform(AbsoluteValues)
     app.connect("env-check-consistency", _check_reference)
