@@ -67,3 +67,10 @@ html_theme = "alabaster"
 html_title = "rslip"
 html_static_path: list[str] = []
 html_theme_options = {"description": "Reduced-order running models of legged robots"}
+
+# Nitpicky builds (-n): no intersphinx (the build is offline and deterministic), so the types of
+# other packages and the library's private helpers in signatures have no target.
+nitpick_ignore_regex = [
+    ("py:.*", r"(numpy|np|scipy|sympy|casadi|xarray|mujoco|matplotlib|pathlib|enum|collections|typing)\..*"),
+    ("py:.*", r"(.*\.)?_[A-Za-z]\w*"),
+]
