@@ -7,7 +7,7 @@ knowing its name: parameter bounds and dimensionless defaults, the length scale,
 groups (some of which can set a parameter, such as the stiffness on the paper's figure axes),
 relations between parameters, the hip angle of the template-to-anchor map and the mapping from
 a physical robot. Everything else (equations of motion, Jacobians, touchdown state, ground
-force, the inverse of each settable group) is derived from it by :mod:`derive.mechanics`.
+force, the inverse of each settable group) is derived from it by ``derive/mechanics.py``.
 
 Only the fields of the first block of :class:`Model` are required; a file written with those
 alone derives and runs every tool that does not need the optional metadata (docs/models.md).

@@ -29,6 +29,7 @@ CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno")
 
 
 def cache_dir() -> Path:
+    """The folder of the compiled libraries: ``$RSLIP_CACHE``, default ``~/.cache/rslip``."""
     return Path(os.environ.get("RSLIP_CACHE", Path.home() / ".cache" / __name__.partition(".")[0]))
 
 

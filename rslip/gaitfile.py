@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+#: the format's name, the sidecar's ``schema`` field
 SCHEMA = "rslip.gait"
 SCHEMA_VERSION = 1
 
@@ -42,6 +43,7 @@ TRIPODS = {"A": ("hip_front_left", "hip_middle_right", "hip_rear_left"),
 #: joint name → its tripod
 TRIPOD_OF = {j: name for name, js in TRIPODS.items() for j in js}
 
+#: the hip angle q of the gait file's columns, as the sidecar states it
 HIP_ANGLE_CONVENTION = (
     "q: angle of the bar from the spring point P_T to the hip, from the body's forward axis +x, "
     "counter-clockwise positive in a side view with x right and z up (right-handed about body -y); "

@@ -3,7 +3,7 @@
 :func:`source` writes the kernel's C for a model: the model's generated functions translated by
 :mod:`rslip.csource` (parameter-only subexpressions hoisted, computed once per call), the
 DOP853 stages of :mod:`rslip.dop853` unrolled with their non-zero coefficients, and the driver
-:data:`rslip.kernel_template.TEMPLATE` (step control, failure rules, lift-off on the dense output, flight,
+``TEMPLATE`` of :mod:`rslip.kernel_template` (step control, failure rules, lift-off on the dense output, flight,
 the next stride). :func:`load` compiles it with the system C compiler (cached by content hash
 in :func:`rslip.compiled.cache_dir`) and returns a :class:`Kernel`, or None without a compiler.
 

@@ -134,7 +134,7 @@ def _return_chunk(model, params, v, alpha, beta):
 
 @dataclass(frozen=True)
 class Candidate(Crossing):
-    """A crossing of one β's return-map curve with the identity line (a :class:`Crossing` on the
+    """A crossing of one β's return-map curve with the identity line (a :class:`~rslip.crossings.Crossing` on the
     α grid, degrees), at landing angle ``beta_deg``."""
 
     beta_deg: float = math.nan

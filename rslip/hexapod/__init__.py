@@ -3,7 +3,7 @@
 Modules, one concern each (this package imports none of them, so the light ones load without
 MuJoCo):
 
-* :mod:`rslip.hexapod.design`: the simulated robot's modelling choices (:class:`HexapodSpec`)
+* :mod:`rslip.hexapod.design`: the simulated robot's modelling choices (:class:`~rslip.hexapod.design.HexapodSpec`)
   and its leg and body geometry (numpy only).
 * :mod:`rslip.hexapod.terrain`: a rough floor (a height field of seeded node heights; numpy only).
 * :mod:`rslip.hexapod.build`: the MuJoCo model, built with ``mujoco.MjSpec`` (plane or height field).

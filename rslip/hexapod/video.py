@@ -13,6 +13,7 @@ import imageio.v2 as iio
 
 from rslip.hexapod.build import mujoco
 
+#: the video formats, by file suffix
 SUFFIXES = (".mp4", ".gif")
 
 
@@ -65,6 +66,7 @@ class Recorder:
         self.frames += 1
 
     def close(self) -> None:
+        """Finish the file and free the renderer."""
         self.writer.close()
         self.renderer.close()
 

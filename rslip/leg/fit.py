@@ -34,8 +34,9 @@ from rslip.params import positive
 
 #: the CSV header, in column order
 CSV_COLUMNS = ("theta_t_deg", "force_N", "deflection_m")
-#: the most measurements read from one file, and its largest size in bytes (caps on memory and work)
+#: the most measurements read from one file (a cap on memory and work)
 MAX_ROWS = 100_000
+#: the largest file read, in bytes (a cap on memory and work)
 MAX_BYTES = 16 * 2**20
 #: the range of |force_N| accepted, N
 FORCE_RANGE_N = (1e-6, 1e6)
