@@ -26,7 +26,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 project = "rslip"
 author = "the rslip authors"
-copyright = "the rslip authors"  # noqa: A001 (Sphinx's name)
+copyright = "the rslip authors"
 release = version = __import__("rslip").__version__
 
 extensions = [
