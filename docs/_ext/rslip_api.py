@@ -73,7 +73,7 @@ class RslipApi(SphinxDirective):
         self.env.note_dependency(inspect.getfile(package))
         names = getattr(package, "__all__", None)
         if names is None:
-            table, docs = [f"``{PACKAGE}`` declares no ``__all__``: its API is the modules below."], []
+            table, docs = [f"``{PACKAGE}`` declares no ``__all__``: its API is the modules of this reference."], []
         else:
             table, docs = self._render(package, list(names))
         table_node, docs_node = nodes.container(), nodes.container()
