@@ -14,6 +14,11 @@ Executors: ``workers=N`` local workers (default: every core) — processes, or t
 ``threads=True`` for chunks whose work runs in compiled code that releases the GIL (the batched
 engine; no process start-up cost) — or ``scheduler=ADDRESS`` for a ``dask.distributed`` cluster
 (``tcp://host:8786``, or a ``distributed.Client``).
+
+For tests: with the environment variable ``RSLIP_TEST_HOLD_AFTER=N`` a sweep holds after it has
+written its N-th part (and its ``sweep.json``) until a signal ends it — Ctrl-C then raises
+:class:`Interrupted` as usual — so a test can interrupt a sweep at a known point however loaded
+the machine is. The hold gives up after 10 minutes and the sweep goes on.
 """
 from __future__ import annotations
 
@@ -24,6 +29,7 @@ import logging
 import os
 import shutil
 import tempfile
+import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +40,9 @@ import numpy as np
 from tqdm.auto import tqdm
 
 log = logging.getLogger(__name__)
+
+#: environment variable: hold a sweep after this many parts written, until a signal (tests only)
+HOLD = "RSLIP_TEST_HOLD_AFTER"
 
 
 @dataclass(frozen=True)
@@ -138,6 +147,15 @@ def sweep_key(spec: dict) -> str:
     return hashlib.sha256(json.dumps(spec, sort_keys=True, default=str).encode()).hexdigest()
 
 
+def _hold(written: int) -> None:
+    """Wait for a signal once ``written`` parts reach ``$RSLIP_TEST_HOLD_AFTER`` (see the module docstring)."""
+    n = os.environ.get(HOLD, "")
+    if n.isdigit() and written == int(n):
+        deadline = time.monotonic() + 600.0
+        while time.monotonic() < deadline:
+            time.sleep(0.05)  # SIGINT raises KeyboardInterrupt here; SIGKILL ends the process
+
+
 def _call(fn, args):
     return fn(*args)
 
@@ -151,11 +169,16 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
     bar = tqdm(total=len(chunks), initial=len(chunks) - len(todo), desc=desc, unit="chunk",
                disable=None if progress else True, leave=False)
 
+    written = 0
+
     def finish(index, res):
+        nonlocal written
         if store is not None:
             store.write(index, res)
+            written += 1
         results[index] = res
         bar.update(1)
+        _hold(written)
 
     try:
         if scheduler is not None:

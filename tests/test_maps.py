@@ -47,6 +47,24 @@ def _cli(*args, **kw):
     return [sys.executable, "-m", "rslip.cli", *args]
 
 
+def _held(n):
+    """The environment of a sweep that holds after its n-th part until a signal (rslip.sweep.HOLD)."""
+    return {**os.environ, "RSLIP_TEST_HOLD_AFTER": str(n)}
+
+
+def _wait_for_parts(parts, n, proc):
+    """Wait until the sweep's sweep.json lists n parts (the sweep then holds; no race with its end)."""
+    t0 = time.time()
+    while time.time() - t0 < 300 and proc.poll() is None:
+        try:
+            if len(json.loads((parts / "sweep.json").read_text())["parts"]) >= n:
+                return
+        except (OSError, ValueError, KeyError):
+            pass
+        time.sleep(0.05)
+    raise AssertionError(f"the sweep did not hold after {n} parts (exit code {proc.poll()})")
+
+
 ARGS = ["steps-to-fall", "--model", "rslip", "--k", "20", "--v", "2", "--step", "3", "--chunk", "16",
         "--workers", "1", "--no-progress"]
 
@@ -54,15 +72,13 @@ ARGS = ["steps-to-fall", "--model", "rslip", "--k", "20", "--v", "2", "--step", 
 def test_an_interrupted_run_resumes_to_the_same_file(tmp_path):
     full, part = tmp_path / "full.nc", tmp_path / "part.nc"
     subprocess.run(_cli(*ARGS, "--out", str(full)), check=True, timeout=600)
-    proc = subprocess.Popen(_cli(*ARGS, "--out", str(part)))
+    proc = subprocess.Popen(_cli(*ARGS, "--out", str(part)), env=_held(6))
     parts = tmp_path / "part.nc.parts"
-    t0 = time.time()
-    while len(list(parts.glob("chunk-*.npz"))) < 6 and time.time() - t0 < 300:
-        time.sleep(0.05)
+    _wait_for_parts(parts, 6, proc)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     done = len(list(parts.glob("chunk-*.npz")))
-    assert 6 <= done < 61 and not part.exists()
+    assert done == 6 and not part.exists()
     r = subprocess.run(_cli(*ARGS, "--out", str(part), "--resume", "--json"), check=True, timeout=600,
                        capture_output=True, text=True)
     assert json.loads(r.stdout)["strides_simulated"] > 0
@@ -149,13 +165,24 @@ def test_a_rerun_without_resume_refuses_to_delete_parts(tmp_path):
 
 
 def test_ctrl_c_ends_a_sweep_with_one_line_and_its_parts_kept(tmp_path):
-    proc = subprocess.Popen(_cli(*ARGS, "--out", str(tmp_path / "x.nc")), stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(_cli(*ARGS, "--out", str(tmp_path / "x.nc")), stderr=subprocess.PIPE, text=True,
+                            env=_held(3))
     parts = tmp_path / "x.nc.parts"
-    t0 = time.time()
-    while len(list(parts.glob("chunk-*.npz"))) < 3 and time.time() - t0 < 300:
-        time.sleep(0.05)
+    _wait_for_parts(parts, 3, proc)
     proc.send_signal(signal.SIGINT)
     err = proc.communicate(timeout=300)[1]
     assert proc.returncode == 130 and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1 and "--resume" in err and str(parts) in err
-    assert len(list(parts.glob("chunk-*.npz"))) >= 3
+    assert len(list(parts.glob("chunk-*.npz"))) == 3
+
+
+def test_the_hold_hook_stops_a_sweep_at_its_nth_part(tmp_path):
+    """The hook the two tests above rely on: a sweep far shorter than any wait still holds at part 2."""
+    proc = subprocess.Popen(_cli("steps-to-fall", "--model", "slip", "--k", "10", "--v", "2", "--step", "30",
+                                 "--chunk", "2", "--workers", "1", "--no-progress", "--out", str(tmp_path / "y.nc")),
+                            stderr=subprocess.PIPE, text=True, env=_held(2))
+    _wait_for_parts(tmp_path / "y.nc.parts", 2, proc)
+    time.sleep(3.0)  # 6 chunks of 2 cells would end well within this; held, nothing moves
+    assert proc.poll() is None and len(list((tmp_path / "y.nc.parts").glob("chunk-*.npz"))) == 2
+    proc.send_signal(signal.SIGINT)
+    assert proc.communicate(timeout=300)[1].count("--resume") == 1 and proc.returncode == 130
