@@ -148,10 +148,13 @@ def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
 BUILD_LOCK = threading.RLock()
 
 
-def built_once(fn):
+def built_once(fn=None, *, maxsize: int | None = None):
     """Decorate a builder: its result is cached per arguments, and built under :data:`BUILD_LOCK`
-    (so threads that ask at once build it once, and never build CasADi graphs concurrently)."""
-    cached = functools.cache(fn)
+    (so threads that ask at once build it once, and never build CasADi graphs concurrently).
+    ``@built_once(maxsize=N)`` keeps only the N most recently used results."""
+    if fn is None:
+        return functools.partial(built_once, maxsize=maxsize)
+    cached = functools.lru_cache(maxsize=maxsize)(fn)
 
     @functools.wraps(fn)
     def build(*args):
@@ -159,7 +162,15 @@ def built_once(fn):
             return cached(*args)
 
     build.cache_clear = cached.cache_clear
+    build.cache_info = cached.cache_info
     return build
+
+
+@built_once(maxsize=256)
+def mapped(f: ca.Function, n: int) -> ca.Function:
+    """``f.map(n)``: ``f`` evaluated on n columns at once, built once per function and size under
+    :data:`BUILD_LOCK` (keyed by the function object, so a model's functions map once)."""
+    return f.map(int(n))
 
 
 def native(f: ca.Function):
@@ -218,7 +229,7 @@ class _InterpretedBatch:
             shared = a.ndim == 1 and a.size == m  # the same rule as NativeBatch
             cols.append(np.tile(a.reshape(m, 1), (1, n)) if shared else a.reshape(n, m).T)
         with BUILD_LOCK:  # casadi graph construction and evaluation here are not thread-safe
-            fm = self.f.map(n) if n > 1 else self.f
+            fm = mapped(self.f, n) if n > 1 else self.f
             out = fm.call(cols)
         return [np.asarray(o, dtype=float).reshape(m, n).T.copy() for o, m in zip(out, self.out_sizes)]
 

@@ -40,7 +40,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import flight as fl
-from rslip.compiled import built_once, native
+from rslip.compiled import built_once, mapped, native
 from rslip.engine import CODES, BatchEngine
 from rslip.model import Model
 from rslip.params import Params
@@ -212,7 +212,7 @@ class Target:
 def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:
     """touchdown_height(β) for landing angles β (rad, any shape), shape (n,), the parameters' length unit."""
     p = params.vector()
-    return np.asarray(model.touchdown_height.map(np.size(beta))(np.atleast_1d(beta), p), dtype=float).ravel()
+    return np.asarray(mapped(model.touchdown_height, np.size(beta))(np.atleast_1d(beta), p), dtype=float).ravel()
 
 
 def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float, beta: float) -> Target:

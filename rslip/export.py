@@ -45,6 +45,7 @@ import numpy as np
 
 from rslip import __version__
 from rslip import gaitfile
+from rslip.compiled import mapped
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load
@@ -96,8 +97,8 @@ def hip_angles(model: Model, params: Params, robot: Robot, beta: float, X: np.nd
     X = np.asarray(X, dtype=float).reshape(model.nx, -1)
     n = X.shape[1]
     p = params.vector()
-    Xd = np.asarray(model.functions["stance_ode"].map(n)(X, p), dtype=float)
-    out = model.functions["hip"].map(n)(X, Xd, beta, robot_vector(model, robot))
+    Xd = np.asarray(mapped(model.functions["stance_ode"], n)(X, p), dtype=float)
+    out = mapped(model.functions["hip"], n)(X, Xd, beta, robot_vector(model, robot))
     return tuple(np.asarray(a, dtype=float).ravel() for a in out)
 
 

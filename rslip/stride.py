@@ -17,6 +17,7 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from rslip import flight as fl
+from rslip.compiled import mapped
 from rslip.model import Model
 from rslip.params import Params, check_angle
 
@@ -291,8 +292,8 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
     """
     model, p = _model_and_p(model, params)
     nx = model.nx
-    com = model.com.map(samples)
-    grf = model.grf.map(samples)
+    com = mapped(model.com, samples)
+    grf = mapped(model.grf, samples)
     parts, results = [], []
     t0 = x_off = 0.0
     for k in range(int(strides)):

@@ -247,3 +247,33 @@ def test_absurd_touchdown_speed_fails_without_hanging():
     assert r.status == "singular_leg"
     tr = trajectory(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55), strides=2)
     assert [x.status for x in tr.results] == ["singular_leg"] and tr.t.size == 0
+
+
+def test_mapped_functions_are_built_once_and_under_the_build_lock(monkeypatch):
+    """control.touchdown_heights, stride.trajectory and export.hip_angles map the model's functions
+    over columns: each (function, size) is built once, always holding compiled.BUILD_LOCK."""
+    from rslip import compiled
+    from rslip.control import touchdown_heights
+    from rslip.export import hip_angles
+    from rslip.robot import Robot
+
+    builds = []
+    original = ca.Function.map
+
+    def counting(self, *args, **kw):
+        assert compiled.BUILD_LOCK._is_owned(), f"{self.name()}.map built outside the lock"
+        builds.append((self.name(), args[0] if args else None))
+        return original(self, *args, **kw)
+
+    monkeypatch.setattr(ca.Function, "map", counting)
+    if hasattr(compiled, "mapped"):
+        compiled.mapped.cache_clear()  # built afresh here, whatever ran before
+    m = load("rslip")
+    p = dimensionless("rslip", 20.0)
+    rob = Robot(name="r", mass=2.0, body_length=0.5, body_width=0.2, body_height=0.1, radius=0.1, bar=0.12,
+                k_t=20.0, g=9.81)
+    for _ in range(3):
+        touchdown_heights(m, p, np.radians([50.0, 55.0, 60.0]))
+        trajectory(m, p, 2.0, d(10), d(55), samples=37)
+        hip_angles(m, p, rob, d(55), np.full((m.nx, 5), 0.5))
+    assert builds and len(builds) == len(set(builds)), builds

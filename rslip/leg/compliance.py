@@ -15,13 +15,13 @@ a scalar or an array (broadcast with the other array arguments) where stated.
 """
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
+from rslip.compiled import mapped
 from rslip.model import generated_module
 from rslip.params import finite, positive
 
@@ -46,10 +46,9 @@ def contact_angle(name: str, value) -> float:
 
 # --- evaluation of the generated functions ------------------------------------------------
 
-@functools.lru_cache(maxsize=64)
 def _mapped(module, name: str, n: int):
-    """The generated function ``name`` of ``module`` mapped over n columns (cached by size)."""
-    return getattr(module, name).map(n)
+    """The generated function ``name`` of ``module`` mapped over n columns (built once per size)."""
+    return mapped(getattr(module, name), n)
 
 
 def _evaluate(module, name: str, *args) -> np.ndarray:

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rslip.compiled import mapped
 from rslip.gaits import fixed_point_curve
 from rslip.model import Model, load
 from rslip.params import Params
@@ -74,7 +75,7 @@ def stance_contact(model: Model, params: Params, v: float, alpha: float, beta: f
     st = tr.phase == 0
     X = tr.state[st]
     p = params.vector()
-    xc = np.asarray(model.contact.map(X.shape[0])(X.T, p)).ravel()
+    xc = np.asarray(mapped(model.contact, X.shape[0])(X.T, p)).ravel()
     return _slice(tr, st), xc - xc[0]
 
 
@@ -178,8 +179,8 @@ def figure(rb: RollingBack, params: Params, *, instants: int = 7, strides: int =
                 ax2.plot(tr.x[sel], tr.z[sel], color=colour, label=label if k == 0 else None)
         sel = (tr.stride == k) & (tr.phase == 0)
         X = tr.state[sel]
-        xc = np.asarray(m.contact.map(X.shape[0])(X.T, p)).ravel()
-        com_x = np.asarray(m.com.map(X.shape[0])(X.T, p)[0])[0]
+        xc = np.asarray(mapped(m.contact, X.shape[0])(X.T, p)).ravel()
+        com_x = np.asarray(mapped(m.com, X.shape[0])(X.T, p)[0])[0]
         off = tr.x[sel] - com_x            # this stance's frame offset
         ax2.plot(xc + off, np.zeros_like(xc), color="k", lw=3, solid_capstyle="butt",
                  label="contact-point path" if k == 0 else None)
