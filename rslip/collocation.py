@@ -42,7 +42,7 @@ import scipy.sparse.linalg as spla
 from rslip import flight as fl
 from rslip import shooting
 from rslip.compiled import built_once
-from rslip.model import Model, load
+from rslip.model import Model
 from rslip.params import Params
 from rslip.shooting import FixedPoint
 from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
@@ -139,8 +139,7 @@ class _Problem:
 
 
 @built_once
-def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
-    m = load(model_name)
+def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
     nx, npar = m.nx, len(m.param_names)
     tau, C, D = _collocation_matrices(d)
     mid = 0.5 * (np.append(tau, 1.0)[:-1] + np.append(tau, 1.0)[1:])   # between the points
@@ -193,12 +192,11 @@ def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem
 
 
 @built_once
-def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
+def _solver(m: Model, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     """IPOPT solver of the fixed-point NLP on an (N, d) mesh shape; ``free`` is the unknown
     angle ('alpha' or 'beta'). Cached per (model, free angle, N, d): the interval fractions are
     NLP parameters, so a moved mesh of the same shape reuses the solver."""
-    prob = _problem(model_name, N, d)
-    m = load(model_name)
+    prob = _problem(m, N, d)
     npar = len(m.param_names)
     w, a_free = ca.SX.sym("w", prob.nw), ca.SX.sym("a")
     P = ca.SX.sym("P", npar + 2 + N)          # p, v, the given angle, the interval fractions
@@ -208,7 +206,7 @@ def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     outv = prob.out(w, u, p, hf)
     g = ca.vertcat(prob.G(w, u, p, hf), ca.sin(outv[0] - alpha), prob.H(w, u, p, hf))
     nlp = {"x": ca.vertcat(w, a_free), "p": P, "f": 0, "g": g}
-    solver = ca.nlpsol(f"fixed_point_{model_name}_{free}_{N}x{d}", "ipopt", nlp, {**IPOPT, "expand": True})
+    solver = ca.nlpsol(f"fixed_point_{m.name}_{free}_{N}x{d}", "ipopt", nlp, {**IPOPT, "expand": True})
     n_eq = prob.G.size1_out(0) + 1
     n_in = prob.H.size1_out(0)
     lbg = np.concatenate([np.zeros(n_eq), np.zeros(n_in)])
@@ -264,7 +262,7 @@ SEED_DEFECT = 1e-2
 
 def _defect(model: Model, mesh: Mesh, w, u, p) -> np.ndarray:
     """Per-interval collocation defect of w on ``mesh``, shape (intervals,)."""
-    return np.asarray(_problem(model.name, *mesh.shape).defect(w, u, p, mesh.fractions)).ravel()
+    return np.asarray(_problem(model, *mesh.shape).defect(w, u, p, mesh.fractions)).ravel()
 
 
 def _first_shape(model: Model, acc: _Accurate, u, p, max_index: int = 3) -> int:
@@ -335,7 +333,7 @@ class Solution:
 
 
 def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0):
-    solver, lbg, ubg = _solver(model.name, free, *mesh.shape)
+    solver, lbg, ubg = _solver(model, free, *mesh.shape)
     x0 = np.concatenate([w0, [a0]])
     lbx = np.full(x0.size, -np.inf)
     ubx = np.full(x0.size, np.inf)
@@ -450,7 +448,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
         return Solution(None, False, fail_status or "no solve", iters, None, (), math.nan, mesh, rnd,
                         time.perf_counter() - t_start, 0.0, tuple(history))
     w, mesh, a, b, check, residual, slope, eig, seconds, status, rnd = best
-    prob = _problem(model.name, *mesh.shape)
+    prob = _problem(model, *mesh.shape)
     o = np.asarray(prob.out(w, [v, a, b], p, mesh.fractions)).ravel()
     total = time.perf_counter() - t_start
     refine_s = total - (t_first - t_start)
@@ -470,7 +468,7 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
     Implicit-function theorem on the discretised stride G(w, u) = 0, u = (v, α, β):
     dw/du = −G_w⁻¹ G_u, d out/du = out_w dw/du + out_u.
     """
-    prob = _problem(model.name, *mesh.shape)
+    prob = _problem(model, *mesh.shape)
     p = params.vector()
     Gw, Gu, Ow, Ou = prob.jac(w, [v, alpha, beta], p, mesh.fractions)
     Gu, Ow, Ou = np.asarray(Gu), np.asarray(Ow), np.asarray(Ou)

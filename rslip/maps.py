@@ -89,7 +89,7 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
             owner.append(k)
     store = None
     if out is not None:
-        key = sweep.sweep_key({"kind": "steps_to_fall", "settings": [(s.model.name, s.params.values, s.v)
+        key = sweep.sweep_key({"kind": "steps_to_fall", "settings": [(*s.model.key, s.params.values, s.v)
                                                                       for s in settings],
                                "alpha": a.tolist(), "beta": b.tolist(), "cap": cap, "chunk": chunk,
                                "version": __version__})

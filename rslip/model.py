@@ -9,6 +9,7 @@ the environment variable ``RSLIP_GENERATED`` (the output of ``python -m derive -
 from __future__ import annotations
 
 import functools
+import hashlib
 import importlib
 import importlib.util
 import os
@@ -68,6 +69,11 @@ class Model:
         leg_guards: descriptions of the leg guards.
         functions: function name → casadi.Function.
         doc: the generated module's docstring (ordering and units).
+        source: SHA-256 of the generated module's file. Equality, hashing and every cache keyed
+            by a model (compiled functions, kernels, solvers) use (name, source), so two models of
+            one name from different folders are different models.
+        folder: the ``RSLIP_GENERATED`` folder the model was loaded from, or None (the installed
+            ``generated`` package); a pickled model loads the same file again (see ``__reduce__``).
     """
 
     name: str
@@ -85,6 +91,8 @@ class Model:
     leg_guards: tuple[str, ...]
     functions: dict
     doc: str
+    source: str = ""
+    folder: str | None = None
 
     @property
     def nx(self) -> int:
@@ -119,27 +127,44 @@ class Model:
 
     def native(self, name: str):
         """The contract function ``name`` compiled to native code (see :mod:`rslip.compiled`)."""
-        return _native(self.name, name)
+        return _native(self, name)
+
+    @property
+    def key(self) -> tuple[str, str]:
+        """(name, source): what identifies a model, in equality, hashing and caches."""
+        return self.name, self.source
 
     def __hash__(self):
-        return hash(self.name)
+        return hash(self.key)
 
     def __eq__(self, other):
-        return isinstance(other, Model) and other.name == self.name
+        return isinstance(other, Model) and other.key == self.key
 
     def __repr__(self):
         return f"Model({self.name!r})"
 
-    def __reduce__(self):  # processes and Dask workers load the model themselves
-        return load, (self.name,)
+    def __reduce__(self):
+        # processes and Dask workers load the model themselves, from the same folder whatever their
+        # RSLIP_GENERATED, and refuse a file that changed since (see _unpickle)
+        return _unpickle, (self.name, self.folder, self.source)
 
 
 _LOCK = threading.Lock()
 
 
 @functools.cache
-def _native(model: str, fn: str):
-    return native(load(model).functions[fn])
+def _native(model: Model, fn: str):
+    return native(model.functions[fn])
+
+
+def _unpickle(name: str, folder: str | None, source: str) -> Model:
+    """A pickled model in another process: the same file loaded again, which must be unchanged."""
+    m = _load(name, None if folder is None else Path(folder))
+    if source and m.source != source:
+        where = f"{ENV}={folder}" if folder is not None else "the installed generated package"
+        raise ValueError(f"model {name}: its generated file in {where} changed since the model was pickled "
+                         f"(SHA-256 {m.source[:12]}…, expected {source[:12]}…); regenerate it in both places")
+    return m
 
 
 def _folder() -> Path | None:
@@ -169,8 +194,7 @@ def _import_file(name: str, path: Path):
         return mod
 
 
-def _module(name: str):
-    folder = _folder()
+def _module(name: str, folder: Path | None):
     pkg = _package(folder)
     if folder is None:
         return importlib.import_module(f"generated.{name}")
@@ -181,7 +205,7 @@ def generated_module(name: str):
     """A generated module that is not a stance model (e.g. ``"arc"``, the half-circular leg)."""
     if name in available():
         raise ValueError(f"{name!r} is a stance model: use rslip.model.load({name!r})")
-    return _module(name)
+    return _module(name, _folder())
 
 
 def available() -> tuple[str, ...]:
@@ -194,7 +218,7 @@ def _load(name: str, folder: Path | None) -> Model:
     models = tuple(_package(folder).MODELS)
     if name not in models:
         raise ValueError(f"unknown model {name!r}; available: {', '.join(models)}")
-    mod = _module(name)
+    mod = _module(name, folder)
     missing = [f for f in CONTRACT if not hasattr(mod, f)] + [c for c in ("PARAMS", "GROUPS") if not hasattr(mod, c)]
     if missing:
         raise ValueError(f"generated/{name}.py lacks contract functions {missing}; run python -m derive")
@@ -207,7 +231,8 @@ def _load(name: str, folder: Path | None) -> Model:
                  length_unit=getattr(mod, "LENGTH_UNIT", "length"),
                  hip_map=getattr(mod, "HIP_MAP", None), robot_fields=tuple(getattr(mod, "ROBOT_FIELDS", ())),
                  leg_guards=tuple(mod.LEG_GUARDS), functions={f: getattr(mod, f) for f in mod.FUNCTIONS},
-                 doc=mod.__doc__ or "")
+                 doc=mod.__doc__ or "", source=hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest(),
+                 folder=None if folder is None else str(folder))
 
 
 def load(name: str) -> Model:

@@ -105,7 +105,7 @@ def test_first_mesh_follows_the_seed_stance():
 
 def test_a_seed_collocation_cannot_solve_is_solved_by_shooting(monkeypatch):
     prm = dimensionless("slip", 10.0)
-    (lo, hi, seed), *_ = shooting.scan_brackets(co.load("slip"), prm, 2.0, beta=d(50))
+    (lo, hi, seed), *_ = shooting.scan_brackets(load("slip"), prm, 2.0, beta=d(50))
     failing = co.Solution(None, False, "Maximum_Iterations_Exceeded on mesh 16x4", 60, None)
     monkeypatch.setattr(co, "solve", lambda *a, **k: failing)
     sol = co.solve_seed(load("slip"), prm, 2.0, lo, hi, seed, beta=d(50))

@@ -152,3 +152,59 @@ def test_the_cli_runs_on_every_model(name, capsys):
     assert main(["params", "--model", name, *sets, "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert set(d["parameters"]) == set(p.model.param_names) and set(d["groups"]) == set(p.model.group_names)
+
+
+def _two_slips(tmp_path):
+    """Two generated folders whose slip.py differ: in B the stance ODE's gravity term is doubled."""
+    import shutil
+    from pathlib import Path
+    import rslip.model as rm
+    src = Path(rm.__file__).resolve().parent.parent / "generated"
+    folders = []
+    for name in ("A", "B"):
+        shutil.copytree(src, tmp_path / name, ignore=shutil.ignore_patterns("__pycache__"))
+        folders.append(tmp_path / name)
+    path = folders[1] / "slip.py"
+    text = path.read_text()
+    assert text.count("- g*m*ca.sin(psi))") == 1
+    path.write_text(text.replace("- g*m*ca.sin(psi))", "- 2*g*m*ca.sin(psi))"))
+    return folders, rm._load("slip", folders[0]), rm._load("slip", folders[1])
+
+
+def test_models_of_one_name_from_two_folders_are_different_models(tmp_path):
+    """Equality, hashing and the caches keyed by a model include its generated file's hash."""
+    from rslip import control, kernel
+    _, a, b = _two_slips(tmp_path)
+    assert a == load("slip") and hash(a) == hash(load("slip"))  # an unchanged copy is the same model
+    assert a.name == b.name and a != b and len({a, b}) == 2 and a.source != b.source
+    x, p = np.array([0.95, 1.0, -0.3, -1.2]), np.array([1.0, 1.0, 1.0, 20.0])
+    fa, fb = a.native("stance_ode")(x, p)[0], b.native("stance_ode")(x, p)[0]
+    np.testing.assert_allclose(fa.ravel(), np.asarray(a.stance_ode(x, p)).ravel(), rtol=1e-12)
+    np.testing.assert_allclose(fb.ravel(), np.asarray(b.stance_ode(x, p)).ravel(), rtol=1e-12)
+    assert not np.allclose(fa, fb)
+    assert kernel.source(a)[0] != kernel.source(b)[0]
+    assert control._pieces(a) is not control._pieces(b)
+
+
+def test_a_pickled_model_loads_the_same_file_whatever_rslip_generated(tmp_path):
+    import os
+    import pickle
+    import subprocess
+    import sys
+    from pathlib import Path
+    (fa, fb), a, b = _two_slips(tmp_path)
+    assert pickle.loads(pickle.dumps(b)) is b and pickle.loads(pickle.dumps(a)) is a
+    (tmp_path / "b.pkl").write_bytes(pickle.dumps(b))
+    code = ("import pickle, sys; m = pickle.load(open(sys.argv[1], 'rb')); "
+            "print(m.source, m.folder, float(m.stance_ode([0.95, 1.0, -0.3, -1.2], [1, 1, 1, 20])[2]))")
+    root = Path(__file__).resolve().parent.parent  # this checkout's rslip
+    env = {**os.environ, "RSLIP_GENERATED": str(fa), "PYTHONPATH": str(root)}
+    r = subprocess.run([sys.executable, "-c", code, str(tmp_path / "b.pkl")], env=env, capture_output=True,
+                       text=True, timeout=300, check=True)
+    src, folder, value = r.stdout.split()
+    assert (src, folder) == (b.source, str(fb))
+    assert float(value) == pytest.approx(float(b.stance_ode([0.95, 1.0, -0.3, -1.2], [1, 1, 1, 20])[2]), rel=1e-12)
+    (fb / "slip.py").write_text((fb / "slip.py").read_text() + "\n# changed\n")
+    r = subprocess.run([sys.executable, "-c", code, str(tmp_path / "b.pkl")], env=env, capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode != 0 and "changed since the model was pickled" in r.stderr
