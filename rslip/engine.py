@@ -31,7 +31,7 @@ from rslip import flight as fl
 from rslip import kernel as kn
 from rslip.model import Model
 from rslip.params import Params
-from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS
+from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS, energy_scale
 
 CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
 #: DOP853 rtol = atol of single strides (return maps, fixed-point brackets): α' within ~1e-10 rad
@@ -51,7 +51,8 @@ class BatchResult:
     steps: successful strides (steps-to-fall); status: code of the failure that ended the run
     (``CODES``; ``CODES['ok']`` when the cap was reached); alpha_next (rad), stance_time,
     flight_time (parameters' time unit), liftoff (n, 4: x from the touchdown contact, z, xd, zd),
-    energy_rel_error: of the first stride (NaN where it failed); alpha_last: the last touchdown
+    energy_rel_error: of the first stride, |ΔE| / (m g ℓ) as :func:`rslip.stride.energy_scale`
+    (NaN where it failed); alpha_last: the last touchdown
     angle reached (rad); stances: stance integrations done in total; counters: work done
     (:data:`rslip.kernel.COUNTERS`: stances, trial steps, accepted steps, lift-offs located,
     right-hand-side evaluations).
@@ -103,7 +104,8 @@ class BatchEngine:
         self.t_max, self.min_step = MAX_STANCE_TIME * tu, MIN_STEP * tu
         self.h0, self.h_max = 1e-2 * tu, 0.25 * tu
         self._cfg = dict(h0=self.h0, h_max=self.h_max, t_max=self.t_max, min_step=self.min_step,
-                         leg_eps=LEG_GUARD_EPS, max_rate=MAX_RATE / tu, g=params.gravity, tension_eps=TENSION_EPS)
+                         leg_eps=LEG_GUARD_EPS, max_rate=MAX_RATE / tu, g=params.gravity, tension_eps=TENSION_EPS,
+                         energy_scale=energy_scale(params))
         self.kernel = kn.load(self.model) if compiled else None
 
     def tolerances(self, cap: int) -> tuple[float, float]:
@@ -298,7 +300,7 @@ def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
                 e1 = _scalar(m.energy(x_lo, p)[0])
                 out["stance_time"][c], out["flight_time"][c], out["alpha_next"][c] = t_lo, t_f, a_next
                 out["liftoff"][c] = (pos[0] - xc0, z, xd, zd)
-                out["energy_err"][c] = abs(e1 - e0) / abs(e0)
+                out["energy_err"][c] = abs(e1 - e0) / cfg["energy_scale"]
             if fst != fl.OK:
                 out["status"][c] = CODES[fst]
                 break

@@ -45,7 +45,8 @@ FLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno", "-fopenmp-simd", "-march=
          "-mprefer-vector-width=512", "-fno-builtin-sin", "-fno-builtin-cos")
 SCALAR_FLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno")
 #: the order of the kernel's settings vector (``cfg`` in the template)
-CFG = ("rtol", "atol", "h0", "h_max", "t_max", "min_step", "leg_eps", "max_rate", "g", "tension_eps")
+CFG = ("rtol", "atol", "h0", "h_max", "t_max", "min_step", "leg_eps", "max_rate", "g", "tension_eps",
+       "energy_scale")
 #: counters returned per run: stances started, trial steps, accepted steps, lift-offs located, RHS evaluations
 COUNTERS = ("stances", "trial_steps", "accepted_steps", "liftoffs_located", "rhs_evaluations")
 

@@ -29,7 +29,7 @@ enum { ST_OK = @ST_OK@, ST_TENSION = @ST_TENSION@, ST_SINGULAR = @ST_SINGULAR@, 
        ST_BACKWARD = @ST_BACKWARD@, ST_APEX = @ST_APEX@ };
 
 /* cfg: the run's settings, in this order */
-enum { C_RTOL, C_ATOL, C_H0, C_HMAX, C_TMAX, C_MINSTEP, C_LEGEPS, C_MAXRATE, C_G, C_TENSION, C_NCFG };
+enum { C_RTOL, C_ATOL, C_H0, C_HMAX, C_TMAX, C_MINSTEP, C_LEGEPS, C_MAXRATE, C_G, C_TENSION, C_ESCALE, C_NCFG };
 
 @FUNCTIONS@
 
@@ -231,7 +231,7 @@ int @NAME@_run(long long n, const double* v, const double* alpha0, const double*
               stance_time[c] = t_lo; flight_time[c] = t_f; alpha_next[c] = a_next;
               liftoff[4 * c] = pos[0] - b.XC[k]; liftoff[4 * c + 1] = z; liftoff[4 * c + 2] = xd;
               liftoff[4 * c + 3] = zd;
-              energy_err[c] = fabs(e[0] - b.E0[k]) / fabs(b.E0[k]);
+              energy_err[c] = fabs(e[0] - b.E0[k]) / cfg[C_ESCALE];  /* m g l: no potential's zero */
             }
             if (st != ST_OK) done = st;
             else {

@@ -64,7 +64,8 @@ class StrideResult:
         liftoff_state: stance state x at lift-off, shape (nx,), or None.
         liftoff: mass state at lift-off, or None.
         apex_height: highest mass height in flight (NaN without lift-off).
-        energy_rel_error: |E(lift-off) − E(touchdown)| / |E(touchdown)| (NaN without lift-off).
+        energy_rel_error: |E(lift-off) − E(touchdown)| / (m g ℓ), the energy drift relative to
+            :func:`energy_scale` (NaN without lift-off).
         liftoff_guard: the lift-off guard at the located lift-off (≈ 0).
         stance: with ``stride(..., dense=True)``, the stance's dense solution (a scipy
             OdeSolution, x(t) of shape (nx,) or (nx, N), over the integrated span: to lift-off, or
@@ -90,6 +91,13 @@ class StrideResult:
     @property
     def period(self) -> float:
         return self.stance_time + self.flight_time
+
+
+def energy_scale(params: Params) -> float:
+    """m g ℓ (mass, gravity and length scale of ``params``): the energy the stance's energy check
+    divides by. Unlike |E(touchdown)| it does not depend on where a model puts its potential's
+    zero (a potential V + c gives the same check)."""
+    return params.mass * params.gravity * params.length_scale
 
 
 def _model_and_p(model: Model, params: Params):
@@ -226,7 +234,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     h_td = float(model.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
-                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
+                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / energy_scale(params),
                         float(model.liftoff_guard(x_lo, p)[0]), stance=sol)
 
 

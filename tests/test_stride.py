@@ -277,3 +277,38 @@ def test_mapped_functions_are_built_once_and_under_the_build_lock(monkeypatch):
         trajectory(m, p, 2.0, d(10), d(55), samples=37)
         hip_angles(m, p, rob, d(55), np.full((m.nx, 5), 0.5))
     assert builds and len(builds) == len(set(builds)), builds
+
+
+def _shifted(model, c):
+    """``model`` with its potential moved by the constant c (E and V + c): the same physics."""
+    import dataclasses
+    x, p = ca.SX.sym("x", model.nx), ca.SX.sym("p", len(model.param_names))
+    E, T, V = model.energy(x, p)
+    energy = ca.Function("energy", [x, p], [E + c, T, V + c], ["x", "p"], ["E", "T", "V"])
+    return dataclasses.replace(model, functions={**model.functions, "energy": energy},
+                               source=f"{model.source} shifted by {c!r}")
+
+
+@pytest.mark.parametrize("where", ["zero", "large"])
+def test_the_energy_check_does_not_depend_on_the_potentials_zero(where):
+    """The same stance with V + c, c putting E(touchdown) at 0 or at 100 m g l0: the accurate stride,
+    the interpreted engine and the compiled kernel report the drift of the unshifted model (to the
+    rounding of E + c: 100 eps)."""
+    from rslip.engine import BatchEngine
+    from rslip.params import Params
+    m = load("slip")
+    p = dimensionless("slip", 10.0)
+    v, a, b = 2.0, d(10), d(50)  # section 6: a stable gait
+    ref = stride(m, p, v, a, b)
+    e_td = float(m.energy(ref.touchdown_state, p.vector())[0])
+    s = _shifted(m, -e_td if where == "zero" else 100.0 - e_td)
+    ps = Params(s, p.values)
+    assert abs(float(s.energy(ref.touchdown_state, ps.vector())[0])) < 1e-12 or where == "large"
+    r = stride(s, ps, v, a, b)
+    assert r.alpha_next == ref.alpha_next and ref.ok
+    assert 1e-13 < ref.energy_rel_error < 1e-9
+    assert r.energy_rel_error == pytest.approx(ref.energy_rel_error, rel=0.1, abs=3e-14)
+    for compiled in (False, True):
+        got = BatchEngine(s, ps, compiled=compiled).strides(v, a, b).energy_rel_error[0]
+        want = BatchEngine(m, p, compiled=compiled).strides(v, a, b).energy_rel_error[0]
+        assert got < 1e-9 and got == pytest.approx(want, rel=0.1, abs=3e-14), compiled
