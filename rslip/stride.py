@@ -160,36 +160,39 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
 
     if singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
         return fl.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
-    solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
-    ts, pieces = [0.0], []
-    g_prev = g(x_td)
-    status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
-    while solver.status == "running":
-        solver.step()
-        if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
-            status = fl.SINGULAR_LEG
-            break
-        x = solver.y
-        if dense:
-            ts.append(solver.t)
-            pieces.append(solver.dense_output())
-        g_new = g(x)
-        if g_prev < 0 <= g_new:
-            interp = pieces[-1] if dense else solver.dense_output()
-            t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,
-                            rtol=4 * np.finfo(float).eps)
-            x_root = interp(t_root)
-            # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
-            # the stance equations no longer hold), so a lift-off below ground is a fall in stance
-            if singular(x_root):
+    # a stance whose state overflows (absurd parameters: k = 1e300) ends as singular_leg, its failure;
+    # scipy's step-size arithmetic on the way warns of it, so its warnings are silenced here only
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
+        ts, pieces = [0.0], []
+        g_prev = g(x_td)
+        status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
+        while solver.status == "running":
+            solver.step()
+            if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
                 status = fl.SINGULAR_LEG
-            else:
-                status, t_lo, x_lo = fl.OK, t_root, x_root
-            break
-        if singular(x):
-            status = fl.SINGULAR_LEG
-            break
-        g_prev = g_new
+                break
+            x = solver.y
+            if dense:
+                ts.append(solver.t)
+                pieces.append(solver.dense_output())
+            g_new = g(x)
+            if g_prev < 0 <= g_new:
+                interp = pieces[-1] if dense else solver.dense_output()
+                t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,
+                                rtol=4 * np.finfo(float).eps)
+                x_root = interp(t_root)
+                # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
+                # the stance equations no longer hold), so a lift-off below ground is a fall in stance
+                if singular(x_root):
+                    status = fl.SINGULAR_LEG
+                else:
+                    status, t_lo, x_lo = fl.OK, t_root, x_root
+                break
+            if singular(x):
+                status = fl.SINGULAR_LEG
+                break
+            g_prev = g_new
     sol = OdeSolution(ts, pieces) if dense and pieces else None
     return status, t_lo, x_lo, sol
 

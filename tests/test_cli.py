@@ -219,3 +219,24 @@ def test_units_say_what_the_numbers_are_in(capsys):
     d = json.loads(run(capsys, "stride", "--model", "segmented_slip", "--k", "40", "--v", "1.2", "--alpha", "16.49",
                        "--beta", "64", "--json")[1])
     assert d["units"]["length"] == "(l1 + l2)" and d["units"]["speed"] == "sqrt(g (l1 + l2))"
+
+
+OVERFLOWING = ("stride", "--model", "slip", "--set", "k=1e300", "--v", "2", "--alpha", "10", "--beta", "50")
+
+
+def test_the_cli_leaves_the_processs_warning_filters_alone(capsys):
+    """A run in-process adds no global RuntimeWarning filter: a RuntimeWarning afterwards is seen."""
+    import warnings
+    import numpy as np
+    code, out, _ = run(capsys, *OVERFLOWING)
+    assert code == 0 and "singular_leg" in out
+    assert not [f for f in warnings.filters if f[0] == "ignore" and f[1] is None and issubclass(RuntimeWarning, f[2])]
+    with pytest.warns(RuntimeWarning, match="overflow"):
+        np.float64(1e300) * np.float64(1e300)
+
+
+def test_an_overflowing_stance_prints_no_warning():
+    """k = 1e300 overflows the stance: a singular_leg failure, reported without a RuntimeWarning."""
+    r = subprocess.run([sys.executable, "-W", "default", "-m", "rslip.cli", *OVERFLOWING], capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0 and "singular_leg" in r.stdout and r.stderr == ""

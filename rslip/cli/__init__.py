@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import warnings
 
 from rslip import __version__
 from rslip.cli import control, gaits, leg, maps, model, paper, robot
@@ -34,8 +33,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
-    # numerical overflow inside a stride ends it as a failure (reported); no warnings on the terminal
-    warnings.filterwarnings("ignore", category=RuntimeWarning)
     try:
         args.fn(args)
     except BrokenPipeError:  # the reader went away (`rslip ... | head`): no traceback, no more output
