@@ -36,6 +36,9 @@ _MATH1 = {ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_EXP: "exp"
           ca.OP_TANH: "tanh", ca.OP_ASINH: "asinh", ca.OP_ACOSH: "acosh", ca.OP_ATANH: "atanh", ca.OP_ERF: "erf",
           ca.OP_LOG1P: "log1p", ca.OP_EXPM1: "expm1"}
 
+#: binary operations that call libm: constant powers (x**2.5) are pow() calls as well
+_LIBM2 = {ca.OP_POW: "pow", ca.OP_CONSTPOW: "pow", ca.OP_ATAN2: "atan2"}
+
 
 @dataclass(frozen=True)
 class CFunction:
@@ -109,9 +112,9 @@ def emit(f: ca.Function, name: str, hoist: tuple[str, ...] = ("p",)) -> CFunctio
             lane_lines.append(f"  const double {var} = {text};")
             reg[outs[0]] = (var, False)
             ops += 1
-            if op in _MATH1 or op in (ca.OP_POW, ca.OP_ATAN2):
+            if op in _MATH1 or op in _LIBM2:
                 trans += 1
-                used_math.add(_MATH1.get(op, "pow" if op == ca.OP_POW else "atan2"))
+                used_math.add(_MATH1.get(op) or _LIBM2[op])
     n_in = f.n_in()
     in_sizes = tuple(f.nnz_in(i) for i in range(n_in))
     out_sizes = tuple(f.nnz_out(j) for j in range(f.n_out()))

@@ -221,3 +221,29 @@ def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, 
         assert abs(r.alpha_next[0] - stride(load("slip"), prm, 2.0, d(10), d(50)).alpha_next) < 1e-9
     finally:
         kn.load.cache_clear()
+
+
+def test_a_constant_power_is_a_pow_call_the_kernel_declares(tmp_path, monkeypatch):
+    """x**2.5 is CasADi's OP_CONSTPOW, emitted as pow(): reported in math_functions (so the vector
+    declaration and -lmvec see it), counted, and compiled to the right value."""
+    import ctypes
+    import casadi as ca
+    from rslip import compiled
+    from rslip.csource import emit
+    x, p = ca.SX.sym("x", 2), ca.SX.sym("p")
+    f = ca.Function("f", [x, p], [ca.vertcat(x[0] ** 2.5 * p, x[1] * p)], ["x", "p"], ["y"])
+    assert ca.OP_CONSTPOW in [f.instruction_id(k) for k in range(f.n_instructions())]
+    c = emit(f, "fn")
+    assert "pow(" in c.source.split("void fn(")[1]
+    assert c.math_functions == {"pow"} and c.transcendentals == 1
+    cc = compiled.compiler()
+    if cc is None:
+        pytest.skip("no C compiler")
+    monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
+    src = ("#include <math.h>\n" + c.source + "void call(const double* x, const double* p, double* y) {\n"
+           "  double c[FN_NC];\n  fn_hoist(p, c);\n  fn(x, p, c, y);\n}\n")
+    lib = ctypes.CDLL(str(compiled.build_source("constpow", src, cc)))
+    xv, pv, y = (ctypes.c_double * 2)(1.7, 0.3), (ctypes.c_double * 1)(1.25), (ctypes.c_double * 2)()
+    lib.call(xv, pv, y)
+    np.testing.assert_allclose(list(y), np.asarray(f([1.7, 0.3], 1.25)).ravel(), rtol=1e-15)
+    assert list(y)[0] == pytest.approx(1.7 ** 2.5 * 1.25, rel=1e-15)
