@@ -74,11 +74,20 @@ def _check_bound(model: Model, spec, v: float) -> None:
         raise ValueError(f"model {model.name}: parameter {spec.name}{what} must be {spec.bound}, got {v:.10g}")
 
 
+class MissingParameters(ValueError):
+    """Parameters without a default, not given: ``missing`` names them (declared order), ``values``
+    holds every parameter's value otherwise (parameter name → value, None where missing)."""
+
+    def __init__(self, message: str, model: Model, values: dict, missing: tuple[str, ...]):
+        super().__init__(message)
+        self.model, self.values, self.missing = model, values, missing
+
+
 def _apply(model: Model, base: dict, given: dict) -> dict:
     """``base`` (parameter name → value or None) changed by ``given`` (parameters and settable
     groups): parameters first, checked against their bounds and the relations, then settable
-    groups in declared order. Returns every parameter's value (None where still unknown is an
-    error naming it)."""
+    groups in declared order. Returns every parameter's value (None where still unknown is a
+    :class:`MissingParameters` error naming it)."""
     settable = model.settable
     unknown = sorted(set(given) - set(model.param_names) - set(settable))
     if unknown:
@@ -109,7 +118,8 @@ def _apply(model: Model, base: dict, given: dict) -> dict:
         for g, p in settable.items():
             hint.setdefault(p, []).append(g)
         parts = [n + (f" (or {', '.join(hint[n])})" if n in hint else "") for n in missing]
-        raise ValueError(f"model {model.name}: parameter {', '.join(parts)} has no default; give it")
+        raise MissingParameters(f"model {model.name}: parameter {', '.join(parts)} has no default; give it",
+                                model, vals, tuple(missing))
     return vals
 
 

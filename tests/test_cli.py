@@ -240,3 +240,31 @@ def test_an_overflowing_stance_prints_no_warning():
     r = subprocess.run([sys.executable, "-W", "default", "-m", "rslip.cli", *OVERFLOWING], capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 0 and "singular_leg" in r.stdout and r.stderr == ""
+
+
+def test_params_without_a_stiffness_lists_the_defaults_and_names_the_missing_one(capsys):
+    code, out, err = run(capsys, "params", "--model", "slip", "--json")
+    d = json.loads(out)
+    assert code == 0 and err == ""
+    assert list(d["parameters"]) == ["m", "g", "l0", "k"] and d["missing"] == ["k"]
+    assert d["parameters"]["k"]["default"] is None and d["parameters"]["k"]["value"] is None
+    assert d["parameters"]["l0"] == {"value": 1.0, "unit": "length", "description": "leg rest length",
+                                     "default": 1.0}
+    assert d["groups"]["k_tilde"]["value"] is None and d["groups"]["k_tilde"]["needs"] == ["k"]
+    assert "--k" in d["note"] and "--set k=" in d["note"]
+    code, out, _ = run(capsys, "params", "--model", "slip")
+    assert code == 0 and "no default for k" in out and "k          no default" in out
+    # the R-SLIP: the geometry's groups are computed, the stiffness groups need k_t
+    d = json.loads(run(capsys, "params", "--model", "rslip", "--json")[1])
+    assert d["missing"] == ["k_t"] and abs(d["groups"]["l_over_r"]["value"] - 0.546666666667 / 0.5) < 1e-9
+    assert d["groups"]["k10_tilde"] == {"value": None, "unit": "1", "needs": ["k_t"],
+                                        "description": d["groups"]["k10_tilde"]["description"]}
+    # everything given: the keys as before
+    d = json.loads(run(capsys, "params", "--model", "slip", "--k", "10", "--json")[1])
+    assert "missing" not in d and set(d["parameters"]["k"]) == {"value", "unit", "description"}
+
+
+def test_commands_that_need_the_stiffness_still_refuse_with_one_line_naming_the_flag(capsys):
+    code, out, err = run(capsys, "stride", "--model", "slip", "--v", "2", "--alpha", "10", "--beta", "50")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "k" in err and "--k" in err and "no default" in err

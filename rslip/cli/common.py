@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from rslip.model import available, load
-from rslip.params import Params, Setting
+from rslip.params import MissingParameters, Params, Setting
 from rslip.robot import ROBOTS, robot
 
 #: the largest value a count option accepts unless its own cap is stated
@@ -234,7 +234,9 @@ def resolve(args, *, need_speed: bool = True) -> Setting:
         flags = [f for f, val in (("--k", args.k), ("--kt-tilde", args.kt_tilde), ("--l-over-r", args.l_over_r),
                                   ("--set", args.set or None)) if val is not None] or ["--set"]
         hint = (f" (--k sets {model.figure_stiffness})" if model.figure_stiffness and args.k is None else "")
-        raise CliError(f"{'/'.join(flags)}: {e}{hint}") from None
+        err = CliError(f"{'/'.join(flags)}: {e}{hint}")
+        err.missing = e if isinstance(e, MissingParameters) else None  # `rslip params` shows the rest
+        raise err from None
     if need_speed and v is None:
         raise CliError("--v (dimensionless touchdown speed) is required")
     return Setting(params, v if v is not None else math.nan)

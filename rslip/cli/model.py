@@ -4,12 +4,14 @@ from __future__ import annotations
 import csv
 import math
 
+import casadi as ca
 import numpy as np
 
 from rslip import __version__
-from rslip.cli.common import (CliError, add_json, add_model_args, angle, count, emit, output_path, params_summary,
-                              resolve)
+from rslip.cli.common import (_SHORTHANDS, CliError, add_json, add_model_args, angle, count, emit, output_path,
+                              params_summary, resolve)
 from rslip.model import available, load
+from rslip.params import MissingParameters
 
 #: caps on the work of one command (overridable only by running the library)
 MAX_STEPS_STRIDES = 10_000  # about 40 s of the accurate stride
@@ -71,8 +73,61 @@ def cmd_models(args):
     emit(args, {"models": entries}, _models_text(entries))
 
 
+def _ways_to_give(model, name: str) -> str:
+    """The flags that give parameter ``name``: itself by --set, or a settable group that sets it."""
+    flags = dict((group, flag) for flag, group in _SHORTHANDS)
+    if model.figure_stiffness:
+        flags[model.figure_stiffness] = "--k"
+    ways = [f"--set {name}=VALUE"] + [f"{flags[g]} (sets {g})" if g in flags else f"--set {g}=VALUE"
+                                      for g, p in model.settable.items() if p == name]
+    return ", ".join(ways[:-1]) + " or " + ways[-1] if len(ways) > 1 else ways[0]
+
+
+def missing_summary(e: MissingParameters) -> dict:
+    """:func:`params_summary` of parameters some of which have no default and were not given:
+    every parameter with its declared ``default`` (None: no default), ``value`` None where
+    missing; each group with its value, or None and the missing parameters it ``needs``; the
+    ``missing`` names and a ``note`` saying how to give them."""
+    m = e.model
+    names = m.param_names
+    vals = [math.nan if e.values[n] is None else float(e.values[n]) for n in names]
+    params = {s.name: {"value": e.values[s.name], "unit": s.unit, "description": s.description,
+                       "default": s.default} for s in m.params}
+    groups = {}
+    if m.groups:
+        p = ca.SX.sym("p", len(names))
+        expr = m.functions["groups"](p)
+        with np.errstate(all="ignore"):
+            value = np.asarray(m.functions["groups"](vals), dtype=float).ravel()
+        for i, s in enumerate(m.groups):
+            needs = [n for j, n in enumerate(names) if n in e.missing and ca.depends_on(expr[i], p[j])]
+            groups[s.name] = {"value": None if needs or not math.isfinite(value[i]) else float(value[i]),
+                              "unit": s.unit, "description": s.description}
+            if needs:
+                groups[s.name]["needs"] = needs
+    with np.errstate(all="ignore"):
+        scales = [float(np.asarray(x).ravel()[0]) for x in m.functions["scales"](vals)]
+    note = "; ".join(f"{n} has no default: give {_ways_to_give(m, n)}" for n in e.missing)
+    return {"model": m.name, "units": "dimensionless" if all(abs(x - 1) < 1e-12 for x in scales) else "declared",
+            "parameters": params, "groups": groups, "missing": list(e.missing), "note": note}
+
+
 def cmd_params(args):
-    s = resolve(args, need_speed=False)
+    try:
+        s = resolve(args, need_speed=False)
+    except CliError as err:
+        e = getattr(err, "missing", None)
+        if e is None:
+            raise
+        d = missing_summary(e)
+        m = e.model
+        rows = [f"{m.name} ({m.label}), {d['units']}; no default for {', '.join(e.missing)}"]
+        rows += [f"  {k:10s} {'no default' if v['value'] is None else format(v['value'], '.10g')} [{v['unit']}]"
+                 f"  {v['description']}" for k, v in d["parameters"].items()]
+        rows += [f"  {k:10s} {'needs ' + ', '.join(v['needs']) if 'needs' in v else format(v['value'], '.10g')}"
+                 f" [{v['unit']}]  {v['description']}" for k, v in d["groups"].items()]
+        emit(args, d, "\n".join(rows + [d["note"]]))
+        return
     d = params_summary(s)
     rows = [f"{s.model.name} ({s.model.label}), {d['units']}"]
     rows += [f"  {k:10s} {v['value']:.10g} [{v['unit']}]  {v['description']}"
