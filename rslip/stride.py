@@ -18,6 +18,7 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from rslip import flight as fl
+from rslip.compiled import mapped
 from rslip.model import Model
 from rslip.params import Params, check_angle
 
@@ -64,7 +65,8 @@ class StrideResult:
         liftoff_state: stance state x at lift-off, shape (nx,), or None.
         liftoff: mass state at lift-off, or None.
         apex_height: highest mass height in flight (NaN without lift-off).
-        energy_rel_error: |E(lift-off) − E(touchdown)| / |E(touchdown)| (NaN without lift-off).
+        energy_rel_error: |E(lift-off) − E(touchdown)| / (m g ℓ), the energy drift relative to
+            :func:`energy_scale` (NaN without lift-off).
         liftoff_guard: the lift-off guard at the located lift-off (≈ 0).
         stance: with ``stride(..., dense=True)``, the stance's dense solution (a scipy
             OdeSolution, x(t) of shape (nx,) or (nx, N), over the integrated span: to lift-off, or
@@ -90,6 +92,13 @@ class StrideResult:
     @property
     def period(self) -> float:
         return self.stance_time + self.flight_time
+
+
+def energy_scale(params: Params) -> float:
+    """m g ℓ (mass, gravity and length scale of ``params``): the energy the stance's energy check
+    divides by. Unlike |E(touchdown)| it does not depend on where a model puts its potential's
+    zero (a potential V + c gives the same check)."""
+    return params.mass * params.gravity * params.length_scale
 
 
 def _model_and_p(model: Model, params: Params):
@@ -152,36 +161,39 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
 
     if singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
         return fl.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
-    solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
-    ts, pieces = [0.0], []
-    g_prev = g(x_td)
-    status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
-    while solver.status == "running":
-        solver.step()
-        if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
-            status = fl.SINGULAR_LEG
-            break
-        x = solver.y
-        if dense:
-            ts.append(solver.t)
-            pieces.append(solver.dense_output())
-        g_new = g(x)
-        if g_prev < 0 <= g_new:
-            interp = pieces[-1] if dense else solver.dense_output()
-            t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,  # noqa: B023 called within its iteration
-                            rtol=4 * np.finfo(float).eps)
-            x_root = interp(t_root)
-            # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
-            # the stance equations no longer hold), so a lift-off below ground is a fall in stance
-            if singular(x_root):
+    # a stance whose state overflows (absurd parameters: k = 1e300) ends as singular_leg, its failure;
+    # scipy's step-size arithmetic on the way warns of it, so its warnings are silenced here only
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
+        ts, pieces = [0.0], []
+        g_prev = g(x_td)
+        status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
+        while solver.status == "running":
+            solver.step()
+            if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
                 status = fl.SINGULAR_LEG
-            else:
-                status, t_lo, x_lo = fl.OK, t_root, x_root
-            break
-        if singular(x):
-            status = fl.SINGULAR_LEG
-            break
-        g_prev = g_new
+                break
+            x = solver.y
+            if dense:
+                ts.append(solver.t)
+                pieces.append(solver.dense_output())
+            g_new = g(x)
+            if g_prev < 0 <= g_new:
+                interp = pieces[-1] if dense else solver.dense_output()
+                t_root = brentq(lambda t: g(interp(t)), solver.t_old, solver.t, xtol=1e-15,  # noqa: B023 called here
+                                rtol=4 * np.finfo(float).eps)
+                x_root = interp(t_root)
+                # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
+                # the stance equations no longer hold), so a lift-off below ground is a fall in stance
+                if singular(x_root):
+                    status = fl.SINGULAR_LEG
+                else:
+                    status, t_lo, x_lo = fl.OK, t_root, x_root
+                break
+            if singular(x):
+                status = fl.SINGULAR_LEG
+                break
+            g_prev = g_new
     sol = OdeSolution(ts, pieces) if dense and pieces else None
     return status, t_lo, x_lo, sol
 
@@ -226,7 +238,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     h_td = float(model.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
-                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
+                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / energy_scale(params),
                         float(model.liftoff_guard(x_lo, p)[0]), stance=sol)
 
 
@@ -292,8 +304,8 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
     """
     model, p = _model_and_p(model, params)
     nx = model.nx
-    com = model.com.map(samples)
-    grf = model.grf.map(samples)
+    com = mapped(model.com, samples)
+    grf = mapped(model.grf, samples)
     parts, results = [], []
     t0 = x_off = 0.0
     for k in range(int(strides)):
