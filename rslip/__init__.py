@@ -1,2 +1,83 @@
-"""rslip: reduced-order running models of legged robots (R-SLIP and SLIP)."""
+"""rslip: reduced-order running models of legged robots (R-SLIP and SLIP).
+
+The curated API, one name per concept (angles in radians unless a name ends in ``_deg``)::
+
+    import math, rslip
+    m = rslip.load("rslip")
+    p = rslip.Params.dimensionless(m, figure_k=20)
+    r = rslip.stride(m, p, 2.0, math.radians(10), math.radians(55))     # a StrideResult
+    grid = rslip.steps_to_fall(m, p, 2.0, alpha_deg=range(0, 91, 5), beta_deg=range(0, 91, 5))
+    fps = rslip.fixed_points(m, p, 2.0, alpha=math.radians(10))          # FixedPoint list
+
+Every name of ``__all__`` is loaded on first use (PEP 562), so ``import rslip`` and
+``rslip --help`` stay light; the modules (``rslip.accurate``, ``rslip.engine``, ``rslip.maps``,
+…) stay importable for lower-level use (docs/architecture.md).
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+import warnings
+
 __version__ = "0.1.0"
+
+#: public name -> (module, attribute)
+_EXPORTS = {
+    # models and parameters
+    "load": ("rslip.model", "load"),
+    "available": ("rslip.model", "available"),
+    "Model": ("rslip.model", "Model"),
+    "Params": ("rslip.params", "Params"),
+    "Setting": ("rslip.params", "Setting"),
+    "Robot": ("rslip.robot", "Robot"),
+    "Status": ("rslip.status", "Status"),
+    # the accurate stride
+    "stride": ("rslip.accurate", "stride"),
+    "StrideResult": ("rslip.accurate", "StrideResult"),
+    "trajectory": ("rslip.accurate", "trajectory"),
+    "Trajectory": ("rslip.accurate", "Trajectory"),
+}
+
+#: submodules reachable as attributes of the package without an import statement
+_SUBMODULES = ("accurate", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
+               "flight", "gaitfile", "gaits", "hexapod", "kernel", "leg", "maps", "model", "params", "plots",
+               "robot", "shooting", "status", "sweep")
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        module, attr = _EXPORTS[name]
+        value = getattr(importlib.import_module(module), attr)
+        globals()[name] = value
+        return value
+    if name in _SUBMODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted({"__version__", *__all__, *_SUBMODULES})
+
+
+def _moved_module(old: str, new: str) -> types.ModuleType:
+    """A module ``old`` that forwards every attribute to ``new`` with a DeprecationWarning.
+
+    It is put in sys.modules only (never set on the package): ``from rslip.stride import
+    stride`` keeps working for one release while ``rslip.stride`` is the function."""
+    mod = types.ModuleType(old, f"Deprecated: moved to {new}.")
+
+    def forward(name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        warnings.warn(f"{old} is deprecated: it moved to {new}", DeprecationWarning, stacklevel=2)
+        return getattr(importlib.import_module(new), name)
+
+    mod.__getattr__ = forward
+    return mod
+
+
+# rslip.stride (the module) became rslip.accurate, so that rslip.stride is the stride function
+sys.modules.setdefault(f"{__name__}.stride", _moved_module(f"{__name__}.stride", f"{__name__}.accurate"))

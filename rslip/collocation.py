@@ -45,7 +45,7 @@ from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.shooting import FixedPoint
-from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
+from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
@@ -220,7 +220,7 @@ def _solver(model_name: str, free: str, N: int = N_INTERVALS, d: int = DEGREE):
 class _Accurate:
     """The accurate stride from one touchdown: its result and (optionally) the dense stance."""
 
-    result: object           # rslip.stride.StrideResult
+    result: object           # rslip.accurate.StrideResult
     sol: object = None       # scipy OdeSolution over [0, T_s], or None
 
 

@@ -41,11 +41,12 @@ from scipy.optimize import brentq
 
 from rslip import flight as fl
 from rslip.compiled import built_once, native
-from rslip.engine import CODES, BatchEngine
+from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
+from rslip.status import Status
 from rslip.shooting import fixed_points_given_alpha
-from rslip.stride import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
+from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
 
 #: landing angles of the deadbeat table, rad (0 and 90° are degenerate touchdowns)
 BETA_TABLE = np.radians(np.arange(1.0, 90.0, 1.0))
@@ -105,13 +106,13 @@ class SectionStep:
     """One stride between two crossings of the section height (see :func:`section_step`).
 
     Attributes:
-        status: ``"ok"`` or the failure reason (:data:`rslip.flight.REASONS`).
+        status: ``Status.OK`` or the failure (:class:`rslip.status.Status`).
         alpha, v: the next crossing's angle (rad) and speed (NaN unless ok).
         jacobian: d(alpha, v)/d(v0, alpha0, beta), shape (2, 3) (NaN unless ok).
         alpha_td, v_td: the actual touchdown angle (rad) and speed of this stride.
     """
 
-    status: str
+    status: Status
     alpha: float
     v: float
     jacobian: np.ndarray = field(repr=False)
@@ -128,7 +129,7 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
     The stance is integrated with DOP853 together with its variational equations S' = f_x S,
     S(0) = ∂x_td/∂(v, α, β); at the located lift-off the lift-off-time correction (saltation)
     dx_lo = S − f (g_x S)/(g_x f) is applied; the ballistic pieces are differentiated by CasADi.
-    The failure rules are those of :func:`rslip.stride.stride`. Heights in the parameters' length
+    The failure rules are those of :func:`rslip.accurate.stride`. Heights in the parameters' length
     unit above the stance ground; angles rad.
     """
     pc = _pieces(model)
@@ -141,21 +142,21 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
     nan2 = np.full((2, 3), np.nan)
     zs = v * math.sin(alpha)
     if zs ** 2 + 2 * params.gravity * (height - h_td) <= 0:
-        return SectionStep(fl.APEX_TOO_LOW, math.nan, math.nan, nan2, math.nan, math.nan)
+        return SectionStep(Status.APEX_TOO_LOW, math.nan, math.nan, nan2, math.nan, math.nan)
     x_td, dx_du = pc.td(np.array([v_td, a_td, beta]), p)
     x_td = x_td.ravel()
     rate = float(model.liftoff_guard(x_td, p)[1])
     if rate > TENSION_EPS * max(1.0, float(np.abs(x_td[model.nq:]).max())):
-        return SectionStep(fl.SPRING_TENSION, math.nan, math.nan, nan2, a_td, v_td)
+        return SectionStep(Status.SPRING_TENSION, math.nan, math.nan, nan2, a_td, v_td)
     if np.min(pc.leg(x_td, p)[0]) <= LEG_GUARD_EPS:
-        return SectionStep(fl.SINGULAR_LEG, math.nan, math.nan, nan2, a_td, v_td)
+        return SectionStep(Status.SINGULAR_LEG, math.nan, math.nan, nan2, a_td, v_td)
     # chain: d u_td/d(v, alpha, beta) where u_td = (v_td, alpha_td, beta)
     S0 = dx_du @ np.vstack([dpre, [0.0, 0.0, 1.0]])
     tu = params.time_scale
     status, _, xa_lo, _ = integrate_stance(model, p, np.concatenate([x_td, S0.ravel(order="F")]),
                                            t_max=MAX_STANCE_TIME * tu, time_unit=tu, rtol=rtol, atol=atol,
                                            augmented=lambda xa: pc.aug(xa, p)[0].ravel())
-    if status != fl.OK:
+    if status != Status.OK:
         return SectionStep(status, math.nan, math.nan, nan2, a_td, v_td)
     x_lo, S = xa_lo[:nx], xa_lo[nx:].reshape(nx, 3, order="F")
     f_lo = pc.ode(x_lo, p)[0].ravel()
@@ -167,10 +168,10 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
     out = out.ravel()
     z, xd, zd = out[2], out[3], out[4]
     if xd <= 0:
-        return SectionStep(fl.BACKWARD_LIFTOFF, math.nan, math.nan, nan2, a_td, v_td)
+        return SectionStep(Status.BACKWARD_LIFTOFF, math.nan, math.nan, nan2, a_td, v_td)
     if fl.apex_height(z, zd, params.gravity) <= H1:
-        return SectionStep(fl.APEX_TOO_LOW, math.nan, math.nan, nan2, a_td, v_td)
-    return SectionStep(fl.OK, float(out[0]), float(out[1]), dout @ dxlo, a_td, v_td)
+        return SectionStep(Status.APEX_TOO_LOW, math.nan, math.nan, nan2, a_td, v_td)
+    return SectionStep(Status.OK, float(out[0]), float(out[1]), dout @ dxlo, a_td, v_td)
 
 
 # --- the target gait ---------------------------------------------------------------------------
@@ -219,7 +220,7 @@ def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float
     """The :class:`Target` of a known fixed point (α, β) at touchdown speed v."""
     h = float(touchdown_heights(model, params, beta)[0])
     st = section_step(model, params, v, alpha, beta, h)
-    if st.status != fl.OK:
+    if st.status != Status.OK:
         raise ValueError(f"the stride at the target (alpha {math.degrees(alpha):.4g} deg, beta "
                          f"{math.degrees(beta):.4g} deg) fails: {st.status}")
     res = stride(model, params, v, alpha, beta)
@@ -256,7 +257,7 @@ def target_at_energy(model: Model, params: Params, energy: float, alpha: float, 
     ok = v2 > 0
     eng = BatchEngine(model, params)
     r = eng.strides(np.sqrt(np.where(ok, v2, 1.0)), alpha, BETA_TABLE)
-    res = np.where(ok & (r.status == CODES[fl.OK]), r.alpha_next - alpha, np.nan)
+    res = np.where(ok & (r.status == Status.OK), r.alpha_next - alpha, np.nan)
     br = [i for i in range(res.size - 1) if np.isfinite(res[i]) and np.isfinite(res[i + 1])
           and res[i] * res[i + 1] < 0]
     if not br:
@@ -331,7 +332,7 @@ def _next_alpha_engine(eng: BatchEngine, g, z, xd, zd, tmin, beta, height_beta, 
         r = eng.strides(v[idx], a[idx], beta[idx])
         lo = r.liftoff
         _, a_next, st = fl.flight(lo[:, 1], lo[:, 2], lo[:, 3], g, section[idx] if np.ndim(section) else section)
-        good = (r.status == CODES[fl.OK]) & (st == fl.OK) & (a_next >= 0) & (a_next <= math.pi / 2)
+        good = (r.status == Status.OK) & (st == Status.OK) & (a_next >= 0) & (a_next <= math.pi / 2)
         out[idx[good]] = a_next[good]
     return out
 
@@ -412,7 +413,7 @@ def observed_next(model: Model, params: Params, target: Target, v: float, alpha:
                   step: float = 0.0):
     """The accurate stride from the touchdown (v, alpha, beta) with its flight ending at the
     target's height above the next ground, ``step`` higher than this one: its ``alpha_next`` is
-    the next observed touchdown angle (rad). Returns the :class:`rslip.stride.StrideResult`."""
+    the next observed touchdown angle (rad). Returns the :class:`rslip.accurate.StrideResult`."""
     h = float(touchdown_heights(model, params, beta)[0])
     return stride(model, params, v, alpha, beta, ground_step=target.height + step - h)
 
@@ -435,7 +436,7 @@ def _newton_accurate(model, params, target, flight, beta, lo, hi):
     best = (beta, math.nan)
     for _ in range(8):
         st = section_step(model, params, v, a, beta, h_s, next_height=target.height)
-        if st.status != fl.OK:
+        if st.status != Status.OK:
             break
         r = st.alpha - target.alpha
         best = (beta, st.alpha)
@@ -479,7 +480,8 @@ class Run:
         beta: landing angle of stride i, rad, (n, N).
         ground: ground height under touchdown i, (n, N + 1) (length unit of the parameters); the
             ground of the last entry is never stood on.
-        steps: successful strides per trial, (n,); status: why each trial ended (``"ok"``: all N).
+        steps: successful strides per trial, (n,); status: why each trial ended
+            (:class:`rslip.status.Status`; ``Status.OK``: all N).
         reached: the deadbeat reached its target at stride i, (n, N); reach_lo, reach_hi: its
             reachable hull, rad, (n, N).
     """
@@ -490,7 +492,7 @@ class Run:
     beta: np.ndarray
     ground: np.ndarray
     steps: np.ndarray
-    status: tuple[str, ...]
+    status: tuple[Status, ...]
     reached: np.ndarray
     reach_lo: np.ndarray
     reach_hi: np.ndarray
@@ -529,7 +531,7 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
         ground: ground heights under touchdowns 0 … N, shape (trials, N + 1) (default flat).
         kicks: horizontal speed added in the flight before touchdown i, shape (trials, N)
             (parameters' speed unit; the first is applied to the initial flight).
-        plant: ``"accurate"`` (:func:`rslip.stride.stride` per stride) or ``"engine"`` (the
+        plant: ``"accurate"`` (:func:`rslip.accurate.stride` per stride) or ``"engine"`` (the
             batched engine for all trials at once, within ~1e-10 rad of it).
         terrain: ``"seen"``: the policy observes its flight above the ground it will land on (the
             next foothold's height is perceived, e.g. by a range sensor or a terrain map);
@@ -562,7 +564,7 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
     reached = np.zeros((trials, strides), dtype=bool)
     alive = np.ones(trials, dtype=bool)
     steps = np.zeros(trials, dtype=np.int64)
-    status = ["ok"] * trials
+    status = [Status.OK] * trials
     for i in range(strides):
         t = tg[i]
         idx = np.flatnonzero(alive)
@@ -584,12 +586,12 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
         ok &= np.isfinite(ch.beta)
         a_td[idx, i], v_td[idx, i] = np.where(ok, a, np.nan), np.where(ok, v, np.nan)
         lift = np.full((idx.size, 3), np.nan)
-        st = np.array([fl.APEX_TOO_LOW] * idx.size, dtype=object)
+        st = np.array([Status.APEX_TOO_LOW] * idx.size, dtype=object)
         go = np.flatnonzero(ok)
         if plant == "engine" and go.size:
             r = eng.strides(v[go], a[go], ch.beta[go])
             for k, j in enumerate(go):
-                st[j] = fl.REASONS[int(r.status[k])] if r.status[k] != CODES[fl.OK] else fl.OK
+                st[j] = Status(int(r.status[k]))
             lift[go] = r.liftoff[:, 1:]
         else:
             for j in go:
@@ -598,10 +600,10 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
                 if res.ok:
                     lift[j] = (res.liftoff.z, res.liftoff.xd, res.liftoff.zd)
         for k, j in enumerate(idx):
-            if st[k] == fl.OK and lift[k, 1] <= 0:
-                st[k] = fl.BACKWARD_LIFTOFF
-            if st[k] != fl.OK:
-                alive[j], status[j] = False, str(st[k])
+            if st[k] == Status.OK and lift[k, 1] <= 0:
+                st[k] = Status.BACKWARD_LIFTOFF
+            if st[k] != Status.OK:
+                alive[j], status[j] = False, st[k]
                 continue
             steps[j] += 1
             F[j] = (lift[k, 0], lift[k, 1], lift[k, 2], 0.0)

@@ -8,7 +8,7 @@ are refilled from a queue of cells shared by the threads of one call (the compil
 the GIL, so one batch uses every core). Without a C compiler the same algorithm runs in Python
 on the interpreted CasADi functions (:func:`_interpreted_run`; same rules, much slower).
 
-The failure rules are those of :mod:`rslip.stride`, with its constants (LEG_GUARD_EPS,
+The failure rules are those of :mod:`rslip.accurate`, with its constants (LEG_GUARD_EPS,
 MAX_STANCE_TIME, MIN_STEP, MAX_RATE, TENSION_EPS) and its order of checks: after an accepted
 step, a step below MIN_STEP is ``singular_leg``; a step that crosses lift-off is judged at the
 located lift-off state, where a non-finite state, a leg guard at or below LEG_GUARD_EPS or a
@@ -30,10 +30,11 @@ from rslip import dop853
 from rslip import flight as fl
 from rslip import kernel as kn
 from rslip.model import Model
+from rslip.compat import deprecated
 from rslip.params import Params
-from rslip.stride import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS
+from rslip.status import Status
+from rslip.accurate import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, STRIDE_CAP, TENSION_EPS
 
-CODES = {name: i for i, name in enumerate(fl.REASONS)}  # status name -> integer code
 #: DOP853 rtol = atol of single strides (return maps, fixed-point brackets): α' within ~1e-10 rad
 #: of the accurate stride at 1e-12
 STRIDE_TOL = 1e-10
@@ -44,13 +45,21 @@ STRIDE_TOL = 1e-10
 STEPS_TO_FALL_TOL = 1e-8
 
 
+def __getattr__(name):
+    if name == "CODES":
+        deprecated("rslip.engine.CODES is deprecated; use rslip.Status (Status(code), Status.OK == 0)",
+                   stacklevel=3)
+        return {m.reason: int(m) for m in Status}
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 @dataclass(frozen=True)
 class BatchResult:
     """Per-initial-condition results, arrays of shape (n,).
 
-    steps: successful strides (steps-to-fall); status: code of the failure that ended the run
-    (``CODES``; ``CODES['ok']`` when the cap was reached); alpha_next (rad), stance_time,
-    flight_time (parameters' time unit), liftoff (n, 4: x from the touchdown contact, z, xd, zd),
+    steps: successful strides (steps-to-fall); status: the :class:`rslip.status.Status` code of
+    the failure that ended the run (integers; ``Status.OK`` when the cap was reached);
+    alpha_next (rad), stance_time, flight_time (parameters' time unit), liftoff (n, 4: x from the touchdown contact, z, xd, zd),
     energy_rel_error: of the first stride (NaN where it failed); alpha_last: the last touchdown
     angle reached (rad); stances: stance integrations done in total; counters: work done
     (:data:`rslip.kernel.COUNTERS`: stances, trial steps, accepted steps, lift-offs located,
@@ -68,8 +77,9 @@ class BatchResult:
     stances: int
     counters: dict = field(default_factory=dict)
 
-    def reason(self, i: int) -> str:
-        return fl.REASONS[int(self.status[i])]
+    def reason(self, i: int) -> Status:
+        """The :class:`rslip.status.Status` of cell ``i``."""
+        return Status(int(self.status[i]))
 
 
 def _cores() -> int:
@@ -122,7 +132,7 @@ class BatchEngine:
         """One stride from each (v, alpha, beta) (arrays broadcast together; rad)."""
         return self.run(v, alpha, beta, cap=1)
 
-    def steps_to_fall(self, v, alpha, beta, *, cap: int = 24) -> BatchResult:
+    def steps_to_fall(self, v, alpha, beta, *, cap: int = STRIDE_CAP) -> BatchResult:
         """Steps-to-fall from each (v, alpha, beta), at most ``cap`` strides each."""
         return self.run(v, alpha, beta, cap=cap)
 
@@ -180,12 +190,12 @@ def _start(fn: _Fns, cfg, v, alpha, beta):
     g0, rate = fn.guard(x0)
     maxq = float(np.max(np.abs(x0[nq:])))
     if rate > cfg["tension_eps"] * max(1.0, maxq):
-        return CODES[fl.SPRING_TENSION], None
+        return Status.SPRING_TENSION, None
     if fn.leg(x0) <= cfg["leg_eps"]:
-        return CODES[fl.SINGULAR_LEG], None
+        return Status.SINGULAR_LEG, None
     f0 = fn.ode(x0)
     if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(f0)) and maxq <= cfg["max_rate"]):
-        return CODES[fl.SINGULAR_LEG], None
+        return Status.SINGULAR_LEG, None
     e0 = _scalar(m.energy(x0, p)[0])
     xc0 = _scalar(m.contact(x0, p))
     return -1, (x0, f0, g0, e0, xc0)
@@ -208,7 +218,7 @@ def _stance(fn: _Fns, cfg, x, f, g):
                 factor = min(1.0, factor)
             t_old, t = t, t + hs
             if hs < cfg["min_step"]:
-                return CODES[fl.SINGULAR_LEG], None, None, evals
+                return Status.SINGULAR_LEG, None, None, evals
             gn = fn.guard(xn)[0]
             if g < 0 <= gn:
                 interp = dop853.dense(fn.ode, x, xn, hs, K)
@@ -247,19 +257,19 @@ def _stance(fn: _Fns, cfg, x, f, g):
                     tn = tau - gs / gd
                     tau = tn if lo < tn < hi else 0.5 * (lo + hi)
                 if fn.singular(x_lo, cfg):  # judged at the lift-off: the leg guard wins
-                    return CODES[fl.SINGULAR_LEG], None, None, evals
+                    return Status.SINGULAR_LEG, None, None, evals
                 return -1, t_old + tau, x_lo, evals
             if fn.singular(xn, cfg):
-                return CODES[fl.SINGULAR_LEG], None, None, evals
+                return Status.SINGULAR_LEG, None, None, evals
             if t >= cfg["t_max"]:
-                return CODES[fl.NO_LIFTOFF], None, None, evals
+                return Status.NO_LIFTOFF, None, None, evals
             x, f, g, h, rejected = xn, fnew, gn, min(hs * factor, cfg["h_max"]), False
         else:
             factor = max(dop853.MIN_FACTOR, dop853.SAFETY * err ** dop853.ERROR_EXPONENT) if np.isfinite(err) \
                 else dop853.MIN_FACTOR
             h, rejected = hs * factor, True
             if not h >= cfg["min_step"]:
-                return CODES[fl.SINGULAR_LEG], None, None, evals
+                return Status.SINGULAR_LEG, None, None, evals
 
 
 def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
@@ -267,7 +277,7 @@ def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
     m, p, n = eng.model, eng.p, v.size
     cfg = dict(zip(kn.CFG, eng.cfg(cap)))
     fn = _Fns(m, p)
-    out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, CODES[fl.OK], dtype=np.int64),
+    out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
            "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan), "flight_time": np.full(n, np.nan),
            "liftoff": np.full((n, 4), np.nan), "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}
     counters = dict.fromkeys(kn.COUNTERS, 0)
@@ -291,16 +301,16 @@ def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
             pos, vel = (np.asarray(a, dtype=float).ravel() for a in m.com(x_lo, p))
             z, xd, zd = pos[1], vel[0], vel[1]
             t_f, a_next, fst = fl.flight(z, xd, zd, g, h_td)
-            t_f, a_next, fst = float(t_f), float(a_next), str(fst)
-            if fst == fl.OK and not 0 <= a_next <= math.pi / 2:
-                fst, t_f, a_next = fl.BACKWARD_LIFTOFF, math.nan, math.nan
+            t_f, a_next, fst = float(t_f), float(a_next), Status(int(fst))
+            if fst == Status.OK and not 0 <= a_next <= math.pi / 2:
+                fst, t_f, a_next = Status.BACKWARD_LIFTOFF, math.nan, math.nan
             if out["steps"][c] == 0:
                 e1 = _scalar(m.energy(x_lo, p)[0])
                 out["stance_time"][c], out["flight_time"][c], out["alpha_next"][c] = t_lo, t_f, a_next
                 out["liftoff"][c] = (pos[0] - xc0, z, xd, zd)
                 out["energy_err"][c] = abs(e1 - e0) / abs(e0)
-            if fst != fl.OK:
-                out["status"][c] = CODES[fst]
+            if fst != Status.OK:
+                out["status"][c] = fst
                 break
             out["steps"][c] += 1
             out["alpha_last"][c] = a_next

@@ -51,7 +51,7 @@ from rslip.model import Model, available, load
 from rslip.params import Params, positive, si_unit
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
-from rslip.stride import stride
+from rslip.accurate import stride
 
 #: the most samples a gait may hold unless the caller says otherwise (13 columns of 17 digits:
 #: about 250 bytes a row in the CSV)

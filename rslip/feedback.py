@@ -44,7 +44,7 @@ from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.robot import Robot
-from rslip.stride import MAX_STANCE_TIME, integrate_stance
+from rslip.accurate import MAX_STANCE_TIME, integrate_stance
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
 #: sample spacing of a planned stance's hip angle, s
@@ -203,7 +203,7 @@ class TemplateController:
         tu = self.prm.time_scale
         status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
                                                    time_unit=tu, dense=True)
-        if status != "ok":
+        if status != Status.OK:
             return None
         n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
         u = np.linspace(0.0, float(t_lo), n)

@@ -5,16 +5,27 @@ Units: any consistent system (g in length/time²); angles in rad.
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
-#: failure reasons of a stride, in the order they are checked
-SINGULAR_LEG = "singular_leg"
-NO_LIFTOFF = "no_liftoff"
-BACKWARD_LIFTOFF = "backward_liftoff"
-APEX_TOO_LOW = "apex_too_low"
-SPRING_TENSION = "spring_tension"
-OK = "ok"
-REASONS = (OK, SPRING_TENSION, SINGULAR_LEG, NO_LIFTOFF, BACKWARD_LIFTOFF, APEX_TOO_LOW)
+from rslip.status import Status
+
+#: names of earlier releases, deprecated: the reasons are :class:`rslip.status.Status` members
+_DEPRECATED = {"OK": Status.OK, "SPRING_TENSION": Status.SPRING_TENSION, "SINGULAR_LEG": Status.SINGULAR_LEG,
+               "NO_LIFTOFF": Status.NO_LIFTOFF, "BACKWARD_LIFTOFF": Status.BACKWARD_LIFTOFF,
+               "APEX_TOO_LOW": Status.APEX_TOO_LOW}
+
+
+def __getattr__(name):
+    if name == "REASONS":
+        warnings.warn("rslip.flight.REASONS is deprecated; use rslip.Status.reasons() (or Status(code).reason)",
+                      DeprecationWarning, stacklevel=2)
+        return Status.reasons()
+    if name in _DEPRECATED:
+        warnings.warn(f"rslip.flight.{name} is deprecated; use rslip.Status.{name}", DeprecationWarning, stacklevel=2)
+        return _DEPRECATED[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def ballistic(z, zd, g, t):
@@ -45,8 +56,9 @@ def flight(z, xd, zd, g, h_td):
     """Flight from lift-off (height z, velocity (xd, zd)) down to the touchdown height h_td.
 
     Returns (flight_time, alpha_next, status): the time to the descending crossing of h_td
-    (eq. 12), the next touchdown angle below the horizontal (eq. 17), and ``"ok"``,
-    ``"backward_liftoff"`` (xd ≤ 0, eq. 15) or ``"apex_too_low"`` (eq. 16) per element.
+    (eq. 12), the next touchdown angle below the horizontal (eq. 17), and the
+    :class:`~rslip.status.Status` code per element (an integer array): ``OK``,
+    ``BACKWARD_LIFTOFF`` (xd ≤ 0, eq. 15) or ``APEX_TOO_LOW`` (eq. 16).
     """
     z, xd, zd = (np.asarray(a, dtype=float) for a in (z, xd, zd))
     apex = apex_height(z, zd, g)
@@ -54,6 +66,6 @@ def flight(z, xd, zd, g, h_td):
     _, t_down, zd_td = descent(z, zd, g, h_td)  # exists where the apex clears h_td
     t_f = np.where(ok_apex, t_down, np.nan)
     alpha = np.where(ok_apex, np.arctan2(-zd_td, xd), np.nan)
-    status = np.where(xd <= 0, BACKWARD_LIFTOFF, np.where(ok_apex, OK, APEX_TOO_LOW))
-    bad = status != OK
+    status = np.where(xd <= 0, int(Status.BACKWARD_LIFTOFF), np.where(ok_apex, int(Status.OK), int(Status.APEX_TOO_LOW)))
+    bad = status != Status.OK
     return np.where(bad, np.nan, t_f), np.where(bad, np.nan, alpha), status

@@ -17,6 +17,7 @@ from rslip.crossings import crossings
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
+from rslip.status import Status
 
 
 def fixed_point_curve(model: Model, params: Params, v: float, betas, alpha_step_deg: float = 1.0) -> dict:
@@ -34,7 +35,7 @@ def fixed_point_curve(model: Model, params: Params, v: float, betas, alpha_step_
     eng = BatchEngine(model, params)
     B, A = np.meshgrid(betas, alphas, indexing="ij")
     r = eng.strides(v, A.ravel(), B.ravel())
-    resid = np.where(r.status == 0, r.alpha_next - A.ravel(), np.nan).reshape(A.shape)
+    resid = np.where(r.status == Status.OK, r.alpha_next - A.ravel(), np.nan).reshape(A.shape)
     rows, counts, secs = [], {"seeds": 0, "collocation": 0, "shooting": 0, "failed": 0}, [0.0, 0.0]
     for j, beta in enumerate(betas):
         for c in crossings(alphas, resid[j] + alphas, resid[j]):
@@ -67,6 +68,6 @@ def stable_count(model: Model, params: Params, v: float, step_deg: float = 2.0, 
     bgrid = grid if betas_deg is None else np.asarray(betas_deg, dtype=float)
     B, A = np.meshgrid(np.radians(bgrid), np.radians(grid), indexing="ij")
     r = BatchEngine(model, params).strides(v, A.ravel(), B.ravel())
-    nxt = np.where(r.status == 0, r.alpha_next, np.nan).reshape(A.shape)
+    nxt = np.where(r.status == Status.OK, r.alpha_next, np.nan).reshape(A.shape)
     n = sum(c.stable for j in range(bgrid.size) for c in crossings(A[j], nxt[j]))
     return {"stable": np.array([n])}

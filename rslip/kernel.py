@@ -28,10 +28,10 @@ import casadi as ca
 import numpy as np
 
 from rslip import compiled, dop853
-from rslip import flight as fl
 from rslip.csource import emit
 from rslip.kernel_template import TEMPLATE
 from rslip.model import Model
+from rslip.status import Status
 
 log = logging.getLogger(__name__)
 
@@ -138,9 +138,9 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     decls = "\n".join(f"extern double {f}(double{', double' if f == 'pow' else ''}) "
                       f'__attribute__((__simd__("notinbranch"), __const__));'
                       for f in VECTOR_MATH if vector_math and f in used)
-    codes = {f"ST_{k}": fl.REASONS.index(v) for k, v in
-             (("OK", fl.OK), ("TENSION", fl.SPRING_TENSION), ("SINGULAR", fl.SINGULAR_LEG),
-              ("NO_LIFTOFF", fl.NO_LIFTOFF), ("BACKWARD", fl.BACKWARD_LIFTOFF), ("APEX", fl.APEX_TOO_LOW))}
+    codes = {f"ST_{k}": int(v) for k, v in
+             (("OK", Status.OK), ("TENSION", Status.SPRING_TENSION), ("SINGULAR", Status.SINGULAR_LEG),
+              ("NO_LIFTOFF", Status.NO_LIFTOFF), ("BACKWARD", Status.BACKWARD_LIFTOFF), ("APEX", Status.APEX_TOO_LOW))}
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
@@ -193,7 +193,7 @@ class Kernel:
         n = v.size
         v, alpha, beta = (np.ascontiguousarray(a, dtype=float) for a in (v, alpha, beta))
         p, cfg = np.ascontiguousarray(p, dtype=float), np.ascontiguousarray(cfg, dtype=float)
-        out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, fl.REASONS.index(fl.OK), dtype=np.int64),
+        out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
                "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan),
                "flight_time": np.full(n, np.nan), "liftoff": np.full((n, 4), np.nan),
                "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}

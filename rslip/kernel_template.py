@@ -10,7 +10,7 @@ TEMPLATE = r"""/* rslip stance kernel: whole strides of many lanes in one call (
    A call takes cells from a queue shared by all threads (an atomic counter) and runs a block of
    W lanes: every iteration advances every active lane by one DOP853 trial step (stage evaluations
    vectorised over lanes, structure of arrays), then each lane is checked on its own: step
-   control as scipy's DOP853, the failure rules of rslip/stride.py in its order, lift-off located
+   control as scipy's DOP853, the failure rules of rslip/accurate.py in its order, lift-off located
    by a root-find on the step's 7th-order dense output, ballistic flight, and either the next
    stride in place or a new cell from the queue. It returns when the queue is empty and every
    lane has finished. Units are those of the parameters; angles in rad. */

@@ -15,11 +15,11 @@ import numpy as np
 import xarray as xr
 
 from rslip import __version__
-from rslip import flight as fl
 from rslip import sweep
 from rslip.crossings import Crossing, crossings
 from rslip.engine import BatchEngine
 from rslip.params import Setting
+from rslip.status import Status
 
 CHUNK = 2048  # cells per chunk
 
@@ -53,7 +53,8 @@ def _attrs(s: Setting) -> dict:
 
 def _reason_attrs() -> dict:
     return {"long_name": "why the run ended ('ok': the stride cap was reached)",
-            "flag_values": np.arange(len(fl.REASONS), dtype=np.int8), "flag_meanings": " ".join(fl.REASONS)}
+            "flag_values": np.array([int(s) for s in Status], dtype=np.int8),
+            "flag_meanings": " ".join(Status.reasons())}
 
 
 def _steps_chunk(model, params, v, alpha, beta, cap):
@@ -77,7 +78,7 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
     beta × alpha, degrees); save one with :func:`save`.
     """
     if int(cap) != cap or cap < 1:
-        raise ValueError(f"strides (the cap) must be a positive integer, got {cap!r}")
+        raise ValueError(f"cap must be a positive integer, got {cap!r}")
     a, b = np.asarray(alpha_deg, dtype=float), np.asarray(beta_deg, dtype=float)
     A, B = np.meshgrid(np.radians(a), np.radians(b))
     fa, fb = A.ravel(), B.ravel()

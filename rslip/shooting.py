@@ -1,7 +1,7 @@
 """Fixed points of the return map α_{i+1} = f(α_i; β) by shooting on the accurate stride.
 
 A coarse scan (batched engine) brackets the crossings of the identity line; Brent's method on
-the accurate stride (:func:`rslip.stride.stride`) refines each one. Slopes are central finite
+the accurate stride (:func:`rslip.accurate.stride`) refines each one. Slopes are central finite
 differences of the accurate stride map. Angles in rad; times in the parameters' unit.
 """
 from __future__ import annotations
@@ -16,7 +16,8 @@ from rslip.crossings import crossings
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
-from rslip.stride import stride
+from rslip.status import Status
+from rslip.accurate import stride
 
 #: default scan grid for the free angle, rad (open interval: 0 and 90° are degenerate)
 SCAN = np.radians(np.arange(0.5, 90.0, 0.5))
@@ -91,7 +92,7 @@ def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None
         raise ValueError("give exactly one of alpha and beta")
     eng = BatchEngine(model, params)
     r = eng.strides(v, alpha, scan) if alpha is not None else eng.strides(v, scan, beta)
-    nxt = np.where(r.status == 0, r.alpha_next, np.nan)
+    nxt = np.where(r.status == Status.OK, r.alpha_next, np.nan)
     return [(c.lo, c.hi, c.seed) for c in crossings(scan, nxt, nxt - (alpha if alpha is not None else scan))]
 
 

@@ -14,7 +14,8 @@ from rslip.cli import main
 from rslip.model import load
 from rslip.params import Params
 from rslip.robot import robot
-from rslip.stride import stride
+from rslip.accurate import stride
+from rslip.status import Status
 
 MODEL = load("rslip")
 ROBOT = Params.from_robot(MODEL, robot("rhex2014"))
@@ -112,7 +113,7 @@ def test_ground_step_flight_hand_computed():
     assert up.alpha_next == pytest.approx(math.atan2(-zd_td, lo.xd), abs=1e-14)
     assert up.flight_time == pytest.approx((lo.zd - zd_td) / prm.gravity, abs=1e-14)
     assert up.stance_time == flat.stance_time
-    assert stride(MODEL, prm, 2.0, a, b, ground_step=1.0).status == "apex_too_low"
+    assert stride(MODEL, prm, 2.0, a, b, ground_step=1.0).status == Status.APEX_TOO_LOW
 
 
 def test_terrain_touchdown_hand_computed(gait20):
@@ -134,10 +135,10 @@ def test_terrain_touchdown_hand_computed(gait20):
 
 def test_deadbeat_converges_in_one_stride_short(gait20):
     r = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), alpha0=math.radians(25), strides=4)
-    assert r.status == ("ok",)
+    assert r.status == (Status.OK,)
     assert np.max(np.abs(np.degrees(r.alpha_td[0, 1:]) - 20)) < 1e-6
     lin = C.run(MODEL, ROBOT, gait20, C.Policy("linear"), alpha0=math.radians(22), strides=6)
-    assert lin.status == ("ok",) and abs(math.degrees(lin.alpha_td[0, -1]) - 20) < 1e-3
+    assert lin.status == (Status.OK,) and abs(math.degrees(lin.alpha_td[0, -1]) - 20) < 1e-3
 
 
 def test_speed_kick_recovered_in_one_stride(gait20):
@@ -147,7 +148,7 @@ def test_speed_kick_recovered_in_one_stride(gait20):
     K[0, 4] = 0.1
     cl = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), strides=8, kicks=K)
     op = C.run(MODEL, ROBOT, gait20, C.Policy("open"), strides=8, kicks=K)
-    assert cl.status == ("ok",) and op.status[0] != "ok"
+    assert cl.status == (Status.OK,) and op.status[0] != Status.OK
     assert abs(math.degrees(cl.observed[0, 4]) - 20) > 1            # the kick's effect
     assert np.all(np.abs(np.degrees(cl.observed[0, 5:]) - 20) < 1e-6)
 
@@ -227,7 +228,7 @@ def test_deadbeat_is_generic_over_models(name, k, v, alpha):
     prm = Params.dimensionless(model, figure_k=k)
     t = C.target_gait(model, prm, v, math.radians(alpha))
     r = C.run(model, prm, t, C.Policy("deadbeat"), alpha0=math.radians(alpha + 2), strides=4)
-    assert r.status == ("ok",)
+    assert r.status == (Status.OK,)
     assert np.max(np.abs(np.degrees(r.alpha_td[0, 1:]) - alpha)) < 1e-6
 
 
@@ -236,7 +237,7 @@ def test_deadbeat_is_generic_over_models(name, k, v, alpha):
 @pytest.mark.slow
 def test_acceptance_deadbeat_unstable_gait(gait20):
     cl = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), alpha0=math.radians(25), strides=50)
-    assert cl.status == ("ok",) and cl.steps[0] == 50
+    assert cl.status == (Status.OK,) and cl.steps[0] == 50
     assert np.max(np.abs(np.degrees(cl.alpha_td[0, 1:]) - 20)) < 1e-6
     op = C.run(MODEL, ROBOT, gait20, C.Policy("open"), alpha0=math.radians(25), strides=50)
     assert op.steps[0] < 50
@@ -258,7 +259,7 @@ def test_acceptance_transition_figure7f():
     B = C.target_at_energy(MODEL, prm, A.energy, math.radians(70), beta_guess=math.radians(60))
     plan = [A] * 3 + [B] * 10 + [A] * 10
     r = C.run(MODEL, prm, A, C.Policy("deadbeat"), strides=len(plan), targets=plan)
-    assert r.status == ("ok",)
+    assert r.status == (Status.OK,)
     obs = np.degrees(r.observed[0])
     assert np.all(np.abs(obs[3 + 6:13] - 70) < 1e-6)         # on B within 6 strides (obs[k]: at target k's height)
     assert np.all(np.abs(obs[13 + 6:] - 10) < 1e-6)          # back on A within 6 strides

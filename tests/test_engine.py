@@ -5,14 +5,13 @@ import numpy as np
 import pytest
 
 from rslip import compiled
-from rslip import flight as fl
 from rslip.engine import BatchEngine
 from rslip.model import load
 from support import dimensionless
-from rslip.stride import steps_to_fall, stride
+from rslip.accurate import steps_to_fall, stride
+from rslip.status import Status
 
 d = math.radians
-CODES_OK = fl.REASONS.index(fl.OK)
 
 
 def _compare(model, k, n, rng):
@@ -23,8 +22,8 @@ def _compare(model, k, n, rng):
     r = BatchEngine(prm.model, prm).strides(v, a, b)
     acc = [stride(prm.model, prm, v[i], a[i], b[i]) for i in range(n)]
     status = np.array([x.status for x in acc])
-    batch_status = np.array([fl.REASONS[c] for c in r.status])
-    ok = status == "ok"
+    batch_status = np.array([Status(c) for c in r.status])
+    ok = status == Status.OK
     return ok, status, batch_status, np.abs(r.alpha_next[ok] - np.array([x.alpha_next for x in acc])[ok]), r, acc
 
 
@@ -59,7 +58,7 @@ def _grid(model, k, step):
     batch = BatchEngine(prm.model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24)
     accurate = [steps_to_fall(prm.model, prm, 2.0, a, b) for a, b in zip(A.ravel(), B.ravel())]
     steps = np.array([s.steps for s in accurate])
-    reasons = np.array([s.reason or fl.OK for s in accurate])
+    reasons = np.array([Status.OK if s.reason is None else s.reason for s in accurate])
     return batch, steps, reasons
 
 
@@ -87,7 +86,7 @@ def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
 def test_failures_keep_their_reason():
     prm = dimensionless("rslip", 20.0)
     r = BatchEngine(load("rslip"), prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
-    assert [r.reason(i) for i in range(4)] == [fl.APEX_TOO_LOW, fl.BACKWARD_LIFTOFF, fl.SINGULAR_LEG, fl.OK]
+    assert [r.reason(i) for i in range(4)] == [Status.APEX_TOO_LOW, Status.BACKWARD_LIFTOFF, Status.SINGULAR_LEG, Status.OK]
 
 
 def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
@@ -96,7 +95,7 @@ def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
     for i, beta in enumerate((55.0, 65.0, 60.0)):
         s = steps_to_fall(load("rslip"), prm, 2.0, d(10), d(beta))
         assert r.steps[i] == s.steps
-        assert (s.reason or fl.OK) == r.reason(i)
+        assert (Status.OK if s.reason is None else s.reason) == r.reason(i)
 
 
 def test_interpreted_fallback_equals_compiled(monkeypatch):
@@ -144,8 +143,8 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     step that crosses lift-off; a lift-off below ground is a fall in stance."""
     prm = dimensionless("slip", 30.0)
     r = BatchEngine(load("slip"), prm).strides(1.5, d(67.5), d(37.5))
-    assert r.reason(0) == fl.SINGULAR_LEG
-    assert BatchEngine(load("slip"), prm, compiled=False).strides(1.5, d(67.5), d(37.5)).reason(0) == fl.SINGULAR_LEG
+    assert r.reason(0) == Status.SINGULAR_LEG
+    assert BatchEngine(load("slip"), prm, compiled=False).strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
 
 
 @pytest.mark.parametrize("v", [1e200, 1e20, float("inf")])
@@ -153,7 +152,7 @@ def test_absurd_speeds_end_as_failures(v):
     """A touchdown whose rates are beyond the bound (or not finite) fails at once, never loops."""
     prm = dimensionless("rslip", 20.0)
     r = BatchEngine(load("rslip"), prm).strides(np.array([v, 2.0]), d(10), d(55))
-    assert r.reason(0) == fl.SINGULAR_LEG and r.reason(1) == fl.OK
+    assert r.reason(0) == Status.SINGULAR_LEG and r.reason(1) == Status.OK
 
 
 def test_interpreted_path_takes_the_same_steps_as_the_kernel():
@@ -192,7 +191,7 @@ def test_the_steps_to_fall_tolerance_leaves_the_reference_panels_unchanged(model
     a_loose = BatchEngine(prm.model, prm, rtol=STEPS_TO_FALL_TOL, atol=STEPS_TO_FALL_TOL).strides(2.0, A, B)
     a_tight = BatchEngine(prm.model, prm).strides(2.0, A, B)
     np.testing.assert_array_equal(a_loose.status, a_tight.status)
-    ok = a_tight.status == CODES_OK
+    ok = a_tight.status == Status.OK
     assert ok.sum() > 30
     assert np.abs(a_loose.alpha_next[ok] - a_tight.alpha_next[ok]).max() < 1e-6
 
@@ -217,7 +216,7 @@ def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, 
         eng = BatchEngine(load("slip"), prm)
         eng.kernel = k
         r = eng.strides(2.0, d(10), d(50))
-        assert r.reason(0) == fl.OK
+        assert r.reason(0) == Status.OK
         assert abs(r.alpha_next[0] - stride(load("slip"), prm, 2.0, d(10), d(50)).alpha_next) < 1e-9
     finally:
         kn.load.cache_clear()

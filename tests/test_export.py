@@ -21,7 +21,8 @@ from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import available, load
 from rslip.params import Params
 from rslip.robot import Robot, robot
-from rslip.stride import integrate_stance
+from rslip.accurate import integrate_stance
+from rslip.status import Status
 
 ROBOT = robot("rhex2014")
 RSLIP, SLIP = load("rslip"), load("slip")
@@ -49,7 +50,7 @@ def _stance(model, v, alpha, beta):
     p = Params.from_robot(model, ROBOT).vector()
     x_td = np.asarray(model.touchdown(v, alpha, beta, p), dtype=float).ravel()
     status, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=1.0, dense=True)
-    assert status == "ok"
+    assert status == Status.OK
     return t_lo, sol
 
 

@@ -15,10 +15,10 @@ import pytest
 
 from rslip import collocation, shooting
 from rslip.engine import BatchEngine
-from rslip.flight import REASONS
 from rslip.model import available, load
 from rslip.params import Params
-from rslip.stride import stride
+from rslip.accurate import stride
+from rslip.status import Status
 
 MODELS = available()
 
@@ -119,8 +119,8 @@ def test_batched_engine_agrees_with_the_accurate_stride(name, rng):
     n_ok = same = 0
     for i in range(a.size):
         s = stride(p.model, p, v, a[i], b[i])
-        same += s.status == REASONS[r.status[i]]
-        if s.ok and r.status[i] == 0:
+        same += s.status == r.status[i]
+        if s.ok and r.status[i] == Status.OK:
             assert abs(r.alpha_next[i] - s.alpha_next) < 1e-8
             n_ok += 1
     assert n_ok >= 10 and same >= 0.95 * a.size

@@ -5,10 +5,10 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from rslip import flight as fl
 from rslip.model import load
 from support import dimensionless
-from rslip.stride import steps_to_fall, stride, trajectory
+from rslip.accurate import steps_to_fall, stride, trajectory
+from rslip.status import Status
 
 d = math.radians
 SETTINGS = [("rslip", 20.0), ("rslip", 10.0), ("slip", 10.0), ("slip", 20.0)]
@@ -181,14 +181,14 @@ def test_section6_rslip_fixed_point_near_alpha10_beta55():
 
 def test_failure_reasons_each_have_a_case():
     d20 = dimensionless("rslip", 20)
-    assert stride(load("rslip"), d20, 2.0, d(0), d(70)).status == fl.APEX_TOO_LOW
-    assert stride(load("rslip"), d20, 2.0, d(70), d(30)).status == fl.BACKWARD_LIFTOFF
-    assert stride(load("rslip"), d20, 2.0, d(10), d(0)).status == fl.SINGULAR_LEG
+    assert stride(load("rslip"), d20, 2.0, d(0), d(70)).status == Status.APEX_TOO_LOW
+    assert stride(load("rslip"), d20, 2.0, d(70), d(30)).status == Status.BACKWARD_LIFTOFF
+    assert stride(load("rslip"), d20, 2.0, d(10), d(0)).status == Status.SINGULAR_LEG
     long_bar = dimensionless("rslip", None, kt_tilde=3, l_over_r=1.5)
-    assert stride(load("rslip"), long_bar, 2.0, d(30), d(0)).status == fl.SPRING_TENSION
-    assert stride(load("slip"), dimensionless("slip", 10), 2.0, d(0), d(0)).status == fl.SINGULAR_LEG
+    assert stride(load("rslip"), long_bar, 2.0, d(30), d(0)).status == Status.SPRING_TENSION
+    assert stride(load("slip"), dimensionless("slip", 10), 2.0, d(0), d(0)).status == Status.SINGULAR_LEG
     soft = dimensionless("slip", 0.5)
-    assert stride(load("slip"), soft, 0.3, d(80), d(85)).status in (fl.NO_LIFTOFF, fl.SINGULAR_LEG)
+    assert stride(load("slip"), soft, 0.3, d(80), d(85)).status in (Status.NO_LIFTOFF, Status.SINGULAR_LEG)
 
 
 def test_a_grazing_stance_lifts_off_normally():
@@ -202,10 +202,10 @@ def test_steps_to_fall_at_a_stable_gait_and_an_unstable_one():
     s = steps_to_fall(load("rslip"), p, 2.0, d(10), d(55))
     assert s.steps == 24 and s.reason is None and len(s.alphas) == 25
     u = steps_to_fall(load("rslip"), p, 2.0, d(10), d(65))
-    assert u.steps < 24 and u.reason in fl.REASONS
-    assert steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=3).steps == 3
-    with pytest.raises(ValueError, match="strides"):
-        steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=0)
+    assert u.steps < 24 and u.reason in set(Status) - {Status.OK}
+    assert steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), cap=3).steps == 3
+    with pytest.raises(ValueError, match="cap"):
+        steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), cap=0)
 
 
 def test_bad_touchdown_input_names_the_argument():
@@ -223,7 +223,7 @@ def test_bad_touchdown_input_names_the_argument():
 def test_trajectory_is_continuous_across_phases():
     p = dimensionless("rslip", 20)
     tr = trajectory(load("rslip"), p, 2.0, d(10), d(55), strides=3, samples=400)
-    assert [r.status for r in tr.results] == ["ok"] * 3
+    assert [r.status for r in tr.results] == [Status.OK] * 3
     switch = np.flatnonzero(np.diff(tr.phase) != 0)
     assert len(switch) == 5
     for i in switch:
@@ -239,11 +239,11 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     """SLIP k̃ = 30, ṽ = 1.5, α = 67.5°, β = 37.5°: the mass reaches the ground at t = 0.50035 in the
     step that also crosses lift-off (at z = -0.0158 before this rule): singular leg."""
     r = stride(load("slip"), dimensionless("slip", 30.0), 1.5, math.radians(67.5), math.radians(37.5))
-    assert r.status == "singular_leg"
+    assert r.status == Status.SINGULAR_LEG
 
 
 def test_absurd_touchdown_speed_fails_without_hanging():
     r = stride(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55))
-    assert r.status == "singular_leg"
+    assert r.status == Status.SINGULAR_LEG
     tr = trajectory(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55), strides=2)
-    assert [x.status for x in tr.results] == ["singular_leg"] and tr.t.size == 0
+    assert [x.status for x in tr.results] == [Status.SINGULAR_LEG] and tr.t.size == 0

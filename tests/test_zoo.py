@@ -99,7 +99,7 @@ def test_segmented_figure_stiffness_is_the_equivalent_linear_stiffness_at_rest()
 def test_rolling_foot_at_rho_zero_reproduces_the_slip_stride():
     """A variant whose extra parameter is 0 reproduces its parent's stride to 1e-9 rad."""
     from rslip.params import Params
-    from rslip.stride import stride
+    from rslip.accurate import stride
     slip, roll = load("slip"), load("rolling_slip")
     ps = Params.dimensionless(slip, figure_k=10)
     pr = Params.dimensionless(roll, figure_k=10, rho=0.0)

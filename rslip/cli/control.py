@@ -30,11 +30,11 @@ def _stride_lists(run, i: int = 0) -> dict:
     obs = run.observed[i, :n + 1]
     return {"alpha_deg": deg(run.alpha_td[i, :n]), "beta_deg": deg(run.beta[i, :n]),
             "observed_alpha_deg": deg(obs[np.isfinite(obs)]), "touchdown_speed": [float(x) for x in run.v_td[i, :n]],
-            "strides": n, "status": run.status[i]}
+            "strides": n, "status": str(run.status[i])}
 
 
 def _summary(run) -> dict:
-    return {"survival": run.survival, "mean_strides": run.mean_strides, "statuses": dict(Counter(run.status))}
+    return {"survival": run.survival, "mean_strides": run.mean_strides, "statuses": dict(Counter(str(s) for s in run.status))}
 
 
 def _check_control(args) -> None:

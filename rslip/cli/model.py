@@ -87,7 +87,7 @@ def _ic(args):
 def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
     lo = res.liftoff
     return {
-        "model": s.model.name, "status": res.status, "alpha_deg": alpha_deg, "beta_deg": beta_deg,
+        "model": s.model.name, "status": str(res.status), "alpha_deg": alpha_deg, "beta_deg": beta_deg,
         "v": s.v, "alpha_next_deg": math.degrees(res.alpha_next), "stance_time": res.stance_time,
         "flight_time": res.flight_time, "period": res.period, "apex_height": res.apex_height,
         "energy_rel_error": res.energy_rel_error,
@@ -97,7 +97,7 @@ def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
 
 
 def cmd_stride(args):
-    from rslip.stride import stride
+    from rslip.accurate import stride
     s = resolve(args)
     a, b = _ic(args)
     res = stride(s.model, s.params, s.v, a, b)
@@ -112,13 +112,14 @@ def cmd_stride(args):
 
 
 def cmd_steps(args):
-    from rslip.stride import steps_to_fall
+    from rslip.accurate import steps_to_fall
     s = resolve(args)
     a, b = _ic(args)
-    r = steps_to_fall(s.model, s.params, s.v, a, b, strides=args.strides)
-    d = {"model": s.model.name, "steps": r.steps, "reason": r.reason, "strides": args.strides,
+    r = steps_to_fall(s.model, s.params, s.v, a, b, cap=args.strides)
+    d = {"model": s.model.name, "steps": r.steps, "reason": None if r.reason is None else str(r.reason),
+         "strides": args.strides,
          "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
-    emit(args, d, f"{r.steps} of {args.strides} strides" + (f", fell: {r.reason}" if r.reason else ", no fall"))
+    emit(args, d, f"{r.steps} of {args.strides} strides" + (f", fell: {r.reason}" if r.reason is not None else ", no fall"))
 
 
 def cmd_trajectory(args):
@@ -129,7 +130,7 @@ def cmd_trajectory(args):
                        f"{args.strides} × {args.samples}")
     s = resolve(args)
     from rslip.plots import stride_figure
-    from rslip.stride import trajectory
+    from rslip.accurate import trajectory
     a, b = _ic(args)
     tr = trajectory(s.model, s.params, s.v, a, b, strides=args.strides, samples=args.samples)
     force_unit = s.force_unit
@@ -153,7 +154,7 @@ def cmd_trajectory(args):
         plot.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(plot, dpi=150)
         written.append(str(plot))
-    statuses = [r.status for r in tr.results]
+    statuses = [str(r.status) for r in tr.results]
     emit(args, {"files": written, "samples": len(tr.t), "strides": statuses},
          f"wrote {', '.join(written)} ({len(tr.t)} samples; strides: {', '.join(statuses)})")
 

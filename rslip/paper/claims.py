@@ -22,7 +22,7 @@ from rslip.paper.report import Row, Section
 from rslip.paper.sweeps import BETA_DOMAIN, dimensionless, robot_gait
 from rslip.plots import save, stride_figure
 from rslip.robot import robot
-from rslip.stride import stride, trajectory
+from rslip.accurate import stride, trajectory
 
 
 def _figure(number: str, out: Path, quick: bool, steps: tuple[float, float], title: str, **kw):

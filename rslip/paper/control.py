@@ -22,6 +22,7 @@ from rslip.paper.report import Row, Section
 from rslip.params import Params
 from rslip.plots import plt, save
 from rslip.robot import robot
+from rslip.status import Status
 
 #: the deadbeat case: the robot's open-loop unstable gait (m/s, deg), the start (deg), strides, tolerance (deg)
 DEADBEAT = {"speed": 1.0, "alpha": 20.0, "alpha0": 25.0, "strides": 50, "tol_deg": 1e-6}
@@ -140,13 +141,13 @@ def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
     sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}° (slope {t.slope:+.3f}): deadbeat from α0 = "
                         f"{d['alpha0']:g}°, max |α − α*| from stride 2 on, {d['strides']} strides",
                         f"< {d['tol_deg']:g} (issue 11)", f"{dev:.1e}", "deg",
-                        cl.status == ("ok",) and dev < d["tol_deg"], f"{int(cl.steps[0])} strides, {cl.status[0]}"))
+                        cl.status == (Status.OK,) and dev < d["tol_deg"], f"{int(cl.steps[0])} strides, {cl.status[0]}"))
     n = int(op.steps[0])
     sec.rows.append(Row("same start, open loop (β = β*)", "leaves the gait", f"{n} strides", "", n < d["strides"],
                         f"ends {op.status[0]}; α {math.degrees(op.alpha_td[0, 0]):.1f}° → "
                         f"{math.degrees(op.alpha_td[0, max(n - 1, 0)]):.1f}°"))
     sec.rows.append(Row(f"same start, linear policy K = −f_α/f_β = {t.deadbeat_gain:+.4f}", "converges",
-                        f"{abs(math.degrees(li.alpha_td[0, -1]) - d['alpha']):.1e}", "deg", li.status == ("ok",),
+                        f"{abs(math.degrees(li.alpha_td[0, -1]) - d['alpha']):.1e}", "deg", li.status == (Status.OK,),
                         f"|α − α*| at stride {d['strides']}"))
     sec.figures += save(convergence_figure(op, cl, t, title=f"robot {d['speed']:g} m/s, α* = {d['alpha']:g}°: "
                                                             "open loop vs deadbeat"), out / "control_convergence")
@@ -167,7 +168,7 @@ def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
                         f"{strides} strides: closed-loop survival (next foothold perceived)",
                         f"≥ {d['survival']:g} (issue 11)", f"{seen.survival:.2f}", "",
                         seen.survival >= d["survival"] and seen.survival > op.survival,
-                        f"open loop {op.survival:.2f} ({dict(Counter(op.status))}); blind closed loop "
+                        f"open loop {op.survival:.2f} ({dict(Counter(str(s) for s in op.status))}); blind closed loop "
                         f"{blind.survival:.2f}"))
     h_half = _half_survival(lambda h: survival(h, C.Policy("open")).survival, 0.0, d["h"], 6 if quick else 9)
     apex = (t.v * math.sin(t.alpha)) ** 2 / (2 * rob.gravity)
@@ -196,7 +197,7 @@ def _transition_rows(sec: Section, out: Path, model) -> None:
     on_b = next((k - 3 for k in range(3, n + 3) if np.all(np.abs(obs[k:n + 3] - d["hopping"]) < 1e-6)), None)
     on_a = next((k - n - 3 for k in range(n + 3, len(plan) + 1) if np.all(np.abs(obs[k:] - d["running"]) < 1e-6)),
                 None)
-    ok = tr.status == ("ok",)
+    ok = tr.status == (Status.OK,)
     sec.rows.append(Row(f"R-SLIP k̃10% = {d['k']:g}, ṽ = {d['v']:g}: running (α = {d['running']:g}°) → hopping "
                         f"(α = {d['hopping']:g}°) at one energy, strides to reach it", f"≤ {d['bound']} (stated)",
                         f"{on_b}", "strides", ok and on_b is not None and on_b <= d["bound"],

@@ -29,7 +29,7 @@ from rslip.params import Params
 from rslip.paper.constants import RSLIP
 from rslip.paper.sweeps import dimensionless
 from rslip.plots import plt
-from rslip.stride import Trajectory, trajectory
+from rslip.accurate import Trajectory, trajectory
 
 #: the search setting: the paper's high-speed R-SLIP example (section 6 (iii), figure 7(f))
 K10, V = 20.0, 3.0

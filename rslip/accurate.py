@@ -9,6 +9,7 @@ Units are those of the parameters (dimensionless: m = g = l0 = 1; robot: SI); an
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -17,8 +18,11 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from rslip import flight as fl
+from rslip.compat import UNSET, renamed
 from rslip.model import Model
 from rslip.params import Params, check_angle
+from rslip.results import jsonable
+from rslip.status import Status
 
 #: a leg guard at or below this value is the singular-leg failure (docs/numerics.md, "Pitfalls")
 LEG_GUARD_EPS = 1e-7
@@ -56,7 +60,7 @@ class StrideResult:
     """The outcome of one stride from a touchdown state.
 
     Attributes:
-        status: ``"ok"`` or the failure reason (see :data:`rslip.flight.REASONS`).
+        status: ``Status.OK`` or the failure (:class:`rslip.status.Status`).
         alpha_next: next touchdown angle, rad (NaN unless ok).
         stance_time, flight_time: durations in the parameters' time unit (NaN where undefined).
         touchdown_state: stance state x at touchdown, shape (nx,).
@@ -68,9 +72,10 @@ class StrideResult:
         stance: with ``stride(..., dense=True)``, the stance's dense solution (a scipy
             OdeSolution, x(t) of shape (nx,) or (nx, N), over the integrated span: to lift-off, or
             to where the stance failed), else None.
+        v, alpha, beta: the touchdown speed (parameters' unit) and angles (rad) of the stride.
     """
 
-    status: str
+    status: Status
     alpha_next: float
     stance_time: float
     flight_time: float
@@ -81,14 +86,32 @@ class StrideResult:
     energy_rel_error: float
     liftoff_guard: float = math.nan
     stance: object = field(default=None, repr=False, compare=False)
+    v: float = math.nan
+    alpha: float = math.nan
+    beta: float = math.nan
 
     @property
     def ok(self) -> bool:
-        return self.status == fl.OK
+        """Whether the stride succeeded (``status`` is ``Status.OK``)."""
+        return self.status == Status.OK
 
     @property
     def period(self) -> float:
+        """Stance plus flight time (parameters' time unit; NaN unless ok)."""
         return self.stance_time + self.flight_time
+
+    def to_dict(self) -> dict:
+        """JSON-ready: angles in degrees (keys ``*_deg``), times and lengths in the parameters'
+        units, states as lists (:attr:`rslip.model.Model.state_names` order), NaN as None."""
+        lo = self.liftoff
+        return jsonable({
+            "status": self.status, "ok": self.ok, "v": self.v, "alpha_deg": math.degrees(self.alpha),
+            "beta_deg": math.degrees(self.beta), "alpha_next_deg": math.degrees(self.alpha_next),
+            "stance_time": self.stance_time, "flight_time": self.flight_time, "period": self.period,
+            "apex_height": self.apex_height, "energy_rel_error": self.energy_rel_error,
+            "liftoff_guard": self.liftoff_guard,
+            "liftoff": None if lo is None else {"x": lo.x, "z": lo.z, "xd": lo.xd, "zd": lo.zd},
+            "touchdown_state": self.touchdown_state, "liftoff_state": self.liftoff_state})
 
 
 def _model_and_p(model: Model, params: Params):
@@ -130,8 +153,9 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     non-finite state, a leg guard at or below LEG_GUARD_EPS or a rate above MAX_RATE at the
     step's end is the singular-leg failure.
 
-    Returns (status, t_lo, x_lo, sol): status is ``"ok"`` (lift-off found), ``"singular_leg"``
-    or ``"no_liftoff"``; sol is a scipy OdeSolution over the integrated span when ``dense``.
+    Returns (status, t_lo, x_lo, sol): status is ``Status.OK`` (lift-off found),
+    ``Status.SINGULAR_LEG`` or ``Status.NO_LIFTOFF``; sol is a scipy OdeSolution over the
+    integrated span when ``dense``.
 
     ``augmented``: the right-hand side ``f(xa) -> xa'`` of a longer state whose first nx entries
     are the stance state (e.g. with its variational equations, :func:`rslip.control.section_step`);
@@ -150,15 +174,15 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
         return _singular(model, leg, p, x[:nx], time_unit)
 
     if singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
-        return fl.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
+        return Status.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
     solver = DOP853(rhs, 0.0, x_td, t_max, rtol=rtol, atol=atol)
     ts, pieces = [0.0], []
     g_prev = g(x_td)
-    status, t_lo, x_lo = fl.NO_LIFTOFF, math.nan, None
+    status, t_lo, x_lo = Status.NO_LIFTOFF, math.nan, None
     while solver.status == "running":
         solver.step()
         if solver.status == "failed" or solver.step_size < MIN_STEP * time_unit:
-            status = fl.SINGULAR_LEG
+            status = Status.SINGULAR_LEG
             break
         x = solver.y
         if dense:
@@ -173,12 +197,12 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
             # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
             # the stance equations no longer hold), so a lift-off below ground is a fall in stance
             if singular(x_root):
-                status = fl.SINGULAR_LEG
+                status = Status.SINGULAR_LEG
             else:
-                status, t_lo, x_lo = fl.OK, t_root, x_root
+                status, t_lo, x_lo = Status.OK, t_root, x_root
             break
         if singular(x):
-            status = fl.SINGULAR_LEG
+            status = Status.SINGULAR_LEG
             break
         g_prev = g_new
     sol = OdeSolution(ts, pieces) if dense and pieces else None
@@ -190,33 +214,56 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
            ground_step: float = 0.0) -> StrideResult:
     """One stride of ``model`` from touchdown speed v, touchdown angle alpha, landing angle beta.
 
+    Touchdown, stance (DOP853 with the lift-off located on the dense output), ballistic flight
+    to the next touchdown at the same landing angle.
+
     Args:
         model: a loaded model (:func:`rslip.model.load`).
         params: parameters of that model (dimensionless or SI).
         v: touchdown speed (parameters' units).
-        alpha, beta: touchdown and landing angles, rad, in [0, π/2].
-        rtol, atol: DOP853 tolerances.
+        alpha: touchdown angle, the velocity's angle below the horizontal, rad, in [0, π/2].
+        beta: landing angle, rad, in [0, π/2].
+        rtol: DOP853 relative tolerance.
+        atol: DOP853 absolute tolerance.
         dense: also return the stance's dense solution (``StrideResult.stance``).
         ground_step: the next touchdown's ground height minus this one's (parameters' length
             unit): the flight ends at ``touchdown_height(beta) + ground_step`` above this ground.
+
+    Returns:
+        StrideResult: the outcome (:class:`rslip.status.Status`), the next touchdown angle α'
+        (rad) and the stride's times and states.
+
+    Example:
+        >>> import math, rslip
+        >>> m = rslip.load("rslip")
+        >>> r = rslip.stride(m, rslip.Params.dimensionless(m, figure_k=20), 2.0,
+        ...                  math.radians(10), math.radians(55))
+        >>> str(r.status), round(math.degrees(r.alpha_next), 4)
+        ('ok', 9.43)
     """
+    out = _stride(model, params, v, alpha, beta, rtol=rtol, atol=atol, dense=dense, ground_step=ground_step)
+    return dataclasses.replace(out, v=float(v), alpha=float(alpha), beta=float(beta))
+
+
+def _stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
+            rtol: float, atol: float, dense: bool, ground_step: float) -> StrideResult:
     model, p = _model_and_p(model, params)
     x_td = _touchdown(model, p, v, alpha, beta)
     nan = math.nan
     guard_rate = float(model.liftoff_guard(x_td, p)[1])
     max_rate = float(np.abs(x_td[model.nq:]).max())
     if guard_rate > TENSION_EPS * max(1.0, max_rate):  # round-off is not tension
-        return StrideResult(fl.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
+        return StrideResult(Status.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
     if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
-        return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
+        return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     tu = params.time_scale
     # a touchdown already beyond the rate bound (or not finite) is singular: it would not integrate
     if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.stance_ode, x_td, p)))
             and max_rate <= MAX_RATE / tu):
-        return StrideResult(fl.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
+        return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     status, t_lo, x_lo, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                                rtol=rtol, atol=atol, dense=dense)
-    if status != fl.OK:
+    if status != Status.OK:
         return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan, stance=sol)
     pos, vel = (np.asarray(a, dtype=float).ravel() for a in model.com(x_lo, p))
     x0 = float(model.contact(x_td, p))
@@ -224,7 +271,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
     e_td, e_lo = float(model.energy(x_td, p)[0]), float(model.energy(x_lo, p)[0])
     h_td = float(model.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
-    return StrideResult(str(st), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
+    return StrideResult(Status(int(st)), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
                         float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
                         float(model.liftoff_guard(x_lo, p)[0]), stance=sol)
 
@@ -235,29 +282,46 @@ class StepsToFall:
 
     Attributes:
         steps: successful strides before the fall (≤ the cap).
-        reason: why the last stride failed, or None when the cap was reached.
+        reason: why the last stride failed (a :class:`rslip.status.Status`), or None when the
+            cap was reached.
         alphas: touchdown angles visited, rad (the first is the initial one), length steps + 1.
+        cap: the most strides counted.
     """
 
     steps: int
-    reason: str | None
+    reason: Status | None
     alphas: tuple[float, ...]
+    cap: int = STRIDE_CAP
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``steps``, ``cap``, ``reason`` (None at the cap), ``alphas_deg``."""
+        return jsonable({"steps": self.steps, "cap": self.cap, "reason": self.reason,
+                         "alphas_deg": [math.degrees(a) for a in self.alphas]})
 
 
 def steps_to_fall(model: Model, params: Params, v: float, alpha: float, beta: float, *,
-                  strides: int = STRIDE_CAP) -> StepsToFall:
-    """Count successful strides from (v, alpha, beta) at fixed beta, up to ``strides``."""
-    if int(strides) != strides or strides < 1:
-        raise ValueError(f"strides must be a positive integer, got {strides!r}")
+                  cap: int = STRIDE_CAP, strides=UNSET) -> StepsToFall:
+    """Count successful strides from (v, alpha, beta) at fixed beta, at most ``cap``.
+
+    Args:
+        model, params: the model and its parameters.
+        v: touchdown speed (parameters' unit).
+        alpha, beta: first touchdown angle and the landing angle, rad.
+        cap: the most strides counted (section 5: 24).
+        strides: deprecated name of ``cap``.
+    """
+    cap = renamed("steps_to_fall", "strides", "cap", strides, cap, STRIDE_CAP)
+    if int(cap) != cap or cap < 1:
+        raise ValueError(f"cap must be a positive integer, got {cap!r}")
     alphas = [alpha]
-    for _ in range(int(strides)):
+    for _ in range(int(cap)):
         res = stride(model, params, v, alphas[-1], beta)
         if not res.ok:
-            return StepsToFall(len(alphas) - 1, res.status, tuple(alphas))
+            return StepsToFall(len(alphas) - 1, res.status, tuple(alphas), int(cap))
         if not 0 <= res.alpha_next <= math.pi / 2:
-            return StepsToFall(len(alphas) - 1, fl.BACKWARD_LIFTOFF, tuple(alphas))
+            return StepsToFall(len(alphas) - 1, Status.BACKWARD_LIFTOFF, tuple(alphas), int(cap))
         alphas.append(res.alpha_next)
-    return StepsToFall(len(alphas) - 1, None, tuple(alphas))
+    return StepsToFall(len(alphas) - 1, None, tuple(alphas), int(cap))
 
 
 @dataclass(frozen=True)
@@ -267,6 +331,8 @@ class Trajectory:
     All arrays have shape (N,); ``state`` has shape (N, nx) (NaN in flight). x is measured from
     the first touchdown contact point. ``phase`` is 0 in stance and 1 in flight; ``stride`` the
     stride index. ``fx``, ``fz`` is the ground reaction force on the leg (zero in flight).
+    Units: the parameters' (time, length, speed, force); ``results`` holds each stride's
+    :class:`StrideResult`.
     """
 
     t: np.ndarray
@@ -281,6 +347,13 @@ class Trajectory:
     fz: np.ndarray
     state_names: tuple[str, ...]
     results: tuple[StrideResult, ...]
+
+    def to_dict(self) -> dict:
+        """JSON-ready: the time series as lists (``state`` as rows of ``state_names``), and
+        ``strides``: each stride's :meth:`StrideResult.to_dict`. NaN (the state in flight) as None."""
+        cols = ("t", "phase", "stride", "state", "x", "z", "xd", "zd", "fx", "fz")
+        return jsonable({**{c: getattr(self, c) for c in cols}, "state_names": self.state_names,
+                         "strides": [r.to_dict() for r in self.results]})
 
 
 def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float, *,
