@@ -129,7 +129,7 @@ def _touchdown(model: Model, p, v: float, alpha: float, beta: float) -> np.ndarr
     check_angle("beta", beta)
     if not (math.isfinite(v) and v > 0):
         raise ValueError(f"touchdown speed v must be positive, got {v!r}")
-    return _f(model.touchdown, v, alpha, beta, p)
+    return _f(model.fn.touchdown, v, alpha, beta, p)
 
 
 def _singular(model: Model, leg, p, x: np.ndarray, time_unit: float) -> bool:
@@ -250,30 +250,30 @@ def _stride(model: Model, params: Params, v: float, alpha: float, beta: float, *
     model, p = _model_and_p(model, params)
     x_td = _touchdown(model, p, v, alpha, beta)
     nan = math.nan
-    guard_rate = float(model.liftoff_guard(x_td, p)[1])
+    guard_rate = float(model.fn.liftoff_guard(x_td, p)[1])
     max_rate = float(np.abs(x_td[model.nq:]).max())
     if guard_rate > TENSION_EPS * max(1.0, max_rate):  # round-off is not tension
         return StrideResult(Status.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
-    if np.min(_f(model.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
+    if np.min(_f(model.fn.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
         return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     tu = params.time_scale
     # a touchdown already beyond the rate bound (or not finite) is singular: it would not integrate
-    if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.stance_ode, x_td, p)))
+    if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.fn.stance_ode, x_td, p)))
             and max_rate <= MAX_RATE / tu):
         return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     status, t_lo, x_lo, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                                rtol=rtol, atol=atol, dense=dense)
     if status != Status.OK:
         return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan, stance=sol)
-    pos, vel = (np.asarray(a, dtype=float).ravel() for a in model.com(x_lo, p))
-    x0 = float(model.contact(x_td, p))
+    pos, vel = (np.asarray(a, dtype=float).ravel() for a in model.fn.com(x_lo, p))
+    x0 = float(model.fn.contact(x_td, p))
     lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
-    e_td, e_lo = float(model.energy(x_td, p)[0]), float(model.energy(x_lo, p)[0])
-    h_td = float(model.touchdown_height(beta, p)) + float(ground_step)
+    e_td, e_lo = float(model.fn.energy(x_td, p)[0]), float(model.fn.energy(x_lo, p)[0])
+    h_td = float(model.fn.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
     return StrideResult(Status(int(st)), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
                         float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / abs(e_td),
-                        float(model.liftoff_guard(x_lo, p)[0]), stance=sol)
+                        float(model.fn.liftoff_guard(x_lo, p)[0]), stance=sol)
 
 
 @dataclass(frozen=True)
@@ -364,8 +364,8 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
     """
     model, p = _model_and_p(model, params)
     nx = model.nx
-    com = model.com.map(samples)
-    grf = model.grf.map(samples)
+    com = model.fn.com.map(samples)
+    grf = model.fn.grf.map(samples)
     parts, results = [], []
     t0 = x_off = 0.0
     for k in range(int(strides)):
@@ -380,7 +380,7 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
         X = sol(ts)
         pos, vel = (np.asarray(a) for a in com(X, p))
         f = np.asarray(grf(X, p))
-        xc0 = float(model.contact(x_td, p))
+        xc0 = float(model.fn.contact(x_td, p))
         parts.append(dict(t=t0 + ts, phase=np.zeros(samples), stride=np.full(samples, k), state=X.T,
                           x=x_off + pos[0] - xc0, z=pos[1], xd=vel[0], zd=vel[1], fx=f[0], fz=f[1]))
         if not res.ok:
@@ -395,7 +395,7 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
         # next touchdown: the new contact point lies where the model's geometry puts it
         alpha = res.alpha_next
         x_next = _touchdown(model, p, v, alpha, beta)
-        rel = float(np.asarray(model.com(x_next, p)[0]).ravel()[0]) - float(model.contact(x_next, p))
+        rel = float(np.asarray(model.fn.com(x_next, p)[0]).ravel()[0]) - float(model.fn.contact(x_next, p))
         x_off = xf[-1] - rel
         t0 += res.period
     cat = {key: np.concatenate([d[key] for d in parts]) for key in parts[0]} if parts else None

@@ -151,31 +151,31 @@ def _problem(model_name: str, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem
     v, alpha, beta = u[0], u[1], u[2]
     X = [w[i * nx:(i + 1) * nx] for i in range(npts)]
     Ts, tf = w[npts * nx], w[npts * nx + 1]
-    g_grav = m.scales(p)[1]
-    res = [X[0] - m.touchdown(v, alpha, beta, p)]
+    g_grav = m.fn.scales(p)[1]
+    res = [X[0] - m.fn.touchdown(v, alpha, beta, p)]
     ineq, defects = [], []
     for k in range(N):
         h = Ts * hf[k]
         Xk = X[k * (d + 1):(k + 1) * (d + 1) + 1]   # interval start, d collocation points, next start
         for r in range(1, d + 1):
             xp = sum(C[j, r] * Xk[j] for j in range(d + 1))
-            res.append(h * m.stance_ode(Xk[r], p) - xp)
+            res.append(h * m.fn.stance_ode(Xk[r], p) - xp)
         res.append(Xk[d + 1] - sum(D[j] * Xk[j] for j in range(d + 1)))
         for r in range(1, d + 2):
             if not (k == N - 1 and r == d + 1):
-                ineq.append(-m.liftoff_guard(Xk[r], p)[0])     # spring compressed inside
-            ineq.append(m.leg_guard(Xk[r], p) - LEG_GUARD_EPS)  # no singular leg
+                ineq.append(-m.fn.liftoff_guard(Xk[r], p)[0])     # spring compressed inside
+            ineq.append(m.fn.leg_guard(Xk[r], p) - LEG_GUARD_EPS)  # no singular leg
         dk = []
         for i in range(mid.size):
             xs = sum(Lm[i, j] * Xk[j] for j in range(d + 1))
             xps = sum(dLm[i, j] * Xk[j] for j in range(d + 1))
-            dk.append(ca.norm_inf(xps - h * m.stance_ode(xs, p)))   # = h |x' − f| in time units
+            dk.append(ca.norm_inf(xps - h * m.fn.stance_ode(xs, p)))   # = h |x' − f| in time units
         defects.append(ca.mmax(ca.vertcat(*dk)))
     x_lo = X[-1]
-    res.append(m.liftoff_guard(x_lo, p)[0])
-    pos, vel = m.com(x_lo, p)
+    res.append(m.fn.liftoff_guard(x_lo, p)[0])
+    pos, vel = m.fn.com(x_lo, p)
     z, xd, zd = pos[1], vel[0], vel[1]
-    h_td = m.touchdown_height(beta, p)
+    h_td = m.fn.touchdown_height(beta, p)
     z_next, zd_next = fl.ballistic(z, zd, g_grav, tf)
     res.append(z_next - h_td)
     ineq += [xd, -zd_next, tf, Ts]

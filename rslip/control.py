@@ -77,22 +77,22 @@ def _pieces(model: Model) -> _Pieces:
     nx, npar = m.nx, len(m.param_names)
     x, p = ca.SX.sym("x", nx), ca.SX.sym("p", npar)
     S = ca.SX.sym("S", nx, 3)
-    f = m.stance_ode(x, p)
+    f = m.fn.stance_ode(x, p)
     aug = ca.Function(f"{m.name}_variational", [ca.vertcat(x, ca.vec(S)), p],
                       [ca.vertcat(f, ca.vec(ca.jacobian(f, x) @ S))])
     u = ca.SX.sym("u", 3)
-    xtd = m.touchdown(u[0], u[1], u[2], p)
+    xtd = m.fn.touchdown(u[0], u[1], u[2], p)
     td = ca.Function(f"{m.name}_td_jac", [u, p], [xtd, ca.jacobian(xtd, u)])
-    gx = m.liftoff_guard(x, p)[0]
+    gx = m.fn.liftoff_guard(x, p)[0]
     guard = ca.Function(f"{m.name}_guard_grad", [x, p], [gx, ca.jacobian(gx, x)])
     H = ca.SX.sym("H")
-    pos, vel = m.com(x, p)
-    grav = m.functions["scales"](p)[1]   # (mass, gravity, length scale) of p
+    pos, vel = m.fn.com(x, p)
+    grav = m.fn.scales(p)[1]   # (mass, gravity, length scale) of p
     zd_h = -ca.sqrt(ca.fmax(vel[1] ** 2 + 2 * grav * (pos[1] - H), 0))
     out = ca.vertcat(ca.atan2(-zd_h, vel[0]), ca.sqrt(vel[0] ** 2 + zd_h ** 2))
     post = ca.Function(f"{m.name}_post", [x, H, p], [ca.vertcat(out, pos[1], vel[0], vel[1]), ca.jacobian(out, x)])
     s = ca.SX.sym("s", 3)   # section state (v, alpha) and beta
-    h_td = m.touchdown_height(s[2], p)
+    h_td = m.fn.touchdown_height(s[2], p)
     xd, zd = s[0] * ca.cos(s[1]), -s[0] * ca.sin(s[1])
     zd_td = -ca.sqrt(ca.fmax(zd ** 2 + 2 * grav * (H - h_td), 0))
     o = ca.vertcat(ca.sqrt(xd ** 2 + zd_td ** 2), ca.atan2(-zd_td, xd))
@@ -145,7 +145,7 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
         return SectionStep(Status.APEX_TOO_LOW, math.nan, math.nan, nan2, math.nan, math.nan)
     x_td, dx_du = pc.td(np.array([v_td, a_td, beta]), p)
     x_td = x_td.ravel()
-    rate = float(model.liftoff_guard(x_td, p)[1])
+    rate = float(model.fn.liftoff_guard(x_td, p)[1])
     if rate > TENSION_EPS * max(1.0, float(np.abs(x_td[model.nq:]).max())):
         return SectionStep(Status.SPRING_TENSION, math.nan, math.nan, nan2, a_td, v_td)
     if np.min(pc.leg(x_td, p)[0]) <= LEG_GUARD_EPS:
@@ -213,7 +213,7 @@ class Target:
 def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:
     """touchdown_height(β) for landing angles β (rad, any shape), shape (n,), the parameters' length unit."""
     p = params.vector()
-    return np.asarray(model.touchdown_height.map(np.size(beta))(np.atleast_1d(beta), p), dtype=float).ravel()
+    return np.asarray(model.fn.touchdown_height.map(np.size(beta))(np.atleast_1d(beta), p), dtype=float).ravel()
 
 
 def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float, beta: float) -> Target:

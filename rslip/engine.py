@@ -168,14 +168,14 @@ class _Fns:
         self.m, self.p = m, p
 
     def ode(self, x):
-        return np.asarray(self.m.stance_ode(x, self.p), dtype=float).ravel()
+        return np.asarray(self.m.fn.stance_ode(x, self.p), dtype=float).ravel()
 
     def guard(self, x):
-        g, gd = self.m.liftoff_guard(x, self.p)
+        g, gd = self.m.fn.liftoff_guard(x, self.p)
         return _scalar(g), _scalar(gd)
 
     def leg(self, x):
-        return float(np.min(np.asarray(self.m.leg_guard(x, self.p), dtype=float)))
+        return float(np.min(np.asarray(self.m.fn.leg_guard(x, self.p), dtype=float)))
 
     def singular(self, x, cfg) -> bool:
         """Not finite, a leg guard at or below leg_eps, or a rate above max_rate."""
@@ -186,7 +186,7 @@ class _Fns:
 def _start(fn: _Fns, cfg, v, alpha, beta):
     """Touchdown: (status code or -1, x0, f0, g0, e0, xc0), as start_stride in the kernel."""
     m, p, nq = fn.m, fn.p, fn.m.nq
-    x0 = np.asarray(m.touchdown(v, alpha, beta, p), dtype=float).ravel()
+    x0 = np.asarray(m.fn.touchdown(v, alpha, beta, p), dtype=float).ravel()
     g0, rate = fn.guard(x0)
     maxq = float(np.max(np.abs(x0[nq:])))
     if rate > cfg["tension_eps"] * max(1.0, maxq):
@@ -196,8 +196,8 @@ def _start(fn: _Fns, cfg, v, alpha, beta):
     f0 = fn.ode(x0)
     if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(f0)) and maxq <= cfg["max_rate"]):
         return Status.SINGULAR_LEG, None
-    e0 = _scalar(m.energy(x0, p)[0])
-    xc0 = _scalar(m.contact(x0, p))
+    e0 = _scalar(m.fn.energy(x0, p)[0])
+    xc0 = _scalar(m.fn.contact(x0, p))
     return -1, (x0, f0, g0, e0, xc0)
 
 
@@ -283,7 +283,7 @@ def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
     counters = dict.fromkeys(kn.COUNTERS, 0)
     g = cfg["g"]
     for c in range(n):
-        h_td = _scalar(m.touchdown_height(beta[c], p))
+        h_td = _scalar(m.fn.touchdown_height(beta[c], p))
         while True:
             st, start = _start(fn, cfg, v[c], out["alpha_last"][c], beta[c])
             counters["rhs_evaluations"] += 1
@@ -298,14 +298,14 @@ def _interpreted_run(eng: BatchEngine, v, alpha, beta, cap: int) -> dict:
                 out["status"][c] = st
                 break
             counters["liftoffs_located"] += 1
-            pos, vel = (np.asarray(a, dtype=float).ravel() for a in m.com(x_lo, p))
+            pos, vel = (np.asarray(a, dtype=float).ravel() for a in m.fn.com(x_lo, p))
             z, xd, zd = pos[1], vel[0], vel[1]
             t_f, a_next, fst = fl.flight(z, xd, zd, g, h_td)
             t_f, a_next, fst = float(t_f), float(a_next), Status(int(fst))
             if fst == Status.OK and not 0 <= a_next <= math.pi / 2:
                 fst, t_f, a_next = Status.BACKWARD_LIFTOFF, math.nan, math.nan
             if out["steps"][c] == 0:
-                e1 = _scalar(m.energy(x_lo, p)[0])
+                e1 = _scalar(m.fn.energy(x_lo, p)[0])
                 out["stance_time"][c], out["flight_time"][c], out["alpha_next"][c] = t_lo, t_f, a_next
                 out["liftoff"][c] = (pos[0] - xc0, z, xd, zd)
                 out["energy_err"][c] = abs(e1 - e0) / abs(e0)

@@ -96,8 +96,8 @@ def hip_angles(model: Model, params: Params, robot: Robot, beta: float, X: np.nd
     X = np.asarray(X, dtype=float).reshape(model.nx, -1)
     n = X.shape[1]
     p = params.vector()
-    Xd = np.asarray(model.functions["stance_ode"].map(n)(X, p), dtype=float)
-    out = model.functions["hip"].map(n)(X, Xd, beta, robot_vector(model, robot))
+    Xd = np.asarray(model.fn.stance_ode.map(n)(X, p), dtype=float)
+    out = model.fn.hip.map(n)(X, Xd, beta, robot_vector(model, robot))
     return tuple(np.asarray(a, dtype=float).ravel() for a in out)
 
 
@@ -233,7 +233,7 @@ class Gait:
         """Body state at the first touchdown (tripod A), SI: the hip height at which tripod A's
         undeformed arcs just touch the floor, the touchdown velocity, level body; hip angles."""
         q0, qd0 = self.command(np.array([0.0]))
-        h_model = float(self.model.touchdown_height(self.beta, self.params.vector()))
+        h_model = float(self.model.fn.touchdown_height(self.beta, self.params.vector()))
         return {
             "time": 0.0, "x": 0.0, "y": 0.0,
             "height": touching_height(self.robot, float(q0[0, 0])),
@@ -350,7 +350,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     fp, why = pick(fps)
     beta = fp.beta
     rv = robot_vector(model, robot)
-    beta_anchor = float(np.asarray(model.functions["anchor_landing_angle"](beta, rv)).ravel()[0])
+    beta_anchor = float(np.asarray(model.fn.anchor_landing_angle(beta, rv)).ravel()[0])
 
     pv = params.vector()
     res = stride(model, params, speed, alpha, beta, dense=True)
@@ -368,7 +368,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
                                          f"{rate:g} Hz), more than the cap of {max_samples}; export fewer cycles or "
                                          f"a lower rate")
     # the template's mean forward speed over one period (touchdown to touchdown)
-    x_td_rel = float(np.asarray(model.com(x_td, pv)[0]).ravel()[0]) - float(model.contact(x_td, pv))
+    x_td_rel = float(np.asarray(model.fn.com(x_td, pv)[0]).ravel()[0]) - float(model.fn.contact(x_td, pv))
     lo = res.liftoff
     mean_speed = (lo.x + lo.xd * t_f - x_td_rel) / T
 

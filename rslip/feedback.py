@@ -199,7 +199,7 @@ class TemplateController:
         self.next_event = (Y, t_end)
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
-        x_td = np.asarray(self.model.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
+        x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
         tu = self.prm.time_scale
         status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
                                                    time_unit=tu, dense=True)

@@ -54,17 +54,17 @@ def _reduced(m: Model) -> dict[str, ca.Function]:
     """The model's functions as the kernel calls them (SX, one argument order, the outputs used)."""
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
-    g, gd = m.liftoff_guard(x, p)
-    pos, vel = m.com(x, p)
+    g, gd = m.fn.liftoff_guard(x, p)
+    pos, vel = m.fn.com(x, p)
     F = ca.Function
-    return {"ode": F("ode", [x, p], [m.stance_ode(x, p)], ["x", "p"], ["xdot"]),
+    return {"ode": F("ode", [x, p], [m.fn.stance_ode(x, p)], ["x", "p"], ["xdot"]),
             "guard": F("guard", [x, p], [g, gd], ["x", "p"], ["g", "gd"]),
-            "leg_guard": F("leg_guard", [x, p], [ca.densify(m.leg_guard(x, p))], ["x", "p"], ["leg"]),
+            "leg_guard": F("leg_guard", [x, p], [ca.densify(m.fn.leg_guard(x, p))], ["x", "p"], ["leg"]),
             "com": F("com", [x, p], [ca.densify(pos), ca.densify(vel)], ["x", "p"], ["pos", "vel"]),
-            "energy": F("energy", [x, p], [m.energy(x, p)[0]], ["x", "p"], ["E"]),
-            "contact": F("contact", [x, p], [ca.densify(m.contact(x, p))], ["x", "p"], ["xc"]),
-            "td": F("td", [v, a, b, p], [m.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
-            "htd": F("htd", [b, p], [m.touchdown_height(b, p)], ["beta", "p"], ["z"])}
+            "energy": F("energy", [x, p], [m.fn.energy(x, p)[0]], ["x", "p"], ["E"]),
+            "contact": F("contact", [x, p], [ca.densify(m.fn.contact(x, p))], ["x", "p"], ["xc"]),
+            "td": F("td", [v, a, b, p], [m.fn.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
+            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"])}
 
 
 def _lin(coefs, term) -> str:

@@ -14,12 +14,14 @@ import importlib.util
 import os
 import sys
 import threading
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import casadi as ca
 
 from rslip.compiled import native
+from rslip.compat import deprecated
 
 #: the functions every generated model provides
 CONTRACT = ("stance_ode", "energy", "com", "contact", "touchdown", "touchdown_height",
@@ -49,6 +51,50 @@ class GroupSpec:
     sets: str | None
 
 
+class Functions(Mapping):
+    """A model's generated CasADi functions, read-only: ``m.fn.stance_ode`` or ``m.fn["stance_ode"]``.
+
+    Every model has the contract's functions (:data:`CONTRACT`: ``stance_ode(x, p)``,
+    ``energy(x, p)``, ``touchdown(v, alpha, beta, p)``, …) and, by its declaration, ``scales(p)``,
+    ``relations(p)``, ``groups(p)``, ``solve_<group>(value, p)``, ``from_robot(robot)``,
+    ``hip(x, xdot, beta, robot)`` and ``anchor_landing_angle(beta, robot)`` (docs/models.md).
+    A name the model lacks is an AttributeError (a KeyError by subscript) naming it.
+    """
+
+    __slots__ = ("_model", "_functions")
+
+    def __init__(self, model: str, functions: dict):
+        object.__setattr__(self, "_model", model)
+        object.__setattr__(self, "_functions", dict(functions))
+
+    def __getattr__(self, name: str) -> ca.Function:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self._functions[name]
+        except KeyError:
+            raise AttributeError(f"the {self._model!r} model has no generated function {name!r}; it has "
+                                 f"{', '.join(self._functions)}") from None
+
+    def __setattr__(self, name, value):
+        raise AttributeError("a model's functions are read-only")
+
+    def __getitem__(self, name: str) -> ca.Function:
+        return self._functions[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._functions)
+
+    def __len__(self) -> int:
+        return len(self._functions)
+
+    def __dir__(self):
+        return sorted(self._functions)
+
+    def __repr__(self):
+        return f"<functions of the {self._model!r} model: {', '.join(self._functions)}>"
+
+
 @dataclass(frozen=True, eq=False)
 class Model:
     """A generated model: names, units, metadata and the contract's casadi.Functions.
@@ -66,8 +112,11 @@ class Model:
         robot_fields: (name, SI unit, description) of the robot quantities, empty without a
             robot mapping.
         leg_guards: descriptions of the leg guards.
-        functions: function name → casadi.Function.
+        functions: function name → casadi.Function (prefer :attr:`fn`).
         doc: the generated module's docstring (ordering and units).
+
+    The generated functions are in :attr:`fn` (``m.fn.stance_ode(x, p)``), apart from the fields:
+    ``m.groups`` is the declared groups, ``m.fn.groups(p)`` their values.
     """
 
     name: str
@@ -111,11 +160,18 @@ class Model:
     def has_robot(self) -> bool:
         return bool(self.robot_fields)
 
+    @functools.cached_property
+    def fn(self) -> Functions:
+        """The generated CasADi functions, by attribute or subscript (:class:`Functions`)."""
+        return Functions(self.name, self.functions)
+
     def __getattr__(self, item) -> ca.Function:
         try:
-            return self.__dict__["functions"][item]
+            f = self.__dict__["functions"][item]
         except KeyError:
             raise AttributeError(item) from None
+        deprecated(f"Model.{item} is deprecated for the generated functions; use model.fn.{item}", stacklevel=3)
+        return f
 
     def native(self, name: str):
         """The contract function ``name`` compiled to native code (see :mod:`rslip.compiled`)."""
@@ -139,7 +195,7 @@ _LOCK = threading.Lock()
 
 @functools.cache
 def _native(model: str, fn: str):
-    return native(load(model).functions[fn])
+    return native(load(model).fn[fn])
 
 
 def _folder() -> Path | None:

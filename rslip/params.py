@@ -119,7 +119,7 @@ def _check_relations(model: Model, vals) -> None:
     if not model.relations:
         return
     with np.errstate(all="ignore"):
-        c = _vec(model.functions["relations"], [float(v) for v in vals])
+        c = _vec(model.fn.relations, [float(v) for v in vals])
     for desc, ci in zip(model.relations, c):
         if math.isfinite(ci) and not ci > 0:
             now = ", ".join(f"{n} = {v:.10g}" for n, v in zip(model.param_names, vals) if math.isfinite(v))
@@ -195,7 +195,7 @@ class Params:
         v = _number(model, group, value)
         p = [math.nan if vals[n] is None else float(vals[n]) for n in model.param_names]
         with np.errstate(all="ignore"):
-            out = float(_vec(model.functions[f"solve_{group}"], v, p)[0])
+            out = float(_vec(model.fn[f"solve_{group}"], v, p)[0])
         if not math.isfinite(out):
             _check_relations(model, p)  # a relation the other values break names itself
             now = ", ".join(f"{n} = {x:.10g}" for n, x in vals.items() if x is not None and n != model.settable[group])
@@ -216,7 +216,7 @@ class Params:
             r = [float(getattr(robot, name)) for name, _, _ in model.robot_fields]
         except AttributeError as e:
             raise ValueError(f"model {model.name}: the robot has no quantity {e.name!r}") from None
-        return cls(model, tuple(_vec(model.functions["from_robot"], r)))
+        return cls(model, tuple(_vec(model.fn.from_robot, r)))
 
     def replace(self, **changes) -> "Params":
         """A copy with parameters or settable groups changed, the others kept as they are.
@@ -243,12 +243,12 @@ class Params:
     @functools.cached_property
     def groups(self) -> dict[str, float]:
         """Derived group name → value."""
-        g = _vec(self.model.functions["groups"], self.values) if self.model.groups else ()
+        g = _vec(self.model.fn.groups, self.values) if self.model.groups else ()
         return {s.name: float(v) for s, v in zip(self.model.groups, g)}
 
     @functools.cached_property
     def _scales(self) -> tuple[float, float, float]:
-        m, g, length = (float(np.asarray(v).ravel()[0]) for v in self.model.functions["scales"](self.values))
+        m, g, length = (float(np.asarray(v).ravel()[0]) for v in self.model.fn.scales(self.values))
         return m, g, length
 
     def __getattr__(self, item):

@@ -108,7 +108,7 @@ def test_ground_step_flight_hand_computed():
     flat = stride(MODEL, prm, 2.0, a, b)
     up = stride(MODEL, prm, 2.0, a, b, ground_step=step)
     lo = flat.liftoff
-    h_td = float(MODEL.touchdown_height(b, prm.vector()))
+    h_td = float(MODEL.fn.touchdown_height(b, prm.vector()))
     zd_td = -math.sqrt(lo.zd ** 2 + 2 * prm.gravity * (lo.z - h_td - step))
     assert up.alpha_next == pytest.approx(math.atan2(-zd_td, lo.xd), abs=1e-14)
     assert up.flight_time == pytest.approx((lo.zd - zd_td) / prm.gravity, abs=1e-14)

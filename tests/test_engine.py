@@ -99,7 +99,7 @@ def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
 
 
 def test_interpreted_fallback_equals_compiled(monkeypatch):
-    f = load("rslip").stance_ode
+    f = load("rslip").fn.stance_ode
     native = compiled.batched(f)
     monkeypatch.setattr(compiled, "compiler", lambda: None)
     interp = compiled.batched(f)
@@ -111,7 +111,7 @@ def test_interpreted_fallback_equals_compiled(monkeypatch):
 
 def test_compiled_library_is_cached_by_content(tmp_path, monkeypatch):
     monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
-    f = load("slip").energy
+    f = load("slip").fn.energy
     compiled.batched(f)
     libs = sorted(tmp_path.glob("*.so"))
     assert len(libs) == 1
@@ -198,7 +198,7 @@ def test_the_steps_to_fall_tolerance_leaves_the_reference_panels_unchanged(model
 
 def test_parameter_only_terms_are_hoisted_out_of_the_lane_code():
     from rslip.csource import emit
-    c = emit(load("rslip").stance_ode, "ode")
+    c = emit(load("rslip").fn.stance_ode, "ode")
     lane = c.source.split("void ode(")[1]
     assert "acos" in c.source and "acos" not in lane  # acos(l / (2 r)): once per batch
     assert c.n_hoisted > 0 and c.transcendentals == 6

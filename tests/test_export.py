@@ -48,7 +48,7 @@ def files(gait, tmp_path_factory):
 
 def _stance(model, v, alpha, beta):
     p = Params.from_robot(model, ROBOT).vector()
-    x_td = np.asarray(model.touchdown(v, alpha, beta, p), dtype=float).ravel()
+    x_td = np.asarray(model.fn.touchdown(v, alpha, beta, p), dtype=float).ravel()
     status, t_lo, _, sol = integrate_stance(model, p, x_td, t_max=1.0, dense=True)
     assert status == Status.OK
     return t_lo, sol
@@ -87,7 +87,7 @@ def test_hip_angle_at_touchdown_is_pi_minus_phi0_minus_beta(gait):
     assert touching_height(ROBOT, gait.touchdown_angle) == pytest.approx(p.r * (1 + math.sin(gait.beta)), abs=1e-12)
     # the undeformed leg touching the floor is the R-SLIP's touchdown height
     assert touching_height(ROBOT, gait.touchdown_angle) == pytest.approx(
-        float(RSLIP.touchdown_height(gait.beta, p.vector())), abs=1e-12)
+        float(RSLIP.fn.touchdown_height(gait.beta, p.vector())), abs=1e-12)
 
 
 def _random_robot(rng) -> Robot:
@@ -106,10 +106,10 @@ def test_generated_hip_maps_equal_the_hand_written_ones_at_random_points(rng):
             p = Params.from_robot(model, rob)
             X = rng.uniform(0.3, 1.5, size=(4, 7))
             beta = rng.uniform(0.2, 1.4)
-            Xd = np.asarray(model.stance_ode.map(7)(X, p.vector()), dtype=float)
+            Xd = np.asarray(model.fn.stance_ode.map(7)(X, p.vector()), dtype=float)
             q, qd, qdd = hip_angles(model, p, rob, beta, X)
             rv = [getattr(rob, n) for n, _, _ in model.robot_fields]
-            beta_anchor = float(model.anchor_landing_angle(beta, rv))
+            beta_anchor = float(model.fn.anchor_landing_angle(beta, rv))
             if model is RSLIP:
                 want = (X[0], X[2], Xd[2])
                 assert beta_anchor == pytest.approx(beta, abs=1e-15)

@@ -252,4 +252,4 @@ def test_the_robot_legs_touching_height_is_the_rslip_touchdown_height():
     assert natural_angle(rob) == pytest.approx(p.phi0, rel=1e-14)
     for q in (1.2, 1.6, 2.0):
         beta = math.pi - p.phi0 - q
-        assert touching_height(rob, q) == pytest.approx(float(m.touchdown_height(beta, p.vector())), rel=1e-13)
+        assert touching_height(rob, q) == pytest.approx(float(m.fn.touchdown_height(beta, p.vector())), rel=1e-13)

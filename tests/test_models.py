@@ -63,9 +63,9 @@ def test_generated_functions_equal_sympy(name, rng):
     decl = importlib.import_module(f"derive.models.{name}").MODEL
     derived = derive(decl)
     model = load(name)
-    assert set(f.name for f in derived.functions) == set(model.functions)
+    assert set(f.name for f in derived.functions) == set(model.fn)
     for fn in derived.functions:
-        cas = model.functions[fn.name]
+        cas = model.fn[fn.name]
         assert cas.name_in() == [n for n, _ in fn.inputs] and cas.name_out() == [n for n, _ in fn.outputs]
         syms = [s for _, group in fn.inputs for s in group]
         lam = [sp.lambdify(syms, mat, "numpy") for _, mat in fn.outputs]
@@ -101,11 +101,11 @@ def test_stance_conserves_energy_and_the_ground_force_runs_along_the_leg(name, r
         assert r.energy_rel_error < 1e-9
         assert abs(r.liftoff_guard) < 1e-10
         xs = [r.touchdown_state, r.liftoff_state]
-        f_lo = _vec(m.grf, r.liftoff_state, pv)
+        f_lo = _vec(m.fn.grf, r.liftoff_state, pv)
         assert np.linalg.norm(f_lo) < 1e-8 * p.mass * p.gravity  # zero ground force at lift-off (eq. 14)
         for x in xs + [0.5 * (r.touchdown_state + r.liftoff_state)]:
-            f = _vec(m.grf, x, pv)
-            rr = _vec(m.com, x, pv)[:2] - np.array([_vec(m.contact, x, pv)[0], 0.0])
+            f = _vec(m.fn.grf, x, pv)
+            rr = _vec(m.fn.com, x, pv)[:2] - np.array([_vec(m.fn.contact, x, pv)[0], 0.0])
             assert abs(f[0] * rr[1] - f[1] * rr[0]) <= 1e-9 * (1 + np.linalg.norm(f)) * np.linalg.norm(rr)
 
 

@@ -39,14 +39,14 @@ def test_velocity_jacobian_matches_finite_differences_of_the_mass_position(name,
     p = dimensionless(name, 15.0).vector()
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
-        J = np.asarray(m.velocity_jacobian(x, p))
+        J = np.asarray(m.fn.velocity_jacobian(x, p))
         h = 1e-6
         for j in range(2):
             e = np.zeros(4)
             e[j] = h
-            fd = (np.asarray(m.com(x + e, p)[0]) - np.asarray(m.com(x - e, p)[0])).ravel() / (2 * h)
+            fd = (np.asarray(m.fn.com(x + e, p)[0]) - np.asarray(m.fn.com(x - e, p)[0])).ravel() / (2 * h)
             np.testing.assert_allclose(J[:, j], fd, atol=1e-8)
-        vel = np.asarray(m.com(x, p)[1]).ravel()
+        vel = np.asarray(m.fn.com(x, p)[1]).ravel()
         np.testing.assert_allclose(vel, J @ x[2:], atol=1e-12)
 
 
@@ -57,11 +57,11 @@ def test_ground_force_is_mass_times_acceleration_plus_weight(name, rng):
     prm = dimensionless(name, 15.0)
     p = prm.vector()
     X = ca.SX.sym("x", 4)
-    acc = ca.Function("acc", [X], [ca.jtimes(m.com(X, p)[1], X, m.stance_ode(X, p))])
+    acc = ca.Function("acc", [X], [ca.jtimes(m.fn.com(X, p)[1], X, m.fn.stance_ode(X, p))])
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
         want = prm.m * (np.asarray(acc(x)).ravel() + [0, prm.gravity])
-        np.testing.assert_allclose(np.asarray(m.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(np.asarray(m.fn.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
 
 
 def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng):
@@ -72,13 +72,13 @@ def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng)
     for _ in range(20):
         th, ph = rng.uniform(0.8, 1.6), rng.uniform(prm.phi0 - 0.5, prm.phi0)
         x = np.array([th, ph, *rng.normal(size=2)])
-        mass = np.asarray(m.com(x, p)[0]).ravel()
-        contact = np.array([float(m.contact(x, p)), 0.0])
+        mass = np.asarray(m.fn.com(x, p)[0]).ravel()
+        contact = np.array([float(m.fn.contact(x, p)), 0.0])
         spring = mass - prm.l * np.array([math.cos(th), math.sin(th)])
         u = (mass - contact) / np.linalg.norm(mass - contact)
         w = spring - contact
         arm = abs(w[0] * u[1] - w[1] * u[0])
-        f = np.asarray(m.grf(x, p)).ravel()
+        f = np.asarray(m.fn.grf(x, p)).ravel()
         torque = prm.k_t * (prm.phi0 - ph)
         np.testing.assert_allclose(f, torque / arm * u, rtol=1e-9, atol=1e-12)
 
@@ -87,7 +87,7 @@ def test_slip_ground_force_is_the_leg_spring():
     m = load("slip")
     prm = dimensionless("slip", 12.0)
     x = np.array([0.8, 1.2, 0.3, -0.7])
-    f = np.asarray(m.grf(x, prm.vector())).ravel()
+    f = np.asarray(m.fn.grf(x, prm.vector())).ravel()
     u = np.array([math.cos(1.2), -math.sin(1.2)]) * -1  # foot -> mass
     np.testing.assert_allclose(f, prm.k * (1 - 0.8) * u, rtol=1e-12)
 
@@ -98,18 +98,18 @@ def _reference_alpha_next(model, prm, v, a, b):
     from scipy.integrate import solve_ivp
     m = load(model)
     p = prm.vector()
-    x0 = np.asarray(m.touchdown(v, a, b, p)).ravel()
+    x0 = np.asarray(m.fn.touchdown(v, a, b, p)).ravel()
 
     def event(t, x):
-        return float(m.liftoff_guard(x, p)[0])
+        return float(m.fn.liftoff_guard(x, p)[0])
 
     event.terminal, event.direction = True, 1
-    jac = ca.Function("j", [X], [ca.jacobian(m.stance_ode(X, p), X)])
-    sol = solve_ivp(lambda t, x: np.asarray(m.stance_ode(x, p)).ravel(), (0, 10), x0, method="Radau", rtol=1e-12,
+    jac = ca.Function("j", [X], [ca.jacobian(m.fn.stance_ode(X, p), X)])
+    sol = solve_ivp(lambda t, x: np.asarray(m.fn.stance_ode(x, p)).ravel(), (0, 10), x0, method="Radau", rtol=1e-12,
                     atol=1e-13, events=event, jac=lambda t, x: np.asarray(jac(x)))
     x_lo = sol.y_events[0][0]
-    pos, vel = (np.asarray(q).ravel() for q in m.com(x_lo, p))
-    h = float(m.touchdown_height(b, p))
+    pos, vel = (np.asarray(q).ravel() for q in m.fn.com(x_lo, p))
+    h = float(m.fn.touchdown_height(b, p))
     zd_td = -math.sqrt(vel[1] ** 2 + 2 * prm.gravity * (pos[1] - h))
     return math.atan2(-zd_td, vel[0]), sol.t_events[0][0]
 

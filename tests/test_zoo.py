@@ -32,7 +32,7 @@ def _params(model, fig):
     """Dimensionless defaults with the figure stiffness set to ``fig``."""
     vals = np.array([s.default if s.default is not None else 1.0 for s in model.params])
     par = model.settable[model.figure_stiffness]
-    vals[model.param_names.index(par)] = float(_vec(model.functions[f"solve_{model.figure_stiffness}"], fig, vals)[0])
+    vals[model.param_names.index(par)] = float(_vec(model.fn[f"solve_{model.figure_stiffness}"], fig, vals)[0])
     return vals
 
 
@@ -65,7 +65,7 @@ def test_rolling_foot_at_rho_zero_equals_the_slip_generated(rng):
                 args_r, args_s = (beta, pr), (beta, ps)
             else:
                 args_r, args_s = (x, pr), (x, ps)
-            outs_r, outs_s = roll.functions[fn](*args_r), slip.functions[fn](*args_s)
+            outs_r, outs_s = roll.fn[fn](*args_r), slip.fn[fn](*args_s)
             outs_r = outs_r if isinstance(outs_r, (list, tuple)) else [outs_r]
             outs_s = outs_s if isinstance(outs_s, (list, tuple)) else [outs_s]
             for a, b in zip(outs_r, outs_s):
@@ -84,11 +84,11 @@ def test_segmented_figure_stiffness_is_the_equivalent_linear_stiffness_at_rest()
     p = _params(model, 25.0)
     m_, g_, l1, l2, c, phi0 = p
     l0 = math.sqrt(l1**2 + l2**2 - 2 * l1 * l2 * math.cos(phi0))
-    assert _vec(model.functions["groups"], p)[0] == pytest.approx(l0, rel=1e-14)
+    assert _vec(model.fn.groups, p)[0] == pytest.approx(l0, rel=1e-14)
 
     def force(L):  # leg force along the leg from the spring energy (gravity off at psi = 0)
         h = 1e-6
-        return -(_vec(model.energy, [L + h, 0, 0, 0], p)[2] - _vec(model.energy, [L - h, 0, 0, 0], p)[2]) / (2 * h)
+        return -(_vec(model.fn.energy, [L + h, 0, 0, 0], p)[2] - _vec(model.fn.energy, [L - h, 0, 0, 0], p)[2]) / (2 * h)
 
     h = 1e-4
     k_eq = -(force(l0 + h) - force(l0 - h)) / (2 * h)

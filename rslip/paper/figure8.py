@@ -74,7 +74,7 @@ def stance_contact(model: Model, params: Params, v: float, alpha: float, beta: f
     st = tr.phase == 0
     X = tr.state[st]
     p = params.vector()
-    xc = np.asarray(model.contact.map(X.shape[0])(X.T, p)).ravel()
+    xc = np.asarray(model.fn.contact.map(X.shape[0])(X.T, p)).ravel()
     return _slice(tr, st), xc - xc[0]
 
 
@@ -116,8 +116,8 @@ def _rig(model: Model, params: Params, x: np.ndarray) -> dict:
     centre is one radius above the contact; the spring point is one bar length behind the mass
     along the bar angle θ (checked to lie on the rim)."""
     p = params.vector()
-    mass = np.asarray(model.com(x, p)[0], dtype=float).ravel()
-    xc = float(model.contact(x, p))
+    mass = np.asarray(model.fn.com(x, p)[0], dtype=float).ravel()
+    xc = float(model.fn.contact(x, p))
     centre = np.array([xc, params.r])
     theta = x[model.state_names.index("theta")]
     spring = mass - params.l * np.array([math.cos(theta), math.sin(theta)])
@@ -178,8 +178,8 @@ def figure(rb: RollingBack, params: Params, *, instants: int = 7, strides: int =
                 ax2.plot(tr.x[sel], tr.z[sel], color=colour, label=label if k == 0 else None)
         sel = (tr.stride == k) & (tr.phase == 0)
         X = tr.state[sel]
-        xc = np.asarray(m.contact.map(X.shape[0])(X.T, p)).ravel()
-        com_x = np.asarray(m.com.map(X.shape[0])(X.T, p)[0])[0]
+        xc = np.asarray(m.fn.contact.map(X.shape[0])(X.T, p)).ravel()
+        com_x = np.asarray(m.fn.com.map(X.shape[0])(X.T, p)[0])[0]
         off = tr.x[sel] - com_x            # this stance's frame offset
         ax2.plot(xc + off, np.zeros_like(xc), color="k", lw=3, solid_capstyle="butt",
                  label="contact-point path" if k == 0 else None)
