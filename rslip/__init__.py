@@ -37,10 +37,31 @@ _EXPORTS = {
     "StrideResult": ("rslip.accurate", "StrideResult"),
     "trajectory": ("rslip.accurate", "trajectory"),
     "Trajectory": ("rslip.accurate", "Trajectory"),
+    # grids on the batched engine
+    "steps_to_fall": ("rslip.api", "steps_to_fall"),
+    "StepsToFallGrid": ("rslip.maps", "StepsToFallGrid"),
+    "return_map": ("rslip.api", "return_map"),
+    "ReturnMap": ("rslip.maps", "ReturnMap"),
+    # periodic gaits
+    "fixed_points": ("rslip.api", "fixed_points"),
+    "FixedPoints": ("rslip.api", "FixedPoints"),
+    "FixedPoint": ("rslip.shooting", "FixedPoint"),
+    "continuation": ("rslip.api", "continuation"),
+    "Branch": ("rslip.collocation", "Branch"),
+    # robot gaits, the hexapod, control
+    "export_gait": ("rslip.export", "export_gait"),
+    "write_gait": ("rslip.export", "write_gait"),
+    "Gait": ("rslip.export", "Gait"),
+    "simulate_hexapod": ("rslip.hexapod.simulate", "simulate"),
+    "HexapodRun": ("rslip.hexapod.simulate", "HexapodRun"),
+    "target_gait": ("rslip.control", "target_gait"),
+    "Target": ("rslip.control", "Target"),
+    "Policy": ("rslip.control", "Policy"),
+    "control_run": ("rslip.control", "run"),
 }
 
 #: submodules reachable as attributes of the package without an import statement
-_SUBMODULES = ("accurate", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
+_SUBMODULES = ("accurate", "api", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
                "flight", "gaitfile", "gaits", "hexapod", "kernel", "leg", "maps", "model", "params", "plots",
                "robot", "shooting", "status", "sweep")
 

@@ -44,6 +44,7 @@ from rslip import shooting
 from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
+from rslip.results import jsonable
 from rslip.shooting import FixedPoint
 from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
 
@@ -454,7 +455,8 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     o = np.asarray(prob.out(w, [v, a, b], p, mesh.fractions)).ravel()
     total = time.perf_counter() - t_start
     refine_s = total - (t_first - t_start)
-    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd)
+    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
+                    eigenvalues=eig)
     if residual > ACCEPT:
         why = (f"re-simulation disagrees (residual {residual:.1e} rad after {rnd} refinements, "
                f"mesh {mesh.intervals}x{mesh.degree})" + (f"; then {fail_status}" if fail_status else ""))
@@ -530,7 +532,8 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
 
 @dataclass(frozen=True)
 class BranchPoint:
-    """One point of a continuation branch: the parameter value and the fixed point there."""
+    """One point of a continuation branch: the parameter value (rad for ``alpha`` and ``beta``,
+    else the parameter's unit), the fixed point there and its monodromy eigenvalues."""
 
     value: float
     point: FixedPoint
@@ -539,14 +542,34 @@ class BranchPoint:
 
 @dataclass(frozen=True)
 class Branch:
-    """A followed branch of fixed points; ``end`` says why it stopped; ``stability_changes``
-    lists the parameter values where |slope| crosses 1."""
+    """A followed branch of fixed points.
+
+    Attributes:
+        parameter: the continued parameter (``"beta"``, ``"alpha"``, ``"v"`` or a parameter or
+            settable group of the model).
+        points: the branch, one :class:`BranchPoint` per value reached.
+        end: why it stopped (``"completed"``, or the failed solve).
+        stability_changes: the parameter values where |slope| crosses 1 (midpoints).
+        end_value: the value whose solve failed, or None.
+    """
 
     parameter: str
     points: list[BranchPoint]
     end: str
     stability_changes: list[float]
     end_value: float | None = None
+
+    def to_dict(self) -> dict:
+        """JSON-ready: each point's :meth:`FixedPoint.to_dict` with its parameter value under
+        ``value_deg`` for ``alpha``/``beta`` (degrees), else ``value`` (the parameter's unit)."""
+        deg = self.parameter in ("alpha", "beta")
+        key, conv = ("value_deg", math.degrees) if deg else ("value", float)
+        return jsonable({
+            "parameter": self.parameter, "end": self.end,
+            ("end_value_deg" if deg else "end_value"): None if self.end_value is None else conv(self.end_value),
+            ("stability_changes_deg" if deg else "stability_changes"): [conv(c) for c in self.stability_changes],
+            "points": [{key: conv(p.value), **p.point.to_dict(),
+                        "eigenvalues": [[e.real, e.imag] for e in p.eigenvalues]} for p in self.points]})
 
 
 #: continuation: the most solves spent reaching one value of the parameter

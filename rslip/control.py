@@ -44,6 +44,7 @@ from rslip.compiled import built_once, native
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
+from rslip.results import jsonable
 from rslip.status import Status
 from rslip.shooting import fixed_points_given_alpha
 from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
@@ -504,7 +505,17 @@ class Run:
 
     @property
     def mean_strides(self) -> float:
+        """Mean successful strides per trial."""
         return float(np.mean(self.steps))
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``survival``, ``mean_strides``, per trial ``steps`` and ``status``, and the
+        per-stride arrays (trials × strides; angles in degrees, ``*_deg``; NaN after a fall as None)."""
+        return jsonable({
+            "survival": self.survival, "mean_strides": self.mean_strides, "steps": self.steps,
+            "status": self.status, "observed_alpha_deg": np.degrees(self.observed),
+            "alpha_td_deg": np.degrees(self.alpha_td), "v_td": self.v_td, "beta_deg": np.degrees(self.beta),
+            "ground": self.ground, "reached": self.reached})
 
 
 def rough_ground(n: int, strides: int, h: float, seed: int) -> np.ndarray:

@@ -49,6 +49,7 @@ from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load
 from rslip.params import Params, positive, si_unit
+from rslip.results import jsonable
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
 from rslip.accurate import stride
@@ -228,6 +229,11 @@ class Gait:
             tds = np.arange(0.0 if name == "A" else self.period, t_end + 1e-12, self.cycle_time)
             out[name] = {"touchdown": tds, "liftoff": (tds + self.stance_time)[tds + self.stance_time <= t_end]}
         return out
+
+    def to_dict(self) -> dict:
+        """JSON-ready: the gait's sidecar content (:func:`sidecar`; SI units, angles ``*_rad``
+        and ``*_deg``), without the samples (:func:`write_gait` writes them)."""
+        return jsonable(sidecar(self))
 
     def initial_state(self) -> dict:
         """Body state at the first touchdown (tripod A), SI: the hip height at which tripod A's

@@ -19,6 +19,7 @@ from rslip import sweep
 from rslip.crossings import Crossing, crossings
 from rslip.engine import BatchEngine
 from rslip.params import Setting
+from rslip.results import jsonable
 from rslip.status import Status
 
 CHUNK = 2048  # cells per chunk
@@ -167,6 +168,100 @@ def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = N
                 "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
         attrs={**_attrs(st), "strides_simulated": int(sum(int(r["stances"][0]) for r in res)),
                "title": f"return map of the {st.model.label} model"})
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A labelled result over the (β, α) grid: an xarray Dataset (dims beta × alpha, degrees)
+    with the model, speed, parameters, units and the rslip version in its attributes.
+
+    Attributes:
+        dataset: the Dataset (also :meth:`to_xarray`); save it as NetCDF with :meth:`save`.
+    """
+
+    dataset: xr.Dataset
+
+    def to_xarray(self) -> xr.Dataset:
+        """The labelled arrays (coordinates ``alpha``, ``beta`` in degrees)."""
+        return self.dataset
+
+    @property
+    def alpha_deg(self) -> np.ndarray:
+        """Touchdown angles of the grid, degrees, shape (n_alpha,)."""
+        return self.dataset.alpha.values
+
+    @property
+    def beta_deg(self) -> np.ndarray:
+        """Landing angles of the grid, degrees, shape (n_beta,)."""
+        return self.dataset.beta.values
+
+    @property
+    def status(self) -> np.ndarray:
+        """Why each cell's run ended: :class:`rslip.status.Status` codes, shape (n_beta, n_alpha)."""
+        return self.dataset.reason.values
+
+    def reasons(self) -> list[list[str]]:
+        """:attr:`status` as reason strings (``"ok"``, ``"apex_too_low"``, …), rows by β."""
+        names = Status.reasons()
+        return [[names[int(c)] for c in row] for row in self.status]
+
+    def save(self, path) -> None:
+        """Write NetCDF-4 atomically (:func:`save`)."""
+        save(self.dataset, Path(path))
+
+    def _common(self) -> dict:
+        a = self.dataset.attrs
+        return {"model": a["model"], "v": a["v"], "v_unit": a["v_unit"], "units": a["units"],
+                "params": {k[len("param_"):]: v for k, v in a.items()
+                           if k.startswith("param_") and not k.endswith("_unit")},
+                "alpha_deg": self.alpha_deg, "beta_deg": self.beta_deg}
+
+
+@dataclass(frozen=True)
+class StepsToFallGrid(Grid):
+    """Steps-to-fall of every (α, β) cell (section 5, figure 5).
+
+    ``steps`` counts the successful strides, at most ``cap``; ``status`` says why each cell's run
+    ended (``Status.OK``: the cap was reached).
+    """
+
+    @property
+    def steps(self) -> np.ndarray:
+        """Successful strides per cell, shape (n_beta, n_alpha)."""
+        return self.dataset.steps.values
+
+    @property
+    def cap(self) -> int:
+        """The most strides counted per cell."""
+        return int(self.dataset.attrs["cap"])
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``alpha_deg``, ``beta_deg``, ``steps`` and ``reason`` (rows by β), ``cap``,
+        the model, speed and parameter values."""
+        return jsonable({**self._common(), "cap": self.cap, "steps": self.steps, "reason": self.reasons()})
+
+
+@dataclass(frozen=True)
+class ReturnMap(Grid):
+    """The return map α_{i+1} = f(α_i; β) on a grid (section 6, figure 6), with its crossings of
+    the identity line."""
+
+    @property
+    def alpha_next_deg(self) -> np.ndarray:
+        """Next touchdown angle per cell, degrees (NaN where the stride failed), (n_beta, n_alpha)."""
+        return self.dataset.alpha_next.values
+
+    def candidates(self) -> list[Candidate]:
+        """Crossings with α_{i+1} = α_i per β, with the curve's slope there (fixed-point seeds)."""
+        return candidates(self.dataset)
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``alpha_deg``, ``beta_deg``, ``alpha_next_deg`` and ``reason`` (rows by β; a
+        failed stride's α_{i+1} is None) and ``crossings`` (``beta_deg``, ``alpha_deg``, slope,
+        stable)."""
+        return jsonable({**self._common(), "alpha_next_deg": self.alpha_next_deg, "reason": self.reasons(),
+                         "crossings": [{"beta_deg": c.beta_deg, "alpha_deg": c.alpha_deg, "slope": c.slope,
+                                        "stable": c.stable} for c in self.candidates()]})
 
 
 def candidates(ds: xr.Dataset) -> list[Candidate]:

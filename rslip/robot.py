@@ -43,6 +43,11 @@ class Robot:
             raise ValueError(f"robot {self.name}: the bar ({self.bar:g} m) must be shorter than the rim's diameter "
                              f"({2 * self.radius:g} m)")
 
+    @classmethod
+    def preset(cls, name: str) -> "Robot":
+        """A robot preset by name (``"rhex2014"``: Huang et al. 2014, table 3); see :func:`robot`."""
+        return robot(name)
+
 
 ROBOTS = {
     # Huang et al. 2014, table 3

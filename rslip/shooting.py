@@ -16,6 +16,7 @@ from rslip.crossings import crossings
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
+from rslip.results import jsonable
 from rslip.status import Status
 from rslip.accurate import stride
 
@@ -25,13 +26,23 @@ SCAN = np.radians(np.arange(0.5, 90.0, 0.5))
 
 @dataclass(frozen=True)
 class FixedPoint:
-    """A periodic stride: α' = α at landing angle β.
+    """A periodic stride: α' = α at landing angle β, found by collocation or by shooting.
 
-    slope is dα_{i+1}/dα_i at the fixed point; stable when |slope| < 1 (eq. 23). residual is
-    |α' − α| of the accurate stride at the reported (α, β), rad (the re-simulation residual).
-    method is "collocation" or "shooting"; a collocation fixed point carries its final mesh
-    (intervals, degree) and the number of mesh refinements; a shooting one that stands in for a
-    failed collocation solve carries that failure's reason in ``collocation_failure``.
+    Attributes:
+        alpha: touchdown angle α*, rad.
+        beta: landing angle β, rad.
+        slope: dα_{i+1}/dα_i at the fixed point; stable when |slope| < 1 (eq. 23).
+        stance_time, flight_time: in the parameters' time unit.
+        residual: |α' − α| of the accurate stride at the reported (α, β), rad (the
+            re-simulation residual).
+        method: ``"collocation"`` or ``"shooting"``.
+        mesh: a collocation fixed point's final mesh (intervals, degree), else None.
+        refinements: a collocation fixed point's mesh refinements.
+        collocation_failure: for a shooting fixed point that stands in for a failed
+            collocation solve, that failure's reason, else None.
+        v: the touchdown speed (parameters' unit).
+        eigenvalues: of the touchdown-velocity monodromy d(xd', zd')/d(xd, zd): {1 (energy),
+            slope} (collocation only; empty for shooting).
     """
 
     alpha: float
@@ -44,6 +55,8 @@ class FixedPoint:
     mesh: tuple[int, int] | None = None
     refinements: int = 0
     collocation_failure: str | None = None
+    v: float = math.nan
+    eigenvalues: tuple[complex, ...] = ()
 
     @property
     def resimulation_residual(self) -> float:
@@ -56,7 +69,20 @@ class FixedPoint:
 
     @property
     def period(self) -> float:
+        """Stance plus flight time (parameters' time unit)."""
         return self.stance_time + self.flight_time
+
+    def to_dict(self) -> dict:
+        """JSON-ready: angles in degrees (``alpha_deg``, ``beta_deg``), times in the parameters'
+        unit, ``residual`` in rad, eigenvalues as [re, im] pairs."""
+        return jsonable({
+            "v": self.v, "alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta),
+            "slope": self.slope, "stable": self.stable, "stance_time": self.stance_time,
+            "flight_time": self.flight_time, "period": self.period, "residual": self.residual,
+            "method": self.method,
+            "mesh": None if self.mesh is None else {"intervals": self.mesh[0], "degree": self.mesh[1]},
+            "refinements": self.refinements, "collocation_failure": self.collocation_failure,
+            "eigenvalues": [[e.real, e.imag] for e in self.eigenvalues]})
 
 
 def alpha_next(model, params, v, alpha, beta) -> float:
@@ -78,7 +104,7 @@ def slope(model, params, v, alpha, beta, *, h: float = 1e-4) -> float:
 def _finish(model, params, v, alpha, beta, method) -> FixedPoint:
     r = stride(model, params, v, alpha, beta)
     return FixedPoint(alpha, beta, slope(model, params, v, alpha, beta), r.stance_time, r.flight_time,
-                      abs(r.alpha_next - alpha), method)
+                      abs(r.alpha_next - alpha), method, v=float(v))
 
 
 def scan_brackets(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,

@@ -27,6 +27,7 @@ from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
 from rslip.params import positive
+from rslip.results import jsonable
 from rslip.robot import Robot
 
 #: longest simulated time a run accepts unless the caller says otherwise, s (at the default
@@ -74,6 +75,11 @@ class HexapodRun:
     summary: dict = field(default_factory=dict)
     meta: dict = field(default_factory=dict, repr=False)
     flights: list = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """JSON-ready: the run's summary (the one ``rslip hexapod --json`` prints; SI, ``*_deg``
+        keys in degrees)."""
+        return jsonable(self.summary)
 
 
 def robot_of(gait: gaitfile.GaitFile) -> Robot:
