@@ -41,12 +41,12 @@ import scipy.sparse.linalg as spla
 
 from rslip import flight as fl
 from rslip import shooting
+from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
 from rslip.compiled import built_once
 from rslip.model import Model, load
 from rslip.params import Params
 from rslip.results import jsonable
 from rslip.shooting import FixedPoint
-from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4

@@ -40,14 +40,14 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import flight as fl
+from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
 from rslip.compiled import built_once, native
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
 from rslip.results import jsonable
-from rslip.status import Status
 from rslip.shooting import fixed_points_given_alpha
-from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
+from rslip.status import Status
 
 #: landing angles of the deadbeat table, rad (0 and 90° are degenerate touchdowns)
 BETA_TABLE = np.radians(np.arange(1.0, 90.0, 1.0))

@@ -29,11 +29,11 @@ import numpy as np
 from rslip import dop853
 from rslip import flight as fl
 from rslip import kernel as kn
-from rslip.model import Model
+from rslip.accurate import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, STRIDE_CAP, TENSION_EPS
 from rslip.compat import deprecated
+from rslip.model import Model
 from rslip.params import Params
 from rslip.status import Status
-from rslip.accurate import LEG_GUARD_EPS, MAX_RATE, MAX_STANCE_TIME, MIN_STEP, STRIDE_CAP, TENSION_EPS
 
 #: DOP853 rtol = atol of single strides (return maps, fixed-point brackets): α' within ~1e-10 rad
 #: of the accurate stride at 1e-12
@@ -59,8 +59,8 @@ class BatchResult:
 
     steps: successful strides (steps-to-fall); status: the :class:`rslip.status.Status` code of
     the failure that ended the run (integers; ``Status.OK`` when the cap was reached);
-    alpha_next (rad), stance_time, flight_time (parameters' time unit), liftoff (n, 4: x from the touchdown contact, z, xd, zd),
-    energy_rel_error: of the first stride (NaN where it failed); alpha_last: the last touchdown
+    alpha_next (rad), stance_time, flight_time (parameters' time unit), liftoff (n, 4: x from the
+    touchdown contact, z, xd, zd), energy_rel_error: of the first stride (NaN where it failed); alpha_last: the last touchdown
     angle reached (rad); stances: stance integrations done in total; counters: work done
     (:data:`rslip.kernel.COUNTERS`: stances, trial steps, accepted steps, lift-offs located,
     right-hand-side evaluations).

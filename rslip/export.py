@@ -45,6 +45,7 @@ import numpy as np
 
 from rslip import __version__
 from rslip import gaitfile
+from rslip.accurate import stride
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load
@@ -52,7 +53,6 @@ from rslip.params import Params, positive, si_unit
 from rslip.results import jsonable
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
-from rslip.accurate import stride
 
 #: the most samples a gait may hold unless the caller says otherwise (13 columns of 17 digits:
 #: about 250 bytes a row in the CSV)

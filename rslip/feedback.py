@@ -36,6 +36,7 @@ import numpy as np
 
 from rslip import control as C
 from rslip import flight as fl
+from rslip.accurate import MAX_STANCE_TIME, integrate_stance
 from rslip.export import Gait, export_gait, hip_angles, quintic, write_gait
 from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
@@ -44,7 +45,7 @@ from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.robot import Robot
-from rslip.accurate import MAX_STANCE_TIME, integrate_stance
+from rslip.status import Status
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
 #: sample spacing of a planned stance's hip angle, s

@@ -66,6 +66,7 @@ def flight(z, xd, zd, g, h_td):
     _, t_down, zd_td = descent(z, zd, g, h_td)  # exists where the apex clears h_td
     t_f = np.where(ok_apex, t_down, np.nan)
     alpha = np.where(ok_apex, np.arctan2(-zd_td, xd), np.nan)
-    status = np.where(xd <= 0, int(Status.BACKWARD_LIFTOFF), np.where(ok_apex, int(Status.OK), int(Status.APEX_TOO_LOW)))
+    status = np.where(xd <= 0, int(Status.BACKWARD_LIFTOFF),
+                      np.where(ok_apex, int(Status.OK), int(Status.APEX_TOO_LOW)))
     bad = status != Status.OK
     return np.where(bad, np.nan, t_f), np.where(bad, np.nan, alpha), status

@@ -20,8 +20,8 @@ from pathlib import Path
 
 import casadi as ca
 
-from rslip.compiled import native
 from rslip.compat import deprecated
+from rslip.compiled import native
 
 #: the functions every generated model provides
 CONTRACT = ("stance_ode", "energy", "com", "contact", "touchdown", "touchdown_height",

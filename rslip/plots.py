@@ -7,8 +7,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from rslip.model import available, load  # noqa: E402
 from rslip.accurate import Trajectory  # noqa: E402
+from rslip.model import available, load  # noqa: E402
 
 
 def stride_figure(traj: Trajectory, *, title: str = "", length_unit: str = "l0", time_unit: str = "sqrt(l0/g)",

@@ -12,13 +12,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from rslip.accurate import stride
 from rslip.crossings import crossings
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
 from rslip.results import jsonable
 from rslip.status import Status
-from rslip.accurate import stride
 
 #: default scan grid for the free angle, rad (open interval: 0 and 90° are degenerate)
 SCAN = np.radians(np.arange(0.5, 90.0, 0.5))

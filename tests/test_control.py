@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from rslip import control as C
+from rslip.accurate import stride
 from rslip.cli import main
 from rslip.model import load
 from rslip.params import Params
 from rslip.robot import robot
-from rslip.accurate import stride
 from rslip.status import Status
 
 MODEL = load("rslip")

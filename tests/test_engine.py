@@ -86,7 +86,8 @@ def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
 def test_failures_keep_their_reason():
     prm = dimensionless("rslip", 20.0)
     r = BatchEngine(load("rslip"), prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
-    assert [r.reason(i) for i in range(4)] == [Status.APEX_TOO_LOW, Status.BACKWARD_LIFTOFF, Status.SINGULAR_LEG, Status.OK]
+    assert [r.reason(i) for i in range(4)] == [Status.APEX_TOO_LOW, Status.BACKWARD_LIFTOFF, Status.SINGULAR_LEG,
+                                               Status.OK]
 
 
 def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
@@ -144,7 +145,8 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     prm = dimensionless("slip", 30.0)
     r = BatchEngine(load("slip"), prm).strides(1.5, d(67.5), d(37.5))
     assert r.reason(0) == Status.SINGULAR_LEG
-    assert BatchEngine(load("slip"), prm, compiled=False).strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
+    interpreted = BatchEngine(load("slip"), prm, compiled=False)
+    assert interpreted.strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
 
 
 @pytest.mark.parametrize("v", [1e200, 1e20, float("inf")])

@@ -12,6 +12,7 @@ import pytest
 
 from conftest import set_cell
 from rslip import gaitfile
+from rslip.accurate import integrate_stance
 from rslip.cli import robot as robot_cli
 from rslip.cli.common import CliError, Parser
 from rslip.export import (ExportError, check_hip_map, export_gait, hip_angles, hip_map_models, quintic, sidecar,
@@ -21,7 +22,6 @@ from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import available, load
 from rslip.params import Params
 from rslip.robot import Robot, robot
-from rslip.accurate import integrate_stance
 from rslip.status import Status
 
 ROBOT = robot("rhex2014")

@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 
 from rslip import collocation, shooting
+from rslip.accurate import stride
 from rslip.engine import BatchEngine
 from rslip.model import available, load
 from rslip.params import Params
-from rslip.accurate import stride
 from rslip.status import Status
 
 MODELS = available()

@@ -88,7 +88,8 @@ def test_segmented_figure_stiffness_is_the_equivalent_linear_stiffness_at_rest()
 
     def force(L):  # leg force along the leg from the spring energy (gravity off at psi = 0)
         h = 1e-6
-        return -(_vec(model.fn.energy, [L + h, 0, 0, 0], p)[2] - _vec(model.fn.energy, [L - h, 0, 0, 0], p)[2]) / (2 * h)
+        energy = model.fn.energy
+        return -(_vec(energy, [L + h, 0, 0, 0], p)[2] - _vec(energy, [L - h, 0, 0, 0], p)[2]) / (2 * h)
 
     h = 1e-4
     k_eq = -(force(l0 + h) - force(l0 - h)) / (2 * h)

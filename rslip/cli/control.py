@@ -34,7 +34,8 @@ def _stride_lists(run, i: int = 0) -> dict:
 
 
 def _summary(run) -> dict:
-    return {"survival": run.survival, "mean_strides": run.mean_strides, "statuses": dict(Counter(str(s) for s in run.status))}
+    return {"survival": run.survival, "mean_strides": run.mean_strides,
+            "statuses": dict(Counter(str(s) for s in run.status))}
 
 
 def _check_control(args) -> None:

@@ -119,7 +119,8 @@ def cmd_steps(args):
     d = {"model": s.model.name, "steps": r.steps, "reason": None if r.reason is None else str(r.reason),
          "strides": args.strides,
          "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
-    emit(args, d, f"{r.steps} of {args.strides} strides" + (f", fell: {r.reason}" if r.reason is not None else ", no fall"))
+    fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
+    emit(args, d, f"{r.steps} of {args.strides} strides{fell}")
 
 
 def cmd_trajectory(args):

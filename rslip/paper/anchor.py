@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rslip.accurate import Trajectory, trajectory
 from rslip.export import Gait, export_gait, write_gait
 from rslip.hexapod.design import HexapodSpec
 from rslip.hexapod.simulate import HexapodRun, simulate
@@ -27,7 +28,6 @@ from rslip.paper.constants import (FIGURE13, GAITS, PAPER_FLIGHT_SHARE, PAPER_PE
 from rslip.paper.report import Row, Section
 from rslip.plots import plt, save
 from rslip.robot import robot
-from rslip.accurate import Trajectory, trajectory
 
 #: acceptance thresholds of the simulated gait
 ACCEPT = {"periods_with_flight": 0.9, "flight_share_diff": 0.05, "speed_ratio": 0.85, "pitch_std_deg": 5.0}

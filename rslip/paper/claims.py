@@ -13,16 +13,16 @@ from pathlib import Path
 import numpy as np
 
 from rslip import collocation, maps, shooting
+from rslip.accurate import stride, trajectory
 from rslip.model import load
-from rslip.params import Params
 from rslip.paper.constants import (FIG5_K, FIG5_V, FIG7_K, FIG9_K, FIG9_V, FLIGHT_SHARE_MODEL, ROBOT, RSLIP,
                                    SECTION7, SLIP, TABLE3)
 from rslip.paper.figures import FIGURES
 from rslip.paper.report import Row, Section
 from rslip.paper.sweeps import BETA_DOMAIN, dimensionless, robot_gait
+from rslip.params import Params
 from rslip.plots import save, stride_figure
 from rslip.robot import robot
-from rslip.accurate import stride, trajectory
 
 
 def _figure(number: str, out: Path, quick: bool, steps: tuple[float, float], title: str, **kw):

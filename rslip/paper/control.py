@@ -141,7 +141,8 @@ def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
     sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}° (slope {t.slope:+.3f}): deadbeat from α0 = "
                         f"{d['alpha0']:g}°, max |α − α*| from stride 2 on, {d['strides']} strides",
                         f"< {d['tol_deg']:g} (issue 11)", f"{dev:.1e}", "deg",
-                        cl.status == (Status.OK,) and dev < d["tol_deg"], f"{int(cl.steps[0])} strides, {cl.status[0]}"))
+                        cl.status == (Status.OK,) and dev < d["tol_deg"],
+                        f"{int(cl.steps[0])} strides, {cl.status[0]}"))
     n = int(op.steps[0])
     sec.rows.append(Row("same start, open loop (β = β*)", "leaves the gait", f"{n} strides", "", n < d["strides"],
                         f"ends {op.status[0]}; α {math.degrees(op.alpha_td[0, 0]):.1f}° → "

@@ -23,13 +23,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rslip.accurate import Trajectory, trajectory
 from rslip.gaits import fixed_point_curve
 from rslip.model import Model, load
-from rslip.params import Params
 from rslip.paper.constants import RSLIP
 from rslip.paper.sweeps import dimensionless
+from rslip.params import Params
 from rslip.plots import plt
-from rslip.accurate import Trajectory, trajectory
 
 #: the search setting: the paper's high-speed R-SLIP example (section 6 (iii), figure 7(f))
 K10, V = 20.0, 3.0
