@@ -31,6 +31,7 @@ from rslip.engine import BatchEngine
 from rslip.paper.figures import figure5_settings
 from rslip.model import load
 from rslip.params import Params
+from rslip.status import Status
 
 # --- the baseline: hand-written equations, independent of derive/ and generated/ ---------------
 
@@ -150,7 +151,7 @@ def bench_model(name, k, n, repeat, rng):
     r_all = BatchEngine(model, params).strides(V, A, B)
     t_all = (time.perf_counter() - t0) / V.size
     assert np.array_equal(r.status, r_all.status)
-    ours = np.where(r.status == 0, r.alpha_next, np.nan)[:n]
+    ours = np.where(r.status == Status.OK, r.alpha_next, np.nan)[:n]
     both = np.isfinite(base) & np.isfinite(ours)
     same_outcome = float(np.mean(np.isfinite(base) == np.isfinite(ours)))
     c = r.counters
@@ -192,7 +193,7 @@ def bench_cli(step, rng, n_base):
         t0 = time.perf_counter()
         baseline_stride("rslip", params, 2.0, a[i], b[i])
         times[i] = time.perf_counter() - t0
-    ok = BatchEngine(load("rslip"), params).strides(2.0, a, b).status == 0
+    ok = BatchEngine(load("rslip"), params).strides(2.0, a, b).status == Status.OK
     t_base, t_easy = times.mean(), times[ok].mean()  # easy: the strides that lift off and fly
     per = wall / d["strides_simulated"]
     return {"step_deg": step, "wall_s": wall, "strides_simulated": d["strides_simulated"],

@@ -15,6 +15,7 @@ import numpy as np
 from rslip import collocation, maps, shooting
 from rslip.accurate import STRIDE_CAP
 from rslip.collocation import Branch
+from rslip.maps import ReturnMap, StepsToFallGrid
 from rslip.model import Model
 from rslip.params import Params, Setting
 from rslip.shooting import FixedPoint
@@ -39,7 +40,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 
 def steps_to_fall(model: Model, params: Params, v: float, *, alpha_deg, beta_deg, cap: int = STRIDE_CAP,
-                  workers: int | None = None, scheduler=None, progress: bool = False) -> maps.StepsToFallGrid:
+                  workers: int | None = None, scheduler=None, progress: bool = False) -> StepsToFallGrid:
     """Steps-to-fall of every (α, β) cell of a grid (section 5, figure 5), on the batched engine.
 
     From each cell's touchdown (speed v, angle α) the strides at landing angle β are counted
@@ -63,11 +64,11 @@ def steps_to_fall(model: Model, params: Params, v: float, *, alpha_deg, beta_deg
     a, b = _axis("alpha_deg", alpha_deg), _axis("beta_deg", beta_deg)
     ds = maps.steps_to_fall(s, alpha_deg=a, beta_deg=b, cap=cap, workers=workers, scheduler=scheduler,
                             progress=progress)
-    return maps.StepsToFallGrid(ds)
+    return StepsToFallGrid(ds)
 
 
 def return_map(model: Model, params: Params, v: float, *, beta_deg, alpha_deg=None, workers: int | None = None,
-               scheduler=None, progress: bool = False) -> maps.ReturnMap:
+               scheduler=None, progress: bool = False) -> ReturnMap:
     """The return map α_{i+1} = f(α_i; β) for each landing angle (section 6, figure 6).
 
     Args:
@@ -88,7 +89,7 @@ def return_map(model: Model, params: Params, v: float, *, beta_deg, alpha_deg=No
     a = maps.grid_deg(0.5) if alpha_deg is None else _axis("alpha_deg", alpha_deg)
     ds = maps.return_map(s, beta_deg=_axis("beta_deg", beta_deg), alpha_deg=a, workers=workers,
                          scheduler=scheduler, progress=progress)
-    return maps.ReturnMap(ds)
+    return ReturnMap(ds)
 
 
 class FixedPoints(list):

@@ -208,7 +208,16 @@ class Target:
 
     @property
     def stable(self) -> bool:
+        """Open-loop stable: |slope| < 1."""
         return abs(self.slope) < 1
+
+    def to_dict(self) -> dict:
+        """JSON-ready: angles in degrees (``alpha_deg``, ``beta_deg``), the rest in the parameters'
+        units (``dbeta`` per rad)."""
+        return jsonable({"alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta), "v": self.v,
+                         "height": self.height, "energy": self.energy, "slope": self.slope, "dbeta": self.dbeta,
+                         "deadbeat_gain": self.deadbeat_gain, "stable": self.stable,
+                         "stance_time": self.stance_time, "flight_time": self.flight_time})
 
 
 def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:

@@ -19,23 +19,20 @@ class Status(enum.IntEnum):
 
     ``Status(2)``, ``Status("singular_leg")`` and ``Status.SINGULAR_LEG`` are the same member;
     ``int(s)`` is the code, ``str(s)`` and ``s.reason`` the lowercase reason.
-
-    Attributes:
-        OK: the stride succeeded (for a run of strides: the cap was reached).
-        SPRING_TENSION: the touchdown would stretch the spring.
-        SINGULAR_LEG: a leg guard reached zero (figure 3(c)/(d); for the SLIP the mass at the
-            ground), a stall, or rates beyond bound.
-        NO_LIFTOFF: no lift-off within the stance time limit.
-        BACKWARD_LIFTOFF: lift-off with no forward speed (eq. 15), or a next touchdown angle
-            outside [0, π/2].
-        APEX_TOO_LOW: the flight's apex does not clear the next touchdown height (eq. 16).
     """
 
+    #: the stride succeeded (for a run of strides: the cap was reached)
     OK = 0
+    #: the touchdown would stretch the spring
     SPRING_TENSION = 1
+    #: a leg guard reached zero (figure 3(c)/(d); for the SLIP the mass at the ground), a stall,
+    #: or rates beyond bound
     SINGULAR_LEG = 2
+    #: no lift-off within the stance time limit
     NO_LIFTOFF = 3
+    #: lift-off with no forward speed (eq. 15), or a next touchdown angle outside [0, π/2]
     BACKWARD_LIFTOFF = 4
+    #: the flight's apex does not clear the next touchdown height (eq. 16)
     APEX_TOO_LOW = 5
 
     @property

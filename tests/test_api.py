@@ -204,3 +204,18 @@ def test_continuation_from_a_fixed_point(m, p):
     bd = _json(br.to_dict())
     assert bd["end"] == "completed" and [pt["value_deg"] for pt in bd["points"]] == pytest.approx([55, 56, 57])
     assert bd["points"][0]["alpha_deg"] == pytest.approx(math.degrees(start.alpha), abs=1e-8)
+
+
+def test_the_robot_entry_points_return_json_ready_results():
+    """The export and the control at the table-3 robot, 1.5 m/s, α = 10° (SI units)."""
+    m, rob = rslip.load("rslip"), rslip.Robot.preset("rhex2014")
+    params = rslip.Params.from_robot(m, rob)
+    gait = rslip.export_gait(m, rob, 1.5, d(10), cycles=1)
+    gd = _json(gait.to_dict())
+    assert gd["gait"]["alpha_deg"] == pytest.approx(10) and gd["robot"]["name"] == "rhex2014"
+    target = rslip.target_gait(m, params, 1.5, d(10))
+    assert _json(target.to_dict())["beta_deg"] == pytest.approx(math.degrees(gait.beta), abs=1e-9)
+    run = rslip.control_run(m, params, target, rslip.Policy("deadbeat"), alpha0=d(11), strides=3, plant="engine")
+    rd = _json(run.to_dict())
+    assert rd["status"] == ["ok"] and rd["steps"] == [3] and np.shape(rd["alpha_td_deg"]) == (1, 3)
+    assert rd["alpha_td_deg"][0][-1] == pytest.approx(10, abs=1e-3)
