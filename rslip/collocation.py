@@ -42,11 +42,12 @@ import scipy.sparse.linalg as spla
 
 from rslip import flight as fl
 from rslip import shooting
+from rslip.accurate import LEG_GUARD_EPS, StrideResult, stride
 from rslip.compiled import built_once
 from rslip.model import Model
 from rslip.params import Params
+from rslip.results import jsonable
 from rslip.shooting import FixedPoint
-from rslip.stride import LEG_GUARD_EPS, StrideResult, stride
 
 #: the smallest mesh: intervals and degree (the first of :data:`SHAPES`)
 N_INTERVALS, DEGREE = 16, 4
@@ -151,31 +152,31 @@ def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
     v, alpha, beta = u[0], u[1], u[2]
     X = [w[i * nx:(i + 1) * nx] for i in range(npts)]
     Ts, tf = w[npts * nx], w[npts * nx + 1]
-    g_grav = m.scales(p)[1]
-    res = [X[0] - m.touchdown(v, alpha, beta, p)]
+    g_grav = m.fn.scales(p)[1]
+    res = [X[0] - m.fn.touchdown(v, alpha, beta, p)]
     ineq, defects = [], []
     for k in range(N):
         h = Ts * hf[k]
         Xk = X[k * (d + 1):(k + 1) * (d + 1) + 1]   # interval start, d collocation points, next start
         for r in range(1, d + 1):
             xp = sum(C[j, r] * Xk[j] for j in range(d + 1))
-            res.append(h * m.stance_ode(Xk[r], p) - xp)
+            res.append(h * m.fn.stance_ode(Xk[r], p) - xp)
         res.append(Xk[d + 1] - sum(D[j] * Xk[j] for j in range(d + 1)))
         for r in range(1, d + 2):
             if not (k == N - 1 and r == d + 1):
-                ineq.append(-m.liftoff_guard(Xk[r], p)[0])     # spring compressed inside
-            ineq.append(m.leg_guard(Xk[r], p) - LEG_GUARD_EPS)  # no singular leg
+                ineq.append(-m.fn.liftoff_guard(Xk[r], p)[0])     # spring compressed inside
+            ineq.append(m.fn.leg_guard(Xk[r], p) - LEG_GUARD_EPS)  # no singular leg
         dk = []
         for i in range(mid.size):
             xs = sum(Lm[i, j] * Xk[j] for j in range(d + 1))
             xps = sum(dLm[i, j] * Xk[j] for j in range(d + 1))
-            dk.append(ca.norm_inf(xps - h * m.stance_ode(xs, p)))   # = h |x' − f| in time units
+            dk.append(ca.norm_inf(xps - h * m.fn.stance_ode(xs, p)))   # = h |x' − f| in time units
         defects.append(ca.mmax(ca.vertcat(*dk)))
     x_lo = X[-1]
-    res.append(m.liftoff_guard(x_lo, p)[0])
-    pos, vel = m.com(x_lo, p)
+    res.append(m.fn.liftoff_guard(x_lo, p)[0])
+    pos, vel = m.fn.com(x_lo, p)
     z, xd, zd = pos[1], vel[0], vel[1]
-    h_td = m.touchdown_height(beta, p)
+    h_td = m.fn.touchdown_height(beta, p)
     z_next, zd_next = fl.ballistic(z, zd, g_grav, tf)
     res.append(z_next - h_td)
     ineq += [xd, -zd_next, tf, Ts]
@@ -456,7 +457,8 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     total = time.perf_counter() - t_start
     assert t_first is not None  # set with best
     refine_s = total - (t_first - t_start)
-    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd)
+    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
+                    eigenvalues=eig)
     if residual > ACCEPT:
         why = (f"re-simulation disagrees (residual {residual:.1e} rad after {rnd} refinements, "
                f"mesh {mesh.intervals}x{mesh.degree})" + (f"; then {fail_status}" if fail_status else ""))
@@ -533,7 +535,8 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
 
 @dataclass(frozen=True)
 class BranchPoint:
-    """One point of a continuation branch: the parameter value and the fixed point there."""
+    """One point of a continuation branch: the parameter value (rad for ``alpha`` and ``beta``,
+    else the parameter's unit), the fixed point there and its monodromy eigenvalues."""
 
     value: float
     point: FixedPoint
@@ -542,14 +545,34 @@ class BranchPoint:
 
 @dataclass(frozen=True)
 class Branch:
-    """A followed branch of fixed points; ``end`` says why it stopped; ``stability_changes``
-    lists the parameter values where |slope| crosses 1."""
+    """A followed branch of fixed points.
+
+    Attributes:
+        parameter: the continued parameter (``"beta"``, ``"alpha"``, ``"v"`` or a parameter or
+            settable group of the model).
+        points: the branch, one :class:`BranchPoint` per value reached.
+        end: why it stopped (``"completed"``, or the failed solve).
+        stability_changes: the parameter values where |slope| crosses 1 (midpoints).
+        end_value: the value whose solve failed, or None.
+    """
 
     parameter: str
     points: list[BranchPoint]
     end: str
     stability_changes: list[float]
     end_value: float | None = None
+
+    def to_dict(self) -> dict:
+        """JSON-ready: each point's :meth:`FixedPoint.to_dict` with its parameter value under
+        ``value_deg`` for ``alpha``/``beta`` (degrees), else ``value`` (the parameter's unit)."""
+        deg = self.parameter in ("alpha", "beta")
+        key, conv = ("value_deg", math.degrees) if deg else ("value", float)
+        return jsonable({
+            "parameter": self.parameter, "end": self.end,
+            ("end_value_deg" if deg else "end_value"): None if self.end_value is None else conv(self.end_value),
+            ("stability_changes_deg" if deg else "stability_changes"): [conv(c) for c in self.stability_changes],
+            "points": [{key: conv(p.value), **p.point.to_dict(),
+                        "eigenvalues": [[e.real, e.imag] for e in p.eigenvalues]} for p in self.points]})
 
 
 #: continuation: the most solves spent reaching one value of the parameter

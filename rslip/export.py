@@ -44,14 +44,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rslip import __version__, gaitfile
+from rslip.accurate import stride
 from rslip.compiled import mapped
 from rslip.gaitfile import JOINTS, TRIPOD_OF, TRIPODS
 from rslip.hexapod.design import natural_angle, touching_height
 from rslip.model import Model, available, load
 from rslip.params import Params, positive, si_unit
+from rslip.results import jsonable
 from rslip.robot import Robot
 from rslip.shooting import FixedPoint, fixed_points_given_alpha
-from rslip.stride import stride
 
 #: the most samples a gait may hold unless the caller says otherwise (13 columns of 17 digits:
 #: about 250 bytes a row in the CSV)
@@ -96,8 +97,8 @@ def hip_angles(model: Model, params: Params, robot: Robot, beta: float, X: np.nd
     X = np.asarray(X, dtype=float).reshape(model.nx, -1)
     n = X.shape[1]
     p = params.vector()
-    Xd = np.asarray(mapped(model.functions["stance_ode"], n)(X, p), dtype=float)
-    out = mapped(model.functions["hip"], n)(X, Xd, beta, robot_vector(model, robot))
+    Xd = np.asarray(mapped(model.fn.stance_ode, n)(X, p), dtype=float)
+    out = mapped(model.fn.hip, n)(X, Xd, beta, robot_vector(model, robot))
     return tuple(np.asarray(a, dtype=float).ravel() for a in out)
 
 
@@ -229,11 +230,16 @@ class Gait:
             out[name] = {"touchdown": tds, "liftoff": (tds + self.stance_time)[tds + self.stance_time <= t_end]}
         return out
 
+    def to_dict(self) -> dict:
+        """JSON-ready: the gait's sidecar content (:func:`sidecar`; SI units, angles ``*_rad``
+        and ``*_deg``), without the samples (:func:`write_gait` writes them)."""
+        return jsonable(sidecar(self))
+
     def initial_state(self) -> dict:
         """Body state at the first touchdown (tripod A), SI: the hip height at which tripod A's
         undeformed arcs just touch the floor, the touchdown velocity, level body; hip angles."""
         q0, qd0 = self.command(np.array([0.0]))
-        h_model = float(self.model.touchdown_height(self.beta, self.params.vector()))
+        h_model = float(self.model.fn.touchdown_height(self.beta, self.params.vector()))
         return {
             "time": 0.0, "x": 0.0, "y": 0.0,
             "height": touching_height(self.robot, float(q0[0, 0])),
@@ -350,7 +356,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
     fp, why = pick(fps)
     beta = fp.beta
     rv = robot_vector(model, robot)
-    beta_anchor = float(np.asarray(model.functions["anchor_landing_angle"](beta, rv)).ravel()[0])
+    beta_anchor = float(np.asarray(model.fn.anchor_landing_angle(beta, rv)).ravel()[0])
 
     pv = params.vector()
     res = stride(model, params, speed, alpha, beta, dense=True)
@@ -369,7 +375,7 @@ def export_gait(model: Model, robot: Robot, speed: float, alpha: float, *, cycle
                                          f"{rate:g} Hz), more than the cap of {max_samples}; export fewer cycles or "
                                          f"a lower rate")
     # the template's mean forward speed over one period (touchdown to touchdown)
-    x_td_rel = float(np.asarray(model.com(x_td, pv)[0]).ravel()[0]) - float(model.contact(x_td, pv))
+    x_td_rel = float(np.asarray(model.fn.com(x_td, pv)[0]).ravel()[0]) - float(model.fn.contact(x_td, pv))
     lo = res.liftoff
     mean_speed = (lo.x + lo.xd * t_f - x_td_rel) / T
 

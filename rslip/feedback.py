@@ -38,6 +38,7 @@ import numpy as np
 
 from rslip import control as C
 from rslip import flight as fl
+from rslip.accurate import MAX_STANCE_TIME, integrate_stance
 from rslip.export import Gait, export_gait, hip_angles, quintic, write_gait
 from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
@@ -46,7 +47,7 @@ from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.robot import Robot
-from rslip.stride import MAX_STANCE_TIME, integrate_stance
+from rslip.status import Status
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
 #: sample spacing of a planned stance's hip angle, s
@@ -203,11 +204,11 @@ class TemplateController:
         self.next_event = (Y, t_end)
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
-        x_td = np.asarray(self.model.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
+        x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
         tu = self.prm.time_scale
         status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
                                                    time_unit=tu, dense=True)
-        if status != "ok":
+        if status != Status.OK:
             return None
         n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
         u = np.linspace(0.0, float(t_lo), n)

@@ -28,10 +28,10 @@ import casadi as ca
 import numpy as np
 
 from rslip import compiled, dop853
-from rslip import flight as fl
 from rslip.csource import emit
 from rslip.kernel_template import TEMPLATE
 from rslip.model import Model
+from rslip.status import Status
 
 log = logging.getLogger(__name__)
 
@@ -55,17 +55,17 @@ def _reduced(m: Model) -> dict[str, ca.Function]:
     """The model's functions as the kernel calls them (SX, one argument order, the outputs used)."""
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
-    g, gd = m.liftoff_guard(x, p)
-    pos, vel = m.com(x, p)
+    g, gd = m.fn.liftoff_guard(x, p)
+    pos, vel = m.fn.com(x, p)
     F = ca.Function
-    return {"ode": F("ode", [x, p], [m.stance_ode(x, p)], ["x", "p"], ["xdot"]),
+    return {"ode": F("ode", [x, p], [m.fn.stance_ode(x, p)], ["x", "p"], ["xdot"]),
             "guard": F("guard", [x, p], [g, gd], ["x", "p"], ["g", "gd"]),
-            "leg_guard": F("leg_guard", [x, p], [ca.densify(m.leg_guard(x, p))], ["x", "p"], ["leg"]),
+            "leg_guard": F("leg_guard", [x, p], [ca.densify(m.fn.leg_guard(x, p))], ["x", "p"], ["leg"]),
             "com": F("com", [x, p], [ca.densify(pos), ca.densify(vel)], ["x", "p"], ["pos", "vel"]),
-            "energy": F("energy", [x, p], [m.energy(x, p)[0]], ["x", "p"], ["E"]),
-            "contact": F("contact", [x, p], [ca.densify(m.contact(x, p))], ["x", "p"], ["xc"]),
-            "td": F("td", [v, a, b, p], [m.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
-            "htd": F("htd", [b, p], [m.touchdown_height(b, p)], ["beta", "p"], ["z"])}
+            "energy": F("energy", [x, p], [m.fn.energy(x, p)[0]], ["x", "p"], ["E"]),
+            "contact": F("contact", [x, p], [ca.densify(m.fn.contact(x, p))], ["x", "p"], ["xc"]),
+            "td": F("td", [v, a, b, p], [m.fn.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
+            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"])}
 
 
 def _lin(coefs, term) -> str:
@@ -139,9 +139,9 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     decls = "\n".join(f"extern double {f}(double{', double' if f == 'pow' else ''}) "
                       f'__attribute__((__simd__("notinbranch"), __const__));'
                       for f in VECTOR_MATH if vector_math and f in used)
-    codes = {f"ST_{k}": fl.REASONS.index(v) for k, v in
-             (("OK", fl.OK), ("TENSION", fl.SPRING_TENSION), ("SINGULAR", fl.SINGULAR_LEG),
-              ("NO_LIFTOFF", fl.NO_LIFTOFF), ("BACKWARD", fl.BACKWARD_LIFTOFF), ("APEX", fl.APEX_TOO_LOW))}
+    codes = {f"ST_{k}": int(v) for k, v in
+             (("OK", Status.OK), ("TENSION", Status.SPRING_TENSION), ("SINGULAR", Status.SINGULAR_LEG),
+              ("NO_LIFTOFF", Status.NO_LIFTOFF), ("BACKWARD", Status.BACKWARD_LIFTOFF), ("APEX", Status.APEX_TOO_LOW))}
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
@@ -194,7 +194,7 @@ class Kernel:
         n = v.size
         v, alpha, beta = (np.ascontiguousarray(a, dtype=float) for a in (v, alpha, beta))
         p, cfg = np.ascontiguousarray(p, dtype=float), np.ascontiguousarray(cfg, dtype=float)
-        out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, fl.REASONS.index(fl.OK), dtype=np.int64),
+        out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
                "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan),
                "flight_time": np.full(n, np.nan), "liftoff": np.full((n, 4), np.nan),
                "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}

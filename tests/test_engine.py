@@ -5,15 +5,14 @@ import numpy as np
 import pytest
 
 from rslip import compiled
-from rslip import flight as fl
+from rslip.accurate import steps_to_fall, stride
 from rslip.engine import BatchEngine
 from rslip.model import load
-from rslip.stride import steps_to_fall, stride
+from rslip.status import Status
 
 from support import dimensionless
 
 d = math.radians
-CODES_OK = fl.REASONS.index(fl.OK)
 
 
 def _compare(model, k, n, rng):
@@ -24,8 +23,8 @@ def _compare(model, k, n, rng):
     r = BatchEngine(prm.model, prm).strides(v, a, b)
     acc = [stride(prm.model, prm, v[i], a[i], b[i]) for i in range(n)]
     status = np.array([x.status for x in acc])
-    batch_status = np.array([fl.REASONS[c] for c in r.status])
-    ok = status == "ok"
+    batch_status = np.array([Status(c) for c in r.status])
+    ok = status == Status.OK
     return ok, status, batch_status, np.abs(r.alpha_next[ok] - np.array([x.alpha_next for x in acc])[ok]), r, acc
 
 
@@ -60,7 +59,7 @@ def _grid(model, k, step):
     batch = BatchEngine(prm.model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=24)
     accurate = [steps_to_fall(prm.model, prm, 2.0, a, b) for a, b in zip(A.ravel(), B.ravel())]
     steps = np.array([s.steps for s in accurate])
-    reasons = np.array([s.reason or fl.OK for s in accurate])
+    reasons = np.array([Status.OK if s.reason is None else s.reason for s in accurate])
     return batch, steps, reasons
 
 
@@ -88,7 +87,8 @@ def test_steps_to_fall_agrees_on_99_percent_of_a_5_degree_grid(model, k):
 def test_failures_keep_their_reason():
     prm = dimensionless("rslip", 20.0)
     r = BatchEngine(load("rslip"), prm).strides(2.0, d(1) * np.array([0, 70, 10, 10]), d(1) * np.array([70, 30, 0, 55]))
-    assert [r.reason(i) for i in range(4)] == [fl.APEX_TOO_LOW, fl.BACKWARD_LIFTOFF, fl.SINGULAR_LEG, fl.OK]
+    assert [r.reason(i) for i in range(4)] == [Status.APEX_TOO_LOW, Status.BACKWARD_LIFTOFF, Status.SINGULAR_LEG,
+                                               Status.OK]
 
 
 def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
@@ -97,11 +97,11 @@ def test_steps_to_fall_counts_match_for_a_stable_and_an_unstable_gait():
     for i, beta in enumerate((55.0, 65.0, 60.0)):
         s = steps_to_fall(load("rslip"), prm, 2.0, d(10), d(beta))
         assert r.steps[i] == s.steps
-        assert (s.reason or fl.OK) == r.reason(i)
+        assert (Status.OK if s.reason is None else s.reason) == r.reason(i)
 
 
 def test_interpreted_fallback_equals_compiled(monkeypatch):
-    f = load("rslip").stance_ode
+    f = load("rslip").fn.stance_ode
     native = compiled.batched(f)
     monkeypatch.setattr(compiled, "compiler", lambda: None)
     interp = compiled.batched(f)
@@ -113,7 +113,7 @@ def test_interpreted_fallback_equals_compiled(monkeypatch):
 
 def test_compiled_library_is_cached_by_content(tmp_path, monkeypatch):
     monkeypatch.setenv("RSLIP_CACHE", str(tmp_path))
-    f = load("slip").energy
+    f = load("slip").fn.energy
     compiled.batched(f)
     libs = sorted(tmp_path.glob("*.so"))
     assert len(libs) == 1
@@ -147,8 +147,9 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     step that crosses lift-off; a lift-off below ground is a fall in stance."""
     prm = dimensionless("slip", 30.0)
     r = BatchEngine(load("slip"), prm).strides(1.5, d(67.5), d(37.5))
-    assert r.reason(0) == fl.SINGULAR_LEG
-    assert BatchEngine(load("slip"), prm, compiled=False).strides(1.5, d(67.5), d(37.5)).reason(0) == fl.SINGULAR_LEG
+    assert r.reason(0) == Status.SINGULAR_LEG
+    interpreted = BatchEngine(load("slip"), prm, compiled=False)
+    assert interpreted.strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
 
 
 @pytest.mark.parametrize("v", [1e200, 1e20, float("inf")])
@@ -156,7 +157,7 @@ def test_absurd_speeds_end_as_failures(v):
     """A touchdown whose rates are beyond the bound (or not finite) fails at once, never loops."""
     prm = dimensionless("rslip", 20.0)
     r = BatchEngine(load("rslip"), prm).strides(np.array([v, 2.0]), d(10), d(55))
-    assert r.reason(0) == fl.SINGULAR_LEG and r.reason(1) == fl.OK
+    assert r.reason(0) == Status.SINGULAR_LEG and r.reason(1) == Status.OK
 
 
 def test_interpreted_path_takes_the_same_steps_as_the_kernel():
@@ -195,14 +196,14 @@ def test_the_steps_to_fall_tolerance_leaves_the_reference_panels_unchanged(model
     a_loose = BatchEngine(prm.model, prm, rtol=STEPS_TO_FALL_TOL, atol=STEPS_TO_FALL_TOL).strides(2.0, A, B)
     a_tight = BatchEngine(prm.model, prm).strides(2.0, A, B)
     np.testing.assert_array_equal(a_loose.status, a_tight.status)
-    ok = a_tight.status == CODES_OK
+    ok = a_tight.status == Status.OK
     assert ok.sum() > 30
     assert np.abs(a_loose.alpha_next[ok] - a_tight.alpha_next[ok]).max() < 1e-6
 
 
 def test_parameter_only_terms_are_hoisted_out_of_the_lane_code():
     from rslip.csource import emit
-    c = emit(load("rslip").stance_ode, "ode")
+    c = emit(load("rslip").fn.stance_ode, "ode")
     lane = c.source.split("void ode(")[1]
     assert "acos" in c.source and "acos" not in lane  # acos(l / (2 r)): once per batch
     assert c.n_hoisted > 0 and c.transcendentals == 6
@@ -220,7 +221,7 @@ def test_kernel_falls_back_to_scalar_math_when_the_vector_build_fails(tmp_path, 
         eng = BatchEngine(load("slip"), prm)
         eng.kernel = k
         r = eng.strides(2.0, d(10), d(50))
-        assert r.reason(0) == fl.OK
+        assert r.reason(0) == Status.OK
         assert abs(r.alpha_next[0] - stride(load("slip"), prm, 2.0, d(10), d(50)).alpha_next) < 1e-9
     finally:
         kn.load.cache_clear()

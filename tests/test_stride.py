@@ -5,9 +5,9 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from rslip import flight as fl
+from rslip.accurate import steps_to_fall, stride, trajectory
 from rslip.model import load
-from rslip.stride import steps_to_fall, stride, trajectory
+from rslip.status import Status
 
 from support import dimensionless
 
@@ -40,14 +40,14 @@ def test_velocity_jacobian_matches_finite_differences_of_the_mass_position(name,
     p = dimensionless(name, 15.0).vector()
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
-        J = np.asarray(m.velocity_jacobian(x, p))
+        J = np.asarray(m.fn.velocity_jacobian(x, p))
         h = 1e-6
         for j in range(2):
             e = np.zeros(4)
             e[j] = h
-            fd = (np.asarray(m.com(x + e, p)[0]) - np.asarray(m.com(x - e, p)[0])).ravel() / (2 * h)
+            fd = (np.asarray(m.fn.com(x + e, p)[0]) - np.asarray(m.fn.com(x - e, p)[0])).ravel() / (2 * h)
             np.testing.assert_allclose(J[:, j], fd, atol=1e-8)
-        vel = np.asarray(m.com(x, p)[1]).ravel()
+        vel = np.asarray(m.fn.com(x, p)[1]).ravel()
         np.testing.assert_allclose(vel, J @ x[2:], atol=1e-12)
 
 
@@ -58,11 +58,11 @@ def test_ground_force_is_mass_times_acceleration_plus_weight(name, rng):
     prm = dimensionless(name, 15.0)
     p = prm.vector()
     X = ca.SX.sym("x", 4)
-    acc = ca.Function("acc", [X], [ca.jtimes(m.com(X, p)[1], X, m.stance_ode(X, p))])
+    acc = ca.Function("acc", [X], [ca.jtimes(m.fn.com(X, p)[1], X, m.fn.stance_ode(X, p))])
     for _ in range(20):
         x = np.concatenate([rng.uniform(0.4, 1.4, 2), rng.normal(size=2)])
         want = prm.m * (np.asarray(acc(x)).ravel() + [0, prm.gravity])
-        np.testing.assert_allclose(np.asarray(m.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(np.asarray(m.fn.grf(x, p)).ravel(), want, rtol=1e-10, atol=1e-10)
 
 
 def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng):
@@ -73,13 +73,13 @@ def test_rslip_ground_force_runs_along_contact_to_mass_with_torque_over_arm(rng)
     for _ in range(20):
         th, ph = rng.uniform(0.8, 1.6), rng.uniform(prm.phi0 - 0.5, prm.phi0)
         x = np.array([th, ph, *rng.normal(size=2)])
-        mass = np.asarray(m.com(x, p)[0]).ravel()
-        contact = np.array([float(m.contact(x, p)), 0.0])
+        mass = np.asarray(m.fn.com(x, p)[0]).ravel()
+        contact = np.array([float(m.fn.contact(x, p)), 0.0])
         spring = mass - prm.l * np.array([math.cos(th), math.sin(th)])
         u = (mass - contact) / np.linalg.norm(mass - contact)
         w = spring - contact
         arm = abs(w[0] * u[1] - w[1] * u[0])
-        f = np.asarray(m.grf(x, p)).ravel()
+        f = np.asarray(m.fn.grf(x, p)).ravel()
         torque = prm.k_t * (prm.phi0 - ph)
         np.testing.assert_allclose(f, torque / arm * u, rtol=1e-9, atol=1e-12)
 
@@ -88,7 +88,7 @@ def test_slip_ground_force_is_the_leg_spring():
     m = load("slip")
     prm = dimensionless("slip", 12.0)
     x = np.array([0.8, 1.2, 0.3, -0.7])
-    f = np.asarray(m.grf(x, prm.vector())).ravel()
+    f = np.asarray(m.fn.grf(x, prm.vector())).ravel()
     u = np.array([math.cos(1.2), -math.sin(1.2)]) * -1  # foot -> mass
     np.testing.assert_allclose(f, prm.k * (1 - 0.8) * u, rtol=1e-12)
 
@@ -99,18 +99,18 @@ def _reference_alpha_next(model, prm, v, a, b):
     from scipy.integrate import solve_ivp
     m = load(model)
     p = prm.vector()
-    x0 = np.asarray(m.touchdown(v, a, b, p)).ravel()
+    x0 = np.asarray(m.fn.touchdown(v, a, b, p)).ravel()
 
     def event(t, x):
-        return float(m.liftoff_guard(x, p)[0])
+        return float(m.fn.liftoff_guard(x, p)[0])
 
     event.terminal, event.direction = True, 1
-    jac = ca.Function("j", [X], [ca.jacobian(m.stance_ode(X, p), X)])
-    sol = solve_ivp(lambda t, x: np.asarray(m.stance_ode(x, p)).ravel(), (0, 10), x0, method="Radau", rtol=1e-12,
+    jac = ca.Function("j", [X], [ca.jacobian(m.fn.stance_ode(X, p), X)])
+    sol = solve_ivp(lambda t, x: np.asarray(m.fn.stance_ode(x, p)).ravel(), (0, 10), x0, method="Radau", rtol=1e-12,
                     atol=1e-13, events=event, jac=lambda t, x: np.asarray(jac(x)))
     x_lo = sol.y_events[0][0]
-    pos, vel = (np.asarray(q).ravel() for q in m.com(x_lo, p))
-    h = float(m.touchdown_height(b, p))
+    pos, vel = (np.asarray(q).ravel() for q in m.fn.com(x_lo, p))
+    h = float(m.fn.touchdown_height(b, p))
     zd_td = -math.sqrt(vel[1] ** 2 + 2 * prm.gravity * (pos[1] - h))
     return math.atan2(-zd_td, vel[0]), sol.t_events[0][0]
 
@@ -182,14 +182,14 @@ def test_section6_rslip_fixed_point_near_alpha10_beta55():
 
 def test_failure_reasons_each_have_a_case():
     d20 = dimensionless("rslip", 20)
-    assert stride(load("rslip"), d20, 2.0, d(0), d(70)).status == fl.APEX_TOO_LOW
-    assert stride(load("rslip"), d20, 2.0, d(70), d(30)).status == fl.BACKWARD_LIFTOFF
-    assert stride(load("rslip"), d20, 2.0, d(10), d(0)).status == fl.SINGULAR_LEG
+    assert stride(load("rslip"), d20, 2.0, d(0), d(70)).status == Status.APEX_TOO_LOW
+    assert stride(load("rslip"), d20, 2.0, d(70), d(30)).status == Status.BACKWARD_LIFTOFF
+    assert stride(load("rslip"), d20, 2.0, d(10), d(0)).status == Status.SINGULAR_LEG
     long_bar = dimensionless("rslip", None, kt_tilde=3, l_over_r=1.5)
-    assert stride(load("rslip"), long_bar, 2.0, d(30), d(0)).status == fl.SPRING_TENSION
-    assert stride(load("slip"), dimensionless("slip", 10), 2.0, d(0), d(0)).status == fl.SINGULAR_LEG
+    assert stride(load("rslip"), long_bar, 2.0, d(30), d(0)).status == Status.SPRING_TENSION
+    assert stride(load("slip"), dimensionless("slip", 10), 2.0, d(0), d(0)).status == Status.SINGULAR_LEG
     soft = dimensionless("slip", 0.5)
-    assert stride(load("slip"), soft, 0.3, d(80), d(85)).status in (fl.NO_LIFTOFF, fl.SINGULAR_LEG)
+    assert stride(load("slip"), soft, 0.3, d(80), d(85)).status in (Status.NO_LIFTOFF, Status.SINGULAR_LEG)
 
 
 def test_a_grazing_stance_lifts_off_normally():
@@ -203,10 +203,10 @@ def test_steps_to_fall_at_a_stable_gait_and_an_unstable_one():
     s = steps_to_fall(load("rslip"), p, 2.0, d(10), d(55))
     assert s.steps == 24 and s.reason is None and len(s.alphas) == 25
     u = steps_to_fall(load("rslip"), p, 2.0, d(10), d(65))
-    assert u.steps < 24 and u.reason in fl.REASONS
-    assert steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=3).steps == 3
-    with pytest.raises(ValueError, match="strides"):
-        steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), strides=0)
+    assert u.steps < 24 and u.reason in set(Status) - {Status.OK}
+    assert steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), cap=3).steps == 3
+    with pytest.raises(ValueError, match="cap"):
+        steps_to_fall(load("rslip"), p, 2.0, d(10), d(55), cap=0)
 
 
 def test_bad_touchdown_input_names_the_argument():
@@ -224,7 +224,7 @@ def test_bad_touchdown_input_names_the_argument():
 def test_trajectory_is_continuous_across_phases():
     p = dimensionless("rslip", 20)
     tr = trajectory(load("rslip"), p, 2.0, d(10), d(55), strides=3, samples=400)
-    assert [r.status for r in tr.results] == ["ok"] * 3
+    assert [r.status for r in tr.results] == [Status.OK] * 3
     switch = np.flatnonzero(np.diff(tr.phase) != 0)
     assert len(switch) == 5
     for i in switch:
@@ -240,14 +240,14 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     """SLIP k̃ = 30, ṽ = 1.5, α = 67.5°, β = 37.5°: the mass reaches the ground at t = 0.50035 in the
     step that also crosses lift-off (at z = -0.0158 before this rule): singular leg."""
     r = stride(load("slip"), dimensionless("slip", 30.0), 1.5, math.radians(67.5), math.radians(37.5))
-    assert r.status == "singular_leg"
+    assert r.status == Status.SINGULAR_LEG
 
 
 def test_absurd_touchdown_speed_fails_without_hanging():
     r = stride(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55))
-    assert r.status == "singular_leg"
+    assert r.status == Status.SINGULAR_LEG
     tr = trajectory(load("rslip"), dimensionless("rslip", 20.0), 1e200, math.radians(10), math.radians(55), strides=2)
-    assert [x.status for x in tr.results] == ["singular_leg"] and tr.t.size == 0
+    assert [x.status for x in tr.results] == [Status.SINGULAR_LEG] and tr.t.size == 0
 
 
 def test_mapped_functions_are_built_once_and_under_the_build_lock(monkeypatch):
@@ -284,7 +284,7 @@ def _shifted(model, c):
     """``model`` with its potential moved by the constant c (E and V + c): the same physics."""
     import dataclasses
     x, p = ca.SX.sym("x", model.nx), ca.SX.sym("p", len(model.param_names))
-    E, T, V = model.energy(x, p)
+    E, T, V = model.fn.energy(x, p)
     energy = ca.Function("energy", [x, p], [E + c, T, V + c], ["x", "p"], ["E", "T", "V"])
     return dataclasses.replace(model, functions={**model.functions, "energy": energy},
                                source=f"{model.source} shifted by {c!r}")
@@ -301,10 +301,10 @@ def test_the_energy_check_does_not_depend_on_the_potentials_zero(where):
     p = dimensionless("slip", 10.0)
     v, a, b = 2.0, d(10), d(50)  # section 6: a stable gait
     ref = stride(m, p, v, a, b)
-    e_td = float(m.energy(ref.touchdown_state, p.vector())[0])
+    e_td = float(m.fn.energy(ref.touchdown_state, p.vector())[0])
     s = _shifted(m, -e_td if where == "zero" else 100.0 - e_td)
     ps = Params(s, p.values)
-    assert abs(float(s.energy(ref.touchdown_state, ps.vector())[0])) < 1e-12 or where == "large"
+    assert abs(float(s.fn.energy(ref.touchdown_state, ps.vector())[0])) < 1e-12 or where == "large"
     r = stride(s, ps, v, a, b)
     assert r.alpha_next == ref.alpha_next and ref.ok
     assert 1e-13 < ref.energy_rel_error < 1e-9

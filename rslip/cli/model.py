@@ -107,9 +107,9 @@ def missing_summary(e: MissingParameters) -> dict:
     groups: dict[str, dict] = {}
     if m.groups:
         p = ca.SX.sym("p", len(names))
-        expr = m.functions["groups"](p)
+        expr = m.fn.groups(p)
         with np.errstate(all="ignore"):
-            value = np.asarray(m.functions["groups"](vals), dtype=float).ravel()
+            value = np.asarray(m.fn.groups(vals), dtype=float).ravel()
         for i, s in enumerate(m.groups):
             needs = [n for j, n in enumerate(names) if n in e.missing and ca.depends_on(expr[i], p[j])]
             groups[s.name] = {"value": None if needs or not math.isfinite(value[i]) else float(value[i]),
@@ -117,7 +117,7 @@ def missing_summary(e: MissingParameters) -> dict:
             if needs:
                 groups[s.name]["needs"] = needs
     with np.errstate(all="ignore"):
-        scales = [float(np.asarray(x).ravel()[0]) for x in m.functions["scales"](vals)]
+        scales = [float(np.asarray(x).ravel()[0]) for x in m.fn.scales(vals)]
     note = "; ".join(f"{n} has no default: give {_ways_to_give(m, n)}" for n in e.missing)
     return {"model": m.name, "units": "dimensionless" if all(abs(x - 1) < 1e-12 for x in scales) else "declared",
             "parameters": params, "groups": groups, "missing": list(e.missing), "note": note}
@@ -153,7 +153,7 @@ def _ic(args):
 def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
     lo = res.liftoff
     return {
-        "model": s.model.name, "status": res.status, "alpha_deg": alpha_deg, "beta_deg": beta_deg,
+        "model": s.model.name, "status": str(res.status), "alpha_deg": alpha_deg, "beta_deg": beta_deg,
         "v": s.v, "alpha_next_deg": math.degrees(res.alpha_next), "stance_time": res.stance_time,
         "flight_time": res.flight_time, "period": res.period, "apex_height": res.apex_height,
         "energy_rel_error": res.energy_rel_error,
@@ -163,7 +163,7 @@ def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
 
 
 def cmd_stride(args):
-    from rslip.stride import stride
+    from rslip.accurate import stride
     s = resolve(args)
     a, b = _ic(args)
     res = stride(s.model, s.params, s.v, a, b)
@@ -178,13 +178,15 @@ def cmd_stride(args):
 
 
 def cmd_steps(args):
-    from rslip.stride import steps_to_fall
+    from rslip.accurate import steps_to_fall
     s = resolve(args)
     a, b = _ic(args)
-    r = steps_to_fall(s.model, s.params, s.v, a, b, strides=args.strides)
-    d = {"model": s.model.name, "steps": r.steps, "reason": r.reason, "strides": args.strides,
+    r = steps_to_fall(s.model, s.params, s.v, a, b, cap=args.strides)
+    d = {"model": s.model.name, "steps": r.steps, "reason": None if r.reason is None else str(r.reason),
+         "strides": args.strides,
          "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
-    emit(args, d, f"{r.steps} of {args.strides} strides" + (f", fell: {r.reason}" if r.reason else ", no fall"))
+    fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
+    emit(args, d, f"{r.steps} of {args.strides} strides{fell}")
 
 
 def cmd_trajectory(args):
@@ -194,8 +196,8 @@ def cmd_trajectory(args):
         raise CliError(f"--strides × --samples: at most {MAX_TRAJ_SAMPLES // 2} samples in all, got "
                        f"{args.strides} × {args.samples}")
     s = resolve(args)
+    from rslip.accurate import trajectory
     from rslip.plots import stride_figure
-    from rslip.stride import trajectory
     a, b = _ic(args)
     tr = trajectory(s.model, s.params, s.v, a, b, strides=args.strides, samples=args.samples)
     force_unit = s.force_unit
@@ -219,7 +221,7 @@ def cmd_trajectory(args):
         plot.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(plot, dpi=150)
         written.append(str(plot))
-    statuses = [r.status for r in tr.results]
+    statuses = [str(r.status) for r in tr.results]
     emit(args, {"files": written, "samples": len(tr.t), "strides": statuses},
          f"wrote {', '.join(written)} ({len(tr.t)} samples; strides: {', '.join(statuses)})")
 

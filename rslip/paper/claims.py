@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from rslip import collocation, maps, shooting
+from rslip.accurate import stride, trajectory
 from rslip.model import load
 from rslip.paper.constants import (
     FIG5_K,
@@ -33,7 +34,6 @@ from rslip.paper.sweeps import BETA_DOMAIN, dimensionless, robot_gait
 from rslip.params import Params
 from rslip.plots import save, stride_figure
 from rslip.robot import robot
-from rslip.stride import stride, trajectory
 
 
 def _figure(number: str, out: Path, quick: bool, steps: tuple[float, float], title: str, **kw):

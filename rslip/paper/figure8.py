@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rslip.accurate import Trajectory, trajectory
 from rslip.compiled import mapped
 from rslip.gaits import fixed_point_curve
 from rslip.model import Model, load
@@ -30,7 +31,6 @@ from rslip.paper.constants import RSLIP
 from rslip.paper.sweeps import dimensionless
 from rslip.params import Params
 from rslip.plots import plt
-from rslip.stride import Trajectory, trajectory
 
 #: the search setting: the paper's high-speed R-SLIP example (section 6 (iii), figure 7(f))
 K10, V = 20.0, 3.0
@@ -75,7 +75,7 @@ def stance_contact(model: Model, params: Params, v: float, alpha: float, beta: f
     st = tr.phase == 0
     X = tr.state[st]
     p = params.vector()
-    xc = np.asarray(mapped(model.contact, X.shape[0])(X.T, p)).ravel()
+    xc = np.asarray(mapped(model.fn.contact, X.shape[0])(X.T, p)).ravel()
     return _slice(tr, st), xc - xc[0]
 
 
@@ -117,8 +117,8 @@ def _rig(model: Model, params: Params, x: np.ndarray) -> dict:
     centre is one radius above the contact; the spring point is one bar length behind the mass
     along the bar angle θ (checked to lie on the rim)."""
     p = params.vector()
-    mass = np.asarray(model.com(x, p)[0], dtype=float).ravel()
-    xc = float(model.contact(x, p))
+    mass = np.asarray(model.fn.com(x, p)[0], dtype=float).ravel()
+    xc = float(model.fn.contact(x, p))
     centre = np.array([xc, params.r])
     theta = x[model.state_names.index("theta")]
     spring = mass - params.l * np.array([math.cos(theta), math.sin(theta)])
@@ -179,8 +179,8 @@ def figure(rb: RollingBack, params: Params, *, instants: int = 7, strides: int =
                 ax2.plot(tr.x[sel], tr.z[sel], color=colour, label=label if k == 0 else None)
         sel = (tr.stride == k) & (tr.phase == 0)
         X = tr.state[sel]
-        xc = np.asarray(mapped(m.contact, X.shape[0])(X.T, p)).ravel()
-        com_x = np.asarray(mapped(m.com, X.shape[0])(X.T, p)[0])[0]
+        xc = np.asarray(mapped(m.fn.contact, X.shape[0])(X.T, p)).ravel()
+        com_x = np.asarray(mapped(m.fn.com, X.shape[0])(X.T, p)[0])[0]
         off = tr.x[sel] - com_x            # this stance's frame offset
         ax2.plot(xc + off, np.zeros_like(xc), color="k", lw=3, solid_capstyle="butt",
                  label="contact-point path" if k == 0 else None)
