@@ -20,6 +20,8 @@ import sys
 import types
 import warnings
 
+from rslip.compat import RslipDeprecationWarning
+
 __version__ = "0.1.0"
 
 #: public name -> (module, attribute)
@@ -93,7 +95,7 @@ def _moved_module(old: str, new: str) -> types.ModuleType:
     def forward(name):
         if name.startswith("__"):
             raise AttributeError(name)
-        warnings.warn(f"{old} is deprecated: it moved to {new}", DeprecationWarning, stacklevel=2)
+        warnings.warn(f"{old} is deprecated: it moved to {new}", RslipDeprecationWarning, stacklevel=2)
         return getattr(importlib.import_module(new), name)
 
     mod.__getattr__ = forward  # type: ignore[method-assign]  # a module-level __getattr__

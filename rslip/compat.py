@@ -4,13 +4,18 @@ from __future__ import annotations
 
 import warnings
 
+
+class RslipDeprecationWarning(DeprecationWarning):
+    """A deprecated spelling of rslip's own API (the tests turn it into an error, pyproject.toml)."""
+
+
 #: marks a keyword that was not given (None is a valid value of some keywords)
 UNSET = object()
 
 
 def deprecated(message: str, *, stacklevel: int = 3) -> None:
     """Warn that a spelling is deprecated (``stacklevel`` 3: the caller of the deprecated API)."""
-    warnings.warn(message, DeprecationWarning, stacklevel=stacklevel)
+    warnings.warn(message, RslipDeprecationWarning, stacklevel=stacklevel)
 
 
 def renamed(func: str, old: str, new: str, old_value, new_value, default):

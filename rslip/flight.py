@@ -9,6 +9,7 @@ import warnings
 
 import numpy as np
 
+from rslip.compat import RslipDeprecationWarning
 from rslip.status import Status
 
 #: names of earlier releases, deprecated: the reasons are :class:`rslip.status.Status` members
@@ -20,10 +21,11 @@ _DEPRECATED = {"OK": Status.OK, "SPRING_TENSION": Status.SPRING_TENSION, "SINGUL
 def __getattr__(name):
     if name == "REASONS":
         warnings.warn("rslip.flight.REASONS is deprecated; use rslip.Status.reasons() (or Status(code).reason)",
-                      DeprecationWarning, stacklevel=2)
+                      RslipDeprecationWarning, stacklevel=2)
         return Status.reasons()
     if name in _DEPRECATED:
-        warnings.warn(f"rslip.flight.{name} is deprecated; use rslip.Status.{name}", DeprecationWarning, stacklevel=2)
+        warnings.warn(f"rslip.flight.{name} is deprecated; use rslip.Status.{name}", RslipDeprecationWarning,
+                      stacklevel=2)
         return _DEPRECATED[name]
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 

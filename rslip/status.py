@@ -13,6 +13,8 @@ from __future__ import annotations
 import enum
 import warnings
 
+from rslip.compat import RslipDeprecationWarning
+
 
 class Status(enum.IntEnum):
     """Why a stride (or a run of strides) ended.
@@ -54,7 +56,7 @@ class Status(enum.IntEnum):
     def _equals(self, other):
         if isinstance(other, str):  # the reason strings of earlier releases, for one release
             warnings.warn(f"comparing a Status with the string {other!r} is deprecated; compare with "
-                          f"Status.{self.name} or use str(status)", DeprecationWarning, stacklevel=3)
+                          f"Status.{self.name} or use str(status)", RslipDeprecationWarning, stacklevel=3)
             return self.reason == other
         return int.__eq__(self, other)
 

@@ -180,8 +180,8 @@ def test_models_of_one_name_from_two_folders_are_different_models(tmp_path):
     assert a.name == b.name and a != b and len({a, b}) == 2 and a.source != b.source
     x, p = np.array([0.95, 1.0, -0.3, -1.2]), np.array([1.0, 1.0, 1.0, 20.0])
     fa, fb = a.native("stance_ode")(x, p)[0], b.native("stance_ode")(x, p)[0]
-    np.testing.assert_allclose(fa.ravel(), np.asarray(a.stance_ode(x, p)).ravel(), rtol=1e-12)
-    np.testing.assert_allclose(fb.ravel(), np.asarray(b.stance_ode(x, p)).ravel(), rtol=1e-12)
+    np.testing.assert_allclose(fa.ravel(), np.asarray(a.fn.stance_ode(x, p)).ravel(), rtol=1e-12)
+    np.testing.assert_allclose(fb.ravel(), np.asarray(b.fn.stance_ode(x, p)).ravel(), rtol=1e-12)
     assert not np.allclose(fa, fb)
     assert kernel.source(a)[0] != kernel.source(b)[0]
     assert control._pieces(a) is not control._pieces(b)
@@ -204,7 +204,7 @@ def test_a_pickled_model_loads_the_same_file_whatever_rslip_generated(tmp_path):
                        text=True, timeout=300, check=True)
     src, folder, value = r.stdout.split()
     assert (src, folder) == (b.source, str(fb))
-    assert float(value) == pytest.approx(float(b.stance_ode([0.95, 1.0, -0.3, -1.2], [1, 1, 1, 20])[2]), rel=1e-12)
+    assert float(value) == pytest.approx(float(b.fn.stance_ode([0.95, 1.0, -0.3, -1.2], [1, 1, 1, 20])[2]), rel=1e-12)
     (fb / "slip.py").write_text((fb / "slip.py").read_text() + "\n# changed\n")
     r = subprocess.run([sys.executable, "-c", code, str(tmp_path / "b.pkl")], env=env, capture_output=True,
                        text=True, timeout=300)
