@@ -31,6 +31,8 @@ target = rslip.target_gait(m, p, 1.0, math.radians(20))          # speed 1 m/s, 
 print(f"target: β* = {math.degrees(target.beta):.3f}°, slope {target.slope:+.3f} "
       f"({'stable' if target.stable else 'unstable'} open loop)")
 
+# alpha0 is the touchdown angle observed at the target's touchdown height; the first stride's actual
+# touchdown angle differs where the policy's landing angle moves that height (the deadbeat: 23.2°)
 runs = {kind: rslip.control_run(m, p, target, rslip.Policy(kind), alpha0=math.radians(25), strides=30)
         for kind in ("open", "deadbeat")}
 fig, ax = plt.subplots(figsize=(6, 3.6), constrained_layout=True)

@@ -31,13 +31,16 @@ v, beta = 2.0, math.radians(55)
 
 by_collocation = rslip.fixed_points(m, p, v, beta=beta)
 by_shooting = rslip.fixed_points(m, p, v, beta=beta, method="shooting")
+assert len(by_collocation) == len(by_shooting)           # the same gaits, by two methods
 for c, s in zip(by_collocation, by_shooting):
     print(f"α* = {math.degrees(c.alpha):.6f}° (shooting {math.degrees(s.alpha):.6f}°), slope {c.slope:+.4f}, "
           f"{'stable' if c.stable else 'unstable'}")
 
 start = min(by_collocation, key=lambda f: f.alpha)     # the low-α branch
 branch = rslip.continuation(m, p, v, start, parameter="beta", values=np.radians(np.arange(55.5, 62.01, 0.5)))
-print(f"branch over β = 55…62°: {len(branch.points)} points, ended: {branch.end}")
+last = math.degrees(branch.points[-1].value)
+print(f"branch over β = 55…62°: {len(branch.points)} points, the last at β = {last:.2f}°, where the gait "
+      f"leaves the feasible region")
 for b in branch.stability_changes:
     print(f"  |slope| crosses 1 near β = {math.degrees(b):.2f}°")
 

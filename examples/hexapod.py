@@ -6,7 +6,7 @@ the swing a quintic) and writes a gait CSV with a JSON sidecar; the MuJoCo hexap
 RHex-style body with half-circular compliant legs) runs those commands open loop. The figure
 shows the body's height and the vertical ground force with the flight phases shaded.
 
-Run: ``python examples/hexapod.py`` (writes docs/img/gallery/hexapod.png; about a minute).
+Run: ``python examples/hexapod.py`` (writes docs/img/gallery/hexapod.png; about 10 s).
 """
 import argparse
 import math

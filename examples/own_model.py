@@ -68,8 +68,9 @@ work = Path(tempfile.mkdtemp(prefix="rslip-own-model-"))
 (work / "models").mkdir()
 (work / "models" / "hardening_slip.py").write_text(MODEL)
 # derive it: sympy runs here, once; rslip itself never imports sympy
-subprocess.run([sys.executable, "-m", "derive", "--models", str(work / "models"), "--out", str(work / "generated")],
-               check=True)
+done = subprocess.run([sys.executable, "-m", "derive", "--models", str(work / "models"), "--out",
+                       str(work / "generated")], check=True, capture_output=True, text=True)
+print(done.stdout.splitlines()[0])                       # "wrote 4 files to ... in ... s"
 os.environ["RSLIP_GENERATED"] = str(work / "generated")   # before the first rslip.load
 
 import numpy as np  # noqa: E402

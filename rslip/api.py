@@ -17,7 +17,7 @@ from rslip.accurate import STRIDE_CAP
 from rslip.collocation import Branch
 from rslip.maps import ReturnMap, StepsToFallGrid
 from rslip.model import Model
-from rslip.params import Params, Setting
+from rslip.params import Params, Setting, check_angle
 from rslip.shooting import FixedPoint
 
 #: the fixed-point methods of :func:`fixed_points`
@@ -25,11 +25,26 @@ METHODS = ("collocation", "shooting")
 
 
 def _setting(model: Model, params: Params, v: float) -> Setting:
+    if not isinstance(model, Model):
+        raise TypeError(f"model must be a rslip.Model (rslip.load(name)), got {type(model).__name__}")
+    if not isinstance(params, Params):
+        raise TypeError(f"params must be a rslip.Params (rslip.Params.dimensionless(model, ...)), got "
+                        f"{type(params).__name__}")
     if params.model != model:
         raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
     if not (math.isfinite(v) and v > 0):
         raise ValueError(f"touchdown speed v must be positive, got {v!r}")
     return Setting(params, float(v))
+
+
+def _angle(name: str, value: float | None) -> float | None:
+    """A given angle in radians, checked: [0, π/2] (a value in degrees is the usual mistake)."""
+    if value is None:
+        return None
+    try:
+        return check_angle(name, value)
+    except ValueError as e:
+        raise ValueError(f"{e} (angles are radians here: math.radians(degrees))") from None
 
 
 def _axis(name: str, values) -> np.ndarray:
@@ -137,6 +152,7 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     _setting(model, params, v)
+    alpha, beta = _angle("alpha", alpha), _angle("beta", beta)
     if method == "shooting":
         return FixedPoints(shooting.fixed_points(model, params, v, alpha=alpha, beta=beta))
     sols = collocation.fixed_points(model, params, v, alpha=alpha, beta=beta)

@@ -146,6 +146,8 @@ def _build(f: ca.Function, cc: str, extra: str = "") -> Path:
 
 
 #: CasADi's symbolic graph construction is not thread-safe: builds take this lock
+#:
+#: :meta hide-value:
 BUILD_LOCK = threading.RLock()
 
 

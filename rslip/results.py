@@ -16,7 +16,7 @@ def jsonable(value):
     """``value`` as JSON types (dict, list, str, int, float, bool, None), recursively.
 
     Enum members become their ``str()`` (a :class:`~rslip.status.Status` its reason), complex
-    numbers ``{"re": ..., "im": ...}``, non-finite floats ``None``.
+    numbers ``[re, im]`` pairs, non-finite floats ``None``.
     """
     if isinstance(value, enum.Enum):
         return str(value)
@@ -31,7 +31,7 @@ def jsonable(value):
     if isinstance(value, (float, np.floating)):
         return float(value) if math.isfinite(value) else None
     if isinstance(value, (complex, np.complexfloating)):
-        return {"re": jsonable(value.real), "im": jsonable(value.imag)}
+        return [jsonable(value.real), jsonable(value.imag)]
     if value is None or isinstance(value, str):
         return value
     raise TypeError(f"no JSON form for {type(value).__name__}")

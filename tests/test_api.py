@@ -219,3 +219,19 @@ def test_the_robot_entry_points_return_json_ready_results():
     rd = _json(run.to_dict())
     assert rd["status"] == ["ok"] and rd["steps"] == [3] and np.shape(rd["alpha_td_deg"]) == (1, 3)
     assert rd["alpha_td_deg"][0][-1] == pytest.approx(10, abs=1e-3)
+
+
+def test_the_analyses_refuse_degrees_and_wrong_types_naming_the_argument():
+    m = rslip.load("rslip")
+    p = rslip.Params.dimensionless(m, figure_k=20)
+    with pytest.raises(ValueError, match=r"beta must lie in \[0, 1.5708\] rad, got 55 .*math.radians"):
+        rslip.fixed_points(m, p, 2.0, beta=55)
+    with pytest.raises(TypeError, match="model must be a rslip.Model"):
+        rslip.steps_to_fall("rslip", p, 2.0, alpha_deg=10, beta_deg=55)
+    with pytest.raises(TypeError, match="params must be a rslip.Params"):
+        rslip.fixed_points(m, {"k10_tilde": 20}, 2.0, alpha=0.2)
+
+
+def test_complex_numbers_are_re_im_pairs_in_json():
+    from rslip.results import jsonable
+    assert jsonable({"e": (1 + 2j, np.complex128(3 - 0.5j))}) == {"e": [[1.0, 2.0], [3.0, -0.5]]}

@@ -269,3 +269,20 @@ def test_commands_that_need_the_stiffness_still_refuse_with_one_line_naming_the_
     code, out, err = run(capsys, "stride", "--model", "slip", "--v", "2", "--alpha", "10", "--beta", "50")
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "k" in err and "--k" in err and "no default" in err
+
+
+def test_a_missing_stiffness_names_the_flags_that_give_it():
+    r = subprocess.run([sys.executable, "-m", "rslip.cli", "stride", "--model", "slip", "--v", "2", "--alpha", "10",
+                        "--beta", "50"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.strip() == ("rslip stride: error: --k: model slip: k has no default: give --set k=VALUE or --k "
+                                "(sets k_tilde)")
+
+
+def test_the_stride_cap_is_cap_with_strides_as_its_old_name():
+    for flag in ("--cap", "--strides"):
+        r = subprocess.run([sys.executable, "-m", "rslip.cli", "steps", "--model", "slip", "--k", "10", "--v", "2",
+                            "--alpha", "10", "--beta", "50", flag, "5", "--json"], capture_output=True, text=True,
+                           timeout=120)
+        assert r.returncode == 0, r.stderr
+        assert json.loads(r.stdout)["steps"] == 5

@@ -203,6 +203,16 @@ def model_of(args):
     return load(args.model)
 
 
+def ways_to_give(model, name: str) -> str:
+    """The flags that give parameter ``name``: itself by --set, or a settable group that sets it."""
+    flags = dict((group, flag) for flag, group in _SHORTHANDS)
+    if model.figure_stiffness:
+        flags[model.figure_stiffness] = "--k"
+    ways = [f"--set {name}=VALUE"] + [f"{flags[g]} (sets {g})" if g in flags else f"--set {g}=VALUE"
+                                      for g, p in model.settable.items() if p == name]
+    return ", ".join(ways[:-1]) + " or " + ways[-1] if len(ways) > 1 else ways[0]
+
+
 def resolve(args, *, need_speed: bool = True) -> Setting:
     """The model options as a :class:`rslip.params.Setting`; CliError naming the flag."""
     model = model_of(args)
@@ -239,7 +249,13 @@ def resolve(args, *, need_speed: bool = True) -> Setting:
         flags = [f for f, val in (("--k", args.k), ("--kt-tilde", args.kt_tilde), ("--l-over-r", args.l_over_r),
                                   ("--set", args.set or None)) if val is not None] or ["--set"]
         hint = (f" (--k sets {model.figure_stiffness})" if model.figure_stiffness and args.k is None else "")
-        err = CliError(f"{'/'.join(flags)}: {e}{hint}")
+        if isinstance(e, MissingParameters) and not given and args.k is None:
+            # nothing was given that could set them: name the ways to give each
+            first = ways_to_give(model, e.missing[0]).split(" or ")[-1].split(" ")[0]
+            err = CliError(f"{first}: model {model.name}: " + "; ".join(
+                f"{n} has no default: give {ways_to_give(model, n)}" for n in e.missing))
+        else:
+            err = CliError(f"{'/'.join(flags)}: {e}{hint}")
         err.missing = e if isinstance(e, MissingParameters) else None  # `rslip params` shows the rest
         raise err from None
     if need_speed and v is None:

@@ -126,7 +126,9 @@ def register(sub) -> None:
     add_model_args(p)
     p.add_argument("--step", type=bounded(0.0, 90.0, unit="degrees"), default=1.0,
                    help="grid step in degrees, dividing 90 (default 1; the finest is 0.05)")
-    p.add_argument("--strides", type=count(1000), default=24, help="stride cap (default 24, at most 1000)")
+    p.add_argument("--cap", "--strides", dest="strides", type=count(1000), default=24, metavar="N",
+                   help="stride cap: the most strides counted per cell (default 24, at most 1000; --strides is its "
+                        "old name)")
     p.add_argument("--out", metavar="FILE.nc", help="write the labelled result (NetCDF); part files go beside it")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same --out")
     p.add_argument("--plot", metavar="FILE.png", help="draw the panel")

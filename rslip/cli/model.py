@@ -9,7 +9,6 @@ import numpy as np
 
 from rslip import __version__
 from rslip.cli.common import (
-    _SHORTHANDS,
     CliError,
     add_json,
     add_model_args,
@@ -19,6 +18,7 @@ from rslip.cli.common import (
     output_path,
     params_summary,
     resolve,
+    ways_to_give,
 )
 from rslip.model import available, load
 from rslip.params import MissingParameters
@@ -84,16 +84,6 @@ def cmd_models(args):
     emit(args, {"models": entries}, _models_text(entries))
 
 
-def _ways_to_give(model, name: str) -> str:
-    """The flags that give parameter ``name``: itself by --set, or a settable group that sets it."""
-    flags = dict((group, flag) for flag, group in _SHORTHANDS)
-    if model.figure_stiffness:
-        flags[model.figure_stiffness] = "--k"
-    ways = [f"--set {name}=VALUE"] + [f"{flags[g]} (sets {g})" if g in flags else f"--set {g}=VALUE"
-                                      for g, p in model.settable.items() if p == name]
-    return ", ".join(ways[:-1]) + " or " + ways[-1] if len(ways) > 1 else ways[0]
-
-
 def missing_summary(e: MissingParameters) -> dict:
     """:func:`params_summary` of parameters some of which have no default and were not given:
     every parameter with its declared ``default`` (None: no default), ``value`` None where
@@ -118,7 +108,7 @@ def missing_summary(e: MissingParameters) -> dict:
                 groups[s.name]["needs"] = needs
     with np.errstate(all="ignore"):
         scales = [float(np.asarray(x).ravel()[0]) for x in m.fn.scales(vals)]
-    note = "; ".join(f"{n} has no default: give {_ways_to_give(m, n)}" for n in e.missing)
+    note = "; ".join(f"{n} has no default: give {ways_to_give(m, n)}" for n in e.missing)
     return {"model": m.name, "units": "dimensionless" if all(abs(x - 1) < 1e-12 for x in scales) else "declared",
             "parameters": params, "groups": groups, "missing": list(e.missing), "note": note}
 
@@ -249,8 +239,9 @@ def register(sub) -> None:
             speed=False, ic=False)
     command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown")
     p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5)")
-    p.add_argument("--strides", type=count(MAX_STEPS_STRIDES), default=24,
-                   help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES})")
+    p.add_argument("--cap", "--strides", dest="strides", type=count(MAX_STEPS_STRIDES), default=24, metavar="N",
+                   help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES}; --strides is its "
+                        f"old name)")
     p = command("trajectory", cmd_trajectory, "write the time series of one or more strides (CSV) and a figure "
                                               "like the paper's figure 3(e)(f)")
     p.add_argument("--out", required=True, metavar="FILE.csv", help="CSV output file")
