@@ -52,6 +52,13 @@ def _held(n):
     return {**os.environ, "RSLIP_TEST_HOLD_AFTER": str(n)}
 
 
+def _ctrl_c_default():
+    """In the child: SIGINT as at a terminal. A shell without job control starts background jobs
+    with SIGINT ignored, and Python keeps an inherited SIG_IGN: without this, a test run from such a
+    job (nohup, ``cmd &`` in a script) would send a Ctrl-C that the sweep never sees."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _wait_for_parts(parts, n, proc):
     """Wait until the sweep's sweep.json lists n parts (the sweep then holds; no race with its end)."""
     t0 = time.time()
@@ -166,7 +173,7 @@ def test_a_rerun_without_resume_refuses_to_delete_parts(tmp_path):
 
 def test_ctrl_c_ends_a_sweep_with_one_line_and_its_parts_kept(tmp_path):
     proc = subprocess.Popen(_cli(*ARGS, "--out", str(tmp_path / "x.nc")), stderr=subprocess.PIPE, text=True,
-                            env=_held(3))
+                            env=_held(3), preexec_fn=_ctrl_c_default)
     parts = tmp_path / "x.nc.parts"
     _wait_for_parts(parts, 3, proc)
     proc.send_signal(signal.SIGINT)
@@ -180,7 +187,8 @@ def test_the_hold_hook_stops_a_sweep_at_its_nth_part(tmp_path):
     """The hook the two tests above rely on: a sweep far shorter than any wait still holds at part 2."""
     proc = subprocess.Popen(_cli("steps-to-fall", "--model", "slip", "--k", "10", "--v", "2", "--step", "30",
                                  "--chunk", "2", "--workers", "1", "--no-progress", "--out", str(tmp_path / "y.nc")),
-                            stderr=subprocess.PIPE, text=True, env=_held(2))
+                            stderr=subprocess.PIPE, text=True, env=_held(2),
+                            preexec_fn=_ctrl_c_default)
     _wait_for_parts(tmp_path / "y.nc.parts", 2, proc)
     time.sleep(3.0)  # 6 chunks of 2 cells would end well within this; held, nothing moves
     assert proc.poll() is None and len(list((tmp_path / "y.nc.parts").glob("chunk-*.npz"))) == 2
