@@ -550,10 +550,18 @@ class Branch:
     Attributes:
         parameter: the continued parameter (``"beta"``, ``"alpha"``, ``"v"`` or a parameter or
             settable group of the model).
-        points: the branch, one :class:`BranchPoint` per value reached.
-        end: why it stopped (``"completed"``, or the failed solve).
-        stability_changes: the parameter values where |slope| crosses 1 (midpoints).
-        end_value: the value whose solve failed, or None.
+        points: the branch in its order: a point at each requested value it passes (again after
+            a fold, on the other side) and at each fold.
+        end: why it stopped: ``"completed"`` (the final value reached), the step cap, or the
+            failed step (the branch leaves the feasible region).
+        stability_changes: the parameter values where |slope| crosses 1: the midpoint of the two
+            points around it, or the fold's value when a fold lies between them.
+        end_value: the last value reached when not completed, else None.
+        folds: the turning points (the parameter's direction along the branch reverses; for a
+            parameter at fixed β, slope = 1 there), each with its fixed point.
+        steps: pseudo-arclength steps tried (the located points not counted).
+        path: every accepted pseudo-arclength point, from the start (the branch's shape between
+            the reported points, e.g. for a plot).
     """
 
     parameter: str
@@ -561,91 +569,422 @@ class Branch:
     end: str
     stability_changes: list[float]
     end_value: float | None = None
+    folds: list[BranchPoint] = dataclasses.field(default_factory=list)
+    steps: int = 0
+    path: list[BranchPoint] = dataclasses.field(default_factory=list)
 
     def to_dict(self) -> dict:
         """JSON-ready: each point's :meth:`FixedPoint.to_dict` with its parameter value under
-        ``value_deg`` for ``alpha``/``beta`` (degrees), else ``value`` (the parameter's unit)."""
+        ``value_deg`` for ``alpha``/``beta`` (degrees), else ``value`` (the parameter's unit);
+        the folds the same way."""
         deg = self.parameter in ("alpha", "beta")
         key, conv = ("value_deg", math.degrees) if deg else ("value", float)
+
+        def row(p: BranchPoint) -> dict:
+            return {key: conv(p.value), **p.point.to_dict(), "eigenvalues": [[e.real, e.imag] for e in p.eigenvalues]}
+
         return jsonable({
-            "parameter": self.parameter, "end": self.end,
+            "parameter": self.parameter, "end": self.end, "steps": self.steps,
             ("end_value_deg" if deg else "end_value"): None if self.end_value is None else conv(self.end_value),
             ("stability_changes_deg" if deg else "stability_changes"): [conv(c) for c in self.stability_changes],
-            "points": [{key: conv(p.value), **p.point.to_dict(),
-                        "eigenvalues": [[e.real, e.imag] for e in p.eigenvalues]} for p in self.points]})
+            "folds": [row(p) for p in self.folds],
+            "points": [row(p) for p in self.points], "path": [row(p) for p in self.path]})
 
 
-#: continuation: the most solves spent reaching one value of the parameter
-MAX_SOLVES_PER_STEP = 30
+# --- continuation: pseudo-arclength ----------------------------------------------------------
+#
+# The branch is the zero set of F(y) = α'(y) − α in the plane of the two unknown scalars
+# y = (α, b): b is β (continuation in β or in α), ṽ, or a parameter or settable group λ of the
+# model (β kept); every other unknown (the collocation variables w) is a function of y by the
+# discretised stride G(w, y) = 0. The corrector is the fixed-point NLP with y free and the
+# pseudo-arclength equation n·(ŷ − ŷ_pred) = 0 added (ŷ = y / scale), n the unit tangent at the
+# last point (n = e_λ gives the point at a given parameter value). Near a fold the equations
+# stay regular (the fold is where the tangent's λ component changes sign, slope = 1 for a fold
+# in a parameter at fixed β), so the branch goes round it.
+
+
+@dataclass(frozen=True)
+class _Kind:
+    """What the continuation varies: ``parameter``, the unknowns y = (α, b) with b named by
+    ``second`` (``"beta"``, ``"v"`` or the parameter), the parameter's index ``ip`` in y, and how
+    the parameter vector depends on b (``target``: the index of the parameter that b sets,
+    directly (``group`` None) or through a settable group)."""
+
+    parameter: str
+    second: str
+    ip: int
+    target: int | None = None
+    group: str | None = None
+
+    @staticmethod
+    def of(model: Model, parameter: str) -> _Kind:
+        if parameter in ("beta", "alpha"):
+            return _Kind(parameter, "beta", 0 if parameter == "alpha" else 1)
+        if parameter == "v":
+            return _Kind(parameter, "v", 1)
+        if parameter in model.param_names:
+            return _Kind(parameter, parameter, 1, model.param_names.index(parameter))
+        return _Kind(parameter, parameter, 1, model.param_names.index(model.settable[parameter]), parameter)
+
+
+def _kind_inputs(m: Model, kind: _Kind, y, p0, v0, beta0):
+    """(u = (v, α, β), p) of the unknowns y = (α, b), symbolic or numeric, the others fixed."""
+    alpha, b = y[0], y[1]
+    if kind.second == "beta":
+        return ca.vertcat(v0, alpha, b), p0
+    if kind.second == "v":
+        return ca.vertcat(b, alpha, beta0), p0
+    assert kind.target is not None  # a parameter or settable group
+    val = b if kind.group is None else m.fn[f"solve_{kind.group}"](b, p0)
+    p = ca.vertcat(p0[:kind.target], val, p0[kind.target + 1:]) if kind.target + 1 < p0.numel() else \
+        ca.vertcat(p0[:kind.target], val)
+    return ca.vertcat(v0, alpha, beta0), p
+
+
+@built_once
+def _arc_functions(m: Model, kind: _Kind, N: int, d: int):
+    """The branch's NLP solver on an (N, d) mesh shape and the Jacobians of (G, α' − α) in (w, y).
+
+    NLP parameters: (p0, v0, β0, ŷ_pred (2), n (2), scale (2), interval fractions)."""
+    prob = _problem(m, N, d)
+    npar = len(m.param_names)
+    w, y = ca.SX.sym("w", prob.nw), ca.SX.sym("y", 2)
+    P = ca.SX.sym("P", npar + 8 + N)
+    p0, v0, beta0 = P[:npar], P[npar], P[npar + 1]
+    ypred, n, scale, hf = P[npar + 2:npar + 4], P[npar + 4:npar + 6], P[npar + 6:npar + 8], P[npar + 8:]
+    u, p = _kind_inputs(m, kind, y, p0, v0, beta0)
+    Gv = prob.G(w, u, p, hf)
+    res = prob.out(w, u, p, hf)[0] - y[0]
+    arc = ca.dot(n, y / scale - ypred)
+    g = ca.vertcat(Gv, ca.sin(res), arc, prob.H(w, u, p, hf))
+    name = f"branch_{m.name}_{kind.parameter}_{N}x{d}"
+    solver = ca.nlpsol(name, "ipopt", {"x": ca.vertcat(w, y), "p": P, "f": 0, "g": g}, {**IPOPT, "expand": True})
+    n_eq, n_in = prob.G.size1_out(0) + 2, prob.H.size1_out(0)
+    lbg = np.zeros(n_eq + n_in)
+    ubg = np.concatenate([np.zeros(n_eq), np.full(n_in, np.inf)])
+    jac = ca.Function(f"{name}_jac", [w, y, P], [ca.jacobian(Gv, w), ca.jacobian(Gv, y), ca.jacobian(res, w),
+                                                 ca.jacobian(res, y)])
+    return solver, lbg, ubg, jac
+
+
+@dataclass(frozen=True)
+class _Point:
+    """A point of the branch on its mesh: y = (α, b), the NLP solution w, the re-simulation
+    residual, the gradient ∇F of α' − α in y, the parameters there and the fixed point."""
+
+    y: np.ndarray
+    w: np.ndarray
+    mesh: Mesh
+    grad: np.ndarray
+    params: Params
+    point: FixedPoint
+    eigenvalues: tuple[complex, ...]
+    iterations: int
+
+
+class _Tracer:
+    """One branch's corrector (:meth:`correct`), tangents and located points."""
+
+    def __init__(self, model: Model, params: Params, v: float, beta: float, kind: _Kind, scale):
+        self.model, self.params, self.v, self.beta, self.kind = model, params, v, beta, kind
+        self.scale = np.asarray(scale, dtype=float)
+        self.p0 = params.vector()
+
+    def inputs(self, y):
+        """(v, α, β, Params) at y; ValueError when the parameter is out of its range."""
+        k, (alpha, b) = self.kind, (float(y[0]), float(y[1]))
+        if k.second == "beta":
+            return self.v, alpha, b, self.params
+        if k.second == "v":
+            return b, alpha, self.beta, self.params
+        return self.v, alpha, self.beta, self.params.replace(**{k.parameter: b})
+
+    def value(self, y) -> float:
+        return float(y[self.kind.ip])
+
+    def _P(self, ypred, n, mesh: Mesh) -> np.ndarray:
+        return np.concatenate([self.p0, [self.v, self.beta], ypred, n, self.scale, mesh.fractions])
+
+    def tangent(self, pt: _Point, orient) -> np.ndarray:
+        """The unit tangent (scaled coordinates) at ``pt``: orthogonal to ∇F, on the side of ``orient``."""
+        g = pt.grad * self.scale
+        t = np.array([-g[1], g[0]]) / np.hypot(*g)
+        return t if np.dot(t, orient) >= 0 else -t
+
+    def correct(self, y0, w0, mesh: Mesh, ypred, n, *, tol: float = TOL) -> _Point | str:
+        """The branch point on the line n·(ŷ − ŷ_pred) = 0 from the guess (y0, w0 on ``mesh``),
+        the mesh refined until the accurate stride re-simulates it to ``tol`` (as :func:`solve`:
+        the residual |α' − α| and its distance to the branch, residual / |∇F|); the reason
+        (str) when it does not solve or re-simulate to :data:`ACCEPT`."""
+        model, kind = self.model, self.kind
+        index = SHAPES.index(mesh.shape) if mesh.shape in SHAPES else 0
+        best, why, iters = None, "no solve", 0
+        lbx = np.array([1e-6, 1e-6 if kind.second == "beta" else -np.inf])
+        ubx = np.array([math.pi / 2 - 1e-6, math.pi / 2 - 1e-6 if kind.second == "beta" else np.inf])
+        for rnd in range(MAX_REFINEMENTS + 1):
+            solver, lbg, ubg, jac = _arc_functions(model, kind, *mesh.shape)
+            x0 = np.concatenate([w0, y0])
+            P = self._P(ypred, n, mesh)
+            with _IPOPT_LOCK:
+                sol = solver(x0=x0, p=P, lbg=lbg, ubg=ubg, lbx=np.concatenate([np.full(w0.size, -np.inf), lbx]),
+                             ubx=np.concatenate([np.full(w0.size, np.inf), ubx]))
+                stats = solver.stats()
+            iters += int(stats["iter_count"])
+            xs = np.asarray(sol["x"]).ravel()
+            w, y = xs[:-2], xs[-2:]
+            if not stats["success"]:
+                why = f"{stats['return_status']} on mesh {mesh.intervals}x{mesh.degree}"
+                break
+            try:
+                v, a, b, prm = self.inputs(y)
+            except ValueError as e:
+                why = f"parameter out of range: {e}"
+                break
+            check = _accurate(model, prm, v, a, b, dense=False).result
+            if not check.ok:
+                why = f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}"
+                break
+            Gw, Gy, rw, ry = jac(w, y, P)
+            dw = -np.asarray(spla.splu(Gw.sparse().tocsc()).solve(np.asarray(Gy)))
+            rw, ry = np.asarray(rw), np.asarray(ry)
+            grad = (rw @ dw + ry).ravel()
+            residual = abs(check.alpha_next - a)
+            best = (w, y, mesh, grad, prm, residual, rnd, (v, a, b))
+            err = residual / max(float(np.hypot(*(grad * self.scale))), 1e-300)
+            if (residual <= tol and err <= tol) or rnd == MAX_REFINEMENTS:
+                break
+            acc = _accurate(model, prm, v, a, b, dense=True)
+            nxt = _next_shape(index, max(residual, err), tol)
+            if not acc.result.ok or (nxt == index and mesh == mesh_from_stance(acc, *SHAPES[index])):
+                break
+            index = nxt
+            mesh = mesh_from_stance(acc, *SHAPES[index])
+            w0, y0 = _guess(acc, mesh), y
+        if best is None:
+            return why
+        w, y, mesh, grad, prm, residual, rnd, (v, a, b) = best
+        if residual > ACCEPT:
+            return f"re-simulation disagrees (residual {residual:.1e} rad, mesh {mesh.intervals}x{mesh.degree})"
+        slope, eig, _ = sensitivities(model, prm, v, a, b, w, mesh)
+        o = np.asarray(_problem(model, *mesh.shape).out(w, [v, a, b], prm.vector(), mesh.fractions)).ravel()
+        fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
+                        eigenvalues=eig)
+        return _Point(y, w, mesh, grad, prm, fp, eig, iters)
+
+    def at_value(self, pt: _Point, value: float, y0=None) -> _Point | str:
+        """The branch point at parameter ``value`` from the nearby ``pt`` (n = e_λ), the
+        guess ``y0`` (default: ``pt``'s free angle)."""
+        n = np.zeros(2)
+        n[self.kind.ip] = 1.0
+        y0 = pt.y.copy() if y0 is None else np.array(y0, dtype=float)
+        y0[self.kind.ip] = value
+        return self.correct(y0, pt.w, pt.mesh, y0 / self.scale, n)
+
+    def step(self, pt: _Point, t, s: float) -> _Point | str:
+        """The point at pseudo-arclength ``s`` (scaled) from ``pt`` along its tangent ``t``."""
+        ypred = pt.y / self.scale + s * t
+        return self.correct(ypred * self.scale, pt.w, pt.mesh, ypred, t)
+
+    def locate(self, a: _Point, t, lo: float, hi: float, h, f_lo: float, f_hi: float, *,
+               tol: float) -> _Point | str:
+        """The point of the steps from ``a`` along ``t`` with s in (lo, hi) where h(point) = 0,
+        by the Illinois variant of regula falsi on s (h = ``f_lo`` at lo and ``f_hi`` at hi, of
+        opposite signs); the last iterate after :data:`MAX_LOCATE` steps."""
+        best, side = None, 0
+        for _ in range(MAX_LOCATE):
+            s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+            q = self.step(a, t, s)
+            if isinstance(q, str):
+                return q
+            f, best = h(q), q
+            if abs(f) <= tol:
+                break
+            if (f > 0) == (f_hi > 0):
+                hi, f_hi = s, f
+                if side == 1:
+                    f_lo /= 2
+                side = 1
+            else:
+                lo, f_lo = s, f
+                if side == -1:
+                    f_hi /= 2
+                side = -1
+        assert best is not None  # MAX_LOCATE >= 1
+        return best
+
+
+#: continuation: the most regula-falsi steps that locate one fold or parameter value
+MAX_LOCATE = 12
+#: continuation: a fold is located to |dλ/ds| below this (scaled tangent component)
+FOLD_TOL = 1e-7
+#: continuation: a step is refused (and halved) when its tangent turns by more than this (rad),
+#: or its corrector lands farther than STEP_DRIFT step lengths from the predictor
+MAX_TURN, STEP_DRIFT = math.radians(20.0), 0.5
+#: continuation: the step length shrinks at most this many halvings below the first step
+MAX_HALVINGS = 10
 
 
 def continuation(model: Model, params: Params, v: float, start: Solution, *, parameter: str,
-                 values) -> Branch:
-    """Follow ``start`` as ``parameter`` runs through ``values``, changing only that parameter.
+                 values, to: float | None = None, max_steps: int | None = None,
+                 max_step: float | None = None) -> Branch:
+    """Follow the fixed point ``start`` along its branch as ``parameter`` changes, round folds.
 
-    ``parameter``: ``"beta"`` (solve for α at each β, rad), ``"alpha"`` (solve for β at each α,
-    rad), ``"v"`` (keep β, solve for α), or any parameter or settable group of the model
+    ``parameter``: ``"beta"`` (α and β on the branch, rad), ``"alpha"`` (the same branch,
+    parametrised by α), ``"v"`` (keep β), or any parameter or settable group of the model
     (``params.replace``: e.g. ``"k10_tilde"`` changes k_t alone, ``"l_over_r"`` changes l alone;
-    keep β, solve for α). Each solve is warm-started from the last; a failed solve ends the
-    branch (a fold, or the fixed point leaving the feasible region), after trying half steps.
+    keep β). Pseudo-arclength continuation in the plane of the two unknown scalars (the free
+    angle and the parameter, scaled): a tangent step, the corrector NLP (:func:`solve`'s with the
+    parameter free and the arclength equation added), warm-started from the last point, each
+    point refined until it re-simulates on the accurate stride; the step length adapts (halved
+    on a failed or sharply turning step, grown after easy ones, at most the spacing of
+    ``values``). Folds are located where the tangent's parameter component changes sign.
+
+    ``values``: the parameter values (rad for angles, shape (n,)) at which the branch reports
+    a point each time it passes one; it stops at ``to`` (default ``values[-1]``), or when a step
+    cannot be taken at the smallest step length (the end of the feasible region), or after
+    ``max_steps`` steps (default 4 n + 40). ``max_step``: the longest step, in the parameter's
+    units (default: the smallest spacing of the start and ``values``), measured along the branch in
+    the plane (free angle rad, parameter / its scale: 1 rad for an angle, else |its start value|).
     """
     names = ("beta", "alpha", "v", *model.param_names, *model.settable)
     if parameter not in names:
         raise ValueError(f"parameter must be one of {', '.join(names)}, got {parameter!r}")
     if start.point is None:
         raise ValueError("the starting fixed point did not solve")
-    pts = [BranchPoint(_value(parameter, start.point, v, params), start.point, start.eigenvalues)]
-    cur, w, end, end_value = start.point, start, "completed", None
-    prev_val = pts[0].value
-    for target in values:
-        # towards the target, halving the step on a failed solve (at most 6 halvings per step,
-        # at most MAX_SOLVES_PER_STEP solves in all: a fold slows the branch down geometrically)
-        solves = 0
-        while abs(target - prev_val) > 1e-12 * max(1.0, abs(target)):
-            if solves >= MAX_SOLVES_PER_STEP:
-                sol = Solution(None, False, "no progress towards the next value", 0, None)
-                trial = prev_val
-                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
-                if prev_val != pts[-1].value:
-                    pts.append(BranchPoint(prev_val, cur, ()))
-                break
-            step = target - prev_val
-            for _ in range(7):
-                trial = prev_val + step
-                sol = _solve_at(model, params, v, parameter, trial, cur, w)
-                solves += 1
-                if sol.success:
-                    break
-                step /= 2
-            if not sol.success:
-                end, end_value = f"solve failed ({sol.status}): a fold or the end of the region", trial
-                if prev_val != pts[-1].value:
-                    pts.append(BranchPoint(prev_val, cur, ()))
-                break
-            assert sol.point is not None  # a successful solution has its point
-            cur, w, prev_val = sol.point, sol, trial
-        if end != "completed":
+    values = np.atleast_1d(np.asarray(values, dtype=float))
+    if values.size == 0:
+        raise ValueError("values: give at least one parameter value")
+    target = float(values[-1] if to is None else to)
+    max_steps = 4 * values.size + 40 if max_steps is None else int(max_steps)
+    kind = _Kind.of(model, parameter)
+    fp0 = start.point
+    lam0 = _value(parameter, fp0, v, params)
+    b0 = {"beta": fp0.beta, "v": v}.get(kind.second, lam0)
+    y0 = np.array([fp0.alpha, b0])
+    lam_scale = 1.0 if kind.second == "beta" else (abs(lam0) or abs(target - lam0) or 1.0)
+    tr = _Tracer(model, params, v, fp0.beta, kind, (1.0, lam_scale))
+    if start.w is not None and start.mesh is not None:
+        w0, mesh = start.w, start.mesh
+    else:
+        acc = _accurate(model, params, v, fp0.alpha, fp0.beta, dense=True)
+        mesh = mesh_from_stance(acc, *SHAPES[_first_shape(model, acc, [v, fp0.alpha, fp0.beta], params.vector())])
+        w0 = _guess(acc, mesh)
+    n = np.zeros(2)
+    n[kind.ip] = 1.0
+    first = tr.correct(y0, w0, mesh, y0 / tr.scale, n)
+    if isinstance(first, str):
+        raise ValueError(f"start: the branch's corrector does not solve the starting point ({first})")
+    ip = kind.ip
+    toward = 1.0 if target >= lam0 else -1.0
+    cur = first
+    t = tr.tangent(cur, n * toward)
+    spacing = np.diff(np.unique(np.concatenate([[lam0], values])))
+    spacing = spacing[spacing > 0]
+    if max_step is None:
+        max_step = float(spacing.min() if spacing.size else abs(target - lam0) or 1.0)
+    elif not max_step > 0:
+        raise ValueError(f"max_step must be positive, got {max_step!r}")
+    ds_max = max_step / tr.scale[ip]
+    ds = ds_max
+    points = [BranchPoint(lam0, first.point, first.eigenvalues)]
+    folds: list[BranchPoint] = []
+    path = [points[0]]
+    end, end_value, steps, halvings = "", None, 0, 0
+    lam_tol = 1e-7 * tr.scale[ip]
+
+    def lam(q: _Point) -> float:
+        return tr.value(q.y)
+
+    def report(a: _Point, ta, s_lo, s_hi, p_lo: _Point, p_hi: _Point) -> bool:
+        """Report the values passed between p_lo (s_lo) and p_hi (s_hi); True when ``target`` is."""
+        l_lo, l_hi = lam(p_lo), lam(p_hi)
+        inside = sorted((r for r in values if (l_lo < r <= l_hi) or (l_hi <= r < l_lo)),
+                        key=lambda r: abs(r - l_lo))
+        if min(l_lo, l_hi) <= target <= max(l_lo, l_hi) and target != l_lo and target not in inside:
+            inside.append(target)
+        for r in inside:
+            # the value's point from the nearer end, the free angle interpolated; it must lie
+            # between the ends (else, near a fold, it is located along the step)
+            f = (r - l_lo) / (l_hi - l_lo)
+            q = tr.at_value(p_lo if f <= 0.5 else p_hi, r, (1 - f) * p_lo.y + f * p_hi.y)
+            if isinstance(q, str) or not (min(p_lo.y[1 - ip], p_hi.y[1 - ip]) - 1e-6 <= q.y[1 - ip]
+                                          <= max(p_lo.y[1 - ip], p_hi.y[1 - ip]) + 1e-6):
+                q = tr.locate(a, ta, s_lo, s_hi, lambda x, r=r: lam(x) - r, l_lo - r, l_hi - r, tol=lam_tol)
+                if not isinstance(q, str):
+                    q = tr.at_value(q, r)
+            if isinstance(q, str):
+                continue   # the step's end points stand; a value that does not solve is skipped
+            points.append(BranchPoint(r, q.point, q.eigenvalues))
+            if r == target:
+                return True
+        return False
+
+    while True:
+        if steps >= max_steps:
+            end, end_value = f"step cap ({max_steps} steps) reached", lam(cur)
             break
-        pts.append(BranchPoint(target, cur, w.eigenvalues))
-    changes = [0.5 * (a.value + b.value) for a, b in zip(pts, pts[1:]) if a.point.stable != b.point.stable]
-    return Branch(parameter, pts, end, changes, end_value)
+        q = tr.step(cur, t, ds)
+        steps += 1
+        why = q if isinstance(q, str) else None
+        if isinstance(q, _Point):
+            t_new = tr.tangent(q, q.y / tr.scale - cur.y / tr.scale)
+            drift = float(np.linalg.norm(q.y / tr.scale - (cur.y / tr.scale + ds * t)))
+            turn = math.acos(max(-1.0, min(1.0, float(np.dot(t, t_new)))))
+            at_bound = min(abs(q.y[0] - 1e-6), abs(q.y[0] - math.pi / 2 + 1e-6)) < 1e-9 or (
+                kind.second == "beta" and min(abs(q.y[1] - 1e-6), abs(q.y[1] - math.pi / 2 + 1e-6)) < 1e-9)
+            if at_bound:
+                why = "an angle reaches 0° or 90°"
+            elif drift > STEP_DRIFT * ds or turn > MAX_TURN:
+                why = f"the step turns by {math.degrees(turn):.1f}° (drift {drift / ds:.2f} steps)"
+        if why is not None:
+            if halvings >= MAX_HALVINGS:
+                edge = [f"{name} reaches {0 if x < 1 else 90}°" for name, x in
+                        (("α", cur.y[0]), ("β", cur.y[1] if kind.second == "beta" else 1.0))
+                        if min(x, math.pi / 2 - x) < 1e-3]
+                end = "the branch leaves the feasible region (" + (edge[0] if edge else f"the step fails: {why}") + ")"
+                end_value = lam(cur)
+                break
+            ds, halvings = ds / 2, halvings + 1
+            continue
+        assert isinstance(q, _Point)
+        done = False
+        if t[ip] * t_new[ip] < 0:    # the parameter turns back: a fold in (cur, q)
+            f = tr.locate(cur, t, 0.0, ds, lambda x, t=t: tr.tangent(x, t)[ip], t[ip], t_new[ip], tol=FOLD_TOL)
+            if isinstance(f, str):
+                ds, halvings = ds / 2, halvings + 1
+                continue
+            s_f = float(np.dot(f.y / tr.scale - cur.y / tr.scale, t))
+            fold = BranchPoint(lam(f), f.point, f.eigenvalues)
+            done = report(cur, t, 0.0, s_f, cur, f)
+            if not done:
+                folds.append(fold)
+                points.append(fold)
+                done = report(cur, t, s_f, ds, f, q)
+        else:
+            done = report(cur, t, 0.0, ds, cur, q)
+        if done:
+            end = "completed"
+            break
+        cur, t = q, t_new
+        path.append(BranchPoint(lam(q), q.point, q.eigenvalues))
+        halvings = max(0, halvings - 1)
+        if q.iterations <= 30:
+            ds = min(ds * 1.5, ds_max)
+    if end != "completed" and cur is not first and not any(p.point is cur.point for p in points):
+        points.append(BranchPoint(lam(cur), cur.point, cur.eigenvalues))   # where it ended
+    # |slope| crosses 1 between two points: at their midpoint, or at the fold between them
+    changes, last, fold_between = [], None, None
+    for p in points:
+        if any(p is f for f in folds):
+            fold_between = fold_between or p
+            continue
+        if last is not None and last.point.stable != p.point.stable:
+            changes.append(fold_between.value if fold_between is not None else 0.5 * (last.value + p.value))
+        last, fold_between = p, None
+    return Branch(parameter, points, end, changes, end_value, folds, steps, path)
 
 
 def _value(parameter, fp, v, params) -> float:
     if parameter in ("beta", "alpha"):
         return getattr(fp, parameter)
     return v if parameter == "v" else float(getattr(params, parameter))
-
-
-def _solve_at(model, params, v, parameter, value, cur: FixedPoint, w: Solution) -> Solution:
-    if parameter == "beta":
-        return solve(model, params, v, beta=value, guess_alpha=cur.alpha, warm=w)
-    if parameter == "alpha":
-        return solve(model, params, v, alpha=value, guess_beta=cur.beta, warm=w)
-    if parameter == "v":
-        return solve(model, params, value, beta=cur.beta, guess_alpha=cur.alpha, warm=w)
-    try:
-        changed = params.replace(**{parameter: value})
-    except ValueError as e:
-        return Solution(None, False, f"parameter out of range: {e}", 0, None)
-    return solve(model, changed, v, beta=cur.beta, guess_alpha=cur.alpha, warm=w)

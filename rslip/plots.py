@@ -147,13 +147,20 @@ def fixed_point_panel(ax, groups, *, label_fmt):
     ax.set_ylim(0, 90)
 
 
-def continuation_figure(points, parameter: str):
-    """A continuation branch: α* and the slope against the parameter (dashed: |slope| = 1)."""
-    x = [p["value"] for p in points]
+def continuation_figure(points, parameter: str, path=(), folds=()):
+    """A continuation branch: α* and the slope against the parameter (dashed: |slope| = 1); the
+    reported points as markers on the line through ``path`` (every continuation step, when
+    given), the folds as crosses."""
+    line = list(path) or list(points)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True, constrained_layout=True)
-    a1.plot(x, [p["alpha_deg"] for p in points], "-o", ms=3)
+    for ax, key in ((a1, "alpha_deg"), (a2, "slope")):
+        ax.plot([p["value"] for p in line], [p[key] for p in line], "-", lw=1)
+        ax.plot([p["value"] for p in points], [p[key] for p in points], "o", ms=3, color="C0")
+        if folds:
+            ax.plot([p["value"] for p in folds], [p[key] for p in folds], "x", ms=7, color="C3", label="fold")
+    if folds:
+        a1.legend()
     a1.set_ylabel(r"$\alpha^*$ [deg]")
-    a2.plot(x, [p["slope"] for p in points], "-o", ms=3)
     for y in (-1, 1):
         a2.axhline(y, color="k", ls="--", lw=0.8)
     a2.set_ylabel(r"slope $d\alpha_{i+1}/d\alpha_i$")

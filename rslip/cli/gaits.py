@@ -96,21 +96,36 @@ def cmd_continue(args):
     deg = param in ("beta", "alpha")
     start_val = math.degrees(getattr(start.point, param)) if deg else (s.v if param == "v" else
                                                                         float(getattr(s.params, param)))
-    vals = np.linspace(start_val, args.to, args.steps + 1)[1:]
+    # the reported values: the grid of --steps steps from the start to --to, extended as far
+    # behind the start (where the branch comes back after a fold), inside the parameter's domain
+    step = (args.to - start_val) / args.steps
+    vals = start_val + step * np.arange(-args.steps, args.steps + 1)
+    vals = vals[(vals != start_val) & ((vals > 0) & (vals < 90) if deg else vals > 0 if param == "v" else True)]
     values = np.radians(vals) if deg else vals
-    br = collocation.continuation(s.model, s.params, s.v, start, parameter=param, values=values)
+    to = math.radians(args.to) if deg else args.to
+    br = collocation.continuation(s.model, s.params, s.v, start, parameter=param, values=values, to=to,
+                                  max_steps=args.max_steps)
     conv = math.degrees if deg else float
-    pts = [{"value": conv(p.value), **fp_dict(p.point, p.eigenvalues)} for p in br.points]
+
+    def rows(points):
+        return [{"value": conv(p.value), **fp_dict(p.point, p.eigenvalues)} for p in points]
+
+    pts, folds, path = rows(br.points), rows(br.folds), rows(br.path)
     changes = [conv(c) for c in br.stability_changes]
     if plot is not None:
         from rslip.plots import continuation_figure
-        continuation_figure(pts, param).savefig(plot, dpi=150)
+        continuation_figure(pts, param, path, folds).savefig(plot, dpi=150)
     end_value = None if br.end_value is None else conv(br.end_value)
     end = br.end if end_value is None else f"{br.end}, near {param} = {end_value:.6g}"
-    emit(args, {"model": s.model.name, "parameter": param, "branch": pts, "end": end, "end_value": end_value,
-                "stability_changes": changes, "units": s.units(), "params": params_summary(s)},
-         "\n".join([f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
-                    for p in pts] + [f"end: {end}", f"stability changes near {param} = {changes}"]))
+    fold_ids = {id(f) for f in br.folds}
+    lines = [f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
+             + ("  fold" if id(q) in fold_ids else "") for p, q in zip(pts, br.points)]
+    fold_lines = [f"fold at {param} = {f['value']:.7g}: α {f['alpha_deg']:.4f}°, β {f['beta_deg']:.4f}°" for f in folds]
+    emit(args, {"model": s.model.name, "parameter": param, "branch": pts, "folds": folds, "end": end,
+                "end_value": end_value, "stability_changes": changes, "steps": br.steps, "path": path,
+                "units": s.units(), "params": params_summary(s)},
+         "\n".join(lines + [f"end: {end}"] + (fold_lines or [f"no fold on the branch followed ({br.steps} steps)"])
+                   + [f"stability changes near {param} = {changes}"]))
 
 
 def register(sub) -> None:
@@ -125,8 +140,12 @@ def register(sub) -> None:
                    help="collocation NLP (default) or root-finding on the accurate stride")
     add_json(p)
     p.set_defaults(fn=cmd_fixed_points)
-    desc = ("follow a fixed point as one parameter changes (β, α, ṽ or --speed, k, or any parameter or settable "
-            "group of the model); report folds and stability changes")
+    desc = ("follow a fixed point's branch as one parameter changes (β, α, ṽ or --speed, k, or any parameter or "
+            "settable group of the model) by pseudo-arclength continuation, round folds (turning points, where the "
+            "parameter's direction reverses: the branch comes back on its other side); report the folds and the "
+            "stability changes. Points are reported at each value of the --steps grid the branch passes (again "
+            "after a fold); it stops at --to, where a step fails at the smallest step length (the end of the "
+            "feasible region), or after --max-steps steps")
     p = sub.add_parser("continue", help=desc, description=desc)
     add_model_args(p)
     p.add_argument("--alpha", type=angle, required=True, metavar="DEG", help="guess of the start's α, degrees")
@@ -137,7 +156,12 @@ def register(sub) -> None:
                         "the figure stiffness unless the model has a parameter named k); only that parameter "
                         "changes")
     p.add_argument("--to", type=finite, required=True, help="final value of the parameter (angles in degrees)")
-    p.add_argument("--steps", type=count(1000), default=20, help="continuation steps (default 20, at most 1000)")
+    p.add_argument("--steps", type=count(1000), default=20,
+                   help="the reported values: --steps equal steps from the start to --to (also behind the start, "
+                        "where the branch returns after a fold); the continuation's step length is at most one "
+                        "of them (default 20, at most 1000)")
+    p.add_argument("--max-steps", type=count(100000), default=None, metavar="N",
+                   help="the cap on continuation steps (default 8 --steps + 40)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
     add_json(p)
     p.set_defaults(fn=cmd_continue)
