@@ -144,23 +144,29 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
 
 
 def continuation(model: Model, params: Params, v: float, start: FixedPoint, *, parameter: str = "beta",
-                 values) -> Branch:
-    """Follow the fixed point ``start`` as ``parameter`` runs through ``values`` (collocation,
-    each solve warm-started from the last; :func:`rslip.collocation.continuation`).
+                 values, to: float | None = None, max_steps: int | None = None,
+                 max_step: float | None = None) -> Branch:
+    """Follow the fixed point ``start`` along its branch as ``parameter`` changes, round folds
+    (pseudo-arclength continuation on the collocation NLP; :func:`rslip.collocation.continuation`).
 
     Args:
         model: a loaded model.
         params: its parameters.
         v: touchdown speed of ``start`` (parameters' unit).
         start: a fixed point of (model, params, v), e.g. from :func:`fixed_points`.
-        parameter: ``"beta"`` (solve for α at each β), ``"alpha"`` (solve for β at each α),
-            ``"v"`` (keep β, solve for α), or any parameter or settable group of the model (only
-            that parameter changes; keep β, solve for α).
-        values: the parameter's values in order, shape (n,): rad for ``alpha``/``beta``, else
-            the parameter's unit.
+        parameter: ``"beta"`` (α and β on the branch), ``"alpha"`` (the same, parametrised by
+            α), ``"v"`` (keep β), or any parameter or settable group of the model (only that
+            parameter changes; keep β).
+        values: parameter values at which to report a point each time the branch passes one,
+            shape (n,): rad for ``alpha``/``beta``, else the parameter's unit.
+        to: where to stop (default ``values[-1]``).
+        max_steps: the cap on continuation steps (default 4 n + 40).
+        max_step: the longest step, the parameter's units (default: the smallest spacing of
+            the start and ``values``).
 
     Returns:
-        Branch: the points reached, why it ended, where |slope| crosses 1; ``to_dict()``.
+        Branch: the points reached (at the values passed, and the folds), the folds, why it
+        ended, where |slope| crosses 1, every step (``path``); ``to_dict()``.
     """
     _setting(model, params, v)
     sol = collocation.solve(model, params, v, beta=start.beta, guess_alpha=start.alpha)
@@ -170,4 +176,5 @@ def continuation(model: Model, params: Params, v: float, start: FixedPoint, *, p
     assert sol.point is not None  # success implies a point
     if parameter == "alpha":
         sol = collocation.solve(model, params, v, alpha=sol.point.alpha, guess_beta=sol.point.beta, warm=sol)
-    return collocation.continuation(model, params, v, sol, parameter=parameter, values=np.asarray(values, float))
+    return collocation.continuation(model, params, v, sol, parameter=parameter, values=np.asarray(values, float),
+                                    to=to, max_steps=max_steps, max_step=max_step)

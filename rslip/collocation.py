@@ -559,9 +559,10 @@ class Branch:
         end_value: the last value reached when not completed, else None.
         folds: the turning points (the parameter's direction along the branch reverses; for a
             parameter at fixed β, slope = 1 there), each with its fixed point.
-        steps: pseudo-arclength steps tried (the located points not counted).
-        path: every accepted pseudo-arclength point, from the start (the branch's shape between
-            the reported points, e.g. for a plot).
+        steps: pseudo-arclength steps tried, the refused ones among them (the located points not
+            counted).
+        path: every accepted pseudo-arclength point from the start, and the folds (the branch's
+            shape between the reported points, e.g. for a plot).
     """
 
     parameter: str
@@ -959,6 +960,7 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
             if not done:
                 folds.append(fold)
                 points.append(fold)
+                path.append(fold)
                 done = report(cur, t, s_f, ds, f, q)
         else:
             done = report(cur, t, 0.0, ds, cur, q)

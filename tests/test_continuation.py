@@ -68,7 +68,8 @@ def test_the_fold_agrees_with_a_direct_scan_and_the_branch_comes_back(rhex):
     vals = [q.value for q in br.points]
     i = next(i for i, q in enumerate(br.points) if q is fold)
     assert vals[:i + 1] == sorted(vals[:i + 1]) and vals[i:] == sorted(vals[i:], reverse=True)
-    assert [round(x, 12) for x in vals[:i]] == [round(k0, 12), 9.6] and [round(x, 12) for x in vals[i + 1:i + 3]] == [9.6, 9.0]
+    assert [round(x, 12) for x in vals[:i]] == [round(k0, 12), 9.6]
+    assert [round(x, 12) for x in vals[i + 1:i + 3]] == [9.6, 9.0]
     lower, upper = br.points[1].point, br.points[i + 1].point
     assert lower.alpha < fold.point.alpha < upper.alpha and lower.stable and not upper.stable
     # points on both sides of the fold are the shooting fixed points at their k̃10% to 1e-9 rad

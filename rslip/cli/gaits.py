@@ -98,6 +98,8 @@ def cmd_continue(args):
                                                                         float(getattr(s.params, param)))
     # the reported values: the grid of --steps steps from the start to --to, extended as far
     # behind the start (where the branch comes back after a fold), inside the parameter's domain
+    if args.to == start_val:
+        raise CliError(f"--to: the start's {param} is already {args.to:g}")
     step = (args.to - start_val) / args.steps
     vals = start_val + step * np.arange(-args.steps, args.steps + 1)
     vals = vals[(vals != start_val) & ((vals > 0) & (vals < 90) if deg else vals > 0 if param == "v" else True)]
