@@ -100,9 +100,9 @@ def cmd_continue(args):
     # behind the start (where the branch comes back after a fold), inside the parameter's domain
     if args.to == start_val:
         raise CliError(f"--to: the start's {param} is already {args.to:g}")
-    step = (args.to - start_val) / args.steps
-    vals = start_val + step * np.arange(-args.steps, args.steps + 1)
-    vals = vals[(vals != start_val) & ((vals > 0) & (vals < 90) if deg else vals > 0 if param == "v" else True)]
+    ahead = np.linspace(start_val, args.to, args.steps + 1)[1:]
+    vals = np.concatenate([2 * start_val - ahead, ahead])
+    vals = vals[(vals > 0) & (vals < 90) if deg else vals > 0 if param == "v" else np.ones(vals.size, bool)]
     values = np.radians(vals) if deg else vals
     to = math.radians(args.to) if deg else args.to
     br = collocation.continuation(s.model, s.params, s.v, start, parameter=param, values=values, to=to,
