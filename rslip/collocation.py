@@ -841,11 +841,12 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     ``values``). Folds are located where the tangent's parameter component changes sign.
 
     ``values``: the parameter values (rad for angles, shape (n,)) at which the branch reports
-    a point each time it passes one; it stops at ``to`` (default ``values[-1]``), or when a step
-    cannot be taken at the smallest step length (the end of the feasible region), or after
-    ``max_steps`` steps (default 4 n + 40). ``max_step``: the longest step, in the parameter's
-    units (default: the smallest spacing of the start and ``values``), measured along the branch in
-    the plane (free angle rad, parameter / its scale: 1 rad for an angle, else |its start value|).
+    a point each time it passes one (the start's value too, when it comes back). It stops at
+    ``to`` (default ``values[-1]``), when a step cannot be taken at the smallest step length
+    (the end of the feasible region), or after ``max_steps`` steps (default 4 n + 40).
+    ``max_step``: the longest step, in the parameter's units (default: the smallest spacing of
+    the start and ``values``), measured along the branch in the plane (free angle rad,
+    parameter / its scale: 1 rad for an angle, else |its start value|).
     """
     names = ("beta", "alpha", "v", *model.param_names, *model.settable)
     if parameter not in names:
@@ -876,6 +877,7 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     if isinstance(first, str):
         raise ValueError(f"start: the branch's corrector does not solve the starting point ({first})")
     ip = kind.ip
+    values = np.append(values, lam0)      # the start's value too: the branch may pass it again after a fold
     toward = 1.0 if target >= lam0 else -1.0
     cur = first
     t = tr.tangent(cur, n * toward)

@@ -69,14 +69,14 @@ def test_the_fold_agrees_with_a_direct_scan_and_the_branch_comes_back(rhex):
     i = next(i for i, q in enumerate(br.points) if q is fold)
     assert vals[:i + 1] == sorted(vals[:i + 1]) and vals[i:] == sorted(vals[i:], reverse=True)
     assert [round(x, 12) for x in vals[:i]] == [round(k0, 12), 9.6]
-    assert [round(x, 12) for x in vals[i + 1:i + 3]] == [9.6, 9.0]
+    assert [round(x, 12) for x in vals[i + 1:i + 4]] == [9.6, round(k0, 12), 9.0]   # the start's k̃10% again
     lower, upper = br.points[1].point, br.points[i + 1].point
     assert lower.alpha < fold.point.alpha < upper.alpha and lower.stable and not upper.stable
     # points on both sides of the fold are the shooting fixed points at their k̃10% to 1e-9 rad
-    for q in (br.points[1], br.points[i + 1], br.points[i + 2]):
+    for q in (br.points[1], br.points[i + 1], br.points[i + 2], br.points[i + 3]):
         assert q.point.residual < 1e-9 and abs(q.point.beta - BETA) < 1e-12
         fps = shooting.fixed_points_given_beta(m, p.replace(k10_tilde=q.value), V, BETA,
-                                               scan=np.radians(np.arange(5.0, 89.0, 0.5)))
+                                               scan=np.radians(np.arange(5.0, 89.0, 1.0)))
         assert min(abs(f.alpha - q.point.alpha) for f in fps) < 1e-9, q.value
     # the path: every step on the branch, k turning back once
     dk = np.diff([q.value for q in br.path])
@@ -114,3 +114,19 @@ def test_continue_cli_reports_the_fold_and_goes_past_it():
     after = out["branch"][[b["value"] for b in out["branch"]].index(f["value"]) + 1:]
     assert after and all(b["value"] < f["value"] and b["alpha_deg"] > f["alpha_deg"] for b in after)
     assert out["stability_changes"] == [f["value"]] and out["end"].startswith("step cap (8 steps)")
+
+
+def test_a_fold_in_the_landing_angle_and_the_branch_back_to_the_other_fixed_point():
+    """β from 55° down at k̃10% = 20, ṽ = 2: the low-α branch folds at β = 50.2234° (slope 1) and
+    comes back to β = 55° as the other fixed point there, α* = 63.911°."""
+    m = load("rslip")
+    prm = dimensionless("rslip", 20.0)
+    start = co.solve(m, prm, 2.0, beta=d(55), guess_alpha=d(9.3))
+    br = co.continuation(m, prm, 2.0, start, parameter="beta", values=[d(51)], to=d(40), max_step=d(3),
+                         max_steps=40)
+    assert len(br.folds) == 1 and math.degrees(br.folds[0].value) == pytest.approx(50.2234, abs=1e-4)
+    assert abs(br.folds[0].point.slope - 1) < 1e-6 and br.folds[0].point.residual < 1e-9
+    back = [q for q in br.points[2:] if q.value == d(55)]
+    assert len(back) == 1 and not back[0].point.stable
+    other = [f.alpha for f in shooting.fixed_points_given_beta(m, prm, 2.0, d(55))]
+    assert len(other) == 2 and abs(back[0].point.alpha - other[1]) < 1e-9 and abs(start.point.alpha - other[0]) < 1e-9
