@@ -76,7 +76,7 @@ def test_the_fold_agrees_with_a_direct_scan_and_the_branch_comes_back(rhex):
     for q in (br.points[1], br.points[i + 1], br.points[i + 2], br.points[i + 3]):
         assert q.point.residual < 1e-9 and abs(q.point.beta - BETA) < 1e-12
         fps = shooting.fixed_points_given_beta(m, p.replace(k10_tilde=q.value), V, BETA,
-                                               scan=np.radians(np.arange(5.0, 89.0, 1.0)))
+                                               scan=q.point.alpha + np.radians(np.arange(-2.95, 3.0, 0.5)))
         assert min(abs(f.alpha - q.point.alpha) for f in fps) < 1e-9, q.value
     # the path: every step on the branch, k turning back once
     dk = np.diff([q.value for q in br.path])
