@@ -24,24 +24,16 @@ from rslip.compiled import mapped
 from rslip.model import Model
 from rslip.params import Params, check_angle
 from rslip.results import jsonable
+from rslip.rules import (  # noqa: F401  the thresholds, re-exported under their earlier home
+    LEG_GUARD_EPS,
+    MAX_RATE,
+    MAX_STANCE_TIME,
+    MIN_STEP,
+    TENSION_EPS,
+    singular,
+    touchdown_status,
+)
 from rslip.status import Status
-
-#: a leg guard at or below this value is the singular-leg failure (docs/numerics.md, "Pitfalls")
-LEG_GUARD_EPS = 1e-7
-#: a stance longer than this many time units sqrt(l0/g) is the no-lift-off failure
-MAX_STANCE_TIME = 10.0
-#: a step below this many time units sqrt(l0/g) is a stall at a singular leg: approaching
-#: figure 3(d) the rates grow without bound while the guards stay ~1e-4 (measured: steps of
-#: 1e-13 there, against >1e-5 for a stance that grazes figure 3(c) and lifts off normally)
-MIN_STEP = 1e-9
-#: generalized rates above this many rad (or lengths) per time unit are the singular-leg failure:
-#: approaching figure 3(d) the rates grow like 1/(leg guard) while the mass velocity stays finite
-#: (measured: 3e4-7e4 at the stalls, at most 31 in a stance that grazes figure 3(c) and lifts off)
-MAX_RATE = 1e3
-#: a touchdown whose lift-off guard rate is above this, relative to max(1, the largest generalized
-#: rate), would start the spring in tension (below it: round-off) -- the spring-tension failure
-TENSION_EPS = 1e-12
-
 
 #: default number of strides in steps-to-fall (section 5)
 STRIDE_CAP = 24
@@ -142,13 +134,6 @@ def _touchdown(model: Model, p, v: float, alpha: float, beta: float) -> np.ndarr
     return _f(model.fn.touchdown, v, alpha, beta, p)
 
 
-def _singular(model: Model, leg, p, x: np.ndarray, time_unit: float) -> bool:
-    """The singular-leg test of a stance state: not finite, a leg guard at or below
-    LEG_GUARD_EPS, or a generalized rate above MAX_RATE (per time unit)."""
-    return bool(not np.all(np.isfinite(x)) or np.min(leg(x, p)[0]) <= LEG_GUARD_EPS
-                or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit)
-
-
 def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_unit: float = 1.0,
                      rtol=1e-12, atol=1e-12, dense: bool = False, augmented=None):
     """Integrate one stance from x_td until lift-off, a leg guard, a stall, or t_max.
@@ -171,7 +156,7 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     are the stance state (e.g. with its variational equations, :func:`rslip.control.section_step`);
     x_td, x_lo and sol are then that state, and the guards read its first nx entries.
     """
-    ode, guard, leg = model.native("stance_ode"), model.native("liftoff_guard"), model.native("leg_guard")
+    ode, guard = model.native("stance_ode"), model.native("liftoff_guard")
     nx = model.nx
 
     def rhs(t, x):
@@ -180,10 +165,10 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
     def g(x):
         return float(guard(x[:nx], p)[0][0, 0])
 
-    def singular(x):
-        return _singular(model, leg, p, x[:nx], time_unit)
+    def is_singular(x):
+        return singular(model, p, x[:nx], time_unit)
 
-    if singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
+    if is_singular(x_td) or not np.all(np.isfinite(rhs(0.0, x_td))):
         return Status.SINGULAR_LEG, math.nan, None, None  # would not integrate (scipy's first step is NaN)
     # a stance whose state overflows (absurd parameters: k = 1e300) ends as singular_leg, its failure;
     # scipy's step-size arithmetic on the way warns of it, so its warnings are silenced here only
@@ -209,12 +194,12 @@ def integrate_stance(model: Model, p, x_td: np.ndarray, *, t_max: float, time_un
                 x_root = interp(t_root)
                 # the leg guards win: judged at the lift-off itself (the step's end lies beyond it, where
                 # the stance equations no longer hold), so a lift-off below ground is a fall in stance
-                if singular(x_root):
+                if is_singular(x_root):
                     status = Status.SINGULAR_LEG
                 else:
                     status, t_lo, x_lo = Status.OK, t_root, x_root
                 break
-            if singular(x):
+            if is_singular(x):
                 status = Status.SINGULAR_LEG
                 break
             g_prev = g_new
@@ -261,19 +246,26 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
 def _stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
             rtol: float, atol: float, dense: bool, ground_step: float) -> StrideResult:
     model, p = _model_and_p(model, params)
-    x_td = _touchdown(model, p, v, alpha, beta)
+    return stride_from_state(model, params, _touchdown(model, p, v, alpha, beta), beta, rtol=rtol, atol=atol,
+                             dense=dense, ground_step=ground_step)
+
+
+def touchdown_state(model: Model, params: Params, v: float, alpha: float, beta: float) -> np.ndarray:
+    """The stance state x at the touchdown (v, alpha, beta), shape (nx,), unchecked: any numbers
+    (the batched engine's inputs), where :func:`stride` rejects a bad speed or angle."""
+    return _f(model.fn.touchdown, v, alpha, beta, params.vector())
+
+
+def stride_from_state(model: Model, params: Params, x_td: np.ndarray, beta: float, *, rtol: float = 1e-12,
+                      atol: float = 1e-12, dense: bool = False, ground_step: float = 0.0) -> StrideResult:
+    """:func:`stride` from its touchdown stance state x_td (shape (nx,)) and landing angle beta:
+    the touchdown checks, the stance, the flight (``v``, ``alpha``, ``beta`` of the result unset)."""
+    model, p = _model_and_p(model, params)
     nan = math.nan
-    guard_rate = float(model.fn.liftoff_guard(x_td, p)[1])
-    max_rate = float(np.abs(x_td[model.nq:]).max())
-    if guard_rate > TENSION_EPS * max(1.0, max_rate):  # round-off is not tension
-        return StrideResult(Status.SPRING_TENSION, nan, nan, nan, x_td, None, None, nan, nan)
-    if np.min(_f(model.fn.leg_guard, x_td, p)) <= LEG_GUARD_EPS:
-        return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
     tu = params.time_scale
-    # a touchdown already beyond the rate bound (or not finite) is singular: it would not integrate
-    if not (np.all(np.isfinite(x_td)) and np.all(np.isfinite(_f(model.fn.stance_ode, x_td, p)))
-            and max_rate <= MAX_RATE / tu):
-        return StrideResult(Status.SINGULAR_LEG, nan, nan, nan, x_td, None, None, nan, nan)
+    status = touchdown_status(model, p, x_td, tu)
+    if status != Status.OK:
+        return StrideResult(status, nan, nan, nan, x_td, None, None, nan, nan)
     status, t_lo, x_lo, sol = integrate_stance(model, p, x_td, t_max=MAX_STANCE_TIME * tu, time_unit=tu,
                                                rtol=rtol, atol=atol, dense=dense)
     if status != Status.OK:
@@ -331,8 +323,6 @@ def steps_to_fall(model: Model, params: Params, v: float, alpha: float, beta: fl
         res = stride(model, params, v, alphas[-1], beta)
         if not res.ok:
             return StepsToFall(len(alphas) - 1, res.status, tuple(alphas), int(cap))
-        if not 0 <= res.alpha_next <= math.pi / 2:
-            return StepsToFall(len(alphas) - 1, Status.BACKWARD_LIFTOFF, tuple(alphas), int(cap))
         alphas.append(res.alpha_next)
     return StepsToFall(len(alphas) - 1, None, tuple(alphas), int(cap))
 

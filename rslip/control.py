@@ -40,12 +40,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rslip import flight as fl
-from rslip.accurate import LEG_GUARD_EPS, MAX_STANCE_TIME, TENSION_EPS, integrate_stance, stride
+from rslip.accurate import integrate_stance, stride
 from rslip.compiled import built_once, mapped, native
 from rslip.engine import BatchEngine
 from rslip.model import Model
 from rslip.params import Params
 from rslip.results import jsonable
+from rslip.rules import MAX_STANCE_TIME, touchdown_status
 from rslip.shooting import fixed_points_given_alpha
 from rslip.status import Status
 
@@ -67,7 +68,6 @@ class _Pieces:
     td: object       # (v, alpha, beta, p) -> x_td, dx_td/d(v, alpha, beta)
     guard: object    # (x, p) -> g, dg/dx (1, nx)
     ode: object      # (x, p) -> f
-    leg: object      # (x, p) -> leg guards
     post: object     # (x_lo, H, p) -> (alpha', v', z, xd, zd), d(alpha', v')/dx_lo (2, nx)
     pre: object      # (v, alpha, H, beta, p) -> (v_td, alpha_td, h_td), d(v_td, alpha_td)/d(v, alpha, beta) (2, 3)
 
@@ -98,8 +98,7 @@ def _pieces(model: Model) -> _Pieces:
     zd_td = -ca.sqrt(ca.fmax(zd ** 2 + 2 * grav * (H - h_td), 0))
     o = ca.vertcat(ca.sqrt(xd ** 2 + zd_td ** 2), ca.atan2(-zd_td, xd))
     pre = ca.Function(f"{m.name}_pre", [s, H, p], [ca.vertcat(o, h_td), ca.jacobian(o, s)])
-    return _Pieces(native(aug), native(td), native(guard), model.native("stance_ode"), model.native("leg_guard"),
-                   native(post), native(pre))
+    return _Pieces(native(aug), native(td), native(guard), model.native("stance_ode"), native(post), native(pre))
 
 
 @dataclass(frozen=True)
@@ -141,19 +140,17 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
     pre = pre.ravel()
     v_td, a_td, h_td = float(pre[0]), float(pre[1]), float(pre[2])
     nan2 = np.full((2, 3), np.nan)
-    zs = v * math.sin(alpha)
-    if zs ** 2 + 2 * params.gravity * (height - h_td) <= 0:
+    # the flight from the observed crossing (descending at ``height``) down to touchdown_height(beta)
+    if not bool(fl.descent(height, -v * math.sin(alpha), params.gravity, h_td)[0]):
         return SectionStep(Status.APEX_TOO_LOW, math.nan, math.nan, nan2, math.nan, math.nan)
     x_td, dx_du = pc.td(np.array([v_td, a_td, beta]), p)
     x_td = x_td.ravel()
-    rate = float(model.fn.liftoff_guard(x_td, p)[1])
-    if rate > TENSION_EPS * max(1.0, float(np.abs(x_td[model.nq:]).max())):
-        return SectionStep(Status.SPRING_TENSION, math.nan, math.nan, nan2, a_td, v_td)
-    if np.min(pc.leg(x_td, p)[0]) <= LEG_GUARD_EPS:
-        return SectionStep(Status.SINGULAR_LEG, math.nan, math.nan, nan2, a_td, v_td)
+    tu = params.time_scale
+    status = touchdown_status(model, p, x_td, tu)
+    if status != Status.OK:
+        return SectionStep(status, math.nan, math.nan, nan2, a_td, v_td)
     # chain: d u_td/d(v, alpha, beta) where u_td = (v_td, alpha_td, beta)
     S0 = dx_du @ np.vstack([dpre, [0.0, 0.0, 1.0]])
-    tu = params.time_scale
     status, _, xa_lo, _ = integrate_stance(model, p, np.concatenate([x_td, S0.ravel(order="F")]),
                                            t_max=MAX_STANCE_TIME * tu, time_unit=tu, rtol=rtol, atol=atol,
                                            augmented=lambda xa: pc.aug(xa, p)[0].ravel())
@@ -168,10 +165,9 @@ def section_step(model: Model, params: Params, v: float, alpha: float, beta: flo
     out, dout = pc.post(x_lo, H1, p)
     out = out.ravel()
     z, xd, zd = out[2], out[3], out[4]
-    if xd <= 0:
-        return SectionStep(Status.BACKWARD_LIFTOFF, math.nan, math.nan, nan2, a_td, v_td)
-    if fl.apex_height(z, zd, params.gravity) <= H1:
-        return SectionStep(Status.APEX_TOO_LOW, math.nan, math.nan, nan2, a_td, v_td)
+    status = Status(int(fl.flight(z, xd, zd, params.gravity, H1)[2]))  # to the next crossing, at H1
+    if status != Status.OK:
+        return SectionStep(status, math.nan, math.nan, nan2, a_td, v_td)
     return SectionStep(Status.OK, float(out[0]), float(out[1]), dout @ dxlo, a_td, v_td)
 
 
@@ -337,12 +333,12 @@ def _next_alpha_engine(eng: BatchEngine, g, z, xd, zd, tmin, beta, height_beta, 
     """Next observed α (at ``section`` above the same ground) per flight and β, on the engine."""
     ok, v, a = descending_crossing(g, z, xd, zd, tmin, height_beta)
     out = np.full(z.shape, np.nan)
-    idx = np.flatnonzero(ok & (a > 0) & (a <= math.pi / 2))
+    idx = np.flatnonzero(ok & (a <= math.pi / 2))  # ok: descending, so a > 0
     if idx.size:
         r = eng.strides(v[idx], a[idx], beta[idx])
         lo = r.liftoff
         _, a_next, st = fl.flight(lo[:, 1], lo[:, 2], lo[:, 3], g, section[idx] if np.ndim(section) else section)
-        good = (r.status == Status.OK) & (st == Status.OK) & (a_next >= 0) & (a_next <= math.pi / 2)
+        good = (r.status == Status.OK) & (st == Status.OK)
         out[idx[good]] = a_next[good]
     return out
 
@@ -621,8 +617,6 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
                     assert res.liftoff is not None  # an ok stride lifts off
                     lift[j] = (res.liftoff.z, res.liftoff.xd, res.liftoff.zd)
         for k, j in enumerate(idx):
-            if st[k] == Status.OK and lift[k, 1] <= 0:
-                st[k] = Status.BACKWARD_LIFTOFF
             if st[k] != Status.OK:
                 alive[j], status[j] = False, st[k]
                 continue
