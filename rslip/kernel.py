@@ -2,10 +2,11 @@
 
 :func:`source` writes the kernel's C for a model: the model's generated functions translated by
 :mod:`rslip.csource` (parameter-only subexpressions hoisted, computed once per call), the
-DOP853 stages of :mod:`rslip.dop853` unrolled with their non-zero coefficients, and the driver
-``TEMPLATE`` of :mod:`rslip.kernel_template` (step control, failure rules, lift-off on the dense output, flight,
-the next stride). :func:`load` compiles it with the system C compiler (cached by content hash
-in :func:`rslip.compiled.cache_dir`) and returns a :class:`Kernel`, or None without a compiler.
+DOP853 stages of :mod:`rslip.dop853` unrolled with their non-zero coefficients, and the C driver
+``rslip/stance_kernel.c.in`` (package data; step control, the stride's rules of :mod:`rslip.rules`
+with its status codes, lift-off on the dense output, flight, the next stride). :func:`load`
+compiles it with the system C compiler (cached by content hash in :func:`rslip.compiled.cache_dir`)
+and returns a :class:`Kernel`, or None without a compiler.
 
 Vector math: where the C library has vector versions (glibc's libmvec: sin, cos, exp, log, pow,
 at most 4 ulp from the correctly rounded result), the stage evaluations of many lanes run as
@@ -17,6 +18,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
+import importlib.resources
 import logging
 import platform
 import re
@@ -29,8 +31,8 @@ import numpy as np
 
 from rslip import compiled, dop853
 from rslip.csource import emit
-from rslip.kernel_template import TEMPLATE
 from rslip.model import Model
+from rslip.rules import kernel_codes
 from rslip.status import Status
 
 log = logging.getLogger(__name__)
@@ -44,11 +46,25 @@ VECTOR_MATH = ("sin", "cos", "exp", "log", "pow")
 FLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno", "-fopenmp-simd", "-march=native",
          "-mprefer-vector-width=512", "-fno-builtin-sin", "-fno-builtin-cos")
 SCALAR_FLAGS = ("-O3", "-fPIC", "-shared", "-fno-math-errno")
+#: the C driver, a template with @-delimited fields (package data of rslip)
+DRIVER = "stance_kernel.c.in"
 #: the order of the kernel's settings vector (``cfg`` in the template)
 CFG = ("rtol", "atol", "h0", "h_max", "t_max", "min_step", "leg_eps", "max_rate", "g", "tension_eps",
        "energy_scale")
+_F64 = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
+_I64 = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
+#: the ctypes argument types of ``<model>_run`` in the C driver, in its order: n, v, alpha0, beta,
+#: p, cfg, cap, next (the shared queue counter), steps, status, alpha_next, stance_time,
+#: flight_time, liftoff, energy_err, alpha_last, counters (contiguous float64 / int64 arrays)
+ARGTYPES = [ctypes.c_longlong, _F64, _F64, _F64, _F64, _F64, ctypes.c_longlong, _I64, _I64, _I64,
+            _F64, _F64, _F64, _F64, _F64, _F64, _I64]
 #: counters returned per run: stances started, trial steps, accepted steps, lift-offs located, RHS evaluations
 COUNTERS = ("stances", "trial_steps", "accepted_steps", "liftoffs_located", "rhs_evaluations")
+
+
+def template() -> str:
+    """The C driver's text (:data:`DRIVER`), its fields unfilled."""
+    return importlib.resources.files("rslip").joinpath(DRIVER).read_text(encoding="utf-8")
 
 
 def _reduced(m: Model) -> dict[str, ca.Function]:
@@ -139,15 +155,13 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     decls = "\n".join(f"extern double {f}(double{', double' if f == 'pow' else ''}) "
                       f'__attribute__((__simd__("notinbranch"), __const__));'
                       for f in VECTOR_MATH if vector_math and f in used)
-    codes = {f"ST_{k}": int(v) for k, v in
-             (("OK", Status.OK), ("TENSION", Status.SPRING_TENSION), ("SINGULAR", Status.SINGULAR_LEG),
-              ("NO_LIFTOFF", Status.NO_LIFTOFF), ("BACKWARD", Status.BACKWARD_LIFTOFF), ("APEX", Status.APEX_TOO_LOW))}
+    codes = kernel_codes()
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
               "MAX_FACTOR": repr(dop853.MAX_FACTOR), "MIN_FACTOR": repr(dop853.MIN_FACTOR),
               "SAFETY": repr(dop853.SAFETY), "ERROR_EXPONENT": repr(dop853.ERROR_EXPONENT), **codes}
-    src = TEMPLATE
+    src = template()
     for k, val in fields.items():
         src = src.replace(f"@{k}@", str(val))
     if re.search(r"@[A-Z_]+@", src):
@@ -181,6 +195,7 @@ class Kernel:
         self.model = m
         self.lib = ctypes.CDLL(str(lib_path))
         self.fn = getattr(self.lib, f"{m.name}_run")
+        self.fn.argtypes = ARGTYPES
         self.fn.restype = ctypes.c_int
         self.facts, self.vectorised = facts, vectorised
 
@@ -200,16 +215,11 @@ class Kernel:
                "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}
         nxt = np.zeros(1, dtype=np.int64)
         counters = np.zeros((max(threads, 1), len(COUNTERS)), dtype=np.int64)
-        P = ctypes.c_void_p
-
-        def ptr(a):
-            return P(a.ctypes.data)
 
         def work(t):
-            rc = self.fn(ctypes.c_longlong(n), ptr(v), ptr(alpha), ptr(beta), ptr(p), ptr(cfg),
-                         ctypes.c_longlong(cap), ptr(nxt), ptr(out["steps"]), ptr(out["status"]),
-                         ptr(out["alpha_next"]), ptr(out["stance_time"]), ptr(out["flight_time"]),
-                         ptr(out["liftoff"]), ptr(out["energy_err"]), ptr(out["alpha_last"]), ptr(counters[t]))
+            rc = self.fn(n, v, alpha, beta, p, cfg, cap, nxt, out["steps"], out["status"], out["alpha_next"],
+                         out["stance_time"], out["flight_time"], out["liftoff"], out["energy_err"],
+                         out["alpha_last"], counters[t])
             if rc:
                 raise RuntimeError(f"{self.model.name} stance kernel failed ({rc})")
 
