@@ -1,4 +1,5 @@
-"""The batched engine against the accurate stride; the compiled and interpreted paths agree."""
+"""The batched engine against the accurate stride; the kernel against its Python mirror (tests/kernel_mirror.py);
+the fallback without a compiler is the accurate stride."""
 import math
 
 import numpy as np
@@ -10,6 +11,7 @@ from rslip.engine import BatchEngine
 from rslip.model import load
 from rslip.status import Status
 
+from kernel_mirror import interpreted_run
 from support import dimensionless
 
 d = math.radians
@@ -123,23 +125,54 @@ def test_compiled_library_is_cached_by_content(tmp_path, monkeypatch):
 
 
 def test_engine_runs_interpreted_without_a_compiler(tmp_path):
-    """RSLIP_NO_COMPILE=1 (or no cc on PATH): the same results from the interpreted functions."""
+    """RSLIP_NO_COMPILE=1 (or no cc on PATH): the engine runs the accurate stride per cell at its
+    tolerance (bit for bit), which agrees with the kernel to the engine's accuracy."""
     import json
     import os
     import subprocess
     import sys
     code = ("import json, math; from rslip.engine import BatchEngine; from rslip.model import load; "
             "from rslip.params import Params; "
-            "r = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), figure_k=20.0))"
-            ".strides(2.0, math.radians(10), "
-            "[math.radians(b) for b in (50, 55, 60)]); print(json.dumps([float(x) for x in r.alpha_next]))")
+            "e = BatchEngine(load('rslip'), Params.dimensionless(load('rslip'), figure_k=20.0)); "
+            "r = e.strides(2.0, math.radians(10), [math.radians(b) for b in (50, 55, 60)]); "
+            "print(json.dumps([e.kernel is None, [float(x) for x in r.alpha_next], r.counters]))")
     env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)
-    interp = json.loads(out.stdout)
-    assert not list(tmp_path.glob("*.so"))
-    r = BatchEngine(load("rslip"), dimensionless("rslip", 20.0)).strides(2.0, d(10),
-                                                                          d(1) * np.array([50.0, 55.0, 60.0]))
-    np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-12)
+    no_kernel, interp, counters = json.loads(out.stdout)
+    assert no_kernel and not list(tmp_path.glob("*.so"))
+    prm = dimensionless("rslip", 20.0)
+    betas = d(1) * np.array([50.0, 55.0, 60.0])
+    accurate = [stride(load("rslip"), prm, 2.0, d(10), b, rtol=1e-10, atol=1e-10).alpha_next for b in betas]
+    np.testing.assert_array_equal(interp, accurate)  # NaN where the flight fails (β = 60°)
+    assert counters["stances"] == counters["liftoffs_located"] == 3
+    r = BatchEngine(load("rslip"), prm).strides(2.0, d(10), betas)
+    np.testing.assert_allclose(interp, r.alpha_next, rtol=0, atol=1e-9, equal_nan=True)
+
+
+def test_the_fallback_gives_the_kernels_outcomes_and_outputs(rng):
+    """compiled=False (the accurate stride per cell) against the kernel on random strides and on
+    steps-to-fall runs: the same statuses, steps and stances, α', times and lift-off states to the
+    engine's accuracy."""
+    prm = dimensionless("rslip", 20.0)
+    n = 60
+    v, a, b = rng.uniform(1.0, 3.0, n), rng.uniform(d(1), d(89), n), rng.uniform(d(1), d(89), n)
+    for cap in (1, 4):
+        k = BatchEngine(prm.model, prm).run(v, a, b, cap=cap)
+        f = BatchEngine(prm.model, prm, compiled=False).run(v, a, b, cap=cap)
+        assert f.counters["trial_steps"] == 0 and k.counters["trial_steps"] > 0
+        assert (k.status == f.status).mean() >= 0.95 and (k.steps == f.steps).mean() >= 0.95
+        same = (k.status == f.status) & (k.steps == f.steps)
+        assert abs(k.stances - f.stances) <= n * cap * 0.05
+        for name in ("alpha_next", "stance_time", "flight_time", "energy_rel_error", "alpha_last", "liftoff"):
+            x, y = getattr(k, name)[same], getattr(f, name)[same]
+            np.testing.assert_array_equal(np.isnan(x), np.isnan(y), err_msg=name)
+            # STRIDE_TOL for one stride, the looser STEPS_TO_FALL_TOL for runs
+            tol = 1e-8 if cap == 1 else 1e-6
+            if name == "energy_rel_error":  # both the drift of an accurate integration at the run's tolerance
+                bound = 100 * BatchEngine(prm.model, prm).tolerances(cap)[0]
+                assert np.nanmax(x) < bound and np.nanmax(y) < bound
+            else:
+                np.testing.assert_allclose(x, y, rtol=tol, atol=tol, equal_nan=True, err_msg=name)
 
 
 def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
@@ -148,8 +181,10 @@ def test_leg_guard_wins_over_a_liftoff_in_the_same_step():
     prm = dimensionless("slip", 30.0)
     r = BatchEngine(load("slip"), prm).strides(1.5, d(67.5), d(37.5))
     assert r.reason(0) == Status.SINGULAR_LEG
-    interpreted = BatchEngine(load("slip"), prm, compiled=False)
-    assert interpreted.strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
+    eng = BatchEngine(load("slip"), prm, compiled=False)
+    assert eng.strides(1.5, d(67.5), d(37.5)).reason(0) == Status.SINGULAR_LEG
+    mirror = interpreted_run(eng, np.array([1.5]), np.array([d(67.5)]), np.array([d(37.5)]), 1)
+    assert Status(int(mirror["status"][0])) == Status.SINGULAR_LEG
 
 
 @pytest.mark.parametrize("v", [1e200, 1e20, float("inf")])
@@ -160,15 +195,16 @@ def test_absurd_speeds_end_as_failures(v):
     assert r.reason(0) == Status.SINGULAR_LEG and r.reason(1) == Status.OK
 
 
-def test_interpreted_path_takes_the_same_steps_as_the_kernel():
+def test_the_kernels_python_mirror_takes_the_same_steps_as_the_kernel():
     prm = dimensionless("rslip", 20.0)
     a, b = d(1) * np.array([10.0, 30.0, 10.0, 45.0]), d(1) * np.array([55.0, 50.0, 0.0, 20.0])
-    c = BatchEngine(load("rslip"), prm).steps_to_fall(2.0, a, b, cap=3)
-    i = BatchEngine(load("rslip"), prm, compiled=False).steps_to_fall(2.0, a, b, cap=3)
-    assert c.counters["rhs_evaluations"] == i.counters["rhs_evaluations"]
-    np.testing.assert_array_equal(c.status, i.status)
-    np.testing.assert_array_equal(c.steps, i.steps)
-    np.testing.assert_allclose(c.alpha_last, i.alpha_last, rtol=0, atol=1e-12)
+    eng = BatchEngine(load("rslip"), prm)
+    c = eng.steps_to_fall(2.0, a, b, cap=3)
+    i = interpreted_run(eng, np.full(4, 2.0), a, b, 3)
+    assert c.counters["rhs_evaluations"] == i["counters"]["rhs_evaluations"]
+    np.testing.assert_array_equal(c.status, i["status"])
+    np.testing.assert_array_equal(c.steps, i["steps"])
+    np.testing.assert_allclose(c.alpha_last, i["alpha_last"], rtol=0, atol=1e-12)
 
 
 def test_threads_share_one_batch_with_the_same_results():
@@ -253,3 +289,28 @@ def test_a_constant_power_is_a_pow_call_the_kernel_declares(tmp_path, monkeypatc
     lib.call(xv, pv, y)
     np.testing.assert_allclose(list(y), np.asarray(f([1.7, 0.3], 1.25)).ravel(), rtol=1e-15)
     assert list(y)[0] == pytest.approx(1.7 ** 2.5 * 1.25, rel=1e-15)
+
+
+def test_the_c_driver_is_package_data_with_declared_argument_types():
+    """rslip/stance_kernel.c.in ships as package data (pyproject) and is what the kernel fills; the
+    kernel's entry point has its ctypes argument types declared (a wrong array type is refused)."""
+    import ctypes
+    import importlib.resources
+    import tomllib
+    from pathlib import Path
+
+    from rslip import kernel as kn
+    root = Path(__file__).resolve().parents[1]
+    data = tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    assert kn.DRIVER in data["rslip"]
+    assert importlib.resources.files("rslip").joinpath(kn.DRIVER).is_file()
+    src, _ = kn.source(load("slip"))
+    assert f"enum {{ ST_OK = {int(Status.OK)}, ST_TENSION = {int(Status.SPRING_TENSION)}" in src
+    k = kn.load(load("slip"))
+    if k is None:
+        pytest.skip("no C compiler")
+    assert k.fn.argtypes == kn.ARGTYPES and len(kn.ARGTYPES) == 17 and k.fn.restype is ctypes.c_int
+    n = 1
+    ok = np.zeros(n)
+    with pytest.raises(ctypes.ArgumentError):
+        k.fn(n, ok.astype(np.float32), ok, ok, ok, ok, 1, np.zeros(1, dtype=np.int64), *([ok] * 9))
