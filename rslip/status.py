@@ -30,7 +30,7 @@ class Status(enum.IntEnum):
     SINGULAR_LEG = 2
     #: no lift-off within the stance time limit
     NO_LIFTOFF = 3
-    #: lift-off with no forward speed (eq. 15), or a next touchdown angle outside [0, π/2]
+    #: lift-off with no forward speed (eq. 15)
     BACKWARD_LIFTOFF = 4
     #: the flight's apex does not clear the next touchdown height (eq. 16)
     APEX_TOO_LOW = 5
