@@ -64,7 +64,7 @@ COUNTERS = ("stances", "trial_steps", "accepted_steps", "liftoffs_located", "rhs
 
 def template() -> str:
     """The C driver's text (:data:`DRIVER`), its fields unfilled."""
-    return importlib.resources.files("rslip").joinpath(DRIVER).read_text(encoding="utf-8")
+    return importlib.resources.files(__name__.rpartition(".")[0]).joinpath(DRIVER).read_text(encoding="utf-8")
 
 
 def _reduced(m: Model) -> dict[str, ca.Function]:
