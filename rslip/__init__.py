@@ -3,8 +3,8 @@
 The curated API, one name per concept (angles in radians unless a name ends in ``_deg``)::
 
     import math, rslip
-    m = rslip.load("rslip")
-    p = rslip.Params.dimensionless(m, figure_k=20)
+    m = rslip.load(name)                                  # name: one of rslip.available()
+    p = rslip.Params.dimensionless(m, figure_k=20)        # the model's figure stiffness
     r = rslip.stride(m, p, 2.0, math.radians(10), math.radians(55))     # a StrideResult
     grid = rslip.steps_to_fall(m, p, 2.0, alpha_deg=range(0, 91, 5), beta_deg=range(0, 91, 5))
     fps = rslip.fixed_points(m, p, 2.0, alpha=math.radians(10))          # FixedPoint list

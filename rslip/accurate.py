@@ -231,13 +231,7 @@ def stride(model: Model, params: Params, v: float, alpha: float, beta: float, *,
         StrideResult: the outcome (:class:`rslip.status.Status`), the next touchdown angle α'
         (rad) and the stride's times and states.
 
-    Example:
-        >>> import math, rslip
-        >>> m = rslip.load("rslip")
-        >>> r = rslip.stride(m, rslip.Params.dimensionless(m, figure_k=20), 2.0,
-        ...                  math.radians(10), math.radians(55))
-        >>> str(r.status), round(math.degrees(r.alpha_next), 4)
-        ('ok', 9.43)
+    The README's Python section runs it on the R-SLIP (tests/test_api.py checks its output).
     """
     out = _stride(model, params, v, alpha, beta, rtol=rtol, atol=atol, dense=dense, ground_step=ground_step)
     return dataclasses.replace(out, v=float(v), alpha=float(alpha), beta=float(beta))
