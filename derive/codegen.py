@@ -39,6 +39,8 @@ class CasadiPrinter(StrPrinter):
     def _print_Pow(self, expr, rational=False):
         if expr.exp == sp.Rational(1, 2):
             return f"ca.sqrt({self._print(expr.base)})"
+        if expr.exp == -sp.Rational(1, 2):
+            return f"(1/ca.sqrt({self._print(expr.base)}))"
         return super()._print_Pow(expr, rational)
 
 
@@ -157,7 +159,7 @@ def _module(head: list[str], functions) -> str:
 def module_source(derived: Derived, source: Path, root: Path) -> str:
     """The text of ``generated/<name>.py`` for one derived model."""
     model = derived.model
-    states = model.coordinates + model.rates
+    states = derived.states
     guards = "\n".join(f"    {i:2d}  {g.description}" for i, g in enumerate(model.leg_guards))
     bounds = "\n".join(f"    {q.name:<10s} {_bound_text(q.effective_bound):5s} default {q.default}"
                        for q in model.params)
@@ -182,6 +184,10 @@ def module_source(derived: Derived, source: Path, root: Path) -> str:
         f'NAME = "{model.name}"',
         f"STATE_NAMES = {tuple(q.name for q in states)!r}",
         f"STATE_UNITS = {tuple(q.unit for q in states)!r}",
+        "#: generalized coordinates: x = (q, q̇) or, for a non-conservative model, (q, q̇, t, W)",
+        f"NQ = {len(model.coordinates)}",
+        "#: no dissipation and no generalized force: energy is conserved in stance (else W balances it)",
+        f"CONSERVATIVE = {model.conservative!r}",
         f"PARAM_NAMES = {tuple(q.name for q in model.params)!r}",
         f"PARAM_UNITS = {tuple(q.unit for q in model.params)!r}",
         f"LEG_GUARDS = {tuple(g.description for g in model.leg_guards)!r}",

@@ -2,7 +2,8 @@
 
 The shared derivation for every model in ``derive/models/``:
 
-* the Euler–Lagrange equations (eq. 10) solved for the accelerations (eq. 11);
+* the Euler–Lagrange equations (eq. 10) solved for the accelerations (eq. 11), with the
+  declaration's dissipation and generalized forces where it has them, and their power;
 * the total energy, the mass position and velocity, the ground contact point;
 * the velocity Jacobian of eq. (13), J = d(x, z)/dq, and the touchdown state from (v, α, β);
 * the ground reaction force on the leg, m (a + g e_z) (the mass is the only massive body);
@@ -20,7 +21,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.model import Model
+from derive.model import Model, Quantity
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,8 @@ class Derived:
     touchdown_state: sp.Matrix
     touchdown_height: sp.Expr
     functions: tuple[Function, ...]
+    power: sp.Expr = sp.Integer(0)
+    states: tuple = ()
 
 
 def kinetic_energy_from_kinematics(model: Model) -> sp.Expr:
@@ -103,9 +106,9 @@ def metadata_functions(model: Model) -> tuple[Function, ...]:
         if not sp.sympify(model.hip.angle).free_symbols <= allowed:
             raise ValueError(f"model {model.name}: the hip angle may use the coordinates, the landing angle and "
                              "the robot's quantities only")
-        x = tuple(q) + tuple(qd)
+        x = tuple(s.symbol for s in stance_states(model))
         xdot = sp.symbols(f"xdot0:{len(x)}")
-        qdd = sp.Matrix(xdot[len(q):])
+        qdd = sp.Matrix(xdot[len(q):2 * len(q)])
         h = sp.Matrix([model.hip.angle])
         dh = h.jacobian(q)
         hd = dh * qd
@@ -120,6 +123,23 @@ def metadata_functions(model: Model) -> tuple[Function, ...]:
     return tuple(out)
 
 
+def stance_states(model: Model) -> tuple[Quantity, ...]:
+    """The stance state's entries: (q, q̇), and for a non-conservative model the time since
+    touchdown and the work W of the non-conservative forces since touchdown."""
+    states = model.coordinates + model.rates
+    if model.conservative:
+        return states
+    t = model.time if model.time is not None else sp.Symbol("t")
+    names = {s.name for s in states} | {s.name for s in model.p}
+    for s in (t.name, "W"):
+        if s in names:
+            raise ValueError(f"model {model.name}: the stance state of a non-conservative model adds {t.name!r} "
+                             f"and 'W'; rename the symbol {s!r}")
+    return states + (Quantity(t, "time since touchdown", "time"),
+                     Quantity(sp.Symbol("W"), "work of the non-conservative forces since touchdown",
+                              "mass length^2/time^2"))
+
+
 def derive(model: Model) -> Derived:
     """Derive every contract quantity of ``model``."""
     q, qd, p = model.q, model.qd, model.p
@@ -131,9 +151,16 @@ def derive(model: Model) -> Derived:
     dL_dqd = sp.Matrix([sp.diff(Lag, s) for s in qd])
     M = sp.Matrix(n, n, lambda i, j: sp.expand(sp.diff(T, qd[i], qd[j])))
     h = sp.Matrix([sp.diff(Lag, s) for s in q]) - dL_dqd.jacobian(q) * qd
+    # the non-conservative generalized forces Q - dD/dq̇ and their power
+    D = sp.sympify(model.dissipation)
+    Q = sp.Matrix(list(model.forces)) if model.forces else sp.zeros(n, 1)
+    Qnc = Q - sp.Matrix([sp.diff(D, s) for s in qd])
+    power = sp.expand((Qnc.T * qd)[0, 0])
+    states = stance_states(model)
+    aug = not model.conservative
     # eq. (11) by Cramer's rule on the 2x2 mass matrix
     det = sp.factor(sp.trigsimp(M.det()))
-    qdd = (M.adjugate() * h) / det
+    qdd = (M.adjugate() * (h + Qnc)) / det if aug else (M.adjugate() * h) / det
 
     pos = sp.Matrix(model.mass_position)
     J = pos.jacobian(q)
@@ -149,22 +176,33 @@ def derive(model: Model) -> Derived:
     td = dict(zip(q, q_td))
     J_td = J.subs(td)
     qd_td = J_td.adjugate() * sp.Matrix([v * sp.cos(alpha), -v * sp.sin(alpha)]) / J_td.det()
-    x_td = sp.Matrix.vstack(q_td, qd_td)
+    x_td = sp.Matrix.vstack(q_td, qd_td, sp.zeros(2, 1)) if aug else sp.Matrix.vstack(q_td, qd_td)
     h_td = pos[1].subs(td)
 
     guard = sp.Matrix([model.liftoff_guard])
-    guard_rate = guard.jacobian(q) * qd
+    # d/dt of the guard; a guard of the rates (a damped leg's force) needs the accelerations
+    guard_rate = guard.jacobian(q) * qd + guard.jacobian(qd) * qdd
     leg = sp.Matrix([lg.expr for lg in model.leg_guards])
 
-    xs = tuple(q) + tuple(qd)
+    xs = tuple(s.symbol for s in states)
     ps = tuple(p)
     X = (("x", xs), ("p", ps))
     f = Function
+    if aug:
+        xdot = sp.Matrix.vstack(qd, qdd, sp.Matrix([1, power]))
+        ode_doc = ("x' = f(x, p) in stance, eq. (10)-(11) with the forces -dD/dq̇ + Q; "
+                   "the time since touchdown t' = 1 and the work W' = P")
+    else:
+        xdot, ode_doc = sp.Matrix.vstack(qd, qdd), "x' = f(x, p) in stance, eq. (10)-(11)"
+    work = sp.Matrix([xs[2 * n + 1]]) if aug else sp.Matrix([0])
     functions = (
-        f("stance_ode", "x' = f(x, p) in stance, eq. (10)-(11)", X,
-          (("xdot", sp.Matrix.vstack(qd, qdd)),)),
+        f("stance_ode", ode_doc, X, (("xdot", xdot),)),
         f("energy", "total mechanical energy E = T + V (kinetic + gravity + spring)", X,
           (("E", sp.Matrix([energy])), ("T", sp.Matrix([T])), ("V", sp.Matrix([V])))),
+        f("power", "power P = (Q - dD/dq̇) . q̇ of the non-conservative forces (0 for a conservative model)", X,
+          (("P", sp.Matrix([power])),)),
+        f("work", "work W of the non-conservative forces since touchdown: E(x) - E(touchdown) = W", X,
+          (("W", work),)),
         f("com", "mass position (stance ground frame) and velocity", X,
           (("pos", pos), ("vel", vel))),
         f("contact", "ground x of the contact point, same frame as com", X,
@@ -183,4 +221,4 @@ def derive(model: Model) -> Derived:
         f("grf", "ground reaction force on the leg (fx, fz)", X, (("f", grf),)),
         f("mass_matrix", "stance mass matrix M(q) of eq. (10)", X, (("M", M),)),
     ) + metadata_functions(model)
-    return Derived(model, M, h, qdd, J, vel, acc, grf, energy, x_td, h_td, functions)
+    return Derived(model, M, h, qdd, J, vel, acc, grf, energy, x_td, h_td, functions, power, states)

@@ -6,7 +6,9 @@ geometry and the guards — and, optionally, everything a tool needs to treat th
 knowing its name: parameter bounds and dimensionless defaults, the length scale, named derived
 groups (some of which can set a parameter, such as the stiffness on the paper's figure axes),
 relations between parameters, the hip angle of the template-to-anchor map and the mapping from
-a physical robot. Everything else (equations of motion, Jacobians, touchdown state, ground
+a physical robot. A declaration may add forces beyond its springs: a Rayleigh dissipation
+function D(q, q̇, p) and generalized forces Q(q, q̇, t, p), t the time since touchdown
+(docs/models.md, "Forces beyond springs"). Everything else (equations of motion, Jacobians, touchdown state, ground
 force, the inverse of each settable group) is derived from it by ``derive/mechanics.py``.
 
 Only the fields of the first block of :class:`Model` are required; a file written with those
@@ -161,6 +163,18 @@ class Model:
         figure_stiffness_tex: its axis label (matplotlib TeX).
         hip: the template-to-anchor hip map, or None.
         robot: the mapping from a physical robot, or None.
+        dissipation: a Rayleigh dissipation function D(q, q̇, p) ≥ 0 [mass length²/time³]: the
+            force −∂D/∂q̇ enters the Euler–Lagrange equations (a viscous damper c on a rate ω is
+            ½ c ω²); default 0.
+        forces: generalized forces Q(q, q̇, t, p), one per coordinate in coordinate order
+            (a hip torque τ on an angle q_i is τ at place i), or () for none.
+        time: the symbol t of ``forces``, the time since touchdown; None when they do not use it.
+
+    A model with a dissipation function or generalized forces is non-conservative: its stance
+    state gains two entries after (q, q̇), the time since touchdown and the work W done since
+    touchdown by the non-conservative forces (W' = (Q − ∂D/∂q̇)·q̇), so the accurate stride can
+    balance E(lift-off) − E(touchdown) = W. Its lift-off guard may use the rates q̇ (a damped
+    leg lifts off where the spring and damper force together vanishes).
     """
 
     name: str
@@ -186,6 +200,9 @@ class Model:
     figure_stiffness_tex: str = ""
     hip: HipMap | None = None
     robot: RobotMap | None = None
+    dissipation: sp.Expr = sp.Integer(0)
+    forces: tuple[sp.Expr, ...] = ()
+    time: sp.Symbol | None = None
 
     def __post_init__(self):
         n = len(self.coordinates)
@@ -222,6 +239,28 @@ class Model:
                                  "that sets a parameter")
         if self.robot is not None and len(self.robot.params) != len(self.params):
             raise ValueError(f"model {self.name}: the robot mapping needs one expression per parameter")
+        state = set(self.q) | set(self.qd) | psyms
+        if not sp.sympify(self.dissipation).free_symbols <= state:
+            raise ValueError(f"model {self.name}: the dissipation function may use the coordinates, their rates "
+                             "and the parameters only")
+        if self.forces and len(self.forces) != n:
+            raise ValueError(f"model {self.name}: forces needs one generalized force per coordinate, got "
+                             f"{len(self.forces)} for {n}")
+        timed = state | ({self.time} if self.time is not None else set())
+        for i, f in enumerate(self.forces):
+            if not sp.sympify(f).free_symbols <= timed:
+                raise ValueError(f"model {self.name}: generalized force {i} may use the coordinates, their rates, "
+                                 "the parameters and the time since touchdown (declare it as time=) only")
+        if self.time is not None and self.time.name in names:
+            raise ValueError(f"model {self.name}: the time symbol {self.time.name} is already a symbol")
+        if not sp.sympify(self.liftoff_guard).free_symbols <= state:
+            raise ValueError(f"model {self.name}: the lift-off guard may use the coordinates, their rates and the "
+                             "parameters only")
+
+    @property
+    def conservative(self) -> bool:
+        """No dissipation function and no generalized force: energy is conserved in stance."""
+        return sp.sympify(self.dissipation) == 0 and all(sp.sympify(f) == 0 for f in self.forces)
 
     @property
     def q(self) -> sp.Matrix:

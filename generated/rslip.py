@@ -58,6 +58,8 @@ Leg guards (positive while the leg carries load):
 Functions (casadi.Function, named inputs and outputs):
     stance_ode(x, p) -> xdot: x' = f(x, p) in stance, eq. (10)-(11)
     energy(x, p) -> E, T, V: total mechanical energy E = T + V (kinetic + gravity + spring)
+    power(x, p) -> P: power P = (Q - dD/dq̇) . q̇ of the non-conservative forces (0 for a conservative model)
+    work(x, p) -> W: work W of the non-conservative forces since touchdown: E(x) - E(touchdown) = W
     com(x, p) -> pos, vel: mass position (stance ground frame) and velocity
     contact(x, p) -> x_c: ground x of the contact point, same frame as com
     touchdown(v, alpha, beta, p) -> x: stance state at touchdown from speed v, angle alpha, landing angle beta, eq. (13)
@@ -82,10 +84,14 @@ import casadi as ca
 NAME = "rslip"
 STATE_NAMES = ('theta', 'phi', 'theta_dot', 'phi_dot')
 STATE_UNITS = ('rad', 'rad', 'rad/time', 'rad/time')
+#: generalized coordinates: x = (q, q̇) or, for a non-conservative model, (q, q̇, t, W)
+NQ = 2
+#: no dissipation and no generalized force: energy is conserved in stance (else W balances it)
+CONSERVATIVE = True
 PARAM_NAMES = ('m', 'g', 'r', 'l', 'k_t')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'length', 'mass length^2/time^2/rad')
 LEG_GUARDS = ('height of the spring point above the ground / r', '(distance of P_T from the contact -> mass line) |CM| / (r l)')
-FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_l_over_r', 'solve_kt_tilde', 'solve_k10_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
+FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_l_over_r', 'solve_kt_tilde', 'solve_k10_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
 LABEL = 'R-SLIP'
 #: (name, unit, bound, dimensionless default, description) per parameter, in p order
 PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('r', 'length', 'positive', 0.5, 'rim radius'), ('l', 'length', 'positive', 0.5466666666666667, 'bar length, spring point to mass'), ('k_t', 'mass length^2/time^2/rad', 'positive', None, 'torsion spring stiffness'))
@@ -167,6 +173,28 @@ def _energy(x, p):
 
 
 energy = _build("energy", [("x", 4), ("p", 5)], ["E", "T", "V"], _energy)
+
+
+def _power(x, p):
+    """power P = (Q - dD/dq̇) . q̇ of the non-conservative forces (0 for a conservative model)"""
+    theta, phi, theta_dot, phi_dot, = ca.vertsplit(x)
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    P = ca.vertcat(0)
+    return [P]
+
+
+power = _build("power", [("x", 4), ("p", 5)], ["P"], _power)
+
+
+def _work(x, p):
+    """work W of the non-conservative forces since touchdown: E(x) - E(touchdown) = W"""
+    theta, phi, theta_dot, phi_dot, = ca.vertsplit(x)
+    m, g, r, l, k_t, = ca.vertsplit(p)
+    W = ca.vertcat(0)
+    return [W]
+
+
+work = _build("work", [("x", 4), ("p", 5)], ["W"], _work)
 
 
 def _com(x, p):

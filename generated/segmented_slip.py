@@ -79,6 +79,8 @@ Leg guards (positive while the leg carries load):
 Functions (casadi.Function, named inputs and outputs):
     stance_ode(x, p) -> xdot: x' = f(x, p) in stance, eq. (10)-(11)
     energy(x, p) -> E, T, V: total mechanical energy E = T + V (kinetic + gravity + spring)
+    power(x, p) -> P: power P = (Q - dD/dq̇) . q̇ of the non-conservative forces (0 for a conservative model)
+    work(x, p) -> W: work W of the non-conservative forces since touchdown: E(x) - E(touchdown) = W
     com(x, p) -> pos, vel: mass position (stance ground frame) and velocity
     contact(x, p) -> x_c: ground x of the contact point, same frame as com
     touchdown(v, alpha, beta, p) -> x: stance state at touchdown from speed v, angle alpha, landing angle beta, eq. (13)
@@ -99,10 +101,14 @@ import casadi as ca
 NAME = "segmented_slip"
 STATE_NAMES = ('L', 'psi', 'L_dot', 'psi_dot')
 STATE_UNITS = ('length', 'rad', 'length/time', 'rad/time')
+#: generalized coordinates: x = (q, q̇) or, for a non-conservative model, (q, q̇, t, W)
+NQ = 2
+#: no dissipation and no generalized force: energy is conserved in stance (else W balances it)
+CONSERVATIVE = True
 PARAM_NAMES = ('m', 'g', 'l1', 'l2', 'c', 'phi0')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'length', 'mass length^2/time^2/rad', 'rad')
 LEG_GUARDS = ('height of the hip above the ground / (l1 + l2)', 'stretched knee: (l1 + l2 - L) / (l1 + l2)', 'folded knee: (L^2 - (l1 - l2)^2) / (l1 + l2)^2')
-FUNCTIONS = ('stance_ode', 'energy', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_c_tilde', 'solve_k_tilde')
+FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_c_tilde', 'solve_k_tilde')
 LABEL = 'segmented-leg SLIP'
 #: (name, unit, bound, dimensionless default, description) per parameter, in p order
 PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('l1', 'length', 'positive', 0.5, 'thigh length, hip to knee'), ('l2', 'length', 'positive', 0.5, 'shank length, knee to foot'), ('c', 'mass length^2/time^2/rad', 'positive', None, 'knee torsion spring stiffness'), ('phi0', 'rad', 'positive', 2.5, 'rest angle of the knee spring (pi: stretched)'))
@@ -156,6 +162,28 @@ def _energy(x, p):
 
 
 energy = _build("energy", [("x", 4), ("p", 6)], ["E", "T", "V"], _energy)
+
+
+def _power(x, p):
+    """power P = (Q - dD/dq̇) . q̇ of the non-conservative forces (0 for a conservative model)"""
+    L, psi, L_dot, psi_dot, = ca.vertsplit(x)
+    m, g, l1, l2, c, phi0, = ca.vertsplit(p)
+    P = ca.vertcat(0)
+    return [P]
+
+
+power = _build("power", [("x", 4), ("p", 6)], ["P"], _power)
+
+
+def _work(x, p):
+    """work W of the non-conservative forces since touchdown: E(x) - E(touchdown) = W"""
+    L, psi, L_dot, psi_dot, = ca.vertsplit(x)
+    m, g, l1, l2, c, phi0, = ca.vertsplit(p)
+    W = ca.vertcat(0)
+    return [W]
+
+
+work = _build("work", [("x", 4), ("p", 6)], ["W"], _work)
 
 
 def _com(x, p):

@@ -56,13 +56,18 @@ class StrideResult:
     Attributes:
         status: ``Status.OK`` or the failure (:class:`rslip.status.Status`).
         alpha_next: next touchdown angle, rad (NaN unless ok).
+        v_next: next touchdown speed (parameters' unit; NaN unless ok). Equal to ``v`` up to the
+            integration error for a conservative model; a non-conservative stance changes it.
         stance_time, flight_time: durations in the parameters' time unit (NaN where undefined).
         touchdown_state: stance state x at touchdown, shape (nx,).
         liftoff_state: stance state x at lift-off, shape (nx,), or None.
         liftoff: mass state at lift-off, or None.
         apex_height: highest mass height in flight (NaN without lift-off).
-        energy_rel_error: |E(lift-off) − E(touchdown)| / (m g ℓ), the energy drift relative to
-            :func:`energy_scale` (NaN without lift-off).
+        energy_rel_error: |E(lift-off) − E(touchdown) − W| / (m g ℓ), the error of the stance's
+            energy balance relative to :func:`energy_scale` (NaN without lift-off); W = 0 for a
+            conservative model.
+        work: W, the work of the non-conservative forces over the stance (parameters' energy
+            unit; 0 for a conservative model, NaN without lift-off).
         liftoff_guard: the lift-off guard at the located lift-off (≈ 0).
         stance: with ``stride(..., dense=True)``, the stance's dense solution (a scipy
             OdeSolution, x(t) of shape (nx,) or (nx, N), over the integrated span: to lift-off, or
@@ -84,6 +89,8 @@ class StrideResult:
     v: float = math.nan
     alpha: float = math.nan
     beta: float = math.nan
+    v_next: float = math.nan
+    work: float = math.nan
 
     @property
     def ok(self) -> bool:
@@ -102,7 +109,7 @@ class StrideResult:
         return jsonable({
             "status": self.status, "ok": self.ok, "v": self.v, "alpha_deg": math.degrees(self.alpha),
             "beta_deg": math.degrees(self.beta), "alpha_next_deg": math.degrees(self.alpha_next),
-            "stance_time": self.stance_time, "flight_time": self.flight_time, "period": self.period,
+            "v_next": self.v_next, "work": self.work, "stance_time": self.stance_time, "flight_time": self.flight_time, "period": self.period,
             "apex_height": self.apex_height, "energy_rel_error": self.energy_rel_error,
             "liftoff_guard": self.liftoff_guard,
             "liftoff": None if lo is None else {"x": lo.x, "z": lo.z, "xd": lo.xd, "zd": lo.zd},
@@ -268,11 +275,15 @@ def stride_from_state(model: Model, params: Params, x_td: np.ndarray, beta: floa
     x0 = float(model.fn.contact(x_td, p))
     lo = MassState(float(pos[0] - x0), float(pos[1]), float(vel[0]), float(vel[1]))
     e_td, e_lo = float(model.fn.energy(x_td, p)[0]), float(model.fn.energy(x_lo, p)[0])
+    work = float(model.fn.work(x_lo, p)) - float(model.fn.work(x_td, p))
     h_td = float(model.fn.touchdown_height(beta, p)) + float(ground_step)
     t_f, a_next, st = fl.flight(lo.z, lo.xd, lo.zd, params.gravity, h_td)
-    return StrideResult(Status(int(st)), float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
-                        float(fl.apex_height(lo.z, lo.zd, params.gravity)), abs(e_lo - e_td) / energy_scale(params),
-                        float(model.fn.liftoff_guard(x_lo, p)[0]), stance=sol)
+    status = Status(int(st))
+    v_next = float(fl.touchdown_speed(lo.z, lo.xd, lo.zd, params.gravity, h_td)) if status == Status.OK else nan
+    return StrideResult(status, float(a_next), t_lo, float(t_f), x_td, x_lo, lo,
+                        float(fl.apex_height(lo.z, lo.zd, params.gravity)),
+                        abs(e_lo - e_td - work) / energy_scale(params),
+                        float(model.fn.liftoff_guard(x_lo, p)[0]), stance=sol, v_next=v_next, work=work)
 
 
 @dataclass(frozen=True)
@@ -285,22 +296,30 @@ class StepsToFall:
             cap was reached.
         alphas: touchdown angles visited, rad (the first is the initial one), length steps + 1.
         cap: the most strides counted.
+        speeds: touchdown speeds visited (parameters' unit), length steps + 1: the given one
+            throughout for a conservative model (the map of the paper at fixed ṽ), the speed
+            each stride lands with for a non-conservative one.
     """
 
     steps: int
     reason: Status | None
     alphas: tuple[float, ...]
     cap: int = STRIDE_CAP
+    speeds: tuple[float, ...] = ()
 
     def to_dict(self) -> dict:
-        """JSON-ready: ``steps``, ``cap``, ``reason`` (None at the cap), ``alphas_deg``."""
+        """JSON-ready: ``steps``, ``cap``, ``reason`` (None at the cap), ``alphas_deg``, ``speeds``."""
         return jsonable({"steps": self.steps, "cap": self.cap, "reason": self.reason,
-                         "alphas_deg": [math.degrees(a) for a in self.alphas]})
+                         "alphas_deg": [math.degrees(a) for a in self.alphas], "speeds": list(self.speeds)})
 
 
 def steps_to_fall(model: Model, params: Params, v: float, alpha: float, beta: float, *,
                   cap: int = STRIDE_CAP, strides=UNSET) -> StepsToFall:
     """Count successful strides from (v, alpha, beta) at fixed beta, at most ``cap``.
+
+    A conservative model keeps the touchdown speed v (the paper's map α → α' at fixed ṽ); a
+    non-conservative one lands each stride with the speed the last one gave it (the map
+    (ṽ, α) → (ṽ', α')).
 
     Args:
         model, params: the model and its parameters.
@@ -312,13 +331,14 @@ def steps_to_fall(model: Model, params: Params, v: float, alpha: float, beta: fl
     cap = renamed("steps_to_fall", "strides", "cap", strides, cap, STRIDE_CAP)
     if int(cap) != cap or cap < 1:
         raise ValueError(f"cap must be a positive integer, got {cap!r}")
-    alphas = [alpha]
+    alphas, speeds = [alpha], [float(v)]
     for _ in range(int(cap)):
-        res = stride(model, params, v, alphas[-1], beta)
+        res = stride(model, params, speeds[-1], alphas[-1], beta)
         if not res.ok:
-            return StepsToFall(len(alphas) - 1, res.status, tuple(alphas), int(cap))
+            return StepsToFall(len(alphas) - 1, res.status, tuple(alphas), int(cap), tuple(speeds))
         alphas.append(res.alpha_next)
-    return StepsToFall(len(alphas) - 1, None, tuple(alphas), int(cap))
+        speeds.append(speeds[-1] if model.conservative else res.v_next)
+    return StepsToFall(len(alphas) - 1, None, tuple(alphas), int(cap), tuple(speeds))
 
 
 @dataclass(frozen=True)
@@ -392,6 +412,7 @@ def trajectory(model: Model, params: Params, v: float, alpha: float, beta: float
                           zd=zdf, fx=np.zeros(samples), fz=np.zeros(samples)))
         # next touchdown: the new contact point lies where the model's geometry puts it
         alpha = res.alpha_next
+        v = v if model.conservative else res.v_next
         x_next = _touchdown(model, p, v, alpha, beta)
         rel = float(np.asarray(model.fn.com(x_next, p)[0]).ravel()[0]) - float(model.fn.contact(x_next, p))
         x_off = xf[-1] - rel

@@ -54,6 +54,14 @@ def apex_height(z, zd, g):
     return np.asarray(z) + np.maximum(zd, 0.0) ** 2 / (2 * g)
 
 
+def touchdown_speed(z, xd, zd, g, h_td):
+    """The mass speed at the next touchdown, height h_td, of a flight from lift-off at height z
+    with velocity (xd, zd): sqrt(xd² + zd² + 2 g (z − h_td)) (energy is conserved in flight).
+    NaN where the flight does not reach h_td. Vectorised."""
+    s2 = np.asarray(xd, dtype=float) ** 2 + np.asarray(zd, dtype=float) ** 2 + 2 * g * (np.asarray(z) - h_td)
+    return np.sqrt(np.where(s2 >= 0, s2, np.nan))
+
+
 def flight(z, xd, zd, g, h_td):
     """Flight from lift-off (height z, velocity (xd, zd)) down to the touchdown height h_td.
 

@@ -25,7 +25,7 @@ from rslip.compat import deprecated
 from rslip.compiled import native
 
 #: the functions every generated model provides
-CONTRACT = ("stance_ode", "energy", "com", "contact", "touchdown", "touchdown_height",
+CONTRACT = ("stance_ode", "energy", "power", "work", "com", "contact", "touchdown", "touchdown_height",
             "velocity_jacobian", "liftoff_guard", "leg_guard", "grf", "mass_matrix")
 #: environment variable naming a folder of generated modules that replaces the installed one
 ENV = "RSLIP_GENERATED"
@@ -105,7 +105,12 @@ class Model:
     Attributes:
         name: model name, the file name in derive/models/.
         label: display name.
-        state_names, state_units: the state vector x = (q, q̇), length ``nx``.
+        state_names, state_units: the stance state x = (q, q̇), length ``nx`` = 2 ``nq``; for a
+            non-conservative model x = (q, q̇, t, W), length 2 ``nq`` + 2: the time since
+            touchdown and the work of the non-conservative forces since touchdown.
+        n_coordinates: the number ``nq`` of generalized coordinates.
+        conservative: False when the declaration has a dissipation function or generalized
+            forces; its stance then changes the energy by ``fn.work(x, p)``.
         params: the parameter vector p in order, length ``np``.
         relations: descriptions of the conditions on p (``relations(p) > 0``).
         groups: the derived groups (``groups(p)``).
@@ -144,6 +149,8 @@ class Model:
     doc: str
     source: str = ""
     folder: str | None = None
+    n_coordinates: int = 0
+    conservative: bool = True
 
     @property
     def nx(self) -> int:
@@ -151,7 +158,13 @@ class Model:
 
     @property
     def nq(self) -> int:
-        return self.nx // 2
+        """The number of generalized coordinates: x[:nq] is q, x[nq:2 nq] is q̇."""
+        return self.n_coordinates or self.nx // 2
+
+    @property
+    def rates(self) -> slice:
+        """The slice of the stance state that holds the generalized rates q̇."""
+        return slice(self.nq, 2 * self.nq)
 
     @property
     def param_names(self) -> tuple[str, ...]:
@@ -291,7 +304,8 @@ def _load(name: str, folder: Path | None) -> Model:
                  hip_map=getattr(mod, "HIP_MAP", None), robot_fields=tuple(getattr(mod, "ROBOT_FIELDS", ())),
                  leg_guards=tuple(mod.LEG_GUARDS), functions={f: getattr(mod, f) for f in mod.FUNCTIONS},
                  doc=mod.__doc__ or "", source=hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest(),
-                 folder=None if folder is None else str(folder))
+                 folder=None if folder is None else str(folder), n_coordinates=int(getattr(mod, "NQ", 0)),
+                 conservative=bool(getattr(mod, "CONSERVATIVE", True)))
 
 
 def load(name: str) -> Model:

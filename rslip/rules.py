@@ -12,8 +12,9 @@ Every stride of rslip is judged here:
 
 The order (docs/numerics.md, "The stride's rules"):
 
-1. touchdown (:func:`touchdown_status`): the lift-off guard's rate above TENSION_EPS (relative
-   to max(1, the largest generalized rate)) is ``spring_tension``; a leg guard at or below
+1. touchdown (:func:`touchdown_status`): the lift-off guard above TENSION_EPS (relative to
+   max(1, the largest generalized rate): a damped leg whose damper pulls), or within it and its
+   rate above TENSION_EPS (a spring at rest about to stretch), is ``spring_tension``; a leg guard at or below
    LEG_GUARD_EPS, a non-finite state or derivative, or a rate above MAX_RATE is
    ``singular_leg``;
 2. stance, after each accepted step: a step below MIN_STEP is ``singular_leg`` (a stall); a step
@@ -59,15 +60,17 @@ def singular(model: Model, p, x: np.ndarray, time_unit: float = 1.0) -> bool:
     """The singular-leg test of a stance state x (shape (nx,)): not finite, a leg guard at or
     below LEG_GUARD_EPS, or a generalized rate above MAX_RATE per time unit."""
     return bool(not np.all(np.isfinite(x)) or np.min(model.native("leg_guard")(x, p)[0]) <= LEG_GUARD_EPS
-                or np.abs(x[model.nq:]).max() > MAX_RATE / time_unit)
+                or np.abs(x[model.rates]).max() > MAX_RATE / time_unit)
 
 
 def touchdown_status(model: Model, p, x_td: np.ndarray, time_unit: float = 1.0) -> Status:
     """The touchdown checks of a stance state x_td, in their order: ``Status.OK`` when the stance
     may start, else ``SPRING_TENSION`` or ``SINGULAR_LEG``."""
-    rate = float(_flat(model.fn.liftoff_guard(x_td, p)[1])[0])
-    max_rate = float(np.abs(x_td[model.nq:]).max())
-    if rate > TENSION_EPS * max(1.0, max_rate):  # round-off is not tension
+    guard, rate = (float(_flat(a)[0]) for a in model.fn.liftoff_guard(x_td, p))
+    max_rate = float(np.abs(x_td[model.rates]).max())
+    eps = TENSION_EPS * max(1.0, max_rate)  # round-off is not tension
+    # a spring at rest whose guard rises, or a damped leg whose damper already pulls
+    if guard > eps or (guard >= -eps and rate > eps):
         return Status.SPRING_TENSION
     if np.min(_flat(model.fn.leg_guard(x_td, p))) <= LEG_GUARD_EPS:
         return Status.SINGULAR_LEG
