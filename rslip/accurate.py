@@ -109,7 +109,8 @@ class StrideResult:
         return jsonable({
             "status": self.status, "ok": self.ok, "v": self.v, "alpha_deg": math.degrees(self.alpha),
             "beta_deg": math.degrees(self.beta), "alpha_next_deg": math.degrees(self.alpha_next),
-            "v_next": self.v_next, "work": self.work, "stance_time": self.stance_time, "flight_time": self.flight_time, "period": self.period,
+            "v_next": self.v_next, "work": self.work, "stance_time": self.stance_time,
+            "flight_time": self.flight_time, "period": self.period,
             "apex_height": self.apex_height, "energy_rel_error": self.energy_rel_error,
             "liftoff_guard": self.liftoff_guard,
             "liftoff": None if lo is None else {"x": lo.x, "z": lo.z, "xd": lo.xd, "zd": lo.zd},
