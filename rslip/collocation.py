@@ -134,7 +134,7 @@ class _Problem:
     nw: int
     G: ca.Function           # square residual
     H: ca.Function           # inequalities (must be >= 0)
-    out: ca.Function         # (alpha_next, xd_next, zd_next, T_s, t_f)
+    out: ca.Function         # (alpha_next, xd_next, zd_next, T_s, t_f), and v_next when non-conservative
     jac: ca.Function         # (dG/dw, dG/du, d out/dw, d out/du)
     defect: ca.Function      # per interval: h_k T_s max |x_poly' − f(x_poly)| between collocation points
     slices: dict
@@ -182,7 +182,10 @@ def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
     ineq += [xd, -zd_next, tf, Ts]
     alpha_next = ca.atan2(-zd_next, xd)
     Gv, Hv = ca.vertcat(*res), ca.vertcat(*ineq)
-    outv = ca.vertcat(alpha_next, xd, zd_next, Ts, tf)
+    outs = [alpha_next, xd, zd_next, Ts, tf]
+    if not m.conservative:
+        outs.append(ca.sqrt(xd**2 + zd_next**2))    # the next touchdown speed v' (flight at h_td)
+    outv = ca.vertcat(*outs)
     args = [w, u, p, hf]
     G = ca.Function("G", args, [Gv])
     H = ca.Function("H", args, [Hv])
@@ -197,19 +200,28 @@ def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
 def _solver(m: Model, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     """IPOPT solver of the fixed-point NLP on an (N, d) mesh shape; ``free`` is the unknown
     angle ('alpha' or 'beta'). Cached per (model, free angle, N, d): the interval fractions are
-    NLP parameters, so a moved mesh of the same shape reuses the solver."""
+    NLP parameters, so a moved mesh of the same shape reuses the solver.
+
+    A non-conservative model's touchdown speed is an unknown too (after the free angle), with
+    the periodicity of the speed, v' = v, beside that of the angle; a conservative model's
+    speed is the given one (its parameter)."""
     prob = _problem(m, N, d)
     npar = len(m.param_names)
     w, a_free = ca.SX.sym("w", prob.nw), ca.SX.sym("a")
-    P = ca.SX.sym("P", npar + 2 + N)          # p, v, the given angle, the interval fractions
+    P = ca.SX.sym("P", npar + 2 + N)          # p, v (a non-conservative model's: unused), the given angle, fractions
     p, v, given, hf = P[:npar], P[npar], P[npar + 1], P[npar + 2:]
+    x = ca.vertcat(w, a_free)
+    if not m.conservative:
+        v = ca.SX.sym("v")
+        x = ca.vertcat(x, v)
     alpha, beta = (a_free, given) if free == "alpha" else (given, a_free)
     u = ca.vertcat(v, alpha, beta)
     outv = prob.out(w, u, p, hf)
-    g = ca.vertcat(prob.G(w, u, p, hf), ca.sin(outv[0] - alpha), prob.H(w, u, p, hf))
-    nlp = {"x": ca.vertcat(w, a_free), "p": P, "f": 0, "g": g}
+    periodic = [ca.sin(outv[0] - alpha)] + ([] if m.conservative else [outv[5] - v])
+    g = ca.vertcat(prob.G(w, u, p, hf), *periodic, prob.H(w, u, p, hf))
+    nlp = {"x": x, "p": P, "f": 0, "g": g}
     solver = ca.nlpsol(f"fixed_point_{m.name}_{free}_{N}x{d}", "ipopt", nlp, {**IPOPT, "expand": True})
-    n_eq = prob.G.size1_out(0) + 1
+    n_eq = prob.G.size1_out(0) + len(periodic)
     n_in = prob.H.size1_out(0)
     lbg = np.concatenate([np.zeros(n_eq), np.zeros(n_in)])
     ubg = np.concatenate([np.zeros(n_eq), np.full(n_in, np.inf)])
@@ -335,18 +347,25 @@ class Solution:
 
 
 def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0):
+    """One IPOPT solve from (w0, a0) (and the speed v, a non-conservative model's guess):
+    (success, status, iterations, w, free angle, v, seconds)."""
     solver, lbg, ubg = _solver(model, free, *mesh.shape)
-    x0 = np.concatenate([w0, [a0]])
+    x0 = np.concatenate([w0, [a0]] + ([] if model.conservative else [[v]]))
     lbx = np.full(x0.size, -np.inf)
     ubx = np.full(x0.size, np.inf)
-    lbx[-1], ubx[-1] = 1e-6, math.pi / 2 - 1e-6
+    ia = w0.size
+    lbx[ia], ubx[ia] = 1e-6, math.pi / 2 - 1e-6
+    if not model.conservative:
+        lbx[ia + 1] = 1e-6 * v            # a positive speed
     with _IPOPT_LOCK:  # IPOPT's default linear solver (MUMPS) is not thread-safe
         t0 = time.perf_counter()
         sol = solver(x0=x0, p=np.concatenate([p, [v, given], mesh.fractions]), lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
         seconds = time.perf_counter() - t0
         stats = solver.stats()
     xs = np.asarray(sol["x"]).ravel()
-    return bool(stats["success"]), stats["return_status"], int(stats["iter_count"]), xs[:-1], float(xs[-1]), seconds
+    v_out = float(v) if model.conservative else float(xs[ia + 1])
+    return (bool(stats["success"]), stats["return_status"], int(stats["iter_count"]), xs[:ia], float(xs[ia]), v_out,
+            seconds)
 
 
 def solve(model: Model, params: Params, v: float, *, alpha: float | None = None, beta: float | None = None,
@@ -354,20 +373,24 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
           mesh: Mesh | None = None, tol: float = TOL, max_refinements: int = MAX_REFINEMENTS) -> Solution:
     """One fixed point by collocation: given ``alpha`` find β, or given ``beta`` find α (rad).
 
+    A conservative model's touchdown speed is ``v``; a non-conservative model's is an unknown
+    too, ``v`` its first guess: the NLP asks for the periodicity of the section state (ṽ, α),
+    v' = v beside α' = α, and the fixed point's ``v`` is the speed found.
+
     The first guess is the accurate stride at the guess angles (``guess_alpha``/``guess_beta``):
     its dense stance sampled at the mesh points, its T_s and t_f. The first mesh (unless
     ``mesh`` is given) is the smallest of :data:`SHAPES` on which that stance's collocation
     defect is below :data:`SEED_DEFECT`, equidistributed over the stance
     (:func:`mesh_from_stance`). With ``warm`` (a previous :class:`Solution`, e.g. of a
-    continuation) the solve starts from its w on its mesh.
+    continuation) the solve starts from its w on its mesh (and its speed).
 
     After each solve the fixed point is re-simulated by the accurate stride from the same
-    touchdown; while the residual |α'(α*, β*) − α*| or its effect on the free angle exceeds
-    ``tol`` (rad), the mesh is refined (the next shapes of :data:`SHAPES`, more intervals and
-    then a higher degree) and moved (equidistributed over the re-simulated stance), and the NLP
-    is solved again, warm-started from that re-simulated stride; at most ``max_refinements``
-    times. The fixed point is accepted when its re-simulation residual is at most
-    :data:`ACCEPT`.
+    touchdown; while the residual |α'(α*, β*) − α*| (and, non-conservative, |v' − v| / v) or its
+    effect on the unknowns exceeds ``tol`` (rad; relative in v), the mesh is refined (the next
+    shapes of :data:`SHAPES`, more intervals and then a higher degree) and moved (equidistributed
+    over the re-simulated stance), and the NLP is solved again, warm-started from that
+    re-simulated stride; at most ``max_refinements`` times. The fixed point is accepted when its
+    re-simulation residuals are at most :data:`ACCEPT`.
     """
     t_start = time.perf_counter()
     if (alpha is None) == (beta is None):
@@ -376,6 +399,8 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     if warm is not None and warm.point is not None:
         guess_alpha = warm.point.alpha if guess_alpha is None else guess_alpha
         guess_beta = warm.point.beta if guess_beta is None else guess_beta
+        if not model.conservative and math.isfinite(warm.point.v):
+            v = warm.point.v
     a0 = guess_alpha if alpha is None else alpha
     b0 = guess_beta if beta is None else beta
     if a0 is None or b0 is None:
@@ -399,18 +424,18 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
             index = SHAPES.index(mesh.shape) if mesh.shape in SHAPES else 0
         w0 = _guess(seed, mesh)
     a_seed = b0 if free == "beta" else a0
-    a_guess = a_seed
+    a_guess, v_guess = a_seed, v
     iters, history, t_first = 0, [], None
     best, fail_status, retries, rnd = None, None, 0, -1
     while rnd < max_refinements:
         rnd += 1
-        ok, status, it, w, a_free, seconds = _ipopt(model, free, mesh, p, v, given, w0, a_guess)
+        ok, status, it, w, a_free, v_sol, seconds = _ipopt(model, free, mesh, p, v_guess, given, w0, a_guess)
         iters += it
         check = None
         if ok:
             a, b = (a_free, beta) if free == "alpha" else (alpha, a_free)
             assert a is not None and b is not None  # the given angle and the solved one
-            check = _accurate(model, params, v, a, b, dense=False).result
+            check = _accurate(model, params, v_sol, a, b, dense=False).result
         if not ok or not check.ok:  # type: ignore[union-attr]  # check is set when ok
             fail_status = (f"{status} on mesh {mesh.intervals}x{mesh.degree}" if not ok else
                            f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}")  # type: ignore[union-attr]
@@ -425,68 +450,110 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
                     break
                 index += 1
                 mesh = mesh_from_stance(seed, *SHAPES[index])
-                w0, a_guess = _guess(seed, mesh), a_seed
+                w0, a_guess, v_guess = _guess(seed, mesh), a_seed, v
                 continue
             return Solution(None, False, fail_status, iters, w, (), seconds, mesh, rnd,
                             time.perf_counter() - t_start, 0.0, tuple(history))
         assert check is not None and a is not None and b is not None  # solved and re-simulated
         residual = abs(check.alpha_next - a)
-        slope, eig, d_free = sensitivities(model, params, v, a, b, w, mesh, free=free)
-        history.append((mesh.intervals, mesh.degree, residual))
-        best = (w, mesh, a, b, check, residual, slope, eig, seconds, status, rnd)
+        slope, eig, d_free = sensitivities(model, params, v_sol, a, b, w, mesh, free=free)
+        if model.conservative:
+            v_res, errs = 0.0, (residual / max(abs(d_free), 1e-300),)
+        else:
+            # the residuals' effect on the unknowns (v, free angle): Newton's step on the section map
+            v_res = abs(check.v_next - v_sol) / v_sol
+            J = section_jacobian(model, params, v_sol, a, b, w, mesh)
+            J = J[:, [0, 1 if free == "alpha" else 2]] - np.eye(2)
+            r = np.array([check.v_next - v_sol, check.alpha_next - a])
+            try:
+                dv, da = np.linalg.solve(J, r)
+            except np.linalg.LinAlgError:
+                dv, da = math.inf, math.inf
+            errs = (abs(dv) / v_sol, abs(da))
+        history.append((mesh.intervals, mesh.degree, max(residual, v_res)))
+        best = (w, mesh, a, b, v_sol, check, residual, v_res, slope, eig, seconds, status, rnd)
         if t_first is None:
             t_first = time.perf_counter()
-        angle_err = residual / max(abs(d_free), 1e-300)
-        if (residual <= tol and angle_err <= tol) or rnd == max_refinements:
+        err = max(residual, v_res, *errs)
+        if err <= tol or rnd == max_refinements:
             break
-        nxt = _next_shape(index, max(residual, angle_err), tol)
-        acc = _accurate(model, params, v, a, b, dense=True)
+        nxt = _next_shape(index, err, tol)
+        acc = _accurate(model, params, v_sol, a, b, dense=True)
         if nxt == index and mesh == mesh_from_stance(acc, *SHAPES[index]):
             break
         index = nxt
         # refine and move the mesh: the next shape, equidistributed over the stance of the last
         # solution, warm-started from the accurate stride at that solution
         mesh = mesh_from_stance(acc, *SHAPES[index])
-        w0, a_guess = _guess(acc, mesh), a_free
+        w0, a_guess, v_guess = _guess(acc, mesh), a_free, v_sol
     if best is None:
         return Solution(None, False, fail_status or "no solve", iters, None, (), math.nan, mesh, rnd,
                         time.perf_counter() - t_start, 0.0, tuple(history))
-    w, mesh, a, b, check, residual, slope, eig, seconds, status, rnd = best
+    w, mesh, a, b, v_sol, check, residual, v_res, slope, eig, seconds, status, rnd = best
     prob = _problem(model, *mesh.shape)
-    o = np.asarray(prob.out(w, [v, a, b], p, mesh.fractions)).ravel()
+    o = np.asarray(prob.out(w, [v_sol, a, b], p, mesh.fractions)).ravel()
     total = time.perf_counter() - t_start
     assert t_first is not None  # set with best
     refine_s = total - (t_first - t_start)
-    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
+    fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v_sol),
                     eigenvalues=eig)
-    if residual > ACCEPT:
-        why = (f"re-simulation disagrees (residual {residual:.1e} rad after {rnd} refinements, "
+    if residual > ACCEPT or v_res > ACCEPT:
+        what = (f"residual {residual:.1e} rad" if model.conservative else
+                f"residuals {residual:.1e} rad, {v_res:.1e} relative in v")
+        why = (f"re-simulation disagrees ({what} after {rnd} refinements, "
                f"mesh {mesh.intervals}x{mesh.degree})" + (f"; then {fail_status}" if fail_status else ""))
         return Solution(None, False, why, iters, w, eig, seconds, mesh, rnd, total, refine_s, tuple(history))
     return Solution(fp, True, status, iters, w, eig, seconds, mesh, rnd, total, refine_s, tuple(history))
 
 
-def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: float, w: np.ndarray,
-                  mesh: Mesh, *, free: str = "alpha"):
-    """Slope dα'/dα at fixed β, the eigenvalues of d(xd', zd')/d(xd, zd) at touchdown, and
-    ∂(α' − α)/∂(free angle) (the residual's rate in the free angle, for the error estimate).
+def section_jacobian(model: Model, params: Params, v: float, alpha: float, beta: float, w: np.ndarray,
+                     mesh: Mesh) -> np.ndarray:
+    """d(v', α')/d(v, α, β) of the discretised stride at w, shape (2, 3) (rows v', α'; columns
+    v, α, β); a conservative model's v' = v (row (1, 0, 0)).
 
     Implicit-function theorem on the discretised stride G(w, u) = 0, u = (v, α, β):
     dw/du = −G_w⁻¹ G_u, d out/du = out_w dw/du + out_u.
     """
+    dout_du = _dout_du(model, params, v, alpha, beta, w, mesh)
+    return np.vstack([[1.0, 0.0, 0.0] if model.conservative else dout_du[5], dout_du[0]])
+
+
+def _dout_du(model: Model, params: Params, v: float, alpha: float, beta: float, w: np.ndarray,
+             mesh: Mesh) -> np.ndarray:
     prob = _problem(model, *mesh.shape)
-    p = params.vector()
-    Gw, Gu, Ow, Ou = prob.jac(w, [v, alpha, beta], p, mesh.fractions)
+    Gw, Gu, Ow, Ou = prob.jac(w, [v, alpha, beta], params.vector(), mesh.fractions)
     Gu, Ow, Ou = np.asarray(Gu), np.asarray(Ow), np.asarray(Ou)
     dw_du = -np.asarray(spla.splu(Gw.sparse().tocsc()).solve(Gu))   # G_w is sparse, banded by interval
-    dout_du = Ow @ dw_du + Ou              # rows: alpha', xd', zd', Ts, tf; columns: v, alpha, beta
+    return Ow @ dw_du + Ou      # rows: alpha', xd', zd', Ts, tf (, v'); columns: v, alpha, beta
+
+
+def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: float, w: np.ndarray,
+                  mesh: Mesh, *, free: str = "alpha"):
+    """Slope dα'/dα at fixed (v, β), the eigenvalues of the section map (v, α) → (v', α') at
+    fixed β, and ∂(α' − α)/∂(free angle) (the residual's rate in the free angle at fixed v, for
+    the error estimate).
+
+    The eigenvalues: a conservative model's are exactly (1.0, slope) (v' = v: the multiplier
+    along v is 1); a non-conservative model's are both eigenvalues of the 2 × 2 Jacobian
+    d(v', α')/d(v, α) (:func:`section_jacobian`).
+    """
+    dout_du = _dout_du(model, params, v, alpha, beta, w, mesh)
     slope = float(dout_du[0, 1])
     d_free = slope - 1 if free == "alpha" else float(dout_du[0, 2])
-    # touchdown velocity (xd, zd) = v (cos α, −sin α): du/d(xd, zd)
-    dv = np.array([math.cos(alpha), -math.sin(alpha)])
-    da = np.array([-math.sin(alpha), -math.cos(alpha)]) / v
-    M = dout_du[1:3, :2] @ np.vstack([dv, da])
-    return slope, tuple(complex(e) for e in np.linalg.eigvals(M)), d_free
+    if model.conservative:
+        eig: tuple[complex, ...] = (complex(1.0), complex(slope))
+    else:
+        A = np.array([[dout_du[5, 0], dout_du[5, 1]], [dout_du[0, 0], dout_du[0, 1]]])
+        eig = tuple(complex(e) for e in np.linalg.eigvals(A))
+    return slope, eig, d_free
+
+
+def stable(model: Model, fp: FixedPoint) -> bool:
+    """Whether a fixed point is stable: a conservative model's when |slope| < 1 (eq. 23), a
+    non-conservative model's when every eigenvalue of its section map lies inside the unit circle."""
+    if model.conservative:
+        return fp.stable
+    return bool(fp.eigenvalues) and all(abs(e) < 1 for e in fp.eigenvalues)
 
 
 #: a collocation fixed point may lie this far outside its seed's bracket (rad): the bracket comes
@@ -502,12 +569,19 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     converges to a fixed point outside the bracket, another seed's), shooting
     (Brent's method on the accurate stride) on the same bracket, reported with method
     "shooting" and the collocation failure's reason. ``success`` is False only when both fail.
+
+    A non-conservative model's bracket is one of the return map at the speed ``v`` (the
+    speed's guess): the fixed point's speed is free, so its angle may lie outside the bracket,
+    and there is no shooting on a bracket at a fixed speed to fall back on (``success`` False
+    when collocation fails).
     """
     t0 = time.perf_counter()
     if alpha is not None:
         sol = solve(model, params, v, alpha=alpha, guess_beta=seed)
     else:
         sol = solve(model, params, v, beta=beta, guess_alpha=seed)
+    if not model.conservative:
+        return sol
     if sol.success:
         assert sol.point is not None  # a successful solution has its point
         x = sol.point.beta if alpha is not None else sol.point.alpha
@@ -525,12 +599,36 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     return dataclasses.replace(sol, point=fp, success=True, eigenvalues=(), seconds=seconds)
 
 
+#: two fixed points of a non-conservative model found from different seeds are one when their
+#: free angles (rad) and speeds (relative) agree to this
+SAME_POINT = 1e-7
+
+
 def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None = None,
                  beta: float | None = None) -> list[Solution]:
     """All fixed points given α (find β) or given β (find α), one per bracket of a return-map
-    scan (:func:`rslip.shooting.scan_brackets`), each by :func:`solve_seed`."""
-    return [solve_seed(model, params, v, lo, hi, s, alpha=alpha, beta=beta)
+    scan (:func:`rslip.shooting.scan_brackets`), each by :func:`solve_seed`.
+
+    A non-conservative model's scan is the return map at the speed ``v``, the guess of every
+    fixed point's speed: each crossing seeds a solve with the speed free; seeds that reach the
+    same fixed point (:data:`SAME_POINT`) give it once, sorted by the free angle (the failed
+    solves after them)."""
+    sols = [solve_seed(model, params, v, lo, hi, s, alpha=alpha, beta=beta)
             for lo, hi, s in shooting.scan_brackets(model, params, v, alpha=alpha, beta=beta)]
+    if model.conservative:
+        return sols
+
+    def key(fp: FixedPoint) -> float:
+        return fp.beta if alpha is not None else fp.alpha
+
+    found: list[Solution] = []
+    for sol in sols:
+        fp = sol.point
+        if fp is not None and not any(abs(key(fp) - key(o.point)) <= SAME_POINT            # type: ignore[union-attr]
+                                      and abs(fp.v - o.point.v) <= SAME_POINT * fp.v for o in found):  # type: ignore[union-attr]
+            found.append(sol)
+    found.sort(key=lambda s: key(s.point))   # type: ignore[arg-type]
+    return found + [s for s in sols if not s.success]
 
 
 @dataclass(frozen=True)
@@ -646,26 +744,50 @@ def _kind_inputs(m: Model, kind: _Kind, y, p0, v0, beta0):
 def _arc_functions(m: Model, kind: _Kind, N: int, d: int):
     """The branch's NLP solver on an (N, d) mesh shape and the Jacobians of (G, α' − α) in (w, y).
 
-    NLP parameters: (p0, v0, β0, ŷ_pred (2), n (2), scale (2), interval fractions)."""
+    NLP parameters: (p0, v0, β0, ŷ_pred (2), n (2), scale (2), interval fractions). A
+    non-conservative model's touchdown speed is an unknown of the discretised stride: w ends
+    with it, and G with the speed's periodicity v' − v (v0 unused)."""
     prob = _problem(m, N, d)
     npar = len(m.param_names)
-    w, y = ca.SX.sym("w", prob.nw), ca.SX.sym("y", 2)
+    w, y = ca.SX.sym("w", prob.nw + (0 if m.conservative else 1)), ca.SX.sym("y", 2)
     P = ca.SX.sym("P", npar + 8 + N)
     p0, v0, beta0 = P[:npar], P[npar], P[npar + 1]
     ypred, n, scale, hf = P[npar + 2:npar + 4], P[npar + 4:npar + 6], P[npar + 6:npar + 8], P[npar + 8:]
-    u, p = _kind_inputs(m, kind, y, p0, v0, beta0)
-    Gv = prob.G(w, u, p, hf)
-    res = prob.out(w, u, p, hf)[0] - y[0]
+    ws = w if m.conservative else w[:prob.nw]
+    u, p = _kind_inputs(m, kind, y, p0, v0 if m.conservative else w[prob.nw], beta0)
+    Gv = prob.G(ws, u, p, hf)
+    outv = prob.out(ws, u, p, hf)
+    if not m.conservative:
+        Gv = ca.vertcat(Gv, outv[5] - w[prob.nw])
+    res = outv[0] - y[0]
     arc = ca.dot(n, y / scale - ypred)
-    g = ca.vertcat(Gv, ca.sin(res), arc, prob.H(w, u, p, hf))
+    g = ca.vertcat(Gv, ca.sin(res), arc, prob.H(ws, u, p, hf))
     name = f"branch_{m.name}_{kind.parameter}_{N}x{d}"
     solver = ca.nlpsol(name, "ipopt", {"x": ca.vertcat(w, y), "p": P, "f": 0, "g": g}, {**IPOPT, "expand": True})
-    n_eq, n_in = prob.G.size1_out(0) + 2, prob.H.size1_out(0)
+    n_eq, n_in = Gv.numel() + 2, prob.H.size1_out(0)
     lbg = np.zeros(n_eq + n_in)
     ubg = np.concatenate([np.zeros(n_eq), np.full(n_in, np.inf)])
     jac = ca.Function(f"{name}_jac", [w, y, P], [ca.jacobian(Gv, w), ca.jacobian(Gv, y), ca.jacobian(res, w),
                                                  ca.jacobian(res, y)])
     return solver, lbg, ubg, jac
+
+
+def _branch_distance(jac, w, y, P, r, scale) -> float:
+    """A non-conservative branch point's distance (scaled) to the branch from the accurate
+    stride's residuals r = (v' − v, α' − α): the least-norm Newton step J⁺ r of the section
+    map's periodicity Φ(v, y) = (v' − v, α' − α) = 0, a curve in (v, y), with the stance w
+    eliminated by the discretised stride (J = dΦ/d(v, y), 2 × 3, v scaled by itself); regular
+    round a fold."""
+    Gw, Gy, rw, ry = jac(w, y, P)
+    Gw, Gy, rw, ry = Gw.sparse().tocsc(), np.asarray(Gy), np.asarray(rw), np.asarray(ry)
+    nw = w.size - 1                      # the stance unknowns; w[-1] is the speed, the last row of G its periodicity
+    Gs = Gw[:nw, :nw]
+    Gz = np.hstack([Gw[:nw, nw:].toarray(), Gy[:nw]])
+    dw = -np.asarray(spla.splu(Gs.tocsc()).solve(Gz))
+    phi_v = Gw[nw:, :nw].toarray() @ dw + np.hstack([Gw[nw:, nw:].toarray(), Gy[nw:]])
+    phi_a = rw[:, :nw] @ dw + np.hstack([rw[:, nw:], ry])
+    J = np.vstack([phi_v, phi_a]) * np.concatenate([[w[-1]], scale])[None, :]
+    return float(np.linalg.norm(np.linalg.lstsq(J, np.asarray(r, dtype=float), rcond=None)[0]))
 
 
 @dataclass(frozen=True)
@@ -681,6 +803,7 @@ class _Point:
     point: FixedPoint
     eigenvalues: tuple[complex, ...]
     iterations: int
+    dw_dy: np.ndarray | None = None    # a non-conservative branch's dw/dy (w with the speed), for the predictor
 
 
 class _Tracer:
@@ -718,6 +841,7 @@ class _Tracer:
         the residual |α' − α| and its distance to the branch, residual / |∇F|); the reason
         (str) when it does not solve or re-simulate to :data:`ACCEPT`."""
         model, kind = self.model, self.kind
+        nc = not model.conservative
         index = SHAPES.index(mesh.shape) if mesh.shape in SHAPES else 0
         best, why, iters = None, "no solve", 0
         lbx = np.array([1e-6, 1e-6 if kind.second == "beta" else -np.inf])
@@ -726,8 +850,11 @@ class _Tracer:
             solver, lbg, ubg, jac = _arc_functions(model, kind, *mesh.shape)
             x0 = np.concatenate([w0, y0])
             P = self._P(ypred, n, mesh)
+            lbw = np.full(w0.size, -np.inf)
+            if nc:
+                lbw[-1] = 1e-6 * w0[-1]          # a positive speed
             with _IPOPT_LOCK:
-                sol = solver(x0=x0, p=P, lbg=lbg, ubg=ubg, lbx=np.concatenate([np.full(w0.size, -np.inf), lbx]),
+                sol = solver(x0=x0, p=P, lbg=lbg, ubg=ubg, lbx=np.concatenate([lbw, lbx]),
                              ubx=np.concatenate([np.full(w0.size, np.inf), ubx]))
                 stats = solver.stats()
             iters += int(stats["iter_count"])
@@ -741,6 +868,8 @@ class _Tracer:
             except ValueError as e:
                 why = f"parameter out of range: {e}"
                 break
+            if nc:
+                v = float(w[-1])
             check = _accurate(model, prm, v, a, b, dense=False).result
             if not check.ok:
                 why = f"re-simulation fails ({check.status}) on mesh {mesh.intervals}x{mesh.degree}"
@@ -750,27 +879,35 @@ class _Tracer:
             rw, ry = np.asarray(rw), np.asarray(ry)
             grad = (rw @ dw + ry).ravel()
             residual = abs(check.alpha_next - a)
-            best = (w, y, mesh, grad, prm, residual, rnd, (v, a, b))
-            err = residual / max(float(np.hypot(*(grad * self.scale))), 1e-300)
-            if (residual <= tol and err <= tol) or rnd == MAX_REFINEMENTS:
+            v_res = abs(check.v_next - v) / v if nc else 0.0
+            best = (w, y, mesh, grad, prm, residual, v_res, rnd, (v, a, b), dw)
+            if nc:
+                err = _branch_distance(jac, w, y, P, (check.v_next - v, check.alpha_next - a), self.scale)
+            else:
+                err = residual / max(float(np.hypot(*(grad * self.scale))), 1e-300)
+            if (max(residual, v_res) <= tol and err <= tol) or rnd == MAX_REFINEMENTS:
                 break
             acc = _accurate(model, prm, v, a, b, dense=True)
-            nxt = _next_shape(index, max(residual, err), tol)
+            nxt = _next_shape(index, max(residual, v_res, err), tol)
             if not acc.result.ok or (nxt == index and mesh == mesh_from_stance(acc, *SHAPES[index])):
                 break
             index = nxt
             mesh = mesh_from_stance(acc, *SHAPES[index])
             w0, y0 = _guess(acc, mesh), y
+            if nc:
+                w0 = np.append(w0, v)
         if best is None:
             return why
-        w, y, mesh, grad, prm, residual, rnd, (v, a, b) = best
-        if residual > ACCEPT:
-            return f"re-simulation disagrees (residual {residual:.1e} rad, mesh {mesh.intervals}x{mesh.degree})"
-        slope, eig, _ = sensitivities(model, prm, v, a, b, w, mesh)
-        o = np.asarray(_problem(model, *mesh.shape).out(w, [v, a, b], prm.vector(), mesh.fractions)).ravel()
+        w, y, mesh, grad, prm, residual, v_res, rnd, (v, a, b), dw = best
+        if residual > ACCEPT or v_res > ACCEPT:
+            what = f"residual {residual:.1e} rad" + (f", {v_res:.1e} relative in v" if nc else "")
+            return f"re-simulation disagrees ({what}, mesh {mesh.intervals}x{mesh.degree})"
+        ws = w[:-1] if nc else w
+        slope, eig, _ = sensitivities(model, prm, v, a, b, ws, mesh)
+        o = np.asarray(_problem(model, *mesh.shape).out(ws, [v, a, b], prm.vector(), mesh.fractions)).ravel()
         fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
                         eigenvalues=eig)
-        return _Point(y, w, mesh, grad, prm, fp, eig, iters)
+        return _Point(y, w, mesh, grad, prm, fp, eig, iters, dw if nc else None)
 
     def at_value(self, pt: _Point, value: float, y0=None) -> _Point | str:
         """The branch point at parameter ``value`` from the nearby ``pt`` (n = e_λ), the
@@ -779,12 +916,21 @@ class _Tracer:
         n[self.kind.ip] = 1.0
         y0 = pt.y.copy() if y0 is None else np.array(y0, dtype=float)
         y0[self.kind.ip] = value
-        return self.correct(y0, pt.w, pt.mesh, y0 / self.scale, n)
+        return self.correct(y0, self._predict(pt, y0), pt.mesh, y0 / self.scale, n)
 
     def step(self, pt: _Point, t, s: float) -> _Point | str:
         """The point at pseudo-arclength ``s`` (scaled) from ``pt`` along its tangent ``t``."""
         ypred = pt.y / self.scale + s * t
-        return self.correct(ypred * self.scale, pt.w, pt.mesh, ypred, t)
+        return self.correct(ypred * self.scale, self._predict(pt, ypred * self.scale), pt.mesh, ypred, t)
+
+    @staticmethod
+    def _predict(pt: _Point, y) -> np.ndarray:
+        """The corrector's first w at y: a conservative branch's last w; a non-conservative
+        one's to first order in y (its speed may change fast along the branch, beyond the plane
+        of y that the steps are measured in)."""
+        if pt.dw_dy is None:
+            return pt.w
+        return pt.w + pt.dw_dy @ (np.asarray(y, dtype=float) - pt.y)
 
     def locate(self, a: _Point, t, lo: float, hi: float, h, f_lo: float, f_hi: float, *,
                tol: float) -> _Point | str:
@@ -858,8 +1004,13 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
         raise ValueError("values: give at least one parameter value")
     target = float(values[-1] if to is None else to)
     max_steps = 4 * values.size + 40 if max_steps is None else int(max_steps)
+    if parameter == "v" and not model.conservative:
+        raise ValueError(f"parameter: the speed is an unknown of a gait of the non-conservative model {model.name}, "
+                         "not a parameter; choose beta, alpha or a parameter of the model")
     kind = _Kind.of(model, parameter)
     fp0 = start.point
+    if not model.conservative:
+        v = fp0.v                  # the gait's speed (the branch's speed is free)
     lam0 = _value(parameter, fp0, v, params)
     b0 = {"beta": fp0.beta, "v": v}.get(kind.second, lam0)
     y0 = np.array([fp0.alpha, b0])
@@ -871,6 +1022,8 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
         acc = _accurate(model, params, v, fp0.alpha, fp0.beta, dense=True)
         mesh = mesh_from_stance(acc, *SHAPES[_first_shape(model, acc, [v, fp0.alpha, fp0.beta], params.vector())])
         w0 = _guess(acc, mesh)
+    if not model.conservative:
+        w0 = np.append(w0, v)      # the speed, an unknown of the branch's NLP
     n = np.zeros(2)
     n[kind.ip] = 1.0
     first = tr.correct(y0, w0, mesh, y0 / tr.scale, n)
@@ -976,13 +1129,14 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
             ds = min(ds * 1.5, ds_max)
     if end != "completed" and cur is not first and not any(p.point is cur.point for p in points):
         points.append(BranchPoint(lam(cur), cur.point, cur.eigenvalues))   # where it ended
-    # |slope| crosses 1 between two points: at their midpoint, or at the fold between them
+    # the stability changes between two points (conservative: |slope| crosses 1; else an
+    # eigenvalue crosses the unit circle): at their midpoint, or at the fold between them
     changes, last, fold_between = [], None, None
     for p in points:
         if any(p is f for f in folds):
             fold_between = fold_between or p
             continue
-        if last is not None and last.point.stable != p.point.stable:
+        if last is not None and stable(model, last.point) != stable(model, p.point):
             changes.append(fold_between.value if fold_between is not None else 0.5 * (last.value + p.value))
         last, fold_between = p, None
     return Branch(parameter, points, end, changes, end_value, folds, steps, path)
