@@ -460,16 +460,14 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
         if model.conservative:
             v_res, errs = 0.0, (residual / max(abs(d_free), 1e-300),)
         else:
-            # the residuals' effect on the unknowns (v, free angle): Newton's step on the section map
+            # the residuals' effect on the unknowns (v, free angle): Newton's step on the section
+            # map, least-norm (a model whose forces do no work has a family of gaits over v)
             v_res = abs(check.v_next - v_sol) / v_sol
             J = section_jacobian(model, params, v_sol, a, b, w, mesh)
-            J = J[:, [0, 1 if free == "alpha" else 2]] - np.eye(2)
+            J = (J[:, [0, 1 if free == "alpha" else 2]] - np.eye(2)) * np.array([v_sol, 1.0])
             r = np.array([check.v_next - v_sol, check.alpha_next - a])
-            try:
-                dv, da = np.linalg.solve(J, r)
-            except np.linalg.LinAlgError:
-                dv, da = math.inf, math.inf
-            errs = (abs(dv) / v_sol, abs(da))
+            dv, da = np.linalg.lstsq(J, r, rcond=1e-8)[0]      # dv relative
+            errs = (abs(dv), abs(da))
         history.append((mesh.intervals, mesh.degree, max(residual, v_res)))
         best = (w, mesh, a, b, v_sol, check, residual, v_res, slope, eig, seconds, status, rnd)
         if t_first is None:
@@ -535,7 +533,7 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
 
     The eigenvalues: a conservative model's are exactly (1.0, slope) (v' = v: the multiplier
     along v is 1); a non-conservative model's are both eigenvalues of the 2 × 2 Jacobian
-    d(v', α')/d(v, α) (:func:`section_jacobian`).
+    d(v', α')/d(v, α) (:func:`section_jacobian`), by decreasing modulus.
     """
     dout_du = _dout_du(model, params, v, alpha, beta, w, mesh)
     slope = float(dout_du[0, 1])
@@ -544,7 +542,7 @@ def sensitivities(model: Model, params: Params, v: float, alpha: float, beta: fl
         eig: tuple[complex, ...] = (complex(1.0), complex(slope))
     else:
         A = np.array([[dout_du[5, 0], dout_du[5, 1]], [dout_du[0, 0], dout_du[0, 1]]])
-        eig = tuple(complex(e) for e in np.linalg.eigvals(A))
+        eig = tuple(sorted((complex(e) for e in np.linalg.eigvals(A)), key=lambda e: -abs(e)))
     return slope, eig, d_free
 
 

@@ -41,6 +41,20 @@ def gait(name):
     pytest.fail(f"no stable periodic gait of {name} found at k = 20, 40, v = 2, 1.2, beta = 50..86°")
 
 
+def isolated_gait(name):
+    """:func:`gait`, but a non-conservative model's is a fixed point (v*, α*) of its section map,
+    isolated only where its forces do work (without them the gaits are a family over the speed):
+    the first stable gait of tests/forces_settings.py."""
+    model = load(name)
+    if model.conservative:
+        return gait(name)
+    from forces_settings import GAITS, SETTINGS
+    for (m, kw, beta), (v, alpha, eig) in zip(SETTINGS, GAITS):
+        if m == name and all(abs(e) < 1 for e in eig):
+            return Params.dimensionless(model, **kw), v, beta, alpha
+    pytest.fail(f"no stable gait of {name} in tests/forces_settings.py")
+
+
 def _ok_strides(name, rng, n):
     p, v, beta, alpha = gait(name)
     out = []
@@ -128,7 +142,7 @@ def test_batched_engine_agrees_with_the_accurate_stride(name, rng):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_collocation_agrees_with_shooting_at_a_fixed_point(name):
-    p, v, beta, alpha = gait(name)
+    p, v, beta, alpha = isolated_gait(name)
     sol = collocation.solve(p.model, p, v, beta=beta, guess_alpha=alpha)
     assert sol.success, sol.status
     assert abs(sol.point.alpha - alpha) < 1e-9
@@ -139,7 +153,7 @@ def test_collocation_agrees_with_shooting_at_a_fixed_point(name):
 @pytest.mark.parametrize("name", MODELS)
 def test_the_cli_runs_on_every_model(name, capsys):
     from rslip.cli import main
-    p, v, beta, alpha = gait(name)
+    p, v, beta, alpha = isolated_gait(name)
     sets = [f"--set={n}={x!r}" for n, x in p.as_dict().items()]
     common = ["--model", name, *sets, "--v", repr(v), "--json"]
     assert main(["stride", *common, "--alpha", f"{math.degrees(alpha):.12f}", "--beta",

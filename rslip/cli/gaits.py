@@ -76,6 +76,9 @@ def cmd_continue(args):
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     s = resolve(args)
     param = _parameter(args, s)
+    if param == "v" and not s.model.conservative:
+        raise CliError(f"--param v: the speed of a gait of the non-conservative model {s.model.name} is found "
+                       "(--v/--speed is its guess), not given; continue in beta, alpha or a parameter")
     if param in ("beta", "alpha") and not 0 < args.to < 90:
         raise CliError(f"--to: an angle must lie in (0, 90) degrees, got {args.to:g}")
     if param == "v" and args.to <= 0:
@@ -110,7 +113,9 @@ def cmd_continue(args):
     conv = math.degrees if deg else float
 
     def rows(points):
-        return [{"value": conv(p.value), **fp_dict(p.point, p.eigenvalues)} for p in points]
+        # the gait's speed (found, for a non-conservative model) and its stability from every eigenvalue
+        return [{"value": conv(p.value), **fp_dict(p.point, p.eigenvalues), "v": p.point.v,
+                 "stable": collocation.stable(s.model, p.point)} for p in points]
 
     pts, folds, path = rows(br.points), rows(br.folds), rows(br.path)
     changes = [conv(c) for c in br.stability_changes]
@@ -120,7 +125,11 @@ def cmd_continue(args):
     end_value = None if br.end_value is None else conv(br.end_value)
     end = br.end if end_value is None else f"{br.end}, near {param} = {end_value:.6g}"
     fold_ids = {id(f) for f in br.folds}
-    lines = [f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  slope {p['slope']:+.4f}"
+    speed = "m/s" if s.si else "ṽ"
+    lines = [f"{p['value']:10.5g}  α {p['alpha_deg']:8.4f}°  β {p['beta_deg']:8.4f}°  "
+             + (f"slope {p['slope']:+.4f}" if s.model.conservative else
+                f"v {p['v']:.6f} {speed}  |eigenvalues| " + ", ".join(f"{math.hypot(*e):.4f}" for e in p["eigenvalues"])
+                + f" ({'stable' if p['stable'] else 'unstable'})")
              + ("  fold" if id(q) in fold_ids else "") for p, q in zip(pts, br.points)]
     fold_lines = [f"fold at {param} = {f['value']:.7g}: α {f['alpha_deg']:.4f}°, β {f['beta_deg']:.4f}°" for f in folds]
     emit(args, {"model": s.model.name, "parameter": param, "branch": pts, "folds": folds, "end": end,
