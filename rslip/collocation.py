@@ -10,13 +10,18 @@ free stance duration T_s), the flight time t_f and the free angle of the fixed p
 * forward lift-off [15]; ballistic flight to the touchdown height with t_f a variable and the
   descending branch required [12, 16] (a closed-form flight time with a square root gives IPOPT
   invalid numbers, docs/numerics.md);
-* periodicity: the next touchdown velocity has angle α [17] (the speed follows from energy).
+* periodicity: the next touchdown velocity has angle α [17] (a conservative model's speed
+  follows from energy). A non-conservative model (a damper, a hip torque: its stance state
+  carries the time since touchdown and the work, x = (q, q̇, t, W)) has the touchdown speed as
+  an unknown too, and its periodicity v' = v: its gaits are fixed points of the section map
+  (ṽ, α) → (ṽ', α') at the given β, the given speed only their first guess.
 
 The slope dα_{i+1}/dα_i comes from the implicit-function theorem on the discretised stride
 (the collocation equations with the lift-off guard pin the stance duration, so the lift-off
-time correction, the saltation, is included exactly); the full-state monodromy of the
-touchdown velocity (xd, zd) gives eigenvalues {1 (energy), slope}. Every solution is checked by
-re-simulating it with the accurate stride.
+time correction, the saltation, is included exactly), and so does the Jacobian of the section
+map: the eigenvalues are exactly (1, slope) for a conservative model (the multiplier along ṽ
+is 1, energy), both eigenvalues of d(ṽ', α')/d(ṽ, α) for a non-conservative one. Every solution
+is checked by re-simulating it with the accurate stride.
 
 Meshes: the first mesh is equidistributed in arc length of the seed stance (the accurate stride
 at the bracketed seed, which also gives the initial guess); the interval fractions are NLP
@@ -318,7 +323,8 @@ class Solution:
         status: IPOPT's return status, or why the seed failed.
         iterations: IPOPT iterations summed over the refinements.
         w: the last NLP solution (stance states on ``mesh``, T_s, t_f), or None.
-        eigenvalues: of the touchdown-velocity monodromy (collocation only).
+        eigenvalues: every eigenvalue of the section map (v, α) → (v', α') at the fixed point
+            (collocation only): (1, slope) for a conservative model.
         solve_seconds: IPOPT wall time of the last solve, s.
         mesh: the last mesh, or None.
         refinements: solves after the first: refinements, and retries on finer shapes when the
@@ -457,6 +463,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
         assert check is not None and a is not None and b is not None  # solved and re-simulated
         residual = abs(check.alpha_next - a)
         slope, eig, d_free = sensitivities(model, params, v_sol, a, b, w, mesh, free=free)
+        errs: tuple[float, ...]
         if model.conservative:
             v_res, errs = 0.0, (residual / max(abs(d_free), 1e-300),)
         else:
@@ -616,23 +623,26 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
     if model.conservative:
         return sols
 
-    def key(fp: FixedPoint) -> float:
+    def key(fp: FixedPoint | None) -> float:
+        assert fp is not None  # a successful solution's
         return fp.beta if alpha is not None else fp.alpha
 
     found: list[Solution] = []
     for sol in sols:
         fp = sol.point
-        if fp is not None and not any(abs(key(fp) - key(o.point)) <= SAME_POINT            # type: ignore[union-attr]
-                                      and abs(fp.v - o.point.v) <= SAME_POINT * fp.v for o in found):  # type: ignore[union-attr]
+        if fp is not None and not any(abs(key(fp) - key(o.point)) <= SAME_POINT
+                                      and abs(fp.v - o.point.v) <= SAME_POINT * fp.v  # type: ignore[union-attr]
+                                      for o in found):
             found.append(sol)
-    found.sort(key=lambda s: key(s.point))   # type: ignore[arg-type]
+    found.sort(key=lambda s: key(s.point))
     return found + [s for s in sols if not s.success]
 
 
 @dataclass(frozen=True)
 class BranchPoint:
     """One point of a continuation branch: the parameter value (rad for ``alpha`` and ``beta``,
-    else the parameter's unit), the fixed point there and its monodromy eigenvalues."""
+    else the parameter's unit), the fixed point there (with its speed, found for a
+    non-conservative model) and the eigenvalues of its section map."""
 
     value: float
     point: FixedPoint
@@ -650,8 +660,9 @@ class Branch:
             a fold, on the other side) and at each fold.
         end: why it stopped: ``"completed"`` (the final value reached), the step cap, or the
             failed step (the branch leaves the feasible region).
-        stability_changes: the parameter values where |slope| crosses 1: the midpoint of the two
-            points around it, or the fold's value when a fold lies between them.
+        stability_changes: the parameter values where the stability changes (conservative:
+            |slope| crosses 1; non-conservative: an eigenvalue crosses the unit circle): the
+            midpoint of the two points around it, or the fold's value when a fold lies between them.
         end_value: the last value reached when not completed, else None.
         folds: the turning points (the parameter's direction along the branch reverses; for a
             parameter at fixed β, slope = 1 there), each with its fixed point.
@@ -983,6 +994,10 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     point refined until it re-simulates on the accurate stride; the step length adapts (halved
     on a failed or sharply turning step, grown after easy ones, at most the spacing of
     ``values``). Folds are located where the tangent's parameter component changes sign.
+
+    A non-conservative model's gait speed is free along the branch (one of the collocation
+    variables, with its periodicity v' = v; ``v`` is ignored, the start's speed is used), its
+    stability is judged from every eigenvalue, and ``"v"`` is refused (the speed is found).
 
     ``values``: the parameter values (rad for angles, shape (n,)) at which the branch reports
     a point each time it passes one (the start's value too, when it comes back). It stops at

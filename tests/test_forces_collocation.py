@@ -192,26 +192,32 @@ def test_continuation_in_a_force_parameter_traces_the_gait_with_its_speed():
 
 @pytest.mark.slow
 def test_continuation_goes_round_a_fold_where_an_eigenvalue_is_one():
-    """damped_rslip (k̃10% = 20, c̃t = 0.05, β = 55°) from τ̃0 = 0.05 down: the gait speeds up
-    until a fold near τ̃0 = 0.02709, where the section map has the eigenvalue 1 (det(A − I) = 0:
-    Newton's matrix is singular), and comes back on a faster branch. Below the fold a direct
-    search finds no gait near it; above it, two."""
-    model, prm, beta, sol = _start(DAMPED_FOLD)
-    br = co.continuation(model, prm, sol.point.v, sol, parameter="tau0_tilde", values=np.linspace(0.05, 0.025, 6)[1:],
-                         to=0.03)
-    assert br.folds, br.end
+    """damped_rslip (k̃10% = 20, c̃t = 0.05, β = 55°) from τ̃0 = 0.04 down: the gait speeds up
+    until a fold near τ̃0 = 0.02709, where the section map has the eigenvalue 1 (det(A − I) = 0
+    on the accurate stride), and comes back on a faster branch."""
+    name, kw, beta, _, _ = DAMPED_FOLD
+    model = load(name)
+    prm = Params.dimensionless(model, **{**kw, "tau0_tilde": 0.04})
+    sol = co.solve(model, prm, 1.8, beta=beta, guess_alpha=d(12))
+    assert sol.success
+    # toward 0, below the fold: the branch turns there and comes back (the step cap ends it)
+    br = co.continuation(model, prm, sol.point.v, sol, parameter="tau0_tilde", values=np.linspace(0.04, 0.0, 9)[1:],
+                         max_steps=26)
+    assert br.folds and br.end != "completed", br.end
     f = br.folds[0]
     assert 0.0270 < f.value < 0.0272
-    assert min(abs(e - 1) for e in f.eigenvalues) < 1e-4
+    assert min(abs(e - 1) for e in f.eigenvalues) < 1e-6
     # the fold by other means: the eigenvalue-1 condition on the accurate stride's Jacobian
     J = _jacobian(model, prm.replace(tau0_tilde=f.value), np.array([f.point.v, f.point.alpha]), beta)
-    assert abs(np.linalg.det(J - np.eye(2))) < 1e-4
-    # the branch comes back: points at 0.03 on both sides of the fold, a slow and a fast gait
-    at = [p for p in br.points if abs(p.value - 0.03) < 1e-12]
-    assert len(at) == 2 and abs(at[0].point.v - at[1].point.v) > 0.5
-    for p in at:
-        v_n, a_n, _ = newton(model, prm.replace(tau0_tilde=0.03), p.point.v, p.point.alpha, beta)
-        assert abs(p.point.alpha - a_n) <= ALPHA_TOL and abs(p.point.v - v_n) <= V_TOL * v_n
+    assert abs(np.linalg.det(J - np.eye(2))) < 1e-5
+    # before the fold τ̃0 falls along the path, after it τ̃0 grows again on a faster branch
+    i = next(k for k, p in enumerate(br.path) if p is f)
+    before, after = br.path[:i], br.path[i + 1:]
+    assert all(p.value > f.value for p in before + after) and after
+    assert all(p.point.v < f.point.v for p in before) and all(p.point.v > f.point.v for p in after)
+    p = after[-1]
+    v_n, a_n, _ = newton(model, prm.replace(tau0_tilde=p.value), p.point.v, p.point.alpha, beta)
+    assert abs(p.point.alpha - a_n) <= ALPHA_TOL and abs(p.point.v - v_n) <= V_TOL * v_n
 
 
 def test_continuation_reports_a_stability_change_from_all_eigenvalues():
