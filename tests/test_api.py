@@ -191,7 +191,7 @@ def test_fixed_points_agree_between_collocation_and_shooting(m, p):
     assert math.degrees(c.beta) == pytest.approx(54.659, abs=5e-4) and c.slope == pytest.approx(0.286, abs=5e-4)
     assert abs(c.slope - s.slope) < 1e-6 and c.stable and s.stable and c.v == s.v == 2.0
     assert sorted(abs(e) for e in c.eigenvalues) == pytest.approx(sorted([c.slope, 1.0]), abs=1e-8)
-    assert s.eigenvalues == ()
+    assert s.eigenvalues == (1.0, s.slope)  # the multiplier along v is exactly 1 (energy conserved)
     cd, sd = _json(col.to_dict()), _json(sh.to_dict())
     assert cd["fixed_points"][0]["beta_deg"] == pytest.approx(sd["fixed_points"][0]["beta_deg"], abs=1e-7)
     assert cd["fixed_points"][0]["mesh"] is not None and sd["fixed_points"][0]["mesh"] is None

@@ -19,8 +19,12 @@ from rslip.cli.common import (
 )
 
 
-def fp_dict(fp, eig=()) -> dict:
-    return {"alpha_deg": math.degrees(fp.alpha), "beta_deg": math.degrees(fp.beta), "slope": fp.slope,
+def fp_dict(fp, eig=None) -> dict:
+    """A fixed point's JSON: ``v`` (the parameters' speed unit: ṽ, or m/s with --robot), the angles
+    in degrees, and every eigenvalue of the section map as [re, im] (``eig``, default the fixed
+    point's own)."""
+    eig = fp.eigenvalues if eig is None else eig
+    return {"v": fp.v, "alpha_deg": math.degrees(fp.alpha), "beta_deg": math.degrees(fp.beta), "slope": fp.slope,
             "stable": fp.stable, "stance_time": fp.stance_time, "flight_time": fp.flight_time, "period": fp.period,
             "residual": fp.residual, "resimulation_residual": fp.resimulation_residual, "method": fp.method,
             "mesh": None if fp.mesh is None else {"intervals": fp.mesh[0], "degree": fp.mesh[1]},
@@ -38,14 +42,20 @@ def cmd_fixed_points(args):
     failed = []
     if args.method == "collocation":
         sols = collocation.fixed_points(s.model, s.params, s.v, alpha=a, beta=b)
-        fps = [fp_dict(x.point, x.eigenvalues if x.point.method == "collocation" else ()) for x in sols if x.success]  # type: ignore[union-attr]
+        fps = [fp_dict(x.point, x.eigenvalues if x.point.method == "collocation" else None)  # type: ignore[union-attr]
+               for x in sols if x.success]
         failed = [x.status for x in sols if not x.success]
     else:
         found = (shooting.fixed_points_given_alpha(s.model, s.params, s.v, a) if a is not None else
                  shooting.fixed_points_given_beta(s.model, s.params, s.v, b))  # type: ignore[arg-type]  # b given
         fps = [fp_dict(x) for x in found]
-    lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  slope {f['slope']:+.5f} "
-             f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
+    conservative = s.model.conservative
+    speed = "m/s" if s.si else "ṽ"
+    lines = [f"{f['alpha_deg']:.6f}° {f['beta_deg']:.6f}°  "
+             + (f"slope {f['slope']:+.5f} " if conservative else
+                f"v {f['v']:.8g} {speed}, |eigenvalues| "
+                + ", ".join(f"{math.hypot(*e):.5f}" for e in f["eigenvalues"]) + " ")
+             + f"({'stable' if f['stable'] else 'unstable'})  stance {f['stance_time']:.5g} {s.time_unit}, "
              f"flight {f['flight_time']:.5g} {s.time_unit}, residual {f['residual']:.1e}, {f['method']}"
              + (f" (mesh {f['mesh']['intervals']}x{f['mesh']['degree']}, {f['refinements']} refinements)" if f["mesh"]
                 else f" (collocation failed: {f['collocation_failure']})" if f["collocation_failure"] else "")
