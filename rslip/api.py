@@ -131,7 +131,11 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
     * ``"collocation"``: an NLP of the stance (IPOPT) with mesh refinement until the accurate
       stride re-simulates it to 1e-10 rad, exact slope and monodromy eigenvalues; a bracket it
       cannot solve is solved by shooting (``FixedPoint.method`` says which).
-    * ``"shooting"``: Brent's method on the accurate stride, slope by finite differences.
+    * ``"shooting"``: Brent's method on the accurate stride, slope by finite differences. For a
+      non-conservative model (a damper, a hip torque) the gaits (v*, α*) have a free speed:
+      v centres the search, a 2-D Newton iteration on the accurate stride solves
+      (v', α') = (v, α), and every eigenvalue of the section map is reported
+      (:func:`rslip.shooting.fixed_points`).
 
     The two agree to ~1e-10 rad in the angles (tests/test_collocation.py).
 

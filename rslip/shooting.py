@@ -42,6 +42,10 @@ SPEED_FACTORS = np.geomspace(0.5, 2.0, 13)
 NEWTON_TOL = 1e-12
 #: Newton iterations at most
 NEWTON_MAX = 40
+#: the Newton step ignores the directions of singular values below RCOND times the largest (a
+#: multiplier within ~1e-8 of 1: the speed of a family of gaits, which the residual cannot fix;
+#: the finite-difference Jacobian is good to ~1e-9)
+RCOND = 1e-8
 #: two solutions closer than this (rad, and relative in v) are one gait
 SAME_POINT = 1e-7
 #: a crossing at the given speed whose |v' − v| / v is below this on the batched engine (whose
@@ -266,7 +270,7 @@ def newton(model: Model, params: Params, v: float, free: float, *, alpha: float 
             return None
         # d(v' − v, α' − α)/d(v, free): the identity comes off the free angle's column only when it is α
         J = J - (np.eye(2) if beta is not None else np.diag([1.0, 0.0]))
-        step = np.linalg.lstsq(J, -r, rcond=1e-12)[0]
+        step = np.linalg.lstsq(J, -r, rcond=RCOND)[0]
         lam, n0 = 1.0, norm(r, u)
         for _ in range(30):
             un = u + lam * step

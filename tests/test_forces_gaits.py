@@ -136,7 +136,7 @@ def test_without_forces_the_2d_machinery_gives_the_conservative_fixed_points(for
     ref = sh.fixed_points_given_beta(mb, pb, v, d(beta))
     assert len(got) == len(ref) >= 1
     for g, r in zip(got, ref):
-        assert g.v == v and abs(g.alpha - r.alpha) < 1e-9 and r.eigenvalues == (1.0, r.slope)
+        assert abs(g.v - v) < 1e-12 * v and abs(g.alpha - r.alpha) < 1e-9 and r.eigenvalues == (1.0, r.slope)
         assert sorted(abs(e) for e in g.eigenvalues) == pytest.approx(sorted([1.0, abs(r.slope)]), abs=1e-6)
         assert min(abs(e - 1) for e in g.eigenvalues) < 1e-8 and not g.conservative
     # from a seed off the family, Newton ends on it: the conservative fixed point at the speed it reached
