@@ -309,8 +309,8 @@ def section_seeds(model: Model, params: Params, v: float, *, alpha: float | None
     followed to the nearest crossing of the same direction at the next speed; where v' − v
     changes sign between them, the seed is the linear interpolation, and where a branch ends
     (its strides fail beyond a grid speed) v' − v is extrapolated from its last two speeds to
-    zero within one grid step beyond its end. A crossing at v itself
-    where v' = v to :data:`SAME_SPEED` is a seed too (a gait at the given speed: a model without
+    zero within one grid step beyond its end. A crossing at v itself where v' = v to
+    :data:`SAME_SPEED` is a seed too, refined at v (a gait at the given speed: a model without
     forces has one at every speed, a family the sign changes of v' − v cannot find). Rad; the
     parameters' speed unit.
     """
@@ -355,8 +355,8 @@ def section_seeds(model: Model, params: Params, v: float, *, alpha: float | None
                 k = min(same, key=lambda k: abs(rows[i + 1][k][0] - s0))
                 if math.isfinite(rows[i + 1][k][1]):
                     links.append((i, j, k))
-    starts = {(i + 1, k) for i, _, k in links}
-    ends = {(i, j) for i, j, _ in links}
+    has_prev = {(i + 1, k) for i, _, k in links}
+    has_next = {(i, j) for i, j, _ in links}
     for i, j, k in links:
         (s0, g0), (s1, g1) = rows[i][j][:2], rows[i + 1][k][:2]
         dv = V[i + 1] - V[i]
@@ -366,7 +366,7 @@ def section_seeds(model: Model, params: Params, v: float, *, alpha: float | None
             # a crossing whose branch ends (a failure boundary between two grid speeds): v' − v
             # extrapolated from its last two speeds, to zero within one grid step beyond the end
             w = g0 / (g0 - g1)
-            if not ((-1 <= w < 0 and (i, j) not in starts) or (1 < w <= 2 and (i + 1, k) not in ends)):
+            if not ((-1 <= w < 0 and (i, j) not in has_prev) or (1 < w <= 2 and (i + 1, k) not in has_next)):
                 continue
         else:
             continue
