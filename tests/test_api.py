@@ -161,7 +161,8 @@ def test_results_are_json_ready_with_units_in_the_keys(m, p):
     assert len(td["t"]) == 20 and [s["status"] for s in td["strides"]] == ["ok", "ok"]
     steps = importlib.import_module("rslip.accurate").steps_to_fall(m, p, 2.0, d(10), d(55), cap=2)
     assert _json(steps.to_dict()) == {"steps": 2, "cap": 2, "reason": None,
-                                      "alphas_deg": pytest.approx([math.degrees(a) for a in steps.alphas])}
+                                      "alphas_deg": pytest.approx([math.degrees(a) for a in steps.alphas]),
+                                      "speeds": [2.0, 2.0, 2.0]}  # a conservative model keeps its speed
 
 
 def test_bad_arguments_get_an_error_naming_them(m, p):
