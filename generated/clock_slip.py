@@ -1,5 +1,5 @@
 # generated from derive/models/clock_slip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: bcbb35c1ccd871966f7a7b9749a66f41cd3dae2cb313d0e1f22c98241f77f51c
+# regenerate with `python -m derive`. Source sha256: c1b7e30aa2a53170f78cc6ba454bba502e6a05d28a222624bdfca56cfb32e0b5
 r"""Clock-torqued SLIP: the SLIP (derive/models/slip.py) with a viscous leg damper c and a hip torque
 from a PD law that tracks a clock (after Seipel & Holmes' clock-torqued spring-loaded leg)::
 

@@ -1,5 +1,5 @@
 # generated from derive/models/damped_rslip.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: f8aa93aea82aa40bb216fffca3198c5b573524fef544ce0d443a18b0d34f3f16
+# regenerate with `python -m derive`. Source sha256: e863e35b4fe208b50b6a0cb2d325a3e54c7744c0a4b41924d88a161460fbd7a2
 r"""Damped R-SLIP with a hip torque: the R-SLIP (derive/models/rslip.py) whose torsion spring has a
 viscous damper c_t beside it, driven in stance by a hip torque tau_h(t) on the bar.
 

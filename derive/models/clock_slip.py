@@ -28,6 +28,9 @@ m, g, l0, k, L, psi, L_dot, psi_dot = base.m, base.g, base.l0, base.k, base.L, b
 tau = k_p * (psi_c0 + omega_c * t - psi) + k_d * (omega_c - psi_dot)
 time_unit = sp.sqrt(l0 / g)
 
+robot = base.MODEL.robot
+assert robot is not None  # the base model maps a robot
+
 MODEL = dataclasses.replace(
     base.MODEL,
     name="clock_slip",
@@ -54,6 +57,6 @@ MODEL = dataclasses.replace(
         Group("omega_tilde", omega_c * time_unit, "1", "dimensionless clock rate omega_c sqrt(l0/g)",
               sets=omega_c),
     ),
-    robot=RobotMap(base.MODEL.robot.fields, base.MODEL.robot.params + (
+    robot=RobotMap(robot.fields, robot.params + (
         0, 0, 0, sp.sqrt(base.g_R / (2 * base.radius_R)), sp.pi / 4)),
 )

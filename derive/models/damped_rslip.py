@@ -38,6 +38,9 @@ tau_h = tau_0 + tau_1 * sp.sin(omega_h * t)
 l0 = base.l0
 time_unit = sp.sqrt(l0 / g)
 
+robot = base.MODEL.robot
+assert robot is not None  # the base model maps a robot
+
 MODEL = dataclasses.replace(
     base.MODEL,
     name="damped_rslip",
@@ -68,6 +71,6 @@ MODEL = dataclasses.replace(
               sets=omega_h),
     ),
     # a robot's quantities give the R-SLIP's parameters; the damper and the torque are set on top
-    robot=RobotMap(base.MODEL.robot.fields, base.MODEL.robot.params + (0, 0, 0, sp.pi * sp.sqrt(
+    robot=RobotMap(robot.fields, robot.params + (0, 0, 0, sp.pi * sp.sqrt(
         base.g_R / (2 * base.radius_R)))),
 )
