@@ -59,8 +59,13 @@ class BatchResult:
     the failure that ended the run (integers; ``Status.OK`` when the cap was reached);
     alpha_next (rad), stance_time, flight_time (parameters' time unit), liftoff (n, 4: x from the
     touchdown contact, z, xd, zd), energy_rel_error: of the first stride, |ΔE| / (m g ℓ) as
-    :func:`rslip.accurate.energy_scale` (NaN where it failed); alpha_last: the last touchdown
-    angle reached (rad); stances: stance integrations done in total; counters: work done
+    :func:`rslip.accurate.energy_scale`, with the work of the non-conservative forces balanced
+    (|E_lo − E_td − W|; NaN where it failed); v_next: the first stride's next touchdown speed
+    (parameters' unit, NaN unless it succeeded; v up to the integration error for a conservative
+    model); alpha_last, v_last: the last touchdown angle (rad) and speed reached -- a
+    non-conservative model carries each stride's landing speed to the next, a conservative one
+    keeps the given v (the paper's map at fixed speed), as :func:`rslip.accurate.steps_to_fall`;
+    stances: stance integrations done in total; counters: work done
     (:data:`rslip.kernel.COUNTERS`: stances, trial steps, accepted steps, lift-offs located,
     right-hand-side evaluations).
     """
@@ -73,6 +78,8 @@ class BatchResult:
     liftoff: np.ndarray
     energy_rel_error: np.ndarray
     alpha_last: np.ndarray
+    v_next: np.ndarray
+    v_last: np.ndarray
     stances: int
     counters: dict = field(default_factory=dict)
 
@@ -151,23 +158,26 @@ class BatchEngine:
         return BatchResult(steps=out["steps"], status=out["status"], alpha_next=out["alpha_next"],
                            stance_time=out["stance_time"], flight_time=out["flight_time"], liftoff=out["liftoff"],
                            energy_rel_error=out["energy_err"], alpha_last=out["alpha_last"],
-                           stances=out["counters"]["stances"], counters=out["counters"])
+                           v_next=out["v_next"], v_last=out["v_last"], stances=out["counters"]["stances"],
+                           counters=out["counters"])
 
     def _run_accurate(self, v, alpha, beta, cap: int) -> dict:
         """The fallback without a compiler: each cell's strides on the accurate stride
         (:func:`rslip.accurate.stride_from_state`) at this run's tolerances, with the kernel's
         outputs: those of the first stride, the status of the stride that ended the run
-        (``Status.OK`` at the cap), the stances started and the lift-offs located."""
+        (``Status.OK`` at the cap), the stances started and the lift-offs located; the speed
+        carried from stride to stride for a non-conservative model."""
         n, m, prm, tu = v.size, self.model, self.params, self.params.time_scale
         rtol, atol = self.tolerances(cap)
         out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
                "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan),
                "flight_time": np.full(n, np.nan), "liftoff": np.full((n, 4), np.nan),
-               "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}
+               "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy(), "v_next": np.full(n, np.nan),
+               "v_last": v.copy()}
         counters = dict.fromkeys(kn.COUNTERS, 0)
         for c in range(n):
             for k in range(cap):
-                x_td = touchdown_state(m, prm, v[c], out["alpha_last"][c], beta[c])
+                x_td = touchdown_state(m, prm, out["v_last"][c], out["alpha_last"][c], beta[c])
                 st = touchdown_status(m, self.p, x_td, tu)  # the kernel counts the stances that start
                 if st != Status.OK:
                     out["status"][c] = st
@@ -179,7 +189,7 @@ class BatchEngine:
                 if k == 0:
                     out["alpha_next"][c], out["stance_time"][c], out["flight_time"][c] = (
                         r.alpha_next, r.stance_time, r.flight_time)
-                    out["energy_err"][c] = r.energy_rel_error
+                    out["v_next"][c], out["energy_err"][c] = r.v_next, r.energy_rel_error
                     if r.liftoff is not None:
                         lo = r.liftoff
                         out["liftoff"][c] = (lo.x, lo.z, lo.xd, lo.zd)
@@ -188,5 +198,7 @@ class BatchEngine:
                     break
                 out["steps"][c] += 1
                 out["alpha_last"][c] = r.alpha_next
+                if not m.conservative:
+                    out["v_last"][c] = r.v_next
         out["counters"] = counters
         return out

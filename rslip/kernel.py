@@ -54,10 +54,10 @@ CFG = ("rtol", "atol", "h0", "h_max", "t_max", "min_step", "leg_eps", "max_rate"
 _F64 = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
 _I64 = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
 #: the ctypes argument types of ``<model>_run`` in the C driver, in its order: n, v, alpha0, beta,
-#: p, cfg, cap, next (the shared queue counter), steps, status, alpha_next, stance_time,
-#: flight_time, liftoff, energy_err, alpha_last, counters (contiguous float64 / int64 arrays)
+#: p, cfg, cap, next (the shared queue counter), steps, status, alpha_next, v_next, stance_time,
+#: flight_time, liftoff, energy_err, alpha_last, v_last, counters (contiguous float64 / int64 arrays)
 ARGTYPES = [ctypes.c_longlong, _F64, _F64, _F64, _F64, _F64, ctypes.c_longlong, _I64, _I64, _I64,
-            _F64, _F64, _F64, _F64, _F64, _F64, _I64]
+            _F64, _F64, _F64, _F64, _F64, _F64, _F64, _F64, _I64]
 #: counters returned per run: stances started, trial steps, accepted steps, lift-offs located, RHS evaluations
 COUNTERS = ("stances", "trial_steps", "accepted_steps", "liftoffs_located", "rhs_evaluations")
 
@@ -68,7 +68,8 @@ def template() -> str:
 
 
 def _reduced(m: Model) -> dict[str, ca.Function]:
-    """The model's functions as the kernel calls them (SX, one argument order, the outputs used)."""
+    """The model's functions as the kernel calls them (SX, one argument order, the outputs used);
+    ``work`` for a non-conservative model only (a conservative one's is 0)."""
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
     g, gd = m.fn.liftoff_guard(x, p)
@@ -81,7 +82,8 @@ def _reduced(m: Model) -> dict[str, ca.Function]:
             "energy": F("energy", [x, p], [m.fn.energy(x, p)[0]], ["x", "p"], ["E"]),
             "contact": F("contact", [x, p], [ca.densify(m.fn.contact(x, p))], ["x", "p"], ["xc"]),
             "td": F("td", [v, a, b, p], [m.fn.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
-            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"])}
+            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"]),
+            **({} if m.conservative else {"work": F("work", [x, p], [m.fn.work(x, p)], ["x", "p"], ["W"])})}
 
 
 def _lin(coefs, term) -> str:
@@ -157,6 +159,7 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
                       for f in VECTOR_MATH if vector_math and f in used)
     codes = kernel_codes()
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
+              "CONSERVATIVE": int(m.conservative),
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
               "MAX_FACTOR": repr(dop853.MAX_FACTOR), "MIN_FACTOR": repr(dop853.MIN_FACTOR),
@@ -202,9 +205,13 @@ class Kernel:
     def run(self, v, alpha, beta, p, cfg, cap: int, *, threads: int = 1) -> dict:
         """Run every cell (arrays v, alpha, beta of shape (n,), rad) to its fall or ``cap`` strides.
 
-        Returns a dict of arrays (n,): steps, status, alpha_next, stance_time, flight_time,
-        energy_err, alpha_last; liftoff (n, 4); and ``counters`` (the :data:`COUNTERS`, summed).
-        ``threads`` threads share one queue of cells.
+        Returns a dict of arrays (n,): steps, status, alpha_next, v_next, stance_time,
+        flight_time, energy_err, alpha_last, v_last; liftoff (n, 4); and ``counters`` (the
+        :data:`COUNTERS`, summed). The first stride's outputs are alpha_next, v_next (the next
+        touchdown speed), the times, liftoff and energy_err; alpha_last and v_last are the last
+        touchdown reached (v_last = v for a conservative model, which keeps its speed; a
+        non-conservative one carries the landing speed from stride to stride). ``threads``
+        threads share one queue of cells.
         """
         n = v.size
         v, alpha, beta = (np.ascontiguousarray(a, dtype=float) for a in (v, alpha, beta))
@@ -212,14 +219,15 @@ class Kernel:
         out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
                "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan),
                "flight_time": np.full(n, np.nan), "liftoff": np.full((n, 4), np.nan),
-               "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}
+               "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy(), "v_next": np.full(n, np.nan),
+               "v_last": v.copy()}
         nxt = np.zeros(1, dtype=np.int64)
         counters = np.zeros((max(threads, 1), len(COUNTERS)), dtype=np.int64)
 
         def work(t):
             rc = self.fn(n, v, alpha, beta, p, cfg, cap, nxt, out["steps"], out["status"], out["alpha_next"],
-                         out["stance_time"], out["flight_time"], out["liftoff"], out["energy_err"],
-                         out["alpha_last"], counters[t])
+                         out["v_next"], out["stance_time"], out["flight_time"], out["liftoff"], out["energy_err"],
+                         out["alpha_last"], out["v_last"], counters[t])
             if rc:
                 raise RuntimeError(f"{self.model.name} stance kernel failed ({rc})")
 

@@ -1,5 +1,9 @@
 """Steps-to-fall over an (α, β) grid and return maps α_{i+1} = f(α_i; β) (sections 5–6).
 
+A non-conservative model changes the speed every stride: its return map also reports the next
+touchdown speed v_{i+1} (variable ``v_next``), and its steps-to-fall runs start from the given v
+and carry each stride's landing speed to the next (a conservative model keeps v: the paper's map).
+
 Both run on the batched engine (:mod:`rslip.engine`), chunk by chunk on every core or a Dask
 cluster (:mod:`rslip.sweep`), and return labelled arrays (xarray) holding the grid, the
 parameters, units, the rslip version and the failure reason per cell; ``save`` writes NetCDF.
@@ -131,7 +135,10 @@ def save(ds: xr.Dataset, path: Path) -> None:
 
 def _return_chunk(model, params, v, alpha, beta):
     r = BatchEngine(model, params).strides(v, alpha, beta)
-    return {"alpha_next": r.alpha_next, "status": r.status.astype(np.int8), "stances": np.array([r.stances])}
+    out = {"alpha_next": r.alpha_next, "status": r.status.astype(np.int8), "stances": np.array([r.stances])}
+    if not model.conservative:
+        out["v_next"] = r.v_next
+    return out
 
 
 @dataclass(frozen=True)
@@ -149,7 +156,8 @@ class Candidate(Crossing):
 
 def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = None,
                scheduler=None, progress: bool = True) -> xr.Dataset:
-    """α_{i+1} for every α of ``alpha_deg`` and β of ``beta_deg`` (dims beta × alpha, degrees)."""
+    """α_{i+1} for every α of ``alpha_deg`` and β of ``beta_deg`` (dims beta × alpha, degrees), and
+    for a non-conservative model the next touchdown speed v_{i+1} (``v_next``, the speed's unit)."""
     a, b = np.asarray(alpha_deg, dtype=float), np.atleast_1d(np.asarray(beta_deg, dtype=float))
     A, B = np.meshgrid(np.radians(a), np.radians(b))
     fa, fb = A.ravel(), B.ravel()
@@ -161,9 +169,13 @@ def return_map(setting: Setting, *, beta_deg, alpha_deg, workers: int | None = N
                     threads=True)
     nxt = np.degrees(np.concatenate([r["alpha_next"] for r in res])).reshape(B.shape)
     status = np.concatenate([r["status"] for r in res]).reshape(B.shape)
+    data = {"alpha_next": (("beta", "alpha"), nxt, {"units": "degree", "long_name": "next touchdown angle α_{i+1}"})}
+    if not st.model.conservative:
+        v_next = np.concatenate([r["v_next"] for r in res]).reshape(B.shape)
+        data["v_next"] = (("beta", "alpha"), v_next, {"units": st.units()["speed"],
+                                                      "long_name": "next touchdown speed v_{i+1}"})
     return xr.Dataset(
-        {"alpha_next": (("beta", "alpha"), nxt, {"units": "degree", "long_name": "next touchdown angle α_{i+1}"}),
-         "reason": (("beta", "alpha"), status, _reason_attrs())},
+        {**data, "reason": (("beta", "alpha"), status, _reason_attrs())},
         coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α_i"}),
                 "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
         attrs={**_attrs(st), "strides_simulated": int(sum(int(r["stances"][0]) for r in res)),
@@ -244,22 +256,29 @@ class StepsToFallGrid(Grid):
 @dataclass(frozen=True)
 class ReturnMap(Grid):
     """The return map α_{i+1} = f(α_i; β) on a grid (section 6, figure 6), with its crossings of
-    the identity line."""
+    the identity line; for a non-conservative model also the next speed v_{i+1}."""
 
     @property
     def alpha_next_deg(self) -> np.ndarray:
         """Next touchdown angle per cell, degrees (NaN where the stride failed), (n_beta, n_alpha)."""
         return self.dataset.alpha_next.values
 
+    @property
+    def v_next(self) -> np.ndarray | None:
+        """Next touchdown speed per cell (the speed's unit, NaN where the stride failed), shape
+        (n_beta, n_alpha), for a non-conservative model; None for a conservative one (v' = v)."""
+        return self.dataset.v_next.values if "v_next" in self.dataset else None
+
     def candidates(self) -> list[Candidate]:
         """Crossings with α_{i+1} = α_i per β, with the curve's slope there (fixed-point seeds)."""
         return candidates(self.dataset)
 
     def to_dict(self) -> dict:
-        """JSON-ready: ``alpha_deg``, ``beta_deg``, ``alpha_next_deg`` and ``reason`` (rows by β; a
-        failed stride's α_{i+1} is None) and ``crossings`` (``beta_deg``, ``alpha_deg``, slope,
-        stable)."""
-        return jsonable({**self._common(), "alpha_next_deg": self.alpha_next_deg, "reason": self.reasons(),
+        """JSON-ready: ``alpha_deg``, ``beta_deg``, ``alpha_next_deg`` (and ``v_next`` for a
+        non-conservative model) and ``reason`` (rows by β; a failed stride's α_{i+1} is None) and
+        ``crossings`` (``beta_deg``, ``alpha_deg``, slope, stable)."""
+        speed = {} if self.v_next is None else {"v_next": self.v_next}
+        return jsonable({**self._common(), "alpha_next_deg": self.alpha_next_deg, **speed, "reason": self.reasons(),
                          "crossings": [{"beta_deg": c.beta_deg, "alpha_deg": c.alpha_deg, "slope": c.slope,
                                         "stable": c.stable} for c in self.candidates()]})
 

@@ -33,23 +33,25 @@ class _Fns:
     def singular(self, x, cfg) -> bool:
         """Not finite, a leg guard at or below leg_eps, or a rate above max_rate."""
         return bool(not np.all(np.isfinite(x)) or self.leg(x) <= cfg["leg_eps"]
-                    or np.max(np.abs(x[self.m.nq:])) > cfg["max_rate"])
+                    or np.max(np.abs(x[self.m.rates])) > cfg["max_rate"])
 
 
 def _start(fn, cfg, v, alpha, beta):
-    """Touchdown: (status code or -1, (x0, f0, g0, e0, xc0)), as start_stride in the kernel."""
-    m, p, nq = fn.m, fn.p, fn.m.nq
+    """Touchdown: (status code or -1, (x0, f0, g0, e0, xc0)), as start_stride in the kernel; e0 is the
+    energy minus the work at touchdown."""
+    m, p = fn.m, fn.p
     x0 = np.asarray(m.fn.touchdown(v, alpha, beta, p), dtype=float).ravel()
     g0, rate = fn.guard(x0)
-    maxq = float(np.max(np.abs(x0[nq:])))
-    if rate > cfg["tension_eps"] * max(1.0, maxq):
+    maxq = float(np.max(np.abs(x0[m.rates])))
+    eps = cfg["tension_eps"] * max(1.0, maxq)
+    if g0 > eps or (g0 >= -eps and rate > eps):
         return Status.SPRING_TENSION, None
     if fn.leg(x0) <= cfg["leg_eps"]:
         return Status.SINGULAR_LEG, None
     f0 = fn.ode(x0)
     if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(f0)) and maxq <= cfg["max_rate"]):
         return Status.SINGULAR_LEG, None
-    e0 = _scalar(m.fn.energy(x0, p)[0])
+    e0 = _scalar(m.fn.energy(x0, p)[0]) - _scalar(m.fn.work(x0, p))
     xc0 = _scalar(m.fn.contact(x0, p))
     return -1, (x0, f0, g0, e0, xc0)
 
@@ -104,7 +106,7 @@ def _stance(fn, cfg, x, f, g):
                     x_lo = dop853.step(fn.ode, x, f, tau, rtol, atol)[0]
                     evals += 11
                     gs, gd = fn.guard(x_lo)
-                    if abs(gs) <= 1e-15 * (1 + np.max(np.abs(x_lo))) or hi - lo <= 4e-16 * (1 + tau):
+                    if abs(gs) <= 1e-15 * (1 + np.max(np.abs(x_lo[:2 * fn.m.nq]))) or hi - lo <= 4e-16 * (1 + tau):
                         break
                     lo, hi = (tau, hi) if gs < 0 else (lo, tau)
                     tn = tau - gs / gd
@@ -132,13 +134,14 @@ def interpreted_run(eng, v, alpha, beta, cap: int) -> dict:
     fn = _Fns(m, p)
     out = {"steps": np.zeros(n, dtype=np.int64), "status": np.full(n, Status.OK, dtype=np.int64),
            "alpha_next": np.full(n, np.nan), "stance_time": np.full(n, np.nan), "flight_time": np.full(n, np.nan),
-           "liftoff": np.full((n, 4), np.nan), "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy()}
+           "liftoff": np.full((n, 4), np.nan), "energy_err": np.full(n, np.nan), "alpha_last": alpha.copy(),
+           "v_next": np.full(n, np.nan), "v_last": v.astype(float)}
     counters = dict.fromkeys(kn.COUNTERS, 0)
     g = cfg["g"]
     for c in range(n):
         h_td = _scalar(m.fn.touchdown_height(beta[c], p))
         while True:
-            st, start = _start(fn, cfg, v[c], out["alpha_last"][c], beta[c])
+            st, start = _start(fn, cfg, out["v_last"][c], out["alpha_last"][c], beta[c])
             counters["rhs_evaluations"] += 1
             if st >= 0:
                 out["status"][c] = st
@@ -156,15 +159,19 @@ def interpreted_run(eng, v, alpha, beta, cap: int) -> dict:
             t_f, a_next, fst = fl.flight(z, xd, zd, g, h_td)
             t_f, a_next, fst = float(t_f), float(a_next), Status(int(fst))
             if out["steps"][c] == 0:
-                e1 = _scalar(m.fn.energy(x_lo, p)[0])
+                e1 = _scalar(m.fn.energy(x_lo, p)[0]) - _scalar(m.fn.work(x_lo, p))
                 out["stance_time"][c], out["flight_time"][c], out["alpha_next"][c] = t_lo, t_f, a_next
                 out["liftoff"][c] = (pos[0] - xc0, z, xd, zd)
                 out["energy_err"][c] = abs(e1 - e0) / cfg["energy_scale"]
+                if fst == Status.OK:
+                    out["v_next"][c] = float(fl.touchdown_speed(z, xd, zd, g, h_td))
             if fst != Status.OK:
                 out["status"][c] = fst
                 break
             out["steps"][c] += 1
             out["alpha_last"][c] = a_next
+            if not m.conservative:
+                out["v_last"][c] = float(fl.touchdown_speed(z, xd, zd, g, h_td))
             if out["steps"][c] >= cap:
                 break
     out["counters"] = counters

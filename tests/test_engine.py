@@ -309,8 +309,8 @@ def test_the_c_driver_is_package_data_with_declared_argument_types():
     k = kn.load(load("slip"))
     if k is None:
         pytest.skip("no C compiler")
-    assert k.fn.argtypes == kn.ARGTYPES and len(kn.ARGTYPES) == 17 and k.fn.restype is ctypes.c_int
+    assert k.fn.argtypes == kn.ARGTYPES and len(kn.ARGTYPES) == 19 and k.fn.restype is ctypes.c_int
     n = 1
     ok = np.zeros(n)
     with pytest.raises(ctypes.ArgumentError):
-        k.fn(n, ok.astype(np.float32), ok, ok, ok, ok, 1, np.zeros(1, dtype=np.int64), *([ok] * 9))
+        k.fn(n, ok.astype(np.float32), ok, ok, ok, ok, 1, np.zeros(1, dtype=np.int64), *([ok] * 11))

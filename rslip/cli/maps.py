@@ -109,6 +109,7 @@ def cmd_return_map(args):
         mine = [c for c in cands if c.beta_deg == b]
         per_beta.append({"beta_deg": float(b), "alpha_deg": alphas.tolist(),
                          "alpha_next_deg": ds.alpha_next.values[j].tolist(),
+                         **({"v_next": ds.v_next.values[j].tolist()} if "v_next" in ds else {}),
                          "fixed_points": [{"alpha_deg": c.alpha_deg, "slope": c.slope, "stable": c.stable}
                                           for c in mine]})
         lines.append(f"beta {b:g}°: " + (", ".join(f"α* ≈ {c.alpha_deg:.2f}° slope {c.slope:+.3f} "
