@@ -10,11 +10,23 @@ per stride, measured on the panel's own cells and on the random set), the wall t
 ``rslip figure 5`` at 1° (24 panels, 198,744 cells, ≤ 24 strides each) and an estimate of the
 machine's limit from the kernel's step counts and the right-hand side's operation count.
 
+Side by side with a baseline checkout (default: ``git archive`` of BASELINE_REF, main before
+issue 15, unpacked in a temporary folder; or ``--baseline DIR``, a checkout such as
+``git worktree add /tmp/oldmain 7bb72e8``): the engine's CPU time per stance of this code and of
+the baseline, each in its own worker process (PYTHONPATH = its checkout), on the same cells --
+single strides at the stride tolerance and the steps-to-fall panel (k = 20 / 10, ṽ = 2, 1° grid,
+cap 24) -- the two codes' runs interleaved round by round, best of ``--rounds`` (the median
+too: on a loaded machine the best is the run least disturbed); the outputs are
+checked byte for byte (a conservative model's results must not change). The non-conservative
+models with their forces on (damped_rslip, clock_slip) are measured in this code beside them.
+
     python bench/bench_engine.py [--strides 400] [--repeat 50] [--no-cli] [--no-figure5] [--json]
+                                 [--baseline DIR | --baseline-ref REF | --no-baseline] [--rounds 21]
 """
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -22,6 +34,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -262,6 +275,161 @@ def limit(row, ghz=3.0, lanes=8):
             "assumed_ghz": ghz, "vector_lanes": lanes}
 
 
+# --- this code against a baseline checkout, side by side -----------------------------------------
+
+#: main before issue 15 (forces beyond springs): the throughput the engine must keep within 10%
+BASELINE_REF = "7bb72e8"
+ROOT = Path(__file__).resolve().parent.parent
+#: (label, model, dimensionless settings) of the side-by-side workloads; the last two: forces on
+WORKLOADS = [("R-SLIP k̃10%=20", "rslip", {"figure_k": 20.0}), ("SLIP k̃=10", "slip", {"figure_k": 10.0})]
+FORCED = [("damped R-SLIP k̃10%=20 c̃t=0.05 τ̃0=0.02", "damped_rslip",
+           {"figure_k": 20.0, "ct_tilde": 0.05, "tau0_tilde": 0.02}),
+          ("clock SLIP k̃=10 c̃=0.3 k̃p=0.5 ψc0=1.2 ω̃=2", "clock_slip",
+           {"figure_k": 10.0, "c_tilde": 0.3, "kp_tilde": 0.5, "psi_c0": 1.2, "omega_tilde": 2.0})]
+
+
+def _cells(kind: str, n: int):
+    """The cells of a side-by-side job: ``strides``, n random single strides (seeded: the same in
+    every worker), or ``panel``, the interior of the 1° (α, β) grid at ṽ = 2."""
+    if kind == "strides":
+        rng = np.random.default_rng(15)
+        return (rng.uniform(1.5, 2.5, n), np.radians(rng.uniform(5, 85, n)), np.radians(rng.uniform(5, 85, n)), 1)
+    A, B = np.meshgrid(np.radians(np.arange(1.0, 90.0)), np.radians(np.arange(1.0, 90.0)))
+    return np.full(A.size, 2.0), A.ravel(), B.ravel(), 24
+
+
+def worker() -> None:
+    """A side-by-side worker: the rslip on its PYTHONPATH runs the jobs read from stdin (one JSON
+    line each: model, params, kind, n), one thread; answers one JSON line per job with the CPU time,
+    the stances and a SHA-256 of the outputs."""
+    engines = {}
+    for line in sys.stdin:
+        job = json.loads(line)
+        key = (job["model"], json.dumps(job["params"], sort_keys=True))
+        if key not in engines:
+            m = load(job["model"])
+            engines[key] = BatchEngine(m, Params.dimensionless(m, **job["params"]), threads=1)
+            engines[key].strides(2.0, np.radians([10.0, 30.0]), np.radians([55.0, 50.0]))  # build / load the kernel
+        eng = engines[key]
+        v, a, b, cap = _cells(job["kind"], job["n"])
+        c0, t0 = time.process_time(), time.perf_counter()
+        r = eng.run(v, a, b, cap=cap)
+        cpu, wall = time.process_time() - c0, time.perf_counter() - t0
+        digest = hashlib.sha256()
+        for f in ("steps", "status", "alpha_next", "stance_time", "flight_time", "liftoff", "energy_rel_error",
+                  "alpha_last"):
+            digest.update(np.ascontiguousarray(getattr(r, f)).tobytes())
+        print(json.dumps({"cpu_s": cpu, "wall_s": wall, "stances": int(r.stances), "cells": int(v.size),
+                          "sha256": digest.hexdigest(), "rhs_evaluations": int(r.counters["rhs_evaluations"])}),
+              flush=True)
+
+
+class _Worker:
+    """A worker process on the checkout ``root`` (its rslip and generated/ first on the path)."""
+
+    def __init__(self, root: Path):
+        env = {k: v for k, v in os.environ.items() if k != "RSLIP_GENERATED"}
+        env["PYTHONPATH"] = str(root)
+        self.root = root
+        self.proc = subprocess.Popen([sys.executable, str(Path(__file__).resolve()), "--worker"], cwd=str(root),
+                                     env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+
+    def run(self, job: dict) -> dict:
+        assert self.proc.stdin is not None and self.proc.stdout is not None
+        self.proc.stdin.write(json.dumps(job) + "\n")
+        self.proc.stdin.flush()
+        line = self.proc.stdout.readline()
+        if not line:
+            raise RuntimeError(f"the benchmark worker on {self.root} ended (exit {self.proc.wait()})")
+        return json.loads(line)
+
+    def close(self) -> None:
+        assert self.proc.stdin is not None
+        self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def _baseline_checkout(args, tmp: str) -> Path | None:
+    """The baseline's folder: ``--baseline DIR``, or ``git archive`` of ``--baseline-ref`` in tmp."""
+    if args.baseline:
+        root = Path(args.baseline).resolve()
+        if not (root / "rslip" / "engine.py").is_file():
+            raise SystemExit(f"--baseline: {root} is not an rslip checkout (no rslip/engine.py)")
+        return root
+    root = Path(tmp) / "baseline"
+    root.mkdir()
+    try:
+        archive = subprocess.run(["git", "-C", str(ROOT), "archive", args.baseline_ref], capture_output=True,
+                                 check=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        raise SystemExit(f"--baseline-ref: cannot archive {args.baseline_ref!r} from {ROOT}: {e}") from None
+    subprocess.run(["tar", "-x", "-C", str(root)], input=archive, check=True)
+    return root
+
+
+def side_by_side(args) -> dict:
+    """CPU µs per stance of this code and of the baseline on the same jobs, interleaved, best of
+    ``args.rounds``; then the forced models on this code."""
+    jobs = [(label, {"model": m, "params": prm, "kind": kind, "n": args.side_strides})
+            for label, m, prm in WORKLOADS for kind in ("strides", "panel")]
+    forced = [(label, {"model": m, "params": prm, "kind": kind, "n": args.side_strides})
+              for label, m, prm in FORCED for kind in ("strides", "panel")]
+    with tempfile.TemporaryDirectory() as tmp:
+        base_root = _baseline_checkout(args, tmp)
+        new, old = _Worker(ROOT), _Worker(base_root)
+        try:
+            rows = []
+            for label, job in jobs:
+                times: dict[str, list[float]] = {"this": [], "baseline": []}
+                res = {}
+                for rnd in range(args.rounds):
+                    # alternate which code runs first, so that neither always follows the other
+                    order = (("this", new), ("baseline", old)) if rnd % 2 == 0 else (("baseline", old), ("this", new))
+                    for who, w in order:
+                        res[who] = w.run(job)
+                        times[who].append(res[who]["cpu_s"] / res[who]["stances"])
+                best = {k: min(t) for k, t in times.items()}
+                med = {k: float(np.median(t)) for k, t in times.items()}
+                rows.append({"workload": label, "kind": job["kind"], "cells": res["this"]["cells"],
+                             "stances": res["this"]["stances"], "this_cpu_us_per_stance": best["this"] * 1e6,
+                             "baseline_cpu_us_per_stance": best["baseline"] * 1e6,
+                             "ratio_this_over_baseline": best["this"] / best["baseline"],
+                             "median_ratio_this_over_baseline": med["this"] / med["baseline"],
+                             "identical_outputs": res["this"]["sha256"] == res["baseline"]["sha256"],
+                             "same_rhs_evaluations": (res["this"]["rhs_evaluations"]
+                                                      == res["baseline"]["rhs_evaluations"])})
+            forced_rows = []
+            for label, job in forced:
+                best_cpu, r = math.inf, {}
+                for _ in range(args.rounds):
+                    r = new.run(job)
+                    best_cpu = min(best_cpu, r["cpu_s"] / r["stances"])
+                forced_rows.append({"workload": label, "kind": job["kind"], "cells": r["cells"],
+                                    "stances": r["stances"], "this_cpu_us_per_stance": best_cpu * 1e6,
+                                    "rhs_evaluations_per_stance": r["rhs_evaluations"] / r["stances"]})
+        finally:
+            new.close()
+            old.close()
+    return {"baseline": args.baseline or f"git archive {args.baseline_ref}", "rounds": args.rounds,
+            "conservative": rows, "forced": forced_rows}
+
+
+def print_side_by_side(sb: dict) -> None:
+    print(f"this code against the baseline ({sb['baseline']}), CPU µs per stance, one thread, best of "
+          f"{sb['rounds']} interleaved rounds:")
+    print(f"  {'workload':20s} {'job':8s} {'stances':>8s} {'this':>8s} {'baseline':>9s} {'ratio':>6s} "
+          f"{'(medians)':>9s}  outputs")
+    for r in sb["conservative"]:
+        print(f"  {r['workload']:20s} {r['kind']:8s} {r['stances']:8d} {r['this_cpu_us_per_stance']:8.2f} "
+              f"{r['baseline_cpu_us_per_stance']:9.2f} {r['ratio_this_over_baseline']:6.3f} "
+              f"{r['median_ratio_this_over_baseline']:9.3f}  "
+              f"{'identical' if r['identical_outputs'] else 'DIFFERENT'}")
+    print("  forces on (this code only):")
+    for r in sb["forced"]:
+        print(f"  {r['workload']:42s} {r['kind']:8s} {r['stances']:8d} {r['this_cpu_us_per_stance']:8.2f} µs/stance, "
+              f"{r['rhs_evaluations_per_stance']:.0f} RHS/stance")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--strides", type=int, default=400, help="strides per model for the baseline (default 400)")
@@ -269,7 +437,25 @@ def main(argv=None):
     ap.add_argument("--no-figure5", action="store_true", help="skip the figure-5 wall time")
     ap.add_argument("--no-cli", action="store_true", help="skip the end-to-end CLI panel")
     ap.add_argument("--json", action="store_true")
+    g = ap.add_mutually_exclusive_group()
+    g.add_argument("--baseline", metavar="DIR", help="a baseline checkout to run side by side (default: git archive "
+                                                     "of --baseline-ref in a temporary folder)")
+    g.add_argument("--baseline-ref", default=BASELINE_REF, metavar="REF",
+                   help=f"the git revision of the baseline (default {BASELINE_REF}: main before issue 15)")
+    g.add_argument("--no-baseline", action="store_true", help="skip the side-by-side comparison")
+    ap.add_argument("--rounds", type=int, default=21, help="interleaved rounds of the side-by-side jobs (default 21)")
+    ap.add_argument("--side-strides", type=int, default=20000,
+                    help="random single strides per side-by-side job (default 20000)")
+    ap.add_argument("--side-only", action="store_true", help="only the side-by-side comparison")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.worker:
+        worker()
+        return 0
+    if args.side_only:
+        sb = side_by_side(args)
+        print(json.dumps(sb, indent=2)) if args.json else print_side_by_side(sb)
+        return _side_by_side_status(sb)
     rng = np.random.default_rng(2014)
     rows = [bench_model(m, k, args.strides, args.repeat, rng) for m, k in (("rslip", 20.0), ("slip", 10.0))]
     out = {"machine_cores": os.cpu_count(), "per_stride": rows, "limit": [limit(r) for r in rows],
@@ -280,6 +466,8 @@ def main(argv=None):
             c["ratio_random_set"] = rows[0]["baseline_us_per_stride"] / c["us_per_stride"]
     if not args.no_figure5:
         out["figure5_1deg"] = bench_figure5()
+    if not args.no_baseline:
+        out["side_by_side"] = side_by_side(args)
     if args.json:
         print(json.dumps(out, indent=2))
     else:
@@ -312,8 +500,15 @@ def main(argv=None):
             print(f"figure 5 at 1°: {f5['wall_s_cli']:.1f} s wall (rslip figure 5, with plots), "
                   f"{f5['compute_s_in_process']:.1f} s computing in process, {f5['stances']} stances, "
                   f"{os.cpu_count()} cores")
+        if "side_by_side" in out:
+            print_side_by_side(out["side_by_side"])
     bad = [r for r in rows if r["max_alpha_difference_rad"] > 1e-7 or r["same_outcome_share"] < 0.98]
-    return 1 if bad else 0
+    return 1 if bad or ("side_by_side" in out and _side_by_side_status(out["side_by_side"])) else 0
+
+
+def _side_by_side_status(sb: dict) -> int:
+    """1 when a conservative model's outputs changed or its throughput is more than 10% below the baseline's."""
+    return int(any(not r["identical_outputs"] or r["ratio_this_over_baseline"] > 1.1 for r in sb["conservative"]))
 
 
 if __name__ == "__main__":
