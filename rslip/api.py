@@ -97,8 +97,9 @@ def return_map(model: Model, params: Params, v: float, *, beta_deg, alpha_deg=No
         progress: show a progress bar.
 
     Returns:
-        ReturnMap: ``alpha_next_deg`` and ``status`` of shape (n_beta, n_alpha), the crossings of
-        the identity line (``candidates()``), ``to_xarray()``.
+        ReturnMap: ``alpha_next_deg`` and ``status`` of shape (n_beta, n_alpha) (and ``v_next``,
+        the next touchdown speed, for a non-conservative model), the crossings of the identity
+        line (``candidates()``), ``to_xarray()``.
     """
     s = _setting(model, params, v)
     a = maps.grid_deg(0.5) if alpha_deg is None else _axis("alpha_deg", alpha_deg)
