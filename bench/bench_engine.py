@@ -229,13 +229,13 @@ def bench_vector_math(name, k, n=20000):
     rng = np.random.default_rng(5)
     v, a, b = rng.uniform(1.5, 2.5, n), np.radians(rng.uniform(5, 85, n)), np.radians(rng.uniform(5, 85, n))
     res = {}
-    for name, ker in (("vector", eng.kernel), ("scalar", scalar)):
+    for build, ker in (("vector", eng.kernel), ("scalar", scalar)):
         best = math.inf
         for _ in range(3):
             c0 = time.process_time()
             out = ker.run(v, a, b, eng.p, eng.cfg(1), 1, threads=1)
             best = min(best, time.process_time() - c0)
-        res[name] = (best / n * 1e6, out)
+        res[build] = (best / n * 1e6, out)
     ok = (res["vector"][1]["status"] == 0) & (res["scalar"][1]["status"] == 0)
     return {"model": name, "vectorised": bool(eng.kernel.vectorised), "vector_cpu_us": res["vector"][0],
             "scalar_cpu_us": res["scalar"][0], "speedup": res["scalar"][0] / res["vector"][0],
