@@ -1,0 +1,208 @@
+"""Forces beyond springs: the physics of the non-conservative stance (docs/models.md).
+
+* the energy balance E(lift-off) − E(touchdown) = W over random stances of EVERY zoo model
+  (random damping and torques for the non-conservative ones, W = 0 for the conservative ones),
+  and W equal to the quadrature of the generated power along the dense stance (independent of
+  the W state);
+* the lift-off of a damped leg: the ground force vanishes there, while the spring alone is still
+  compressed (it lifts off before the spring is back at rest, where the ground would have to pull);
+* the reductions: the damped R-SLIP without damper and torque is the R-SLIP, the clock-torqued
+  SLIP without damper and gains is the SLIP (stride to 1e-9);
+* the generated power equals (Q − ∂D/∂q̇)·q̇ written from the declaration, and x' carries t' = 1
+  and W' = P;
+* the signs: a hip torque that drives the body forward does positive work, a damper negative work.
+"""
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+from rslip.accurate import energy_scale, stride
+from rslip.model import available, load
+from rslip.params import Params
+
+MODELS = available()
+#: Gauss–Legendre nodes per solver step of the power's quadrature
+GL = np.polynomial.legendre.leggauss(8)
+
+
+def _vec(fn, *args):
+    return np.asarray(fn(*args), dtype=float).ravel()
+
+
+def random_params(model, rng) -> Params:
+    """The figure stiffness at 20, and for a non-conservative model random forces within sensible
+    ranges (every settable group of the forces that the model declares)."""
+    ranges = {"ct_tilde": (0.0, 0.1), "c_tilde": (0.0, 0.3), "tau0_tilde": (0.0, 0.05),
+              "tau1_tilde": (0.0, 0.05), "kp_tilde": (0.0, 1.0), "kd_tilde": (0.0, 0.1),
+              "omega_tilde": (0.5, 4.0)}
+    given = {} if model.conservative else {g: rng.uniform(*r) for g, r in ranges.items() if g in model.settable}
+    if "psi_c0" in model.param_names:
+        given["psi_c0"] = rng.uniform(0.6, 1.2)
+    if not model.conservative:
+        assert given, f"{model.name}: no force groups drawn"
+    return Params.dimensionless(model, figure_k=20.0, **given)
+
+
+def _touchdown(rng):
+    """A random touchdown: speed, touchdown angle, landing angle (rad)."""
+    return rng.uniform(1.5, 3.0), math.radians(rng.uniform(3, 30)), math.radians(rng.uniform(45, 80))
+
+
+def random_stances(model, rng, n, *, params=None, dense=False):
+    """n strides that lift off (the flight may still fail), each with its own random parameters
+    unless ``params`` is given."""
+    out = []
+    for _ in range(100 * n):
+        p = params if params is not None else random_params(model, rng)
+        r = stride(model, p, *_touchdown(rng), dense=dense)
+        if r.liftoff_state is not None:
+            out.append((p, r))
+            if len(out) == n:
+                return out
+    pytest.fail(f"{model.name}: fewer than {n} stances lift off")
+
+
+def power_quadrature(model, params, r) -> float:
+    """∫ P dt from touchdown to lift-off: Gauss–Legendre on every solver step of the dense stance
+    (the last one cut at lift-off), the power evaluated on the state's dense output."""
+    p = params.vector()
+    sol = r.stance
+    ts = np.append(sol.ts[sol.ts < r.stance_time], r.stance_time)
+    total = 0.0
+    for a, b in zip(ts[:-1], ts[1:]):
+        t = 0.5 * (a + b) + 0.5 * (b - a) * GL[0]
+        X = sol(t)
+        P = np.array([float(model.fn.power(X[:, i], p)) for i in range(t.size)])
+        total += 0.5 * (b - a) * float(GL[1] @ P)
+    return total
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_energy_balance_over_random_stances(name, rng):
+    model = load(name)
+    for params, r in random_stances(model, rng, 6, dense=True):
+        assert r.energy_rel_error < 1e-9, (params, r.v, r.alpha, r.beta)
+        e_td = float(model.fn.energy(r.touchdown_state, params.vector())[0])
+        e_lo = float(model.fn.energy(r.liftoff_state, params.vector())[0])
+        assert abs(e_lo - e_td - r.work) <= 1e-9 * energy_scale(params)
+        quad = power_quadrature(model, params, r)
+        assert abs(quad - r.work) <= 1e-9 * energy_scale(params), (quad, r.work)
+        if model.conservative:
+            assert r.work == 0.0 and quad == 0.0
+        else:
+            assert r.touchdown_state[-2:].tolist() == [0.0, 0.0]   # touchdown: t = W = 0
+            assert r.liftoff_state[-2] == pytest.approx(r.stance_time, abs=1e-12)  # t' = 1
+
+
+def test_the_balance_sees_forces_that_do_work(rng):
+    """The check can fail: with the forces on, the energy changes by far more than the tolerance
+    (so E_lo − E_td = W is not met by W = 0)."""
+    for name in ("damped_rslip", "clock_slip"):
+        model = load(name)
+        works = [abs(r.work) / energy_scale(p) for p, r in random_stances(model, rng, 6)]
+        assert max(works) > 1e-3
+
+
+DAMPED = {"damped_rslip": ({"ct_tilde": 0.08}, "phi", "phi0"), "clock_slip": ({"c_tilde": 0.3}, "L", "l0")}
+
+
+@pytest.mark.parametrize("name", sorted(DAMPED))
+def test_a_damped_leg_lifts_off_where_the_ground_force_vanishes(name, rng):
+    """Damping on, no torque: the ground force is zero at the located lift-off (to 1e-8 m g), the
+    spring alone is still compressed there (phi < phi0, L < l0: by c/k times the extension rate),
+    and carrying the stance equations on to the spring's rest would need a pulling ground."""
+    from scipy.integrate import solve_ivp
+    model = load(name)
+    given, coord, rest = DAMPED[name]
+    params = Params.dimensionless(model, figure_k=20.0, **given)
+    p = params.vector()
+    i = model.state_names.index(coord)
+    rest_value = {**params.as_dict(), **params.groups}[rest]
+    ode = model.native("stance_ode")
+    for _, r in random_stances(model, rng, 4, params=params):
+        x_lo = r.liftoff_state
+        grf = _vec(model.fn.grf, x_lo, p)
+        assert np.linalg.norm(grf) < 1e-8 * params.mass * params.gravity
+        spring = x_lo[i] - rest_value                 # the spring-only guard
+        rate = x_lo[model.nq + i]
+        assert rate > 0 and spring < -1e-4
+        assert spring == pytest.approx(-given_damping(model, params) * rate, rel=1e-8)
+        # on past lift-off to the spring's rest: the ground force there points into the ground
+        ev = lambda t, x: x[i] - rest_value  # noqa: E731
+        ev.terminal, ev.direction = True, 1
+        s = solve_ivp(lambda t, x: np.asarray(ode(x, p)[0]).ravel(), (0.0, 1.0), x_lo, events=ev, rtol=1e-10,
+                      atol=1e-12)
+        assert s.t_events[0].size == 1
+        x_rest = s.y_events[0][0]
+        assert _vec(model.fn.grf, x_rest, p)[1] < -1e-4 * params.mass * params.gravity
+
+
+def given_damping(model, params) -> float:
+    """c/k of the damped leg: the lift-off guard is spring + (c/k) · rate."""
+    v = params.as_dict()
+    return v["c_t"] / v["k_t"] if "c_t" in v else v["c"] / v["k"]
+
+
+REDUCES = {"damped_rslip": ("rslip", {"omega_tilde": 2.5}), "clock_slip": ("slip", {"omega_tilde": 1.7, "psi_c0": 0.9})}
+
+
+@pytest.mark.parametrize("name", sorted(REDUCES))
+def test_without_damping_and_torque_it_is_the_base_model(name, rng):
+    base_name, given = REDUCES[name]
+    model, base = load(name), load(base_name)
+    pm = Params.dimensionless(model, figure_k=20.0, **given)
+    pb = Params.dimensionless(base, figure_k=20.0)
+    assert pm.vector()[:len(base.param_names)].tolist() == pb.vector().tolist()
+    n_ok = 0
+    for _ in range(12):
+        td = _touchdown(rng)
+        a, b = stride(model, pm, *td), stride(base, pb, *td)
+        assert a.status == b.status, td
+        if b.liftoff_state is None:
+            continue
+        assert abs(a.stance_time - b.stance_time) < 1e-9
+        np.testing.assert_allclose(a.liftoff_state[:2 * model.nq], b.liftoff_state, atol=1e-9)
+        assert a.work == 0.0
+        if b.ok:
+            assert abs(a.alpha_next - b.alpha_next) < 1e-9 and abs(a.v_next - b.v_next) < 1e-9
+            n_ok += 1
+    assert n_ok >= 3
+
+
+@pytest.mark.parametrize("name", [n for n in MODELS if not load(n).conservative])
+def test_generated_power_is_the_one_of_the_declaration(name, rng):
+    """P = (Q − ∂D/∂q̇)·q̇, written here from the declaration's D and Q; x' ends with (1, P)."""
+    sp = pytest.importorskip("sympy")
+    decl = importlib.import_module(f"derive.models.{name}").MODEL
+    t = decl.time if decl.time is not None else sp.Symbol("t")
+    D = sp.sympify(decl.dissipation)
+    P = sum((sp.sympify(Q) - sp.diff(D, qd)) * qd for Q, qd in zip(decl.forces, decl.qd))
+    lam = sp.lambdify((*decl.q, *decl.qd, t, *decl.p), P, "numpy")
+    model = load(name)
+    for _ in range(20):
+        params = random_params(model, rng)
+        q = rng.uniform(0.3, 1.2, 2 * model.nq)
+        tt, W = rng.uniform(0, 2), rng.uniform(-1, 1)
+        x = np.concatenate([q, [tt, W]])
+        p = params.vector()
+        want = float(lam(*q, tt, *p))
+        assert float(model.fn.power(x, p)) == pytest.approx(want, rel=1e-12, abs=1e-14)
+        f = _vec(model.fn.stance_ode, x, p)
+        assert f[-2] == 1.0 and f[-1] == pytest.approx(want, rel=1e-12, abs=1e-14)
+        assert float(model.fn.work(x, p)) == W
+
+
+def test_a_forward_hip_torque_does_positive_work_and_a_damper_negative(rng):
+    model = load("damped_rslip")
+    torque = Params.dimensionless(model, figure_k=20.0, tau0_tilde=0.04)
+    for _, r in random_stances(model, rng, 4, params=torque):
+        assert r.work > 1e-3 * energy_scale(torque)
+    for name, given in (("damped_rslip", {"ct_tilde": 0.08}), ("clock_slip", {"c_tilde": 0.3})):
+        m = load(name)
+        damper = Params.dimensionless(m, figure_k=20.0, **given)
+        for _, r in random_stances(m, rng, 4, params=damper, dense=True):
+            assert r.work < -1e-3 * energy_scale(damper)
+            X = r.stance(np.linspace(0, r.stance_time, 50))
+            assert max(float(m.fn.power(X[:, j], damper.vector())) for j in range(50)) <= 0.0
