@@ -8,9 +8,17 @@ which the mass crosses the height h* above that ground, descending. On the targe
 ground that is the touchdown state itself. A policy maps it to the landing angle β of the next
 touchdown; the leg then meets the ground when the mass is at ``touchdown_height(β)`` above the
 ground actually there (rough terrain: an unknown offset), which fixes the actual touchdown
-speed and angle. So a different β changes the touchdown height, angle and speed together, and
-energy is conserved throughout (the model is conservative): with the observed state at h* the
-stride map is the paper's return map f(α; β*) when β = β*.
+speed and angle. So a different β changes the touchdown height, angle and speed together. For
+a conservative model energy is conserved throughout: with the observed state at h* the stride
+map is the paper's return map f(α; β*) when β = β*, and the observed speed at h* is v*.
+
+A non-conservative model (damping, torques: ``Model.conservative`` False) changes the energy in
+stance, so the observed speed changes from stride to stride: the plant carries it (each stride
+lands with the speed the last one's flight gives), the target gait is a fixed point of the
+section map (v, α) → (v', α') whose speed is found (:func:`target_gait`), its stability every
+eigenvalue of that map (:attr:`Target.eigenvalues`). The policies still set one landing angle,
+from the map at the current observed (v, α): the deadbeat holds the next observed α at α*; the
+speed then follows the closed loop's own dynamics.
 
 Policies (:class:`Policy`):
 
@@ -22,7 +30,9 @@ Policies (:class:`Policy`):
   integrated with it, :func:`section_step`). When no β reaches α*, the β whose next α is
   nearest α* is taken and the reachable interval is reported (:class:`Choice`).
 * ``linear``: β = β* + K (α − α*) with the one-stride deadbeat gain K = −(∂f/∂α)/(∂f/∂β) from
-  the exact derivatives at the fixed point (:attr:`Target.deadbeat_gain`), or a user gain.
+  the exact derivatives at the fixed point (:attr:`Target.deadbeat_gain`), or a user gain; for a
+  non-conservative model plus K_v (v − v*), K_v = −(∂f/∂v)/(∂f/∂β) (:attr:`Target.speed_gain`),
+  v the observed speed.
 
 Disturbances (:func:`run`): per-touchdown ground heights (rough terrain: independent uniform in
 ±h, in the parameters' length unit, metres for a robot) and horizontal speed kicks in flight.
@@ -34,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -185,6 +196,12 @@ class Target:
         slope: ∂f/∂α at the fixed point (exact; |slope| < 1 is open-loop stable).
         dbeta: ∂f/∂β of the controlled map at the fixed point (exact; the touchdown height moves with β).
         stance_time, flight_time: the gait's phases, parameters' time unit.
+        jacobian: d(α', v')/d(v, α, β) of the stride at the target's section (exact, shape (2, 3)),
+            or None.
+        conservative: the section map keeps the speed (a conservative model, or forces that do no
+            net work there, :func:`_neutral`): the map is the paper's α → α' and the stability
+            |slope| < 1. Else the gait is a fixed point of (v, α) → (v', α') and the linear policy
+            also corrects the observed speed (:attr:`speed_gain`).
     """
 
     alpha: float
@@ -196,6 +213,8 @@ class Target:
     dbeta: float
     stance_time: float
     flight_time: float
+    jacobian: np.ndarray | None = field(default=None, repr=False, compare=False)
+    conservative: bool = True
 
     @property
     def deadbeat_gain(self) -> float:
@@ -203,17 +222,45 @@ class Target:
         return -self.slope / self.dbeta
 
     @property
+    def dv(self) -> float:
+        """∂α'/∂v at the fixed point (exact; NaN without the section map's Jacobian)."""
+        return math.nan if self.jacobian is None else float(self.jacobian[0, 0])
+
+    @property
+    def speed_gain(self) -> float:
+        """K_v = −(∂α'/∂v)/(∂α'/∂β): the linear policy's speed term, deadbeat to first order
+        (used for a non-conservative model, whose observed speed changes from stride to stride)."""
+        return -self.dv / self.dbeta
+
+    @property
+    def eigenvalues(self) -> tuple[complex, ...]:
+        """All eigenvalues of the open-loop section map (v, α) → (v', α') at the fixed point:
+        exactly (1, slope) for a conservative model (energy is conserved)."""
+        if self.conservative or self.jacobian is None:
+            return (1.0 + 0j, complex(self.slope))
+        J = self.jacobian   # d(α', v')/d(v, α, β)
+        M = np.array([[J[1, 0], J[1, 1]], [J[0, 0], J[0, 1]]])
+        return tuple(complex(e) for e in np.linalg.eigvals(M))
+
+    @property
     def stable(self) -> bool:
-        """Open-loop stable: |slope| < 1."""
-        return abs(self.slope) < 1
+        """Open-loop stable: |slope| < 1 (conservative); every |eigenvalue| < 1 (non-conservative)."""
+        if self.conservative:
+            return abs(self.slope) < 1
+        return all(abs(e) < 1 for e in self.eigenvalues)
 
     def to_dict(self) -> dict:
         """JSON-ready: angles in degrees (``alpha_deg``, ``beta_deg``), the rest in the parameters'
-        units (``dbeta`` per rad)."""
-        return jsonable({"alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta), "v": self.v,
-                         "height": self.height, "energy": self.energy, "slope": self.slope, "dbeta": self.dbeta,
-                         "deadbeat_gain": self.deadbeat_gain, "stable": self.stable,
-                         "stance_time": self.stance_time, "flight_time": self.flight_time})
+        units (``dbeta`` per rad); a non-conservative model's target adds ``eigenvalues`` as
+        [re, im] pairs, ``dalpha_dv`` and ``speed_gain``."""
+        d: dict[str, Any] = {"alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta), "v": self.v,
+             "height": self.height, "energy": self.energy, "slope": self.slope, "dbeta": self.dbeta,
+             "deadbeat_gain": self.deadbeat_gain, "stable": self.stable,
+             "stance_time": self.stance_time, "flight_time": self.flight_time}
+        if not self.conservative:
+            d.update(eigenvalues=[[e.real, e.imag] for e in self.eigenvalues], dalpha_dv=self.dv,
+                     speed_gain=self.speed_gain)
+        return jsonable(d)
 
 
 def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:
@@ -223,7 +270,8 @@ def touchdown_heights(model: Model, params: Params, beta) -> np.ndarray:
 
 
 def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float, beta: float) -> Target:
-    """The :class:`Target` of a known fixed point (α, β) at touchdown speed v."""
+    """The :class:`Target` of a known fixed point (α, β) at touchdown speed v (for a
+    non-conservative model a fixed point of (v, α) → (v', α'), the speed v included)."""
     h = float(touchdown_heights(model, params, beta)[0])
     st = section_step(model, params, v, alpha, beta, h)
     if st.status != Status.OK:
@@ -231,7 +279,103 @@ def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float
                          f"{math.degrees(beta):.4g} deg) fails: {st.status}")
     res = stride(model, params, v, alpha, beta)
     return Target(alpha, beta, v, h, 0.5 * v * v + params.gravity * h, float(st.jacobian[0, 1]),
-                  float(st.jacobian[0, 2]), res.stance_time, res.flight_time)
+                  float(st.jacobian[0, 2]), res.stance_time, res.flight_time, jacobian=st.jacobian,
+                  conservative=model.conservative or _neutral(st.v, v, st.jacobian))
+
+
+def _neutral(v_next: float, v: float, jacobian: np.ndarray) -> bool:
+    """The speed map is neutral at this stride: v' = v and dv'/d(v, α, β) = (1, 0, 0) to
+    :data:`NEUTRAL_TOL` (no net work: a non-conservative model with its forces off)."""
+    return abs(v_next - v) <= NEUTRAL_TOL * v and float(np.abs(jacobian[1] - (1, 0, 0)).max()) <= NEUTRAL_TOL
+
+
+#: the speed-free gait's Newton: its tolerance on |α' − α| (rad) and |v' − v| / v, and its iterations
+GAIT_TOL, GAIT_ITERATIONS = 1e-13, 40
+#: the residual accepted when no Newton step shrinks it further (the accurate stride's round-off)
+GAIT_NOISE = 1e-11
+#: the step of the β column's central difference, rad
+BETA_STEP = 1e-6
+#: a speed map d v'/d(v, α, β) within this of (1, 0, 0), and |v' − v| / v within it, is neutral: no net work
+NEUTRAL_TOL = 1e-9
+
+
+def _gait_in_speed(model: Model, params: Params, v: float, alpha: float, beta: float) -> tuple[float, float] | None:
+    """The fixed point (v*, β*) of the touchdown map (v, α) → (v', α') at touchdown angle alpha, by
+    Newton on (v, β) from (v, β), each step halved until the residual shrinks. The speed column
+    of the Jacobian is exact (:func:`section_step` at the touchdown height); the β column is a
+    central difference of the accurate stride (β moves the touchdown height, the section, too).
+    None when it does not converge."""
+    def resid(v, b):
+        h = float(touchdown_heights(model, params, b)[0])
+        st = section_step(model, params, v, alpha, b, h)
+        if st.status != Status.OK:
+            return None, None
+        return np.array([st.alpha - alpha, (st.v - v) / v]), st.jacobian
+
+    def dbeta(v, b):
+        rs = [stride(model, params, v, alpha, b + s * BETA_STEP) for s in (1, -1)]
+        if not all(r.ok for r in rs):
+            return None
+        return np.array([rs[0].alpha_next - rs[1].alpha_next, (rs[0].v_next - rs[1].v_next) / v]) / (2 * BETA_STEP)
+
+    r, J = resid(v, beta)
+    if r is None:
+        return None
+    if abs(r[0]) <= GAIT_TOL and _neutral(v * (1 + r[1]), v, J):
+        return v, beta   # the speed returns whatever v and β: no net work (the forces off), the gait at v
+    for _ in range(GAIT_ITERATIONS):
+        if np.abs(r).max() <= GAIT_TOL:
+            return v, beta
+        db = dbeta(v, beta)
+        if db is None:
+            return None
+        A = np.array([[J[0, 0], db[0]], [(J[1, 0] - 1) / v, db[1]]])
+        try:
+            d = np.linalg.solve(A, -r)
+        except np.linalg.LinAlgError:
+            return None
+        for lam in 0.5 ** np.arange(12):
+            vn, bn = v + lam * d[0], beta + lam * d[1]
+            if not (vn > 0 and 0 < bn < math.pi / 2):
+                continue
+            rn, Jn = resid(vn, bn)
+            if rn is not None and np.linalg.norm(rn) < np.linalg.norm(r):
+                break
+        else:
+            return (v, beta) if np.abs(r).max() <= GAIT_NOISE else None   # no step shrinks it: the noise floor
+        v, beta, r, J = vn, bn, rn, Jn
+    return (v, beta) if np.abs(r).max() <= GAIT_NOISE else None
+
+
+#: the speeds, relative to the given one, where a non-conservative gait's seeds are looked for
+SPEED_SCAN = np.linspace(0.5, 2.0, 31)
+
+
+def _speed_seeds(model: Model, params: Params, v: float, alpha: float, *, keep: int = 8) -> list[tuple[float, float]]:
+    """Seeds (v, β) of the gaits with touchdown angle alpha when the speed is free: on the batched
+    engine over :data:`SPEED_SCAN` × the β table, the crossings of α' = α in β at each speed (by
+    linear interpolation), the ``keep`` with the smallest |v' − v| / v."""
+    g = params.gravity
+    V = v * SPEED_SCAN
+    hb = touchdown_heights(model, params, BETA_TABLE)
+    vv, bb = np.repeat(V, BETA_TABLE.size), np.tile(BETA_TABLE, V.size)
+    r = BatchEngine(model, params).strides(vv, alpha, bb)
+    ok = r.status == Status.OK
+    lo = r.liftoff
+    hh = np.tile(hb, V.size)
+    with np.errstate(invalid="ignore"):
+        vn = np.sqrt(lo[:, 2] ** 2 + lo[:, 3] ** 2 + 2 * g * (lo[:, 1] - hh))
+    ra = np.where(ok, r.alpha_next - alpha, np.nan).reshape(V.size, -1)
+    rv = np.where(ok, (vn - vv) / vv, np.nan).reshape(V.size, -1)
+    seeds = []
+    for i in range(V.size):
+        a = ra[i]
+        for j in np.flatnonzero(np.isfinite(a[:-1]) & np.isfinite(a[1:]) & (a[:-1] * a[1:] <= 0)):
+            w = a[j] / (a[j] - a[j + 1]) if a[j] != a[j + 1] else 0.5
+            seeds.append((abs((1 - w) * rv[i, j] + w * rv[i, j + 1]), V[i],
+                          float((1 - w) * BETA_TABLE[j] + w * BETA_TABLE[j + 1])))
+    seeds.sort()
+    return [(u, b) for _, u, b in seeds[:keep]]
 
 
 def target_gait(model: Model, params: Params, v: float, alpha: float, *, beta_guess: float | None = None) -> Target:
@@ -239,15 +383,37 @@ def target_gait(model: Model, params: Params, v: float, alpha: float, *, beta_gu
 
     Of several fixed points the one nearest ``beta_guess`` is taken, else the first stable one
     by β, else the first. ValueError when there is none.
+
+    A non-conservative model's gait is a fixed point of (v, α) → (v', α'): its speed is found.
+    The fixed points in β at the given speed v start Newton on (v, β) (:func:`_gait_in_speed`);
+    where the speed map is neutral (v' = v and dv'/d(v, α, β) = (1, 0, 0) to :data:`NEUTRAL_TOL`:
+    no net work, e.g. the forces off) the gait is the one at v itself, as for a conservative model.
+    Without a gait through them, seeds over a range of speeds (:func:`_speed_seeds`) start it.
+    The gaits are ordered by β.
     """
     fps = fixed_points_given_alpha(model, params, v, alpha)
-    if not fps:
-        raise ValueError(f"no periodic gait at v = {v:g}, alpha = {math.degrees(alpha):g} deg")
+    found = [(v, f.beta, f.stable) for f in fps]
+    if not model.conservative:
+        found = []
+
+        def newton(seeds):
+            for u0, b0 in seeds:
+                g = _gait_in_speed(model, params, u0, alpha, b0)
+                if g is not None and not any(abs(g[0] - u) <= 1e-9 * u and abs(g[1] - b) <= 1e-9 for u, b, _ in found):
+                    found.append((g[0], g[1], target_from_fixed_point(model, params, g[0], alpha, g[1]).stable))
+
+        newton([(v, f.beta) for f in fps])
+        if not found:   # no gait through the fixed points at v: seeds over a range of speeds
+            newton(_speed_seeds(model, params, v, alpha))
+        found.sort(key=lambda f: f[1])
+    if not found:
+        raise ValueError(f"no periodic gait at v = {v:g}, alpha = {math.degrees(alpha):g} deg" +
+                         ("" if model.conservative else " (the speed free, from v)"))
     if beta_guess is not None:
-        fp = min(fps, key=lambda f: abs(f.beta - beta_guess))
+        u, b, _ = min(found, key=lambda f: abs(f[1] - beta_guess))
     else:
-        fp = next((f for f in fps if f.stable), fps[0])
-    return target_from_fixed_point(model, params, v, fp.alpha, fp.beta)
+        u, b, _ = next((f for f in found if f[2]), found[0])
+    return target_from_fixed_point(model, params, u, alpha, b)
 
 
 def target_at_energy(model: Model, params: Params, energy: float, alpha: float, *,
@@ -257,7 +423,11 @@ def target_at_energy(model: Model, params: Params, energy: float, alpha: float, 
     A transition between gaits of a conservative model keeps the energy, so its targets are
     fixed points at one energy: β solves f(α; β, v(β)) = α with v(β) = sqrt(2 (E − g h_td(β))),
     bracketed on the batched engine and refined by Brent's method on the accurate stride.
+    ValueError for a non-conservative model (its strides change the energy).
     """
+    if not model.conservative:
+        raise ValueError(f"model {model.name} is not conservative: its gaits are not at one energy "
+                         "(use target_gait)")
     h = touchdown_heights(model, params, BETA_TABLE)
     v2 = 2 * (energy - params.gravity * h)
     ok = v2 > 0
@@ -466,9 +636,12 @@ def choose(model: Model, params: Params, target: Target, policy: Policy, flights
                         engine=engine)
     if policy.kind == "open":
         return Choice(np.full(n, target.beta), nan, np.zeros(n, dtype=bool), nan, nan)
-    ok, _, a = descending_crossing(params.gravity, F[:, 0], F[:, 1], F[:, 2], F[:, 3], target.height)
+    ok, v, a = descending_crossing(params.gravity, F[:, 0], F[:, 1], F[:, 2], F[:, 3], target.height)
     k = target.deadbeat_gain if policy.gain is None else policy.gain
-    beta = np.clip(target.beta + k * (np.where(ok, a, target.alpha) - target.alpha), 1e-6, math.pi / 2 - 1e-6)
+    beta = target.beta + k * (np.where(ok, a, target.alpha) - target.alpha)
+    if not target.conservative:   # the observed speed changes from stride to stride: its first-order deadbeat term
+        beta = beta + target.speed_gain * (np.where(ok, v, target.v) - target.v)
+    beta = np.clip(beta, 1e-6, math.pi / 2 - 1e-6)
     return Choice(beta, nan, np.zeros(n, dtype=bool), nan, nan)
 
 

@@ -86,6 +86,9 @@ def cmd_control(args) -> None:
            "stable": target.stable, "v": target.v, "touchdown_height": target.height,
            "dalpha_dbeta": target.dbeta, "deadbeat_gain": target.deadbeat_gain,
            "gain": target.deadbeat_gain if args.gain is None else args.gain}
+    if not target.conservative:   # the gait's speed was found; its section map is (v, alpha) -> (v', alpha')
+        tgt.update(eigenvalues=[[e.real, e.imag] for e in target.eigenvalues], dalpha_dv=target.dv,
+                   speed_gain=target.speed_gain)
     data = {"model": model.name, "policy": args.policy, "plant": args.plant, "target": tgt, "units": s.units(),
             "params": params_summary(s)}
     pols = (("open_loop", C.Policy("open")), ("closed_loop", policy))
@@ -99,6 +102,10 @@ def cmd_control(args) -> None:
         data["closed_loop"]["max_deviation_from_stride_2_deg"] = float(dev.max()) if dev.size else None
         lines = [f"target: alpha {tgt['alpha_deg']:g}°, beta {tgt['beta_deg']:.4f}°, slope {target.slope:+.4f} "
                  f"({'stable' if target.stable else 'unstable'} open loop), deadbeat gain {target.deadbeat_gain:+.4f}"]
+        if not target.conservative:
+            lines.append(f"  speed {target.v:.6g} {s.units()['speed']} (found), eigenvalues "
+                         + ", ".join(f"{e.real:.4f}{e.imag:+.4f}i" if e.imag else f"{e.real:.4f}"
+                                     for e in target.eigenvalues))
         for k in ("open_loop", "closed_loop"):
             d = data[k]
             lines.append(f"{k.replace('_', ' ')}: {d['strides']} of {args.strides} strides ({d['status']}); "

@@ -149,7 +149,7 @@ def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
         "energy_rel_error": res.energy_rel_error,
         "liftoff": None if lo is None else {"x": lo.x, "z": lo.z, "xd": lo.xd, "zd": lo.zd},
         "units": s.units(), "params": params_summary(s),
-    }
+    } | ({} if s.model.conservative else {"v_next": res.v_next, "work": res.work})
 
 
 def cmd_stride(args):
@@ -162,6 +162,8 @@ def cmd_stride(args):
         text = (f"{s.model.name}: ok, alpha {args.alpha:g}° -> {d['alpha_next_deg']:.6f}° at beta {args.beta:g}°\n"
                 f"stance {res.stance_time:.6g} {s.time_unit}, flight {res.flight_time:.6g} {s.time_unit}, "
                 f"energy error {res.energy_rel_error:.2e}")
+        if not s.model.conservative:
+            text += f"\nspeed {s.v:g} -> {res.v_next:.6f}, work of the forces beyond springs {res.work:.6g}"
     else:
         text = f"{s.model.name}: {res.status} (alpha {args.alpha:g}°, beta {args.beta:g}°)"
     emit(args, d, text)
@@ -175,6 +177,8 @@ def cmd_steps(args):
     d = {"model": s.model.name, "steps": r.steps, "reason": None if r.reason is None else str(r.reason),
          "strides": args.strides,
          "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
+    if not s.model.conservative:  # the speed each stride lands with
+        d = {**d, "speeds": list(r.speeds)}
     fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
     emit(args, d, f"{r.steps} of {args.strides} strides{fell}")
 
