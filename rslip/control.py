@@ -285,8 +285,9 @@ def target_from_fixed_point(model: Model, params: Params, v: float, alpha: float
 
 def _neutral(v_next: float, v: float, jacobian: np.ndarray) -> bool:
     """The speed map is neutral at this stride: v' = v and dv'/d(v, α, β) = (1, 0, 0) to
-    :data:`NEUTRAL_TOL` (no net work: a non-conservative model with its forces off)."""
-    return abs(v_next - v) <= NEUTRAL_TOL * v and float(np.abs(jacobian[1] - (1, 0, 0)).max()) <= NEUTRAL_TOL
+    :data:`NEUTRAL_TOL` (relative to v; no net work: a non-conservative model with its forces off)."""
+    dv = np.abs(jacobian[1] - (1, 0, 0)) / (1.0, v, v)
+    return abs(v_next - v) <= NEUTRAL_TOL * v and float(dv.max()) <= NEUTRAL_TOL
 
 
 #: the speed-free gait's Newton: its tolerance on |α' − α| (rad) and |v' − v| / v, and its iterations
@@ -321,7 +322,7 @@ def _gait_in_speed(model: Model, params: Params, v: float, alpha: float, beta: f
     r, J = resid(v, beta)
     if r is None:
         return None
-    if abs(r[0]) <= GAIT_TOL and _neutral(v * (1 + r[1]), v, J):
+    if _neutral(v * (1 + r[1]), v, J):
         return v, beta   # the speed returns whatever v and β: no net work (the forces off), the gait at v
     for _ in range(GAIT_ITERATIONS):
         if np.abs(r).max() <= GAIT_TOL:

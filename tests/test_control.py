@@ -232,6 +232,108 @@ def test_deadbeat_is_generic_over_models(name, k, v, alpha):
     assert np.max(np.abs(np.degrees(r.alpha_td[0, 1:]) - alpha)) < 1e-6
 
 
+# --- non-conservative models: the speed changes from stride to stride --------------------------
+
+DAMPED = load("damped_rslip")
+#: a damped R-SLIP whose hip torque puts back what the damper takes: the gait at α* = 10° is
+#: open-loop unstable along the speed (eigenvalues 1.0176 and 0.0967)
+DAMPED_PRM = Params.dimensionless(DAMPED, figure_k=20, ct_tilde=0.05, tau0_tilde=0.05)
+
+
+@pytest.fixture(scope="module")
+def damped10():
+    return C.target_gait(DAMPED, DAMPED_PRM, 2.0, math.radians(10))
+
+
+def test_the_damped_target_is_a_fixed_point_of_the_speed_and_the_angle(damped10):
+    t = damped10
+    assert not t.conservative and t.v == pytest.approx(2.318, abs=1e-3)   # found, away from the given 2
+    r = stride(DAMPED, DAMPED_PRM, t.v, t.alpha, t.beta)
+    assert r.ok and abs(r.alpha_next - t.alpha) < 1e-9 and abs(r.v_next - t.v) < 1e-9 * t.v
+    # loss and injection balance: the forces' net work W is what the damped leg keeps in its spring
+    # at lift-off (it lifts off before the spring is at rest; that energy leaves with the massless leg)
+    p = DAMPED_PRM.vector()
+    e_lo = float(DAMPED.fn.energy(r.liftoff_state, p)[0])
+    lo = r.liftoff
+    e_mass = 0.5 * DAMPED_PRM.mass * (lo.xd ** 2 + lo.zd ** 2) + DAMPED_PRM.mass * DAMPED_PRM.gravity * lo.z
+    assert r.work > 1e-4 and r.work == pytest.approx(e_lo - e_mass, abs=1e-9)
+    # the eigenvalues of (v, α) → (v', α') at fixed β* against central differences of the accurate stride
+    h = 1e-6
+
+    def F(v, a):
+        s = stride(DAMPED, DAMPED_PRM, v, a, t.beta)
+        return np.array([s.v_next, s.alpha_next])
+
+    M = np.column_stack([(F(t.v + h, t.alpha) - F(t.v - h, t.alpha)) / (2 * h),
+                         (F(t.v, t.alpha + h) - F(t.v, t.alpha - h)) / (2 * h)])
+    want = np.sort(np.linalg.eigvals(M).real)
+    got = np.sort([e.real for e in t.eigenvalues])
+    np.testing.assert_allclose(got, want, rtol=1e-6)
+    assert max(abs(e) for e in t.eigenvalues) > 1 and not t.stable
+    assert t.speed_gain == pytest.approx(-M[1, 0] / t.dbeta, rel=1e-6)
+
+
+def test_deadbeat_holds_a_damped_gait(damped10):
+    """From α0 = 15° the deadbeat puts the next observed α on α* and keeps it there (to 1e-9 rad);
+    the speed, which no β is chosen for, comes back towards v* (the closed loop's speed multiplier
+    is 0.97); the open loop leaves the gait along the unstable speed direction."""
+    t = damped10
+    cl = C.run(DAMPED, DAMPED_PRM, t, C.Policy("deadbeat"), alpha0=math.radians(15), strides=30)
+    assert cl.status == (Status.OK,)
+    assert np.max(np.abs(cl.observed[0, 1:] - t.alpha)) < 1e-9
+    dev = np.abs(cl.v_td[0] - t.v)
+    assert np.all(np.diff(dev[1:]) < 0) and dev[-1] < 0.5 * dev[1]
+    op = C.run(DAMPED, DAMPED_PRM, t, C.Policy("open"), alpha0=math.radians(15), strides=30)
+    dev_op = np.abs(op.v_td[0, :op.steps[0]] - t.v)
+    assert dev_op[-1] > 3 * dev[-1] and dev_op[-1] > dev_op[len(dev_op) // 2]
+    lin = C.run(DAMPED, DAMPED_PRM, t, C.Policy("linear"), alpha0=math.radians(12), strides=10)
+    assert lin.status == (Status.OK,) and np.max(np.abs(lin.observed[0, 4:] - t.alpha)) < math.radians(0.05)
+
+
+def test_a_damped_model_with_its_forces_off_controls_like_the_rslip(gait20):
+    """damped_rslip at its defaults (no damper, no torque) on the robot: the same target and the
+    same closed-loop strides as the R-SLIP, to 1e-9."""
+    prm = Params.from_robot(DAMPED, robot("rhex2014"))
+    t = C.target_gait(DAMPED, prm, 1.0, math.radians(20))
+    assert t.conservative and t.v == 1.0 and t.eigenvalues[0] == 1.0
+    for f in ("beta", "slope", "dbeta", "height", "stance_time", "flight_time"):
+        assert getattr(t, f) == pytest.approx(getattr(gait20, f), abs=1e-9), f
+    for pol, a0 in (("deadbeat", 25), ("linear", 22)):
+        a = C.run(DAMPED, prm, t, C.Policy(pol), alpha0=math.radians(a0), strides=4)
+        b = C.run(MODEL, ROBOT, gait20, C.Policy(pol), alpha0=math.radians(a0), strides=4)
+        assert a.status == b.status == (Status.OK,)
+        for f in ("alpha_td", "beta", "v_td", "observed"):
+            np.testing.assert_allclose(getattr(a, f), getattr(b, f), atol=1e-9, err_msg=f"{pol} {f}")
+
+
+def test_deadbeat_on_the_clock_torqued_slip():
+    model = load("clock_slip")
+    prm = Params.dimensionless(model, figure_k=20, c_tilde=0.1, kd_tilde=0.1, omega_tilde=3.0)
+    t = C.target_gait(model, prm, 2.0, math.radians(10))
+    assert not t.conservative and t.stable        # eigenvalues 0.955 and −0.050
+    r = stride(model, prm, t.v, t.alpha, t.beta)
+    assert abs(r.alpha_next - t.alpha) < 1e-9 and abs(r.v_next - t.v) < 1e-9 * t.v
+    cl = C.run(model, prm, t, C.Policy("deadbeat"), alpha0=math.radians(13), strides=6)
+    assert cl.status == (Status.OK,) and np.max(np.abs(cl.observed[0, 1:] - t.alpha)) < 1e-9
+    with pytest.raises(ValueError, match="not conservative"):
+        C.target_at_energy(model, prm, t.energy, t.alpha)
+
+
+def test_cli_control_on_a_damped_model(capsys):
+    code, out, _ = _cli(capsys, "control", "--model", "damped_rslip", "--k", "20", "--set", "ct_tilde=0.05",
+                        "--set", "tau0_tilde=0.05", "--v", "2", "--target-alpha", "10", "--alpha0", "15",
+                        "--strides", "3", "--json")
+    assert code == 0
+    d = json.loads(out)
+    assert d["target"]["v"] == pytest.approx(2.318, abs=1e-3) and len(d["target"]["eigenvalues"]) == 2
+    assert {"dalpha_dv", "speed_gain"} <= set(d["target"])
+    assert d["closed_loop"]["status"] == "ok" and abs(d["closed_loop"]["observed_alpha_deg"][2] - 10) < 1e-7
+    # a conservative model's target keeps today's keys
+    code, out, _ = _cli(capsys, "control", "--model", "rslip", "--k", "20", "--v", "2", "--target-alpha", "10",
+                        "--strides", "2", "--json")
+    assert code == 0 and "eigenvalues" not in json.loads(out)["target"]
+
+
 # --- acceptance (slow) --------------------------------------------------------------------------
 
 @pytest.mark.slow
