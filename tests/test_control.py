@@ -273,6 +273,27 @@ def test_the_damped_target_is_a_fixed_point_of_the_speed_and_the_angle(damped10)
     assert t.speed_gain == pytest.approx(-M[1, 0] / t.dbeta, rel=1e-6)
 
 
+def test_section_step_derivative_of_a_clock_driven_stance():
+    """The variational equations carry the whole stance state (q, q̇, t, W): with a clock-driven
+    torque (τ_1 sin(ω_h t)) the stance depends on t, and the lift-off-time correction needs t' = 1.
+    The exact d(α', v')/d(v, α, β) against central differences of the section map."""
+    prm = Params.dimensionless(DAMPED, figure_k=20, ct_tilde=0.05, tau0_tilde=0.03, tau1_tilde=0.04,
+                               omega_tilde=2.0)
+    v, a, b = 2.0, math.radians(10), math.radians(55)
+    h = float(C.touchdown_heights(DAMPED, prm, b)[0])
+    st = C.section_step(DAMPED, prm, v, a, b, h)
+    assert st.status == Status.OK
+
+    def F(u):
+        s = C.section_step(DAMPED, prm, *u, h)
+        return np.array([s.alpha, s.v])
+
+    u0, eps = np.array([v, a, b]), 1e-6
+    fd = np.column_stack([(F(u0 + eps * e) - F(u0 - eps * e)) / (2 * eps) for e in np.eye(3)])
+    np.testing.assert_allclose(st.jacobian, fd, rtol=1e-6, atol=1e-8)
+    assert abs(fd[1, 0] - 1) > 1e-3    # the speed map is not neutral: the forces do work
+
+
 def test_deadbeat_holds_a_damped_gait(damped10):
     """From α0 = 15° the deadbeat puts the next observed α on α* and keeps it there (to 1e-9 rad);
     the speed, which no β is chosen for, comes back towards v* (the closed loop's speed multiplier
