@@ -253,10 +253,11 @@ class Target:
         """JSON-ready: angles in degrees (``alpha_deg``, ``beta_deg``), the rest in the parameters'
         units (``dbeta`` per rad); a non-conservative model's target adds ``eigenvalues`` as
         [re, im] pairs, ``dalpha_dv`` and ``speed_gain``."""
-        d: dict[str, Any] = {"alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta), "v": self.v,
-             "height": self.height, "energy": self.energy, "slope": self.slope, "dbeta": self.dbeta,
-             "deadbeat_gain": self.deadbeat_gain, "stable": self.stable,
-             "stance_time": self.stance_time, "flight_time": self.flight_time}
+        d: dict[str, Any] = {
+            "alpha_deg": math.degrees(self.alpha), "beta_deg": math.degrees(self.beta), "v": self.v,
+            "height": self.height, "energy": self.energy, "slope": self.slope, "dbeta": self.dbeta,
+            "deadbeat_gain": self.deadbeat_gain, "stable": self.stable,
+            "stance_time": self.stance_time, "flight_time": self.flight_time}
         if not self.conservative:
             d.update(eigenvalues=[[e.real, e.imag] for e in self.eigenvalues], dalpha_dv=self.dv,
                      speed_gain=self.speed_gain)

@@ -168,7 +168,8 @@ def register(sub) -> None:
     p = sub.add_parser("control", help=desc, description=desc)
     add_model_args(p)
     p.add_argument("--target-alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
-                   help="the target gait's touchdown angle α*, degrees (0 < α* < 90)")
+                   help="the target gait's touchdown angle α*, degrees (0 < α* < 90); a non-conservative "
+                        "model's gait speed is found, starting from --v/--speed")
     p.add_argument("--alpha0", type=bounded(0.0, 90.0, unit="degrees"), metavar="DEG",
                    help="initial touchdown angle, degrees (default: the target's)")
     p.add_argument("--policy", choices=("deadbeat", "linear"), default="deadbeat", help="closed-loop policy")
