@@ -134,7 +134,8 @@ def test_steps_to_fall_grid_is_the_map_in_the_whole_touchdown_state(generated, l
             total += 1
             want = steps_to_fall(model, prm, 2.1, math.radians(a), math.radians(b)).steps
             same += got[j, i] == want
-            if want != _steps_at_fixed_speed(model, prm, 2.1, math.radians(a), math.radians(b)):
+            # the first stride is the same in both maps: they can differ only after it
+            if want and want != _steps_at_fixed_speed(model, prm, 2.1, math.radians(a), math.radians(b)):
                 differ.append((a, b, want, got[j, i]))
     assert same >= 0.95 * total
     assert differ, "no cell tells the two maps apart"
