@@ -180,5 +180,9 @@ def test_the_return_map_cli_carries_the_next_speed_for_a_non_conservative_model(
     assert len(row["v_next"]) == len(row["alpha_next_deg"]) == 10
     ok = [v for v, a in zip(row["v_next"], row["alpha_next_deg"]) if a is not None]
     assert len(ok) >= 5 and all(1.5 < v < 1.8 for v in ok)
+    # its α' = α crossings at this speed are no gaits (v' ≠ v): reported with v', never as stable fixed points
+    assert "fixed_points" not in row and row["crossings_at_this_speed"]
+    for c in row["crossings_at_this_speed"]:
+        assert set(c) == {"alpha_deg", "slope", "v_next"} and 1.5 < c["v_next"] < 1.8
     cons = _cli_json("return-map", "--model", "rslip", "--k", "20", "--v", "2", "--beta", "55", "--step", "10")
     assert set(cons["betas"][0]) == {"beta_deg", "alpha_deg", "alpha_next_deg", "fixed_points"}

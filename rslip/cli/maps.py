@@ -90,6 +90,8 @@ def cmd_steps_to_fall(args):
 
 
 def cmd_return_map(args):
+    import numpy as np
+
     from rslip import maps
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     try:
@@ -107,14 +109,25 @@ def cmd_return_map(args):
     lines = []
     for j, b in enumerate(ds.beta.values):
         mine = [c for c in cands if c.beta_deg == b]
-        per_beta.append({"beta_deg": float(b), "alpha_deg": alphas.tolist(),
-                         "alpha_next_deg": ds.alpha_next.values[j].tolist(),
-                         **({"v_next": ds.v_next.values[j].tolist()} if "v_next" in ds else {}),
-                         "fixed_points": [{"alpha_deg": c.alpha_deg, "slope": c.slope, "stable": c.stable}
-                                          for c in mine]})
-        lines.append(f"beta {b:g}°: " + (", ".join(f"α* ≈ {c.alpha_deg:.2f}° slope {c.slope:+.3f} "
-                                                   f"({'stable' if c.stable else 'unstable'})" for c in mine)
-                                          or "no crossing"))
+        row = {"beta_deg": float(b), "alpha_deg": alphas.tolist(), "alpha_next_deg": ds.alpha_next.values[j].tolist()}
+        if "v_next" in ds:
+            # a non-conservative stance changes the speed: α' = α at the given v is no gait unless v' = v too
+            # (the gaits are those of `rslip fixed-points`), so its crossings carry v' and no stability
+            vn = ds.v_next.values[j]
+            ok = np.isfinite(vn)
+            row["v_next"] = vn.tolist()
+            row["crossings_at_this_speed"] = [
+                {"alpha_deg": c.alpha_deg, "slope": c.slope,
+                 "v_next": float(np.interp(c.alpha_deg, alphas[ok], vn[ok])) if ok.any() else None} for c in mine]
+            text = ", ".join(f"α' = α at α ≈ {d['alpha_deg']:.2f}° with v' = {d['v_next']:.4g}"
+                             for d in row["crossings_at_this_speed"])
+            text = (text + " (a gait needs v' = v too: rslip fixed-points)") if text else "no crossing"
+        else:
+            row["fixed_points"] = [{"alpha_deg": c.alpha_deg, "slope": c.slope, "stable": c.stable} for c in mine]
+            text = ", ".join(f"α* ≈ {c.alpha_deg:.2f}° slope {c.slope:+.3f} ({'stable' if c.stable else 'unstable'})"
+                             for c in mine) or "no crossing"
+        per_beta.append(row)
+        lines.append(f"beta {b:g}°: {text}")
     if plot is not None:
         from rslip.plots import return_map_panels
         return_map_panels([ds]).savefig(plot, dpi=150)
