@@ -97,8 +97,9 @@ def return_map(model: Model, params: Params, v: float, *, beta_deg, alpha_deg=No
         progress: show a progress bar.
 
     Returns:
-        ReturnMap: ``alpha_next_deg`` and ``status`` of shape (n_beta, n_alpha), the crossings of
-        the identity line (``candidates()``), ``to_xarray()``.
+        ReturnMap: ``alpha_next_deg`` and ``status`` of shape (n_beta, n_alpha) (and ``v_next``,
+        the next touchdown speed, for a non-conservative model), the crossings of the identity
+        line (``candidates()``), ``to_xarray()``.
     """
     s = _setting(model, params, v)
     a = maps.grid_deg(0.5) if alpha_deg is None else _axis("alpha_deg", alpha_deg)
@@ -131,7 +132,11 @@ def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None 
     * ``"collocation"``: an NLP of the stance (IPOPT) with mesh refinement until the accurate
       stride re-simulates it to 1e-10 rad, exact slope and monodromy eigenvalues; a bracket it
       cannot solve is solved by shooting (``FixedPoint.method`` says which).
-    * ``"shooting"``: Brent's method on the accurate stride, slope by finite differences.
+    * ``"shooting"``: Brent's method on the accurate stride, slope by finite differences. For a
+      non-conservative model (a damper, a hip torque) the gaits (v*, α*) have a free speed:
+      v centres the search, a 2-D Newton iteration on the accurate stride solves
+      (v', α') = (v, α), and every eigenvalue of the section map is reported
+      (:func:`rslip.shooting.fixed_points`).
 
     The two agree to ~1e-10 rad in the angles (tests/test_collocation.py).
 
