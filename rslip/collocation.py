@@ -501,7 +501,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     assert t_first is not None  # set with best
     refine_s = total - (t_first - t_start)
     fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v_sol),
-                    eigenvalues=eig)
+                    eigenvalues=eig, conservative=model.conservative)
     if residual > ACCEPT or v_res > ACCEPT:
         what = (f"residual {residual:.1e} rad" if model.conservative else
                 f"residuals {residual:.1e} rad, {v_res:.1e} relative in v")
@@ -557,7 +557,7 @@ def stable(model: Model, fp: FixedPoint) -> bool:
     """Whether a fixed point is stable: a conservative model's when |slope| < 1 (eq. 23), a
     non-conservative model's when every eigenvalue of its section map lies inside the unit circle."""
     if model.conservative:
-        return fp.stable
+        return abs(fp.slope) < 1
     return bool(fp.eigenvalues) and all(abs(e) < 1 for e in fp.eigenvalues)
 
 
@@ -575,18 +575,16 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     (Brent's method on the accurate stride) on the same bracket, reported with method
     "shooting" and the collocation failure's reason. ``success`` is False only when both fail.
 
-    A non-conservative model's bracket is one of the return map at the speed ``v`` (the
-    speed's guess): the fixed point's speed is free, so its angle may lie outside the bracket,
-    and there is no shooting on a bracket at a fixed speed to fall back on (``success`` False
-    when collocation fails).
+    A non-conservative model's bracket is one of the return map at the speed ``v``: the gait's
+    speed is free, so (``v``, seed) is only its seed (:func:`solve_section_seed`).
     """
+    if not model.conservative:
+        return solve_section_seed(model, params, v, seed, alpha=alpha, beta=beta)
     t0 = time.perf_counter()
     if alpha is not None:
         sol = solve(model, params, v, alpha=alpha, guess_beta=seed)
     else:
         sol = solve(model, params, v, beta=beta, guess_alpha=seed)
-    if not model.conservative:
-        return sol
     if sol.success:
         assert sol.point is not None  # a successful solution has its point
         x = sol.point.beta if alpha is not None else sol.point.alpha
@@ -604,6 +602,28 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     return dataclasses.replace(sol, point=fp, success=True, eigenvalues=(), seconds=seconds)
 
 
+def solve_section_seed(model: Model, params: Params, v: float, seed: float, *, alpha: float | None = None,
+                       beta: float | None = None) -> Solution:
+    """A non-conservative model's gait from the seed (v, free angle) (rad; the speed free):
+    collocation, or when it fails the 2-D Newton iteration on the accurate stride
+    (:func:`rslip.shooting.newton`), reported with method "shooting" and the collocation
+    failure's reason. ``success`` is False only when both fail."""
+    t0 = time.perf_counter()
+    if alpha is not None:
+        sol = solve(model, params, v, alpha=alpha, guess_beta=seed)
+    else:
+        sol = solve(model, params, v, beta=beta, guess_alpha=seed)
+    if sol.success:
+        return sol
+    fp = shooting.newton(model, params, v, seed, alpha=alpha, beta=beta)
+    seconds = time.perf_counter() - t0
+    if fp is None:
+        return dataclasses.replace(sol, status=f"collocation: {sol.status}; shooting: Newton does not converge",
+                                   seconds=seconds)
+    fp = dataclasses.replace(fp, collocation_failure=sol.status)
+    return dataclasses.replace(sol, point=fp, success=True, eigenvalues=fp.eigenvalues, seconds=seconds)
+
+
 #: two fixed points of a non-conservative model found from different seeds are one when their
 #: free angles (rad) and speeds (relative) agree to this
 SAME_POINT = 1e-7
@@ -611,28 +631,31 @@ SAME_POINT = 1e-7
 
 def fixed_points(model: Model, params: Params, v: float, *, alpha: float | None = None,
                  beta: float | None = None) -> list[Solution]:
-    """All fixed points given α (find β) or given β (find α), one per bracket of a return-map
-    scan (:func:`rslip.shooting.scan_brackets`), each by :func:`solve_seed`.
+    """All fixed points given α (find β) or given β (find α).
 
-    A non-conservative model's scan is the return map at the speed ``v``, the guess of every
-    fixed point's speed: each crossing seeds a solve with the speed free; seeds that reach the
-    same fixed point (:data:`SAME_POINT`) give it once, sorted by the free angle (the failed
-    solves after them)."""
-    sols = [solve_seed(model, params, v, lo, hi, s, alpha=alpha, beta=beta)
-            for lo, hi, s in shooting.scan_brackets(model, params, v, alpha=alpha, beta=beta)]
+    A conservative model's: one per bracket of a return-map scan at the speed ``v``
+    (:func:`rslip.shooting.scan_brackets`), each by :func:`solve_seed`. A non-conservative
+    model's gaits (v*, α*) (or (v*, β*)): one per seed of the section map near the speed ``v``
+    (:func:`rslip.shooting.section_seeds`), each by :func:`solve_section_seed`; seeds that reach
+    the same gait (:data:`SAME_POINT`) give it once, sorted by the free angle, then v* (the
+    failed solves after them)."""
     if model.conservative:
-        return sols
+        return [solve_seed(model, params, v, lo, hi, s, alpha=alpha, beta=beta)
+                for lo, hi, s in shooting.scan_brackets(model, params, v, alpha=alpha, beta=beta)]
+    if (alpha is None) == (beta is None):
+        raise ValueError("give exactly one of alpha and beta")
+    sols = [solve_section_seed(model, params, vs, x, alpha=alpha, beta=beta)
+            for vs, x in shooting.section_seeds(model, params, v, alpha=alpha, beta=beta)]
 
-    def key(fp: FixedPoint | None) -> float:
+    def key(fp: FixedPoint | None) -> tuple[float, float]:
         assert fp is not None  # a successful solution's
-        return fp.beta if alpha is not None else fp.alpha
+        return (fp.beta if alpha is not None else fp.alpha), fp.v
 
     found: list[Solution] = []
     for sol in sols:
-        fp = sol.point
-        if fp is not None and not any(abs(key(fp) - key(o.point)) <= SAME_POINT
-                                      and abs(fp.v - o.point.v) <= SAME_POINT * fp.v  # type: ignore[union-attr]
-                                      for o in found):
+        if sol.point is not None and not any(abs(key(sol.point)[0] - key(o.point)[0]) <= SAME_POINT
+                                             and abs(key(sol.point)[1] - key(o.point)[1]) <= SAME_POINT * sol.point.v
+                                             for o in found):
             found.append(sol)
     found.sort(key=lambda s: key(s.point))
     return found + [s for s in sols if not s.success]
@@ -915,7 +938,7 @@ class _Tracer:
         slope, eig, _ = sensitivities(model, prm, v, a, b, ws, mesh)
         o = np.asarray(_problem(model, *mesh.shape).out(ws, [v, a, b], prm.vector(), mesh.fractions)).ravel()
         fp = FixedPoint(a, b, slope, float(o[3]), float(o[4]), residual, "collocation", mesh.shape, rnd, v=float(v),
-                        eigenvalues=eig)
+                        eigenvalues=eig, conservative=model.conservative)
         return _Point(y, w, mesh, grad, prm, fp, eig, iters, dw if nc else None)
 
     def at_value(self, pt: _Point, value: float, y0=None) -> _Point | str:
