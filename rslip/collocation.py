@@ -208,8 +208,11 @@ def _solver(m: Model, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     NLP parameters, so a moved mesh of the same shape reuses the solver.
 
     A non-conservative model's touchdown speed is an unknown too (after the free angle), with
-    the periodicity of the speed, v' = v, beside that of the angle; a conservative model's
-    speed is the given one (its parameter)."""
+    the periodicity of the speed, v' = v, beside that of the angle, and the objective
+    ((v − v_given) / v_given)² (the given speed is its parameter): a gait isolated in (v, α) is
+    the constraints' solution whatever it is, and of a family of gaits across speeds (a model
+    whose forces do no work) the member nearest the given speed is found. A conservative
+    model's speed is the given one; its NLP has no objective."""
     prob = _problem(m, N, d)
     npar = len(m.param_names)
     w, a_free = ca.SX.sym("w", prob.nw), ca.SX.sym("a")
@@ -224,7 +227,8 @@ def _solver(m: Model, free: str, N: int = N_INTERVALS, d: int = DEGREE):
     outv = prob.out(w, u, p, hf)
     periodic = [ca.sin(outv[0] - alpha)] + ([] if m.conservative else [outv[5] - v])
     g = ca.vertcat(prob.G(w, u, p, hf), *periodic, prob.H(w, u, p, hf))
-    nlp = {"x": x, "p": P, "f": 0, "g": g}
+    objective = 0 if m.conservative else ((v - P[npar]) / P[npar]) ** 2
+    nlp = {"x": x, "p": P, "f": objective, "g": g}
     solver = ca.nlpsol(f"fixed_point_{m.name}_{free}_{N}x{d}", "ipopt", nlp, {**IPOPT, "expand": True})
     n_eq = prob.G.size1_out(0) + len(periodic)
     n_in = prob.H.size1_out(0)
@@ -352,9 +356,10 @@ class Solution:
         return self.point.method if self.point is not None else None
 
 
-def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0):
-    """One IPOPT solve from (w0, a0) (and the speed v, a non-conservative model's guess):
-    (success, status, iterations, w, free angle, v, seconds)."""
+def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0, v_given=None):
+    """One IPOPT solve from (w0, a0) (and the speed v, a non-conservative model's first guess;
+    ``v_given`` its objective's speed, default v): (success, status, iterations, w, free
+    angle, v, seconds)."""
     solver, lbg, ubg = _solver(model, free, *mesh.shape)
     x0 = np.concatenate([w0, [a0]] + ([] if model.conservative else [[v]]))
     lbx = np.full(x0.size, -np.inf)
@@ -365,7 +370,8 @@ def _ipopt(model: Model, free: str, mesh: Mesh, p, v, given, w0, a0):
         lbx[ia + 1] = 1e-6 * v            # a positive speed
     with _IPOPT_LOCK:  # IPOPT's default linear solver (MUMPS) is not thread-safe
         t0 = time.perf_counter()
-        sol = solver(x0=x0, p=np.concatenate([p, [v, given], mesh.fractions]), lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
+        sol = solver(x0=x0, p=np.concatenate([p, [v if v_given is None else v_given, given], mesh.fractions]),
+                     lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
         seconds = time.perf_counter() - t0
         stats = solver.stats()
     xs = np.asarray(sol["x"]).ravel()
@@ -435,7 +441,7 @@ def solve(model: Model, params: Params, v: float, *, alpha: float | None = None,
     best, fail_status, retries, rnd = None, None, 0, -1
     while rnd < max_refinements:
         rnd += 1
-        ok, status, it, w, a_free, v_sol, seconds = _ipopt(model, free, mesh, p, v_guess, given, w0, a_guess)
+        ok, status, it, w, a_free, v_sol, seconds = _ipopt(model, free, mesh, p, v_guess, given, w0, a_guess, v)
         iters += it
         check = None
         if ok:

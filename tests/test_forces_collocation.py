@@ -139,13 +139,15 @@ def test_the_speed_is_free_and_found_from_a_guess():
 
 def test_a_damped_model_without_its_forces_finds_a_conservative_gait():
     """damped_rslip with c_t = τ = 0 is the R-SLIP: its gaits are a family over the speed, and
-    the speed-free solve lands on one of them, an R-SLIP fixed point at the speed found, with
-    the eigenvalues 1 (energy) and the R-SLIP's slope there."""
+    the speed-free solve lands on one of them near the given speed (the NLP's objective), an
+    R-SLIP fixed point at the speed found, with the eigenvalues 1 (energy) and the R-SLIP's
+    slope there."""
     dm = dimensionless("damped_rslip", 20.0)
     s = co.solve(dm.model, dm, 2.0, beta=d(55), guess_alpha=d(10))
     assert s.success
     rs = dimensionless("rslip", 20.0)
     fp = s.point
+    assert abs(fp.v - 2.0) < 1e-6
     r = stride(rs.model, rs, fp.v, fp.alpha, d(55))
     assert abs(r.alpha_next - fp.alpha) <= ALPHA_TOL and abs(r.v_next - fp.v) <= V_TOL * fp.v
     assert _eig_close(s.eigenvalues, [1.0, shooting.slope(rs.model, rs, fp.v, fp.alpha, d(55))], EIG_TOL)
