@@ -189,7 +189,7 @@ def add_model_args(ap, *, speed: bool = True) -> None:
         g.add_argument("--v", type=positive_group, metavar="V",
                        help="touchdown speed: ṽ = v/sqrt(g L) with the declared defaults (L the model's length "
                             "unit, l0 for the R-SLIP and the SLIP; see `rslip models`), else in the parameters' "
-                            "own units")
+                            "own units; where a non-conservative model's gait is sought, its first guess")
         g.add_argument("--speed", type=bounded(0.0, 1e3, unit="m/s"), metavar="M_PER_S",
                        help="touchdown speed in m/s (with --robot)")
 

@@ -150,8 +150,10 @@ def cmd_continue(args):
 
 
 def register(sub) -> None:
-    desc = ("periodic strides (fixed points α' = α) as NLPs solved by IPOPT (collocation), or by shooting on the "
-            "accurate stride")
+    desc = ("periodic strides as NLPs solved by IPOPT (collocation), or by shooting on the accurate stride: "
+            "fixed points α' = α at the given speed for a conservative model; for a non-conservative one "
+            "(`rslip models`) fixed points (ṽ', α') = (ṽ, α) of the whole touchdown state, the speed found from "
+            "--v/--speed as its first guess, with both eigenvalues")
     p = sub.add_parser("fixed-points", help=desc, description=desc)
     add_model_args(p)
     g = p.add_argument_group("the given angle (one of)")
