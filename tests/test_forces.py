@@ -206,3 +206,13 @@ def test_a_forward_hip_torque_does_positive_work_and_a_damper_negative(rng):
             assert r.work < -1e-3 * energy_scale(damper)
             X = r.stance(np.linspace(0, r.stance_time, 50))
             assert max(float(m.fn.power(X[:, j], damper.vector())) for j in range(50)) <= 0.0
+
+
+def test_models_says_which_models_are_non_conservative(capsys):
+    import json
+
+    from rslip.cli import main
+    assert main(["models", "--json"]) == 0
+    entries = {e["name"]: e for e in json.loads(capsys.readouterr().out)["models"]}
+    assert {n for n, e in entries.items() if not e["conservative"]} == {"damped_rslip", "clock_slip"}
+    assert [s["name"] for s in entries["damped_rslip"]["states"]][-2:] == ["t", "W"]

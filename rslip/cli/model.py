@@ -54,6 +54,7 @@ def model_entry(name: str) -> dict:
                      "robot_mapping": m.has_robot},
         "hip_map": m.hip_map, "robot_fields": [{"name": n, "unit": u, "description": d} for n, u, d in m.robot_fields],
         "leg_guards": list(m.leg_guards),
+        "conservative": m.conservative,
     }
 
 
@@ -63,7 +64,9 @@ def _models_text(entries) -> str:
         sup = e["supports"]
         lines.append(f"{e['name']} ({e['label']}): figure stiffness {sup['figure_stiffness'] or '-'}, "
                      f"hip map {'yes' if sup['hip_map'] else 'no'}, "
-                     f"robot mapping {'yes' if sup['robot_mapping'] else 'no'}")
+                     f"robot mapping {'yes' if sup['robot_mapping'] else 'no'}"
+                     + ("" if e["conservative"] else "; non-conservative (damping, forces): gaits in (ṽ, α), "
+                                                     "the stance state adds t and W"))
         for p in e["parameters"]:
             bound = {"positive": "> 0", "nonnegative": ">= 0"}.get(p["bound"], "")
             default = "-" if p["default"] is None else f"{p['default']:g}"
