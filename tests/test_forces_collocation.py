@@ -218,8 +218,12 @@ def test_continuation_goes_round_a_fold_where_an_eigenvalue_is_one():
     assert all(p.value > f.value for p in before + after) and after
     assert all(p.point.v < f.point.v for p in before) and all(p.point.v > f.point.v for p in after)
     p = after[-1]
+    # the point re-simulates to the tolerances; its distance to the exact gait is that residual over
+    # min |1 - λ|, large this close to the fold (an eigenvalue 0.9996 on the faster branch)
+    assert p.point.residual <= ALPHA_TOL
     v_n, a_n, _ = newton(model, prm.replace(tau0_tilde=p.value), p.point.v, p.point.alpha, beta)
-    assert abs(p.point.alpha - a_n) <= ALPHA_TOL and abs(p.point.v - v_n) <= V_TOL * v_n
+    gain = 1 / min(abs(1 - e) for e in p.eigenvalues)
+    assert abs(p.point.alpha - a_n) <= ALPHA_TOL * gain and abs(p.point.v - v_n) <= V_TOL * v_n * gain
 
 
 def test_continuation_reports_a_stability_change_from_all_eigenvalues():
