@@ -33,7 +33,10 @@ def _declaration(folder: Path, name: str):
     spec = importlib.util.spec_from_file_location(f"_derive_user_models.{name}", folder / f"{name}.py")
     assert spec is not None and spec.loader is not None  # a .py file has a loader
     mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    try:
+        spec.loader.exec_module(mod)
+    except ValueError as e:  # a declaration that derive.model.Model refuses: one line naming the file
+        raise SystemExit(f"{folder / name}.py: {e}") from None
     if not hasattr(mod, "MODEL"):
         raise SystemExit(f"{folder / name}.py defines no MODEL (a derive.model.Model)")
     return mod.MODEL

@@ -276,11 +276,14 @@ class ReturnMap(Grid):
     def to_dict(self) -> dict:
         """JSON-ready: ``alpha_deg``, ``beta_deg``, ``alpha_next_deg`` (and ``v_next`` for a
         non-conservative model) and ``reason`` (rows by β; a failed stride's α_{i+1} is None) and
-        ``crossings`` (``beta_deg``, ``alpha_deg``, slope, stable)."""
+        ``crossings`` (``beta_deg``, ``alpha_deg``, slope, stable). A non-conservative model's
+        crossings are α' = α at the given speed only, no gaits (v' ≠ v): they carry no ``stable``
+        (its gaits and their stability are those of :func:`rslip.fixed_points`)."""
         speed = {} if self.v_next is None else {"v_next": self.v_next}
+        cons = self.v_next is None
         return jsonable({**self._common(), "alpha_next_deg": self.alpha_next_deg, **speed, "reason": self.reasons(),
                          "crossings": [{"beta_deg": c.beta_deg, "alpha_deg": c.alpha_deg, "slope": c.slope,
-                                        "stable": c.stable} for c in self.candidates()]})
+                                        **({"stable": c.stable} if cons else {})} for c in self.candidates()]})
 
 
 def candidates(ds: xr.Dataset) -> list[Candidate]:

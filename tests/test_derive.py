@@ -94,3 +94,16 @@ def test_check_fails_with_a_diff_after_a_one_character_model_change(tmp_path):
     assert r.returncode != 0
     assert "---" in r.stdout and "+++" in r.stdout and "@@" in r.stdout
     assert "stale" in r.stderr
+
+
+def test_a_refused_declaration_is_one_line_naming_its_file(tmp_path):
+    """A force that uses the time without ``time=``: derive exits with one line, no traceback."""
+    src = (ROOT / "tests" / "data" / "thrust_slip.py").read_text()
+    assert "    forces=(f, sp.Integer(0))," in src
+    (tmp_path / "thrust_slip.py").write_text(src.replace("    forces=(f, sp.Integer(0)),",
+                                                         '    forces=(f * sp.Symbol("t"), sp.Integer(0)),'))
+    out = subprocess.run([sys.executable, "-m", "derive", "--models", str(tmp_path), "--out", str(tmp_path / "gen")],
+                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert out.returncode != 0 and "Traceback" not in out.stderr
+    assert out.stderr.strip().splitlines() == [out.stderr.strip()] and "thrust_slip.py" in out.stderr
+    assert "declare it as time=" in out.stderr

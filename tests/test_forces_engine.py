@@ -160,11 +160,14 @@ def test_the_return_map_of_a_non_conservative_model_reports_the_next_speed():
     r = BatchEngine(prm.model, prm).strides(1.75, d(1) * alphas, d(55.0))
     np.testing.assert_array_equal(ds.v_next.values[0], r.v_next)
     np.testing.assert_array_equal(np.isnan(ds.v_next.values), np.isnan(ds.alpha_next.values))
-    assert "v_next" in maps.ReturnMap(ds).to_dict()
+    d_nc = maps.ReturnMap(ds).to_dict()
+    # crossings at the given speed are no gaits: no stability claimed for them
+    assert "v_next" in d_nc and d_nc["crossings"] and all("stable" not in c for c in d_nc["crossings"])
     cons = maps.return_map(Setting(dimensionless("rslip", 20.0), 2.0), beta_deg=[55.0], alpha_deg=alphas,
                            progress=False, workers=1)
     assert "v_next" not in cons and maps.ReturnMap(cons).v_next is None
     assert "v_next" not in maps.ReturnMap(cons).to_dict()
+    assert all("stable" in c for c in maps.ReturnMap(cons).to_dict()["crossings"])
 
 
 def _cli_json(*args):

@@ -150,7 +150,9 @@ def register(sub) -> None:
     add_sweep_opts(p)
     add_json(p)
     p.set_defaults(fn=cmd_steps_to_fall)
-    desc = "return maps α_{i+1}(α_i) for landing angles β, with the crossings of the identity line (figure 6)"
+    desc = ("return maps α_{i+1}(α_i) for landing angles β, with the crossings of the identity line (figure 6); for a "
+            "non-conservative model also the next speed v_{i+1} (v_next), and its crossings α' = α at the given speed "
+            "with their v' (crossings_at_this_speed: no gaits unless v' = v, see fixed-points)")
     p = sub.add_parser("return-map", help=desc, description=desc)
     add_model_args(p)
     p.add_argument("--beta", type=angle, nargs="+", required=True, metavar="DEG", help="landing angles, degrees")
