@@ -404,7 +404,7 @@ def target_gait(model: Model, params: Params, v: float, alpha: float, *, beta_gu
                 if g is not None and not any(abs(g[0] - u) <= 1e-9 * u and abs(g[1] - b) <= 1e-9 for u, b, _ in found):
                     found.append((g[0], g[1], target_from_fixed_point(model, params, g[0], alpha, g[1]).stable))
 
-        newton([(v, f.beta) for f in fps])
+        newton([(f.v if math.isfinite(f.v) else v, f.beta) for f in fps])   # shooting's gaits, their speed found
         if not found:   # no gait through the fixed points at v: seeds over a range of speeds
             newton(_speed_seeds(model, params, v, alpha))
         found.sort(key=lambda f: f[1])
