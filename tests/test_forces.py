@@ -216,3 +216,16 @@ def test_models_says_which_models_are_non_conservative(capsys):
     entries = {e["name"]: e for e in json.loads(capsys.readouterr().out)["models"]}
     assert {n for n, e in entries.items() if not e["conservative"]} == {"damped_rslip", "clock_slip"}
     assert [s["name"] for s in entries["damped_rslip"]["states"]][-2:] == ["t", "W"]
+
+
+@pytest.mark.xfail(strict=True, reason="open defect (docs/models.md, 'Not yet right: lift-off under a hip torque'): "
+                   "lift-off is the leg force's zero, and a hip torque's reaction pulls the ground before it")
+def test_the_ground_never_pulls_in_a_torqued_stance():
+    """The README's stable damped R-SLIP gait: the vertical ground force stays ≥ 0 up to lift-off."""
+    m = load("damped_rslip")
+    p = Params.dimensionless(m, figure_k=30, ct_tilde=0.6, tau0_tilde=0.8)
+    r = stride(m, p, 1.4953064, math.radians(26.225133), math.radians(40), dense=True)
+    assert r.ok
+    X = r.stance(np.linspace(0.0, r.stance_time, 200))
+    fz = [float(np.asarray(m.fn.grf(X[:, i], p.vector())).ravel()[1]) for i in range(X.shape[1])]
+    assert min(fz) >= -1e-9 * p.mass * p.gravity
