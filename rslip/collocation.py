@@ -587,10 +587,7 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     if not model.conservative:
         return solve_section_seed(model, params, v, seed, alpha=alpha, beta=beta)
     t0 = time.perf_counter()
-    if alpha is not None:
-        sol = solve(model, params, v, alpha=alpha, guess_beta=seed)
-    else:
-        sol = solve(model, params, v, beta=beta, guess_alpha=seed)
+    sol = _solve_from(model, params, v, seed, alpha=alpha, beta=beta)
     if sol.success:
         assert sol.point is not None  # a successful solution has its point
         x = sol.point.beta if alpha is not None else sol.point.alpha
@@ -608,6 +605,14 @@ def solve_seed(model: Model, params: Params, v: float, lo: float, hi: float, see
     return dataclasses.replace(sol, point=fp, success=True, eigenvalues=(), seconds=seconds)
 
 
+def _solve_from(model: Model, params: Params, v: float, seed: float, *, alpha: float | None,
+                beta: float | None) -> Solution:
+    """:func:`solve` with the free angle's guess ``seed`` (rad): β given ``alpha``, or α given ``beta``."""
+    if alpha is not None:
+        return solve(model, params, v, alpha=alpha, guess_beta=seed)
+    return solve(model, params, v, beta=beta, guess_alpha=seed)
+
+
 def solve_section_seed(model: Model, params: Params, v: float, seed: float, *, alpha: float | None = None,
                        beta: float | None = None) -> Solution:
     """A non-conservative model's gait from the seed (v, free angle) (rad; the speed free):
@@ -615,10 +620,7 @@ def solve_section_seed(model: Model, params: Params, v: float, seed: float, *, a
     (:func:`rslip.shooting.newton`), reported with method "shooting" and the collocation
     failure's reason. ``success`` is False only when both fail."""
     t0 = time.perf_counter()
-    if alpha is not None:
-        sol = solve(model, params, v, alpha=alpha, guess_beta=seed)
-    else:
-        sol = solve(model, params, v, beta=beta, guess_alpha=seed)
+    sol = _solve_from(model, params, v, seed, alpha=alpha, beta=beta)
     if sol.success:
         return sol
     fp = shooting.newton(model, params, v, seed, alpha=alpha, beta=beta)
