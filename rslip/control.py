@@ -357,16 +357,11 @@ def _speed_seeds(model: Model, params: Params, v: float, alpha: float, *, keep: 
     """Seeds (v, β) of the gaits with touchdown angle alpha when the speed is free: on the batched
     engine over :data:`SPEED_SCAN` × the β table, the crossings of α' = α in β at each speed (by
     linear interpolation), the ``keep`` with the smallest |v' − v| / v."""
-    g = params.gravity
     V = v * SPEED_SCAN
-    hb = touchdown_heights(model, params, BETA_TABLE)
     vv, bb = np.repeat(V, BETA_TABLE.size), np.tile(BETA_TABLE, V.size)
     r = BatchEngine(model, params).strides(vv, alpha, bb)
     ok = r.status == Status.OK
-    lo = r.liftoff
-    hh = np.tile(hb, V.size)
-    with np.errstate(invalid="ignore"):
-        vn = np.sqrt(lo[:, 2] ** 2 + lo[:, 3] ** 2 + 2 * g * (lo[:, 1] - hh))
+    vn = r.v_next
     ra = np.where(ok, r.alpha_next - alpha, np.nan).reshape(V.size, -1)
     rv = np.where(ok, (vn - vv) / vv, np.nan).reshape(V.size, -1)
     seeds = []

@@ -23,9 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from rslip import flight as fl
 from rslip.accurate import stride
-from rslip.compiled import mapped
 from rslip.crossings import crossings
 from rslip.engine import BatchEngine
 from rslip.model import Model
@@ -319,17 +317,13 @@ def section_seeds(model: Model, params: Params, v: float, *, alpha: float | None
     V = _speeds(v, speed_factors)
     n, m = V.size, scan.size
     eng = BatchEngine(model, params)
-    pv = params.vector()
     if beta is not None:
         A, B = np.tile(scan, n), np.full(n * m, beta)
     else:
         A, B = np.full(n * m, alpha), np.tile(scan, n)
-    h_td = np.asarray(mapped(model.fn.touchdown_height, B.size)(B, pv), dtype=float).ravel()
     r = eng.strides(np.repeat(V, m), A, B)
     ok = r.status == Status.OK
-    lo = r.liftoff
-    with np.errstate(invalid="ignore"):
-        vn = np.where(ok, fl.touchdown_speed(lo[:, 1], lo[:, 2], lo[:, 3], params.gravity, h_td), np.nan)
+    vn = np.where(ok, r.v_next, np.nan)
     an = np.where(ok, r.alpha_next, np.nan)
     RA = (an - A).reshape(n, m)
     RV = (vn - np.repeat(V, m)).reshape(n, m)
