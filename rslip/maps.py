@@ -63,12 +63,16 @@ def _reason_attrs() -> dict:
 
 def _steps_chunk(model, params, v, alpha, beta, cap):
     r = BatchEngine(model, params).steps_to_fall(v, alpha, beta, cap=cap)
-    return {"steps": r.steps.astype(np.int16), "status": r.status.astype(np.int8),
-            "stances": np.array([r.stances])}
+    out = {"steps": r.steps.astype(np.int16), "status": r.status.astype(np.int8),
+           "stances": np.array([r.stances])}
+    if not model.conservative:
+        out["v_last"] = r.v_last
+    return out
 
 
 def steps_to_fall(setting: Setting, **kw) -> xr.Dataset:
-    """Steps-to-fall of every (α, β) cell (dims beta × alpha); see :func:`steps_to_fall_many`."""
+    """Steps-to-fall of every (α, β) cell (dims beta × alpha); see :func:`steps_to_fall_many`. A non-conservative
+    model's dataset also holds ``v_last``, the last touchdown speed each run reached (the speed's unit)."""
     return steps_to_fall_many([setting], **kw)[0]
 
 
@@ -109,9 +113,13 @@ def steps_to_fall_many(settings: list[Setting], *, alpha_deg, beta_deg, cap: int
         steps = np.concatenate([r["steps"] for r in mine]).reshape(B.shape)
         status = np.concatenate([r["status"] for r in mine]).reshape(B.shape)
         stances = int(sum(int(r["stances"][0]) for r in mine))
+        data = {"steps": (("beta", "alpha"), steps, {"long_name": "steps-to-fall", "units": "strides",
+                                                     "cap": int(cap)})}
+        if not s.model.conservative:
+            data["v_last"] = (("beta", "alpha"), np.concatenate([r["v_last"] for r in mine]).reshape(B.shape),
+                              {"units": s.units()["speed"], "long_name": "last touchdown speed reached"})
         ds = xr.Dataset(
-            {"steps": (("beta", "alpha"), steps, {"long_name": "steps-to-fall", "units": "strides", "cap": int(cap)}),
-             "reason": (("beta", "alpha"), status, _reason_attrs())},
+            {**data, "reason": (("beta", "alpha"), status, _reason_attrs())},
             coords={"alpha": ("alpha", a, {"units": "degree", "long_name": "touchdown angle α"}),
                     "beta": ("beta", b, {"units": "degree", "long_name": "landing angle β"})},
             attrs={**_attrs(s), "cap": int(cap), "strides_simulated": stances,
@@ -249,8 +257,9 @@ class StepsToFallGrid(Grid):
 
     def to_dict(self) -> dict:
         """JSON-ready: ``alpha_deg``, ``beta_deg``, ``steps`` and ``reason`` (rows by β), ``cap``,
-        the model, speed and parameter values."""
-        return jsonable({**self._common(), "cap": self.cap, "steps": self.steps, "reason": self.reasons()})
+        the model, speed and parameter values; for a non-conservative model also ``v_last`` (rows by β)."""
+        last = {"v_last": self.dataset.v_last.values} if "v_last" in self.dataset else {}
+        return jsonable({**self._common(), "cap": self.cap, "steps": self.steps, **last, "reason": self.reasons()})
 
 
 @dataclass(frozen=True)

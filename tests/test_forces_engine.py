@@ -189,3 +189,23 @@ def test_the_return_map_cli_carries_the_next_speed_for_a_non_conservative_model(
         assert set(c) == {"alpha_deg", "slope", "v_next"} and 1.5 < c["v_next"] < 1.8
     cons = _cli_json("return-map", "--model", "rslip", "--k", "20", "--v", "2", "--beta", "55", "--step", "10")
     assert set(cons["betas"][0]) == {"beta_deg", "alpha_deg", "alpha_next_deg", "fixed_points"}
+
+
+def test_the_steps_to_fall_grid_of_a_non_conservative_model_keeps_the_last_speed(tmp_path):
+    prm = _params("damped_rslip")
+    alphas, betas = [10.0, 30.0, 50.0], [50.0, 60.0]
+    ds = maps.steps_to_fall(Setting(prm, 2.0), alpha_deg=alphas, beta_deg=betas, cap=6, progress=False, workers=1)
+    A, B = np.meshgrid(d(1) * np.array(alphas), d(1) * np.array(betas))
+    r = BatchEngine(prm.model, prm).steps_to_fall(2.0, A.ravel(), B.ravel(), cap=6)
+    assert ds.v_last.dims == ("beta", "alpha") and ds.v_last.attrs["units"] == "sqrt(g l0)"
+    np.testing.assert_array_equal(ds.v_last.values.ravel(), r.v_last)
+    assert np.abs(ds.v_last.values - 2.0).max() > 1e-2  # the speed changed along the runs
+    maps.save(ds, tmp_path / "s.nc")
+    import xarray as xr
+    with xr.open_dataset(tmp_path / "s.nc") as back:
+        np.testing.assert_array_equal(back.v_last.values, ds.v_last.values)
+    cons = maps.steps_to_fall(Setting(dimensionless("rslip", 20.0), 2.0), alpha_deg=alphas, beta_deg=betas, cap=3,
+                              progress=False, workers=1)
+    assert "v_last" not in cons  # a conservative model keeps its speed: nothing to carry
+    assert maps.StepsToFallGrid(ds).to_dict()["v_last"] == ds.v_last.values.tolist()
+    assert "v_last" not in maps.StepsToFallGrid(cons).to_dict()
