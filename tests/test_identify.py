@@ -1,0 +1,60 @@
+"""Identification: a template fitted on strides of a known template recovers its parameters."""
+import math
+
+import numpy as np
+import pytest
+
+from rslip import identify as idf
+from rslip.accurate import stride
+from rslip.model import load
+from rslip.params import Params
+
+
+@pytest.fixture(scope="module")
+def strides():
+    m = load("damped_rslip")
+    true = Params.dimensionless(m, figure_k=30, ct_tilde=0.3, tau0_tilde=0.3)
+    rng = np.random.default_rng(0)
+    rows = []
+    while len(rows) < 10:
+        v, a, b = rng.uniform(1.3, 1.7), math.radians(rng.uniform(15, 35)), math.radians(rng.uniform(38, 50))
+        r = stride(m, true, v, a, b)
+        if r.ok:
+            rows.append((v, a, b, r.v_next, r.alpha_next))
+    return true, idf.Strides(*np.array(rows).T)
+
+
+def test_a_template_fitted_on_its_own_strides_recovers_its_parameters(strides):
+    true, s = strides
+    nominal = Params.dimensionless(true.model, figure_k=25, ct_tilde=0.2, tau0_tilde=0.2)
+    got = idf.fit(nominal, s.take(slice(0, 7)), ["k_t", "c_t", "tau_0"], held_out=s.take(slice(7, 10)), rounds=1)
+    assert got.success and got.excluded == 0
+    for n in got.free:
+        assert got.params.as_dict()[n] == pytest.approx(true.as_dict()[n], rel=1e-7), n
+    # the nominal template mispredicts the strides; the fitted one predicts them, held-out ones too
+    assert idf.errors(nominal, s).alpha_max_deg > 0.5
+    assert got.fit.alpha_max_deg < 1e-6 and got.fit.v_max_rel < 1e-8
+    assert got.held_out is not None and got.held_out.alpha_max_deg < 1e-6 and got.held_out.v_max_rel < 1e-8
+    d = got.to_dict()
+    assert d["fitted"]["c_t"]["nominal"] == nominal.c_t and d["params"]["k_t"] == got.params.k_t
+
+
+def test_the_fit_refuses_bad_input(strides):
+    true, s = strides
+    with pytest.raises(ValueError, match="free: model damped_rslip has no parameter k;"):
+        idf.fit(true, s, ["k"])
+    with pytest.raises(ValueError, match="cannot fit 3 parameters"):
+        idf.fit(true, s.take(slice(0, 2)), ["k_t", "c_t", "tau_0"])
+    with pytest.raises(ValueError, match="alpha_next has non-finite"):
+        idf.Strides(s.v, s.alpha, s.beta, s.v_next, s.alpha_next * np.nan)
+
+
+def test_unit_scales_are_those_of_the_dimensionless_analysis():
+    from rslip.robot import robot
+    p = Params.from_robot(load("damped_rslip"), robot("rhex2014"))
+    mass, length, time = p.mass, p.length_scale, p.time_scale
+    assert idf.unit_scale("mass length^2/time/rad", p) == pytest.approx(mass * length**2 / time)
+    assert idf.unit_scale("rad/time", p) == pytest.approx(1 / time)
+    assert idf.unit_scale("1", p) == 1.0
+    with pytest.raises(ValueError, match="cannot read 'furlong'"):
+        idf.unit_scale("furlong/time", p)
