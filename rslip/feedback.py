@@ -53,8 +53,9 @@ TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.item
 #: sample spacing of a planned stance's hip angle, s
 STANCE_SAMPLE = 2.5e-4
 #: keys of a run's summary reported by :func:`compare`
-KEYS = ("fell", "fall_time", "duration", "mean_speed", "model_speed", "speed_ratio", "flight_share",
-        "model_flight_share", "periods_with_flight", "pitch_std_deg", "roll_std_deg", "wall_time")
+KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "model_speed", "speed_ratio",
+        "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift", "yaw_end_deg", "pitch_std_deg",
+        "roll_std_deg", "wall_time", "real_time_factor")
 
 
 @dataclass
@@ -270,7 +271,8 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
              perceive: bool = False) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
-    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``), ``duration`` s each."""
+    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, :data:`~rslip.hexapod.terrain.FLOOR_WIDTH`
+    wide and long enough for 2.5 times the run's distance), ``duration`` s each."""
     gait = export_gait(model, robot, speed, alpha, cycles=2)
     floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
@@ -288,7 +290,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
            "terrain": {"h": terrain, "unit": "m", "seed": seed, "perceived": perceive,
-                       "spacing": None if pair.floor is None else pair.floor.spacing}}
+                       "spacing": None if pair.floor is None else pair.floor.spacing,
+                       "bounds": None if pair.floor is None else list(pair.floor.bounds)}}
     if pair.open_loop is not None:
         out["open_loop"] = {k: pair.open_loop.summary.get(k) for k in KEYS}
     cl = pair.closed_loop
@@ -310,7 +313,10 @@ def summary_text(out: dict) -> str:
     for k in ("open_loop", "closed_loop"):
         if k in out:
             s = out[k]
-            lines.append(f"  {k.replace('_', ' ')}: " + (f"fell at {s['fall_time']:.2f} s" if s["fell"] else "no fall")
-                         + f", speed {s['mean_speed']:.3f} m/s (model {s['model_speed']:.3f}), flight share "
-                           f"{s['flight_share']:.3f} (model {s['model_flight_share']:.3f})")
+            end = (f"fell at {s['fall_time']:.2f} s" if s["fell"] else
+                   f"left the floor at {s['left_floor_time']:.2f} s" if s["left_floor"] else "no fall")
+            lines.append(f"  {k.replace('_', ' ')}: {end}, speed {s['mean_speed']:.3f} m/s (model "
+                         f"{s['model_speed']:.3f}), flight share {s['flight_share']:.3f} (model "
+                         f"{s['model_flight_share']:.3f}), lateral drift {s['lateral_drift']:+.3f} m, yaw "
+                         f"{s['yaw_end_deg']:+.1f}°")
     return "\n".join(lines)

@@ -40,6 +40,30 @@ def test_floor_height_matches_mujoco_ray():
         assert 1 - dist == pytest.approx(floor_height(f, x, y), abs=1e-8)
 
 
+def test_a_run_that_reaches_the_floors_edge_is_left_floor_not_a_fall(tmp_path):
+    """A 2 m floor (x in [−1, 1] m): the robot runs off its far end at 1.5 m/s. The run stops when
+    the footprint's front corners (0.344 m ahead of the body's centre) pass x = 1 m, labelled
+    ``left_floor``; the same run on the default floor, as wide as the run, stays on it."""
+    from rslip.export import write_gait
+    from rslip.hexapod.design import footprint
+    from rslip.hexapod.simulate import simulate
+    gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
+    write_gait(gait, tmp_path / "g.csv")
+    small = rough_floor(0.002, seed=0, length=2.0, width=1.0)
+    s = simulate(tmp_path / "g.csv", 1.0, floor=small, log_every=5).summary
+    assert s["left_floor"] and not s["fell"] and math.isnan(s["fall_time"])
+    reach = float(footprint(ROBOT)[0, 0])
+    assert reach == pytest.approx(0.8 * 0.235 + 2 * ROBOT.radius + 0.006)
+    t_edge = (small.bounds[1] - reach) / gait.mean_speed            # the body's centre at 1 m − reach
+    assert s["left_floor_time"] == pytest.approx(t_edge, abs=0.05)
+    assert s["duration"] == pytest.approx(s["left_floor_time"])
+    assert "lateral_drift" in s and "yaw_end_deg" in s
+    wide = rough_floor(0.002, seed=0, length=5.0)
+    assert wide.bounds[2:] == (-3.0, 3.0)
+    s = simulate(tmp_path / "g.csv", 1.0, floor=wide, log_every=5).summary
+    assert not s["left_floor"] and not s["fell"] and s["duration"] == pytest.approx(1.0)
+
+
 def test_feedback_command_runs_and_decides_each_stride():
     gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
     res = FB.simulate_closed_loop(gait, 1.0)
@@ -49,6 +73,21 @@ def test_feedback_command_runs_and_decides_each_stride():
     assert all(not d["fallback"] for d in res.decisions)
     assert all(abs(d["beta_deg"] - math.degrees(gait.beta)) < 5 for d in res.decisions)
     assert s["hip_tracking_error_max_deg"] < 10                   # the hips follow the re-planned command
+
+
+def test_cli_control_hexapod_json_reports_both_runs(capsys):
+    import json
+    code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--duration", "0.6", "--terrain", "0.002",
+                 "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, None)
+    for k in ("open_loop", "closed_loop"):
+        run = out[k]
+        keys = {"fell", "fall_time", "left_floor", "mean_speed", "flight_share", "lateral_drift", "yaw_end_deg"}
+        assert keys <= set(run)
+        assert run["fell"] is False and run["left_floor"] is False and abs(run["lateral_drift"]) < 0.05
+    x0, x1, y0, y1 = out["terrain"]["bounds"]
+    assert y0 <= -3 and y1 >= 3 and x1 > 1.5 * 0.6 * 2
 
 
 @pytest.mark.parametrize("argv, flag", [

@@ -112,12 +112,14 @@ def cmd_export(args) -> None:
 
 # --- hexapod --------------------------------------------------------------------------------------
 
-SUMMARY_TEXT = (("fell", "fell", "{}"), ("mean_speed", "mean speed", "{:.3f} m/s"),
+SUMMARY_TEXT = (("fell", "fell", "{}"), ("left_floor", "left the floor", "{}"),
+                ("mean_speed", "mean speed", "{:.3f} m/s"),
                 ("model_speed", "model speed", "{:.3f} m/s"), ("flight_share", "flight share", "{:.3f}"),
                 ("model_flight_share", "model flight share", "{:.3f}"),
                 ("periods_with_flight", "periods with a flight phase", "{:.3f}"),
                 ("pitch_mean_deg", "pitch mean", "{:+.2f}°"), ("pitch_std_deg", "pitch std", "{:.2f}°"),
                 ("roll_mean_deg", "roll mean", "{:+.2f}°"), ("roll_std_deg", "roll std", "{:.2f}°"),
+                ("lateral_drift", "lateral drift", "{:+.3f} m"), ("yaw_end_deg", "yaw at the end", "{:+.2f}°"),
                 ("wall_time", "wall time", "{:.1f} s"))
 
 

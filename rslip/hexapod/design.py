@@ -123,6 +123,15 @@ def hip_positions(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> dict[str, 
     return {j: np.array([xs[j.split("_")[1]], y if j.endswith("left") else -y, 0.0]) for j in JOINTS}
 
 
+def footprint(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> np.ndarray:
+    """The corners of a rectangle in the body frame that holds the robot's plan view (the body and
+    every leg at any hip angle: a leg lies within the rim's diameter 2r of its hip, plus the
+    capsule radius), m, shape (4, 2) as (x, y)."""
+    hx = max(robot.body_length / 2, spec.hip_x_fraction * robot.body_length / 2 + 2 * robot.radius + spec.leg_radius)
+    hy = max(robot.body_width / 2, robot.body_width / 2 + spec.hip_clearance + spec.leg_radius)
+    return np.array([[hx, hy], [hx, -hy], [-hx, -hy], [-hx, hy]])
+
+
 def arc_points(robot: Robot, spec: HexapodSpec = HexapodSpec()) -> np.ndarray:
     """Capsule end points of one arc in the leg frame at P_T (see :func:`rim_center`), m,
     shape (arc_segments + 1, 2) as (x, z). They lie on the circle of radius r − leg_radius about

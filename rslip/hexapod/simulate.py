@@ -22,7 +22,7 @@ from rslip.gaitfile import JOINTS
 from rslip.hexapod import stats
 from rslip.hexapod.build import build_model, mujoco
 from rslip.hexapod.command import command_at
-from rslip.hexapod.design import LEG_TAGS, HexapodSpec
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint
 from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
@@ -103,6 +103,7 @@ class _Ids:
     vel_act: np.ndarray
     floor: int
     torso: int
+    torso_body: int
     leg_of_geom: np.ndarray  # geom id → leg index, −1 for non-arc geoms
     seg_of_geom: np.ndarray  # geom id → arc segment index, −1 for non-arc geoms
 
@@ -119,7 +120,8 @@ class _Ids:
                    spring_q=np.array([model.jnt_qposadr[model.joint(f"spring_{LEG_TAGS[j]}").id] for j in JOINTS]),
                    pos_act=np.array([model.actuator(f"pos_{j}").id for j in JOINTS]),
                    vel_act=np.array([model.actuator(f"vel_{j}").id for j in JOINTS]),
-                   floor=model.geom("floor").id, torso=model.geom("torso").id, leg_of_geom=leg_of, seg_of_geom=seg_of)
+                   floor=model.geom("floor").id, torso=model.geom("torso").id,
+                   torso_body=model.body("torso").id, leg_of_geom=leg_of, seg_of_geom=seg_of)
 
 
 def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray) -> float:
@@ -231,16 +233,29 @@ def _check_options(duration, settle_periods, log_every, min_flight, max_duration
     return duration
 
 
-def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
-           recorder: Recorder | None, frame_every: int, command=None) -> tuple[bool, float, float, float]:
-    """Step the physics ``n_steps`` times on the gait's command (or the feedback ``command``),
-    logging every ``log_every`` steps and rendering every ``frame_every``; stop at a fall or a
-    MuJoCo warning.
+def _off_floor(data, ids: _Ids, floor: HeightField | None, corners: np.ndarray) -> bool:
+    """A corner of the robot's footprint (:func:`rslip.hexapod.design.footprint`, body frame,
+    shape (4, 2)) is beyond the height field's edge (never on the plane)."""
+    if floor is None:
+        return False
+    R = data.xmat[ids.torso_body].reshape(3, 3)
+    xy = data.xpos[ids.torso_body][:2] + corners @ R[:2, :2].T
+    return not bool(np.all(floor.contains(xy[:, 0], xy[:, 1])))
 
-    Returns (fell, fall time [s] or NaN, wall time of the physics and logging [s], render time [s]).
+
+def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
+           recorder: Recorder | None, frame_every: int, command=None, floor: HeightField | None = None,
+           corners: np.ndarray | None = None) -> tuple[str | None, float, float, float]:
+    """Step the physics ``n_steps`` times on the gait's command (or the feedback ``command``),
+    logging every ``log_every`` steps and rendering every ``frame_every``; stop at a fall, when
+    the robot's footprint (``corners``) reaches the edge of the ``floor``, or at a MuJoCo warning.
+
+    Returns (why it stopped early: ``"fell"``, ``"left_floor"`` or None; the time of that [s] or
+    NaN; wall time of the physics and logging [s]; render time [s]).
     """
     dt = model.opt.timestep
     render_time, wall0 = 0.0, time.perf_counter()
+    corners = np.zeros((0, 2)) if corners is None else corners
     for i in range(n_steps):
         if command is not None:  # feedback: the command of this step's end time from the state now
             qc, qdc = command((i + 1) * dt, model, data)
@@ -255,13 +270,14 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
         if (i + 1) % log_every == 0 and log.n < len(log.t):
             con = contacts(model, data, ids)
             log.record(data, ids, qc, con)
-            if _fallen(data, con):
-                return True, float(data.time), time.perf_counter() - wall0 - render_time, render_time
+            end = "fell" if _fallen(data, con) else "left_floor" if _off_floor(data, ids, floor, corners) else None
+            if end is not None:
+                return end, float(data.time), time.perf_counter() - wall0 - render_time, render_time
         if recorder is not None and (i + 1) % frame_every == 0:
             r0 = time.perf_counter()
             recorder.capture(data)
             render_time += time.perf_counter() - r0
-    return False, math.nan, time.perf_counter() - wall0 - render_time, render_time
+    return None, math.nan, time.perf_counter() - wall0 - render_time, render_time
 
 
 def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
@@ -287,6 +303,9 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
             the gait file then gives only the initial state.
 
     Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
+    ``left_floor`` (the robot reached the edge of the height field: a corner of its footprint,
+    :func:`rslip.hexapod.design.footprint`, beyond it; the run stops there and is not a fall),
+    ``left_floor_time``, ``lateral_drift`` (m, sideways from the start) and ``yaw_end_deg``,
     ``mean_speed``, ``model_speed`` (the template's mean speed), ``speed_ratio``,
     ``flight_share``, ``model_flight_share`` (T_f/T), ``periods_with_flight``, pitch and roll
     statistics (:func:`rslip.hexapod.stats.summary`), wall time (physics, logging and contact
@@ -323,15 +342,15 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
         with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
             q0, qd0 = command_at(gait, [0.0])
             raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
-            fell, fall_time, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
-                                                        recorder, max(1, int(round(1.0 / (video_fps * dt)))),
-                                                        command)
+            end, t_end, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
+                                                   recorder, max(1, int(round(1.0 / (video_fps * dt)))),
+                                                   command, floor, footprint(robot, spec))
     finally:
         if recorder is not None:
             recorder.close()
     run = log.run(meta)
     run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
-                           fell=fell, fall_time=fall_time, duration=duration, wall=wall, raised=raised,
+                           end=end, t_end=t_end, duration=duration, wall=wall, raised=raised,
                            segments=(log.seg_lo, log.seg_hi), timestep=float(dt))
     if recorder is not None:
         run.summary.update(video=str(video), render_time=render_time, video_frames=recorder.frames)
@@ -339,12 +358,13 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
 
 
 def _summary(run: HexapodRun, meta: dict, spec: HexapodSpec, settle_periods: int, min_flight: float, robot: Robot,
-             *, fell, fall_time, duration, wall, raised, segments, timestep) -> dict:
+             *, end, t_end, duration, wall, raised, segments, timestep) -> dict:
     g = meta["gait"]
     a0, a1 = spec.arc_deg
     da = (a1 - a0) / spec.arc_segments
     lo, hi = segments
-    s = {"fell": bool(fell), "fall_time": fall_time,
+    s = {"fell": end == "fell", "fall_time": t_end if end == "fell" else math.nan,
+         "left_floor": end == "left_floor", "left_floor_time": t_end if end == "left_floor" else math.nan,
          "duration": float(run.t[-1]) if run.t.size else 0.0, "requested_duration": duration,
          "template": g["template"], "speed_command": g["speed"], "alpha_deg": g["alpha_deg"], "beta_deg": g["beta_deg"],
          "model_speed": float(g["mean_speed"]), "model_flight_share": float(g["flight_share"]),

@@ -3,7 +3,8 @@ r"""The rough floor of the hexapod: a height field of seeded random node heights
 :class:`HeightField` holds node heights on a square grid; :func:`rough_floor` draws them
 uniform in ±h; :func:`floor_height` is the floor's surface at a point exactly as MuJoCo builds
 it from the field (:func:`rslip.hexapod.build.build_spec` adds it in place of the plane).
-Units: m.
+There is no floor beyond the field: :meth:`HeightField.contains` tells whether a point lies on
+it (the simulator stops a run whose robot reaches the edge, ``left_floor``). Units: m.
 """
 from __future__ import annotations
 
@@ -39,16 +40,34 @@ class HeightField:
         return 0.5 * (self.heights.shape[0] - 1) * self.spacing
 
     @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """The field's extent (x_min, x_max, y_min, y_max), m."""
+        return self.x0, self.x0 + 2 * self.half_length, -self.half_width, self.half_width
+
+    def contains(self, x, y) -> np.ndarray:
+        """Whether the points (x, y) [m, arrays of one shape] lie on the field (edges included)."""
+        x0, x1, y0, y1 = self.bounds
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        return (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+
+    @property
     def relief(self) -> tuple[float, float]:
         """Lowest and highest node, m (the field's range; at least 1 mm so MuJoCo has a size)."""
         lo, hi = float(self.heights.min()), float(self.heights.max())
         return lo, max(hi, lo + 1e-3)
 
 
-def rough_floor(h: float, *, seed: int = 0, length: float = 40.0, width: float = 1.0, spacing: float = 0.1,
+#: default width of the rough floor, m (y in ±3 m): the hexapod's hips are ±0.14 m from its body's
+#: centre and it drifts sideways by tens of centimetres in 20 s; the 1 m floor it had before
+#: (y in ±0.5 m) was left by the outer legs near 14 s, which counted as falls
+FLOOR_WIDTH = 6.0
+
+
+def rough_floor(h: float, *, seed: int = 0, length: float = 40.0, width: float = FLOOR_WIDTH, spacing: float = 0.1,
                 flat_until: float = 0.3, x0: float = -1.0) -> HeightField:
     """Node heights independent uniform in [−h, h] m (a seeded numpy Generator), flat (0) for
-    x < ``flat_until`` m so the robot starts on level ground; ``length`` × ``width`` m from x = x0."""
+    x < ``flat_until`` m so the robot starts on level ground; ``length`` × ``width`` m from x = x0,
+    centred on y = 0 (there is no floor beyond it)."""
     h = float(h)
     if not (math.isfinite(h) and h >= 0):
         raise ValueError(f"terrain height h must be non-negative, got {h!r}")

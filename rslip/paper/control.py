@@ -232,24 +232,27 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"{c['model_flight_share']:.3f}; open loop {o['mean_speed']:.3f} m/s, {o['flight_share']:.3f}; "
                         f"pitch/roll std {c['pitch_std_deg']:.2f}°/{c['roll_std_deg']:.2f}°"))
     seeds = d["quick_seeds"] if quick else d["seeds"]
-    fell: dict[str, list[float | None]] = {"open": [], "closed": []}
+    ends: dict[str, list[str | None]] = {"open": [], "closed": []}   # None: ran the whole run on the floor
     shown = None
     for sd in seeds:
         pair = FB.run_pair(model, rob, *gait, duration=dur, terrain=d["h"], seed=sd)
         assert pair.open_loop is not None  # run_pair runs the open loop by default
         for k, s in (("open", pair.open_loop.summary), ("closed", pair.closed_loop.run.summary)):
-            fell[k].append(s["fall_time"] if s["fell"] else None)
+            ends[k].append(f"{s['fall_time']:.1f} s" if s["fell"] else
+                           f"left the floor at {s['left_floor_time']:.1f} s" if s["left_floor"] else None)
         if shown is None:
             shown = {f"open loop, seed {sd}": pair.open_loop, f"closed loop, seed {sd}": pair.closed_loop.run}
-    fmt = lambda xs: ", ".join("—" if x is None else f"{x:.1f} s" for x in xs)  # noqa: E731
-    n_o, n_c = (sum(x is None for x in fell[k]) for k in ("open", "closed"))
-    only_closed = [sd for sd, a, b in zip(seeds, fell["open"], fell["closed"]) if a is not None and b is None]
+    fmt = lambda xs: ", ".join("—" if x is None else x for x in xs)  # noqa: E731
+    n_o, n_c = (sum(x is None for x in ends[k]) for k in ("open", "closed"))
+    only_closed = [sd for sd, a, b in zip(seeds, ends["open"], ends["closed"]) if a is not None and b is None]
+    left = sum(x is not None and x.startswith("left") for k in ends for x in ends[k])
     sec.rows.append(Row(f"hexapod on a rough floor ±{1000 * d['h']:g} mm (0.1 m grid), {dur:g} s, seeds "
                         f"{seeds[0]}–{seeds[-1]}: runs without a fall, closed loop (open loop)",
                         "all, where the export falls (issue 11)", f"{n_c} of {len(seeds)} ({n_o} of {len(seeds)})", "",
                         n_c == len(seeds) and n_c > n_o,
-                        f"falls per seed, closed: {fmt(fell['closed'])}; open: {fmt(fell['open'])} (— no fall); "
-                        f"the closed loop survives where the export falls on seeds {only_closed or 'none'}"))
+                        f"falls per seed, closed: {fmt(ends['closed'])}; open: {fmt(ends['open'])} (— no fall); "
+                        f"the closed loop survives where the export falls on seeds {only_closed or 'none'}; "
+                        f"runs that left the floor: {left}"))
     assert shown is not None  # at least one seed
     sec.figures += save(hexapod_figure(shown, title=f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, floor "
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
