@@ -723,6 +723,12 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
             next foothold's height is perceived, e.g. by a range sensor or a terrain map);
             ``"blind"``: above the ground it left (IMU and encoders only). The open loop is
             blind either way.
+
+    Stride i succeeds when its stance lifts off with forward speed and its flight reaches its
+    real next touchdown: touchdown_height(β_{i+1}) above the next foothold G_{i+1}, with β_{i+1}
+    the policy's choice from that flight (for the last stride, the choice a stride N would get).
+    The flight is not judged against touchdown_height(β_i) above the ground it left: an apex
+    below that still lands on a lower foothold or at a lower touchdown height.
     """
     if terrain not in ("seen", "blind"):
         raise ValueError(f"terrain must be 'seen' or 'blind', got {terrain!r}")
@@ -751,12 +757,18 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
     alive = np.ones(trials, dtype=bool)
     steps = np.zeros(trials, dtype=np.int64)
     status = [Status.OK] * trials
-    for i in range(strides):
-        t = tg[i]
+    # Stride i runs from touchdown i to touchdown i + 1: its flight is judged when touchdown i + 1
+    # is chosen (β_{i+1} from the flight above G_{i+1}), against touchdown_height(β_{i+1}) above
+    # G_{i+1}, not against touchdown_height(β_i) above the ground it left. So the stride's own
+    # flight verdict is set aside (an apex below h_td(β_i) may still land on a lower foothold or a
+    # shorter leg); a backward lift-off is still a fall. Iteration N only judges the last flight.
+    for i in range(strides + 1):
+        t = tg[min(i, strides - 1)]
         idx = np.flatnonzero(alive)
         if not idx.size:
             break
-        F[idx, 1] += K[idx, i]
+        if i < strides:
+            F[idx, 1] += K[idx, i]
         Fn = F[idx].copy()                      # the flight above the ground it will land on
         if i:
             Fn[:, 0] -= G[idx, i] - G[idx, i - 1]
@@ -764,12 +776,19 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
         ok_s, _, a_s = descending_crossing(g, seen[:, 0], seen[:, 1], seen[:, 2], seen[:, 3], t.height)
         obs[idx, i] = np.where(ok_s, a_s, np.nan)
         ch = choose(model, params, t, policy, seen, engine=eng)
-        betas[idx, i] = ch.beta
-        reached[idx, i] = ch.reached
-        lo_r[idx, i], hi_r[idx, i] = ch.reach_lo, ch.reach_hi
         hb = touchdown_heights(model, params, np.where(np.isfinite(ch.beta), ch.beta, t.beta))
         ok, v, a = descending_crossing(g, Fn[:, 0], Fn[:, 1], Fn[:, 2], Fn[:, 3], hb)
         ok &= np.isfinite(ch.beta)
+        for k, j in enumerate(idx):             # stride i − 1 ends at this touchdown, or its flight fails
+            if not ok[k]:
+                alive[j], status[j] = False, Status.APEX_TOO_LOW
+            elif i:
+                steps[j] += 1
+        if i == strides:
+            break
+        betas[idx, i] = ch.beta
+        reached[idx, i] = ch.reached
+        lo_r[idx, i], hi_r[idx, i] = ch.reach_lo, ch.reach_hi
         a_td[idx, i], v_td[idx, i] = np.where(ok, a, np.nan), np.where(ok, v, np.nan)
         lift = np.full((idx.size, 3), np.nan)
         st = np.array([Status.APEX_TOO_LOW] * idx.size, dtype=object)
@@ -783,23 +802,15 @@ def run(model: Model, params: Params, target: Target, policy: Policy, *, alpha0:
             for j in go:
                 res = stride(model, params, float(v[j]), float(a[j]), float(ch.beta[j]))
                 st[j] = res.status
-                if res.ok:
-                    assert res.liftoff is not None  # an ok stride lifts off
+                if res.liftoff is not None:
                     lift[j] = (res.liftoff.z, res.liftoff.xd, res.liftoff.zd)
         for k, j in enumerate(idx):
-            if st[k] != Status.OK:
+            if not ok[k]:
+                continue
+            if st[k] not in (Status.OK, Status.APEX_TOO_LOW) or not np.all(np.isfinite(lift[k])):
                 alive[j], status[j] = False, st[k]
                 continue
-            steps[j] += 1
             F[j] = (lift[k, 0], lift[k, 1], lift[k, 2], 0.0)
-    # the observed state after the last stride
-    idx = np.flatnonzero(alive)
-    if idx.size:
-        Fn = F[idx].copy()
-        if terrain == "seen":
-            Fn[:, 0] -= G[idx, strides] - G[idx, strides - 1]
-        ok_s, _, a_s = descending_crossing(g, Fn[:, 0], Fn[:, 1], Fn[:, 2], Fn[:, 3], tg[-1].height)
-        obs[idx, strides] = np.where(ok_s, a_s, np.nan)
     return Run(obs, a_td, v_td, betas, G, steps, tuple(status), reached, lo_r, hi_r)
 
 

@@ -133,6 +133,37 @@ def test_terrain_touchdown_hand_computed(gait20):
     assert np.array_equal(g, C.rough_ground(3, 4, 0.01, seed=7))
 
 
+def test_a_stride_is_judged_against_its_real_next_touchdown():
+    """1.5 m/s, 10° gait (β* = 49.06°), a flight observed at h* with 1.8 m/s, 3°: its stride's apex
+    is 2.2 mm below touchdown_height(β*) above the ground it left, so on flat ground it falls
+    (apex_too_low). On a foothold 5 mm lower, or with a next landing angle 6° lower (its
+    touchdown height 5.5 mm lower), the same stride lands: the plant judges the flight against
+    the next touchdown, touchdown_height(β_{i+1}) above G_{i+1}."""
+    import dataclasses
+    t = C.target_gait(MODEL, ROBOT, 1.5, math.radians(10))
+    v0, a0, drop = 1.8, math.radians(3), 0.005
+    own = stride(MODEL, ROBOT, v0, a0, t.beta)
+    assert own.status == Status.APEX_TOO_LOW and own.apex_height < t.height - 0.002
+    kw = dict(alpha0=a0, v0=v0, strides=2)
+    for plant in ("accurate", "engine"):
+        flat = C.run(MODEL, ROBOT, t, C.Policy("open"), plant=plant, **kw)
+        assert flat.steps[0] == 0 and flat.status == (Status.APEX_TOO_LOW,)
+        low = C.run(MODEL, ROBOT, t, C.Policy("open"), plant=plant, ground=np.array([[0.0, -drop, -drop]]), **kw)
+        assert low.steps[0] >= 1 and np.isfinite(low.alpha_td[0, 1])
+        landed = stride(MODEL, ROBOT, v0, a0, t.beta, ground_step=-drop)
+        assert landed.ok
+        assert low.alpha_td[0, 1] == pytest.approx(landed.alpha_next, abs=1e-12 if plant == "accurate" else 1e-8)
+        b1 = t.beta - math.radians(6)
+        h1 = float(C.touchdown_heights(MODEL, ROBOT, b1)[0])
+        assert h1 < t.height - 0.005
+        shorter = dataclasses.replace(t, beta=b1, height=h1)
+        nxt = C.run(MODEL, ROBOT, t, C.Policy("open"), plant=plant, targets=[t, shorter], **kw)
+        assert nxt.steps[0] >= 1 and nxt.beta[0, 1] == pytest.approx(b1)
+        h0 = float(C.touchdown_heights(MODEL, ROBOT, t.beta)[0])
+        assert nxt.alpha_td[0, 1] == pytest.approx(stride(MODEL, ROBOT, v0, a0, t.beta, ground_step=h1 - h0).alpha_next,
+                                                   abs=1e-12 if plant == "accurate" else 1e-8)
+
+
 def test_deadbeat_converges_in_one_stride_short(gait20):
     r = C.run(MODEL, ROBOT, gait20, C.Policy("deadbeat"), alpha0=math.radians(25), strides=4)
     assert r.status == (Status.OK,)
