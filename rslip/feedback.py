@@ -111,6 +111,28 @@ class TemplateController:
         fn = next(f for t0, f in reversed(self.plan[name]) if t >= t0)
         return tuple(float(np.ravel(a)[0]) for a in fn(np.array([t])))
 
+    def block(self, times: np.ndarray, model, data) -> np.ndarray:
+        """The hip angle commands [rad] at the control instants ``times`` [s] (ascending; the
+        state in ``data`` is the one before the first), shape (m, 6): first the decision, if the
+        first instant reaches the planned lift-off; then the plan at the instants before the next
+        decision (m ≥ 1; :func:`rslip.hexapod.simulate.simulate` asks again from there)."""
+        times = np.asarray(times, dtype=float)
+        X, t_lo = self.next_event
+        if times[0] >= t_lo:
+            self._decide(X, t_lo, model, data)
+        m = max(1, int(np.searchsorted(times, self.next_event[1], side="left")))
+        ts = times[:m]
+        q = np.zeros((m, 6))
+        for name, idx in TRIPOD_INDEX.items():
+            starts = np.array([p[0] for p in self.plan[name]])
+            piece = np.searchsorted(starts, ts, side="right") - 1
+            col = np.zeros(m)
+            for k in np.unique(piece):
+                sel = piece == k
+                col[sel] = np.ravel(self.plan[name][k][1](ts[sel])[0])
+            q[:, idx] = col[:, None]
+        return q
+
     # -- estimation -------------------------------------------------------------------------------
     def estimate(self, model, data, tripod: str) -> tuple[float, float, float]:
         """(z, xd, zd): hip height above the stance feet (leg kinematics), forward and vertical

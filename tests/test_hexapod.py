@@ -47,7 +47,8 @@ def test_model_builds_with_the_robots_mass_size_and_springs():
         assert m.jnt_stiffness[m.joint(j).id] == 0
         assert m.actuator_gainprm[m.actuator(f"pos_{j}").id][0] == HexapodSpec().kp
         assert m.actuator_gainprm[m.actuator(f"vel_{j}").id][0] == HexapodSpec().kv
-    assert np.allclose(m.geom_solref[m.geom("arc_FL_0").id], HexapodSpec().solref)
+    assert np.allclose(m.geom_solref[m.geom("rim_FL").id], HexapodSpec().solref)
+    assert m.actuator_dyntype[m.actuator("pos_hip_front_left").id] == mujoco.mjtDyn.mjDYN_INTEGRATOR
     hips = hip_positions(ROBOT)
     assert hips["hip_front_left"] == pytest.approx([0.8 * 0.235, 0.115 + HexapodSpec().hip_clearance, 0])
     assert hips["hip_middle_right"][0] == 0 and hips["hip_middle_right"][1] < 0
@@ -69,8 +70,34 @@ def test_arc_capsules_lie_on_the_rim_and_the_hip_on_the_circle():
     assert np.allclose(pts[0], c + (r - spec.leg_radius) * (-c / np.hypot(*c)))  # the arc starts at P_T
 
 
+def test_the_spheroid_rim_carries_the_capsule_arcs_inertia_and_its_rim():
+    """One oblate spheroid per leg (equator: the rim, radius r about the rim centre) in place of
+    80 capsules, with the capsule chain's mass, centre of mass and inertia; the drawn capsules
+    (``visual``) are massless and collide with nothing, so the physics is bit for bit the same."""
+    sph, cap = build_model(ROBOT), build_model(ROBOT, HexapodSpec(rim="capsules"))
+    for b in ("arc_FL", "arc_MR", "torso"):
+        i, j = sph.body(b).id, cap.body(b).id
+        assert sph.body_mass[i] == pytest.approx(cap.body_mass[j], rel=1e-12)
+        assert np.allclose(sph.body_ipos[i], cap.body_ipos[j], atol=1e-12)
+        assert np.allclose(sph.body_inertia[i], cap.body_inertia[j], rtol=1e-9, atol=1e-15)
+    g = sph.geom("rim_FL").id
+    assert sph.geom_type[g] == mujoco.mjtGeom.mjGEOM_ELLIPSOID
+    assert np.allclose(sph.geom_size[g], [ROBOT.radius, HexapodSpec().leg_radius, ROBOT.radius])
+    assert np.allclose(sph.geom_pos[g], [rim_center(ROBOT)[0], 0, rim_center(ROBOT)[1]])
+    assert sph.ngeom == 1 + 1 + 6 * 2                         # floor, torso, a bar and a rim per leg
+    vis = build_model(ROBOT, visual=True)
+    assert vis.ngeom == sph.ngeom + 6 * HexapodSpec().arc_segments and vis.geom_group[vis.geom("rim_FL").id] == 3
+    runs = []
+    for m in (sph, vis):
+        d = mujoco.MjData(m)
+        d.qpos[2] = 0.2
+        mujoco.mj_step(m, d, nstep=200)
+        runs.append(d.qpos.copy())
+    assert np.array_equal(runs[0], runs[1])
+
+
 def test_arcs_collide_with_the_floor_only():
-    m = build_model(ROBOT)
+    m = build_model(ROBOT, HexapodSpec(rim="capsules"))
 
     def collide(a, b):
         return bool(m.geom_contype[a] & m.geom_conaffinity[b]) or bool(m.geom_contype[b] & m.geom_conaffinity[a])
@@ -111,7 +138,8 @@ def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
     assert KEYS <= set(s)
     assert not s["fell"]
     assert s["initial_height_raised"] == 0
-    assert run.t.size == 2500 and run.pos.shape == (2500, 3) and run.contact.shape == (2500, 6)
+    assert run.t.size == 500 and run.pos.shape == (500, 3) and run.contact.shape == (500, 6)  # one per 1 ms period
+    assert s["arc_contact_deg"][0] > 60 and s["arc_contact_deg"][1] < 160 and s["off_arc_contacts"] == 0
     assert run.pos[0, 2] == pytest.approx(ROBOT.radius * (1 + math.sin(math.radians(49.057))), abs=2e-3)
     assert s["periods_with_flight"] == 1.0 and s["flight_share"] > 0.1
     assert run.flight.any() and run.contact[:, [0, 2, 4]].any() and run.contact[:, [1, 3, 5]].any()
@@ -159,11 +187,15 @@ def test_mujoco_warnings_are_errors_and_leave_no_log(gait_csv, bad_gait, tmp_pat
 def test_bad_options_raise_value_errors(gait_csv):
     for kw, name in ((dict(duration=-1), "duration"), (dict(duration=120), "at most 60 s"),
                      (dict(duration=1.0, settle_periods=-1), "settle_periods"),
-                     (dict(duration=1.0, log_every=0), "log_every"), (dict(duration=1e-6), "one physics step")):
+                     (dict(duration=1.0, log_every=0), "log_every"), (dict(duration=1e-6), "one control period")):
         with pytest.raises(ValueError, match=name):
             simulate(gait_csv, **kw)
     with pytest.raises(ValueError, match="arc_segments"):
         HexapodSpec(arc_segments=1)
+    with pytest.raises(ValueError, match="control_period"):
+        HexapodSpec(control_period=7e-4)
+    with pytest.raises(ValueError, match="rim"):
+        HexapodSpec(rim="mesh")
     with pytest.raises(VideoError, match="must end in .mp4 or .gif"):
         simulate(gait_csv, 0.1, video="out.avi")
 
@@ -217,7 +249,7 @@ def test_gif_video_or_a_clear_gl_error(gait_csv, tmp_path):
         assert "MUJOCO_GL" in str(e)
         pytest.skip(f"no OpenGL here: {e}")
     assert out.stat().st_size > 1000 and run.summary["video"] == str(out)
-    assert run.summary["video_frames"] == 2  # a frame every 167 steps of 500
+    assert run.summary["video_frames"] == 3  # a frame every 33 control periods of 100
 
 
 @pytest.mark.slow

@@ -19,7 +19,7 @@ MAX_CYCLES = 1000
 MAX_RATE_HZ = 100_000.0
 MAX_SPEED = 20.0
 MAX_SETTLE = 1000
-#: the longest --max-duration, s (at the default 0.2 ms step: 3 million steps, about 1 GB of logs)
+#: the longest --max-duration, s (at the default 1 ms control period: 600,000 log samples, about 300 MB)
 DURATION_CEILING = 600.0
 
 #: the library's argument names (rslip.export.ExportError.argument) as flags
@@ -63,7 +63,7 @@ def _register_hexapod(sub) -> None:
     p.add_argument("--duration", type=bounded(0.0, DURATION_CEILING, unit="s"), default=5.0, metavar="S",
                    help="simulated time, s (default 5; at most --max-duration)")
     p.add_argument("--max-duration", type=bounded(0.0, DURATION_CEILING, unit="s"), default=None, metavar="S",
-                   help="the cap on --duration, s (default 60: about two minutes of wall time and 130 MB)")
+                   help="the cap on --duration, s (default 60: 60,000 log samples, about 30 MB)")
     p.add_argument("--settle", type=count(MAX_SETTLE, lo=0), default=2, metavar="N",
                    help=f"model periods left out of the statistics at the start (default 2, at most {MAX_SETTLE})")
     p.add_argument("--video", metavar="OUT.mp4|OUT.gif",

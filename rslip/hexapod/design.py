@@ -48,7 +48,13 @@ class HexapodSpec:
         bar_mass, arc_mass: mass of one leg's bar and arc, kg (the body gets M − 6 (bar + arc)).
         arc_deg: the arc's span (start, end) around the rim counter-clockwise from P_T, deg
             (the model's stance contact runs from 73° to 151° past P_T at 1.5 m/s).
-        arc_segments: capsules in one arc.
+        arc_segments: capsules in one drawn arc (and in the capsule rim).
+        rim: the arc's contact geometry: ``"spheroid"`` (default), one oblate spheroid per leg
+            whose equator is the rim (radius r, half-thickness ``leg_radius``), carrying the
+            capsule arc's mass and inertia; or ``"capsules"``, the chain of ``arc_segments``
+            capsules (the model before issue 17: 80 geoms per leg, 6× the collision work). The
+            spheroid is a whole circle: it would touch the floor past the arc's ends only with
+            the hip below about 0.08 m (the run reports ``off_arc_contacts``).
         leg_radius: capsule radius of the arc (its outer surface is on the rim) and the bar, m.
         spring_damping: damping of the leg's torsion spring hinge, N m s/rad.
         hip_armature: reflected rotor inertia at each hip, kg m².
@@ -59,7 +65,10 @@ class HexapodSpec:
             default 0.02 s in the mix (measured at 1.5 m/s: ≈ 1 mm sink under load, the flight
             share cut from 0.21 to 0.15 and the speed by 6%).
         solimp: contact impedance (MuJoCo solimp: d at zero and at full width, width in m).
-        timestep: physics step, s (a 0.1 ms step or twice the capsules changes the summary by < 0.01).
+        timestep: physics step, s.
+        control_period: the hip command's sample period, s, a whole number of physics steps:
+            the servo targets ramp linearly between samples inside MuJoCo (a first-order hold
+            at 1 kHz by default; docs/control.md, "A hexapod faster than real time").
     """
 
     hip_clearance: float = 0.02
@@ -68,6 +77,7 @@ class HexapodSpec:
     arc_mass: float = 0.03
     arc_deg: tuple[float, float] = (0.0, 200.0)
     arc_segments: int = 80
+    rim: str = "spheroid"
     leg_radius: float = 0.006
     spring_damping: float = 0.005
     hip_armature: float = 0.002
@@ -76,11 +86,12 @@ class HexapodSpec:
     friction: float = 1.0
     solref: tuple[float, float] = (0.001, 1.0)
     solimp: tuple[float, float, float] = (0.9, 0.95, 0.001)
-    timestep: float = 2e-4
+    timestep: float = 5e-4
+    control_period: float = 1e-3
 
     def __post_init__(self):
         for f in ("hip_clearance", "hip_x_fraction", "bar_mass", "arc_mass", "leg_radius", "hip_armature",
-                  "kp", "friction", "timestep"):
+                  "kp", "friction", "timestep", "control_period"):
             positive(f, getattr(self, f))
         for f in ("spring_damping", "kv"):
             v = getattr(self, f)
@@ -88,9 +99,20 @@ class HexapodSpec:
                 raise ValueError(f"{f} must be a non-negative finite number, got {v!r}")
         if int(self.arc_segments) != self.arc_segments or not 2 <= self.arc_segments <= 1000:
             raise ValueError(f"arc_segments must be a whole number in [2, 1000], got {self.arc_segments!r}")
+        if self.rim not in ("spheroid", "capsules"):
+            raise ValueError(f"rim must be 'spheroid' or 'capsules', got {self.rim!r}")
         a0, a1 = self.arc_deg
         if not a0 < a1 <= a0 + 360:
             raise ValueError(f"arc_deg must be (start, end) with start < end ≤ start + 360, got {self.arc_deg!r}")
+
+        k = self.control_period / self.timestep
+        if abs(k - round(k)) > 1e-9 * k or round(k) < 1:
+            raise ValueError(f"control_period must be a whole number of timesteps ({self.timestep:g} s), got "
+                             f"{self.control_period!r}")
+
+    def control_steps(self) -> int:
+        """Physics steps per control period."""
+        return int(round(self.control_period / self.timestep))
 
     def leg_mass(self) -> float:
         """One leg's mass (bar and arc), kg."""

@@ -22,7 +22,7 @@ from rslip.gaitfile import JOINTS
 from rslip.hexapod import stats
 from rslip.hexapod.build import build_model, mujoco
 from rslip.hexapod.command import command_at
-from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint, natural_angle, rim_center
 from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
@@ -31,7 +31,7 @@ from rslip.results import jsonable
 from rslip.robot import Robot
 
 #: longest simulated time a run accepts unless the caller says otherwise, s (at the default
-#: 0.2 ms step: 300,000 steps, about two minutes of wall time and 130 MB of logs)
+#: 1 ms control period: 60,000 log samples, about 30 MB, a few seconds of wall time)
 MAX_DURATION = 60.0
 #: physics steps whose command is interpolated at once
 COMMAND_CHUNK = 10_000
@@ -100,28 +100,32 @@ class _Ids:
     hip_v: np.ndarray
     spring_q: np.ndarray
     pos_act: np.ndarray
+    pos_act_adr: np.ndarray  # the position servos' activations (their targets), in data.act
     vel_act: np.ndarray
     floor: int
     torso: int
     torso_body: int
-    leg_of_geom: np.ndarray  # geom id → leg index, −1 for non-arc geoms
-    seg_of_geom: np.ndarray  # geom id → arc segment index, −1 for non-arc geoms
+    leg_of_geom: np.ndarray  # geom id → leg index, −1 for geoms that do not touch the floor as a leg
+    arc_body: np.ndarray     # arc body id per leg
 
     @classmethod
     def of(cls, model) -> _Ids:
-        leg_of, seg_of = np.full(model.ngeom, -1), np.full(model.ngeom, -1)
-        prefix = {f"arc_{LEG_TAGS[j]}_": k for k, j in enumerate(JOINTS)}
+        leg_of = np.full(model.ngeom, -1)
+        tags = {LEG_TAGS[j]: k for k, j in enumerate(JOINTS)}
         for g in range(model.ngeom):
-            head, _, seg = (model.geom(g).name or "").rpartition("_")
-            if f"{head}_" in prefix:
-                leg_of[g], seg_of[g] = prefix[f"{head}_"], int(seg)
+            name = model.geom(g).name or ""
+            parts = name.split("_")
+            if parts[0] in ("arc", "rim") and len(parts) >= 2 and parts[1] in tags and model.geom_contype[g]:
+                leg_of[g] = tags[parts[1]]
         return cls(hip_q=np.array([model.jnt_qposadr[model.joint(j).id] for j in JOINTS]),
                    hip_v=np.array([model.jnt_dofadr[model.joint(j).id] for j in JOINTS]),
                    spring_q=np.array([model.jnt_qposadr[model.joint(f"spring_{LEG_TAGS[j]}").id] for j in JOINTS]),
                    pos_act=np.array([model.actuator(f"pos_{j}").id for j in JOINTS]),
+                   pos_act_adr=np.array([model.actuator_actadr[model.actuator(f"pos_{j}").id] for j in JOINTS]),
                    vel_act=np.array([model.actuator(f"vel_{j}").id for j in JOINTS]),
                    floor=model.geom("floor").id, torso=model.geom("torso").id,
-                   torso_body=model.body("torso").id, leg_of_geom=leg_of, seg_of_geom=seg_of)
+                   torso_body=model.body("torso").id, leg_of_geom=leg_of,
+                   arc_body=np.array([model.body(f"arc_{LEG_TAGS[j]}").id for j in JOINTS]))
 
 
 def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray) -> float:
@@ -147,37 +151,43 @@ def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray
 @dataclass
 class _Contacts:
     """The floor contacts of one state: total force [N], per-leg vertical force [N] and contact,
-    the arc segments touching, and whether the body touches the floor."""
+    the arc angles of the contacts (deg past P_T, as :func:`rslip.hexapod.design.arc_points`), and
+    whether the body touches the floor."""
 
     grf: np.ndarray
     leg_fz: np.ndarray
     legs: np.ndarray
-    segments: list
+    angles: list
     body_on_floor: bool
 
 
-def contacts(model, data, ids: _Ids) -> _Contacts:
-    """Sum the floor's contact forces on the robot, by leg."""
+def contacts(model, data, ids: _Ids, rim: tuple[np.ndarray, float] | None = None) -> _Contacts:
+    """The floor's contact forces on the robot, by leg (the net contact force on each arc body,
+    MuJoCo's ``cfrc_ext`` from ``mj_rnePostConstraint``: arcs touch only the floor); ``rim``: the
+    rim centre in the arc body's frame (m, (3,)) and the arc angle of the direction π from it
+    (π − φ0, rad), to locate each contact on the arc."""
     out = _Contacts(np.zeros(3), np.zeros(6), np.zeros(6, dtype=bool), [], False)
-    f6 = np.zeros(6)
-    for c in range(data.ncon):
-        con = data.contact[c]
-        g1, g2 = con.geom1, con.geom2
-        other = g2 if g1 == ids.floor else g1 if g2 == ids.floor else -1
-        if other < 0:
-            continue
-        if other == ids.torso:
-            out.body_on_floor = True
-            continue
-        mujoco.mj_contactForce(model, data, c, f6)
-        fw = con.frame.reshape(3, 3).T @ f6[:3]  # on geom2, along the normal geom1 → geom2
-        fw = fw if g2 == other else -fw
-        out.grf += fw
-        leg = ids.leg_of_geom[other]
-        if leg >= 0:
-            out.legs[leg] = True
-            out.leg_fz[leg] += fw[2]
-            out.segments.append(int(ids.seg_of_geom[other]))
+    n = data.ncon
+    if n == 0:
+        return out
+    con = data.contact
+    g = con.geom[:n]
+    other = np.where(g[:, 0] == ids.floor, g[:, 1], np.where(g[:, 1] == ids.floor, g[:, 0], -1))
+    out.body_on_floor = bool(np.any(other == ids.torso))
+    leg = ids.leg_of_geom[np.maximum(other, 0)]
+    on = (other >= 0) & (leg >= 0)
+    if not on.any():
+        return out
+    mujoco.mj_rnePostConstraint(model, data)
+    f = data.cfrc_ext[ids.arc_body, 3:]          # world force on each arc body, (6, 3)
+    out.legs[leg[on]] = True
+    out.leg_fz = f[:, 2].copy()
+    out.grf = f.sum(axis=0)
+    if rim is not None:
+        b = ids.arc_body[leg[on]]
+        rel = con.pos[:n][on] - data.xpos[b]
+        local = (data.xmat[b].reshape(-1, 3, 3).transpose(0, 2, 1) @ rel[:, :, None])[:, :, 0] - rim[0]
+        out.angles = np.degrees((np.arctan2(local[:, 2], local[:, 0]) - rim[1]) % (2 * math.pi)).tolist()
     return out
 
 
@@ -189,7 +199,8 @@ class _Log:
         self.contact = np.zeros((n, 6), dtype=bool)
         self.t = np.zeros(n)
         self.n = 0
-        self.seg_lo, self.seg_hi = math.inf, -1
+        self.ang_lo, self.ang_hi, self.off_arc = math.inf, -math.inf, 0
+        self.arc_deg = (0.0, 360.0)
 
     def record(self, data, ids: _Ids, q_cmd: np.ndarray, con: _Contacts) -> None:
         k, a = self.n, self.a
@@ -199,8 +210,9 @@ class _Log:
         a["tau"][k] = data.actuator_force[ids.pos_act] + data.actuator_force[ids.vel_act]
         self.contact[k] = con.legs
         self.t[k] = data.time
-        if con.segments:
-            self.seg_lo, self.seg_hi = min(self.seg_lo, min(con.segments)), max(self.seg_hi, max(con.segments))
+        if con.angles:
+            self.ang_lo, self.ang_hi = min(self.ang_lo, min(con.angles)), max(self.ang_hi, max(con.angles))
+            self.off_arc += sum(not self.arc_deg[0] - 1e-6 <= a <= self.arc_deg[1] + 1e-6 for a in con.angles)
         self.n += 1
 
     def run(self, meta: dict) -> HexapodRun:
@@ -243,37 +255,60 @@ def _off_floor(data, ids: _Ids, floor: HeightField | None, corners: np.ndarray) 
     return not bool(np.all(floor.contains(xy[:, 0], xy[:, 1])))
 
 
+def _commands(command, gait: gaitfile.GaitFile, times: np.ndarray, model, data) -> np.ndarray:
+    """Hip angle commands [rad] at the control instants ``times`` [s] (the next ones first),
+    shape (m, 6) with 1 ≤ m ≤ len(times): the gait file's (all of them), a feedback command's
+    ``block`` (those before its next decision), or a plain feedback callable's first one."""
+    if command is None:
+        return command_at(gait, times)[0]
+    if hasattr(command, "block"):
+        return np.atleast_2d(command.block(times, model, data))
+    return np.atleast_2d(command(float(times[0]), model, data)[0])
+
+
 def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
            recorder: Recorder | None, frame_every: int, command=None, floor: HeightField | None = None,
-           corners: np.ndarray | None = None) -> tuple[str | None, float, float, float]:
-    """Step the physics ``n_steps`` times on the gait's command (or the feedback ``command``),
-    logging every ``log_every`` steps and rendering every ``frame_every``; stop at a fall, when
-    the robot's footprint (``corners``) reaches the edge of the ``floor``, or at a MuJoCo warning.
+           corners: np.ndarray | None = None, control_steps: int = 1, q0: np.ndarray | None = None,
+           rim=None) -> tuple[str | None, float, float, float]:
+    """Step the physics ``n_steps`` times (whole control periods of ``control_steps`` steps) on
+    the gait's command (or the feedback ``command``), logging every ``log_every`` control periods
+    and rendering every ``frame_every``; stop at a fall, when the robot's footprint (``corners``)
+    reaches the edge of the ``floor``, or at a MuJoCo warning.
+
+    The hip command is sampled once per control period, at its end: each servo's target (the
+    position actuator's activation) starts the period at the previous sample and ramps to this
+    one at the constant rate of the period (the velocity actuator's target), inside MuJoCo
+    (``mj_step`` with ``nstep``; no Python per physics step). ``q0``: the command at t = 0.
 
     Returns (why it stopped early: ``"fell"``, ``"left_floor"`` or None; the time of that [s] or
     NaN; wall time of the physics and logging [s]; render time [s]).
     """
     dt = model.opt.timestep
+    T = control_steps * dt
     render_time, wall0 = 0.0, time.perf_counter()
     corners = np.zeros((0, 2)) if corners is None else corners
-    for i in range(n_steps):
-        if command is not None:  # feedback: the command of this step's end time from the state now
-            qc, qdc = command((i + 1) * dt, model, data)
-        else:
-            if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
-                q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
-            qc, qdc = q_cmd[i % COMMAND_CHUNK], qd_cmd[i % COMMAND_CHUNK]
-        data.ctrl[ids.pos_act] = qc
-        data.ctrl[ids.vel_act] = qdc
-        mujoco.mj_step(model, data)
+    n_periods = n_steps // control_steps
+    q_prev = np.asarray(q0 if q0 is not None else data.qpos[ids.hip_q], dtype=float).copy()
+    block, b0 = np.zeros((0, 6)), 0
+    for c in range(n_periods):
+        if c - b0 >= len(block):  # the next commands: a chunk of the file, or until the next decision
+            b0 = c
+            block = _commands(command, gait, (np.arange(c, min(c + COMMAND_CHUNK, n_periods)) + 1) * T, model, data)
+        qc = block[c - b0]
+        rate = (qc - q_prev) / T
+        data.act[ids.pos_act_adr] = q_prev
+        data.ctrl[ids.pos_act] = rate
+        data.ctrl[ids.vel_act] = rate
+        mujoco.mj_step(model, data, nstep=control_steps)
         watch.check(f"t = {data.time:.4f} s")
-        if (i + 1) % log_every == 0 and log.n < len(log.t):
-            con = contacts(model, data, ids)
+        q_prev = qc
+        if (c + 1) % log_every == 0 and log.n < len(log.t):
+            con = contacts(model, data, ids, rim)
             log.record(data, ids, qc, con)
             end = "fell" if _fallen(data, con) else "left_floor" if _off_floor(data, ids, floor, corners) else None
             if end is not None:
                 return end, float(data.time), time.perf_counter() - wall0 - render_time, render_time
-        if recorder is not None and (i + 1) % frame_every == 0:
+        if recorder is not None and (c + 1) % frame_every == 0:
             r0 = time.perf_counter()
             recorder.capture(data)
             render_time += time.perf_counter() - r0
@@ -293,14 +328,19 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
         spec: modelling choices (:class:`rslip.hexapod.design.HexapodSpec`).
         settle_periods: model periods at the start left out of the statistics.
         min_flight: shortest no-contact spell counted as a flight phase in ``periods_with_flight``, s.
-        log_every: log every n-th physics step.
+        log_every: log every n-th physics step, rounded to whole control periods (at least one:
+            by default one sample per control period).
         video: optional .mp4 or .gif path (:class:`rslip.hexapod.video.Recorder`).
         max_duration: the cap on ``duration``, s.
         floor: a rough floor (:class:`rslip.hexapod.terrain.HeightField`) instead of the plane.
         command: a feedback command ``command(t, model, data) -> (q, q̇)`` (shape (6,) each,
-            :data:`rslip.gaitfile.JOINTS` order, rad and rad/s), called before each physics step
-            for the step's end time t (e.g. :class:`rslip.feedback.TemplateController`);
-            the gait file then gives only the initial state.
+            :data:`rslip.gaitfile.JOINTS` order, rad and rad/s), called before each control
+            period (``spec.control_period``) for the period's end time t; only q is used (the
+            servo targets ramp linearly from sample to sample). An object with a method
+            ``block(times, model, data) -> q`` (shape (m, 6), 1 ≤ m ≤ len(times)) is asked for
+            the samples up to its next decision at once (e.g.
+            :class:`rslip.feedback.TemplateController`); the gait file then gives only the
+            initial state.
 
     Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
     ``left_floor`` (the robot reached the edge of the height field: a corner of its footprint,
@@ -326,51 +366,54 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
                                      f"not more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + "
                                      f"arc_mass)")
     try:
-        model = build_model(robot, spec, floor)
+        model = build_model(robot, spec, floor, visual=video is not None)
     except ValueError as e:  # MuJoCo's compiler refuses the robot's numbers
         raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot': MuJoCo cannot build this "
                                      f"robot: {' '.join(str(e).split())}") from None
     data = mujoco.MjData(model)
     ids = _Ids.of(model)
     dt = model.opt.timestep
-    n_steps = int(round(duration / dt))
+    k = spec.control_steps()
+    n_steps = k * int(round(duration / (k * dt)))
     if n_steps < 1:
-        raise ValueError(f"duration must be at least one physics step ({dt:g} s), got {duration:g}")
-    log = _Log(n_steps // int(log_every))
+        raise ValueError(f"duration must be at least one control period ({k * dt:g} s), got {duration:g}")
+    log_periods = max(1, int(round(int(log_every) / k)))
+    log = _Log(n_steps // (k * log_periods))
+    log.arc_deg = spec.arc_deg
     recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
+    rim = (np.array([*rim_center(robot)[:1], 0.0, rim_center(robot)[1]]), math.pi - natural_angle(robot))
     try:
         with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
             q0, qd0 = command_at(gait, [0.0])
             raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
-            end, t_end, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
-                                                   recorder, max(1, int(round(1.0 / (video_fps * dt)))),
-                                                   command, floor, footprint(robot, spec))
+            end, t_end, wall, render_time = _steps(model, data, ids, gait, n_steps, log_periods, log, watch,
+                                                   recorder, max(1, int(round(1.0 / (video_fps * k * dt)))),
+                                                   command, floor, footprint(robot, spec), k, q0[0], rim)
     finally:
         if recorder is not None:
             recorder.close()
     run = log.run(meta)
     run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
                            end=end, t_end=t_end, duration=duration, wall=wall, raised=raised,
-                           segments=(log.seg_lo, log.seg_hi), timestep=float(dt))
+                           arc_contacts=(log.ang_lo, log.ang_hi, log.off_arc), timestep=float(dt))
     if recorder is not None:
         run.summary.update(video=str(video), render_time=render_time, video_frames=recorder.frames)
     return run
 
 
 def _summary(run: HexapodRun, meta: dict, spec: HexapodSpec, settle_periods: int, min_flight: float, robot: Robot,
-             *, end, t_end, duration, wall, raised, segments, timestep) -> dict:
+             *, end, t_end, duration, wall, raised, arc_contacts, timestep) -> dict:
     g = meta["gait"]
     a0, a1 = spec.arc_deg
-    da = (a1 - a0) / spec.arc_segments
-    lo, hi = segments
+    lo, hi, off_arc = arc_contacts
     s = {"fell": end == "fell", "fall_time": t_end if end == "fell" else math.nan,
          "left_floor": end == "left_floor", "left_floor_time": t_end if end == "left_floor" else math.nan,
          "duration": float(run.t[-1]) if run.t.size else 0.0, "requested_duration": duration,
          "template": g["template"], "speed_command": g["speed"], "alpha_deg": g["alpha_deg"], "beta_deg": g["beta_deg"],
          "model_speed": float(g["mean_speed"]), "model_flight_share": float(g["flight_share"]),
          "initial_height": float(meta["initial_state"]["height"]) + raised, "initial_height_raised": raised,
-         "arc_contact_deg": [float(a0 + lo * da), float(a0 + (hi + 1) * da)] if hi >= 0 else None,
-         "arc_deg": [a0, a1]}
+         "arc_contact_deg": [float(lo), float(hi)] if hi >= lo else None, "off_arc_contacts": int(off_arc),
+         "arc_deg": [a0, a1], "rim": spec.rim}
     if run.t.size:
         s.update(stats.summary(run, period=float(g["period"]), settle_periods=settle_periods, min_flight=min_flight,
                                weight=robot.mass * robot.g))
