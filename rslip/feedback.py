@@ -50,6 +50,13 @@ from rslip.robot import Robot
 from rslip.status import Status
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
+#: the default policy on the robot: the deadbeat refined on the batched engine (its root within
+#: ~1e-10 rad of the accurate stride's Newton, far below what the hip servos resolve; each
+#: decision about 3× cheaper)
+ROBOT_POLICY = C.Policy("deadbeat", accurate=False)
+#: tolerance (rtol = atol) of a planned stance's integration (the hip command is sampled from it
+#: every STANCE_SAMPLE s)
+STANCE_TOL = 1e-10
 #: sample spacing of a planned stance's hip angle, s
 STANCE_SAMPLE = 2.5e-4
 #: keys of a run's summary reported by :func:`compare`
@@ -79,7 +86,7 @@ class TemplateController:
         terrain_map: the floor as the robot perceives it, or None (blind).
     """
 
-    def __init__(self, gait: Gait, policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
+    def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                  terrain_map: HeightField | None = None):
         self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
@@ -230,7 +237,7 @@ class TemplateController:
         x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
         tu = self.prm.time_scale
         status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
-                                                   time_unit=tu, dense=True)
+                                                   time_unit=tu, dense=True, rtol=STANCE_TOL, atol=STANCE_TOL)
         if status != Status.OK:
             return None
         n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
@@ -262,8 +269,8 @@ def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
 
 
 def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
-                         policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
-                         log_every: int = 5, perceive: bool = False) -> ControlRun:
+                         policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
+                         log_every: int = 3, perceive: bool = False) -> ControlRun:
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
     (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
     ctl = TemplateController(gait, policy, spec, floor if perceive else None)
@@ -272,7 +279,7 @@ def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | No
 
 
 def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
-                       spec: HexapodSpec = HexapodSpec(), log_every: int = 5) -> HexapodRun:
+                       spec: HexapodSpec = HexapodSpec(), log_every: int = 3) -> HexapodRun:
     """The open-loop export on the same floor (for comparison)."""
     return _simulate(gait, duration, spec=spec, floor=floor, log_every=log_every)
 
@@ -289,7 +296,7 @@ class Pair:
 
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
-             seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
              perceive: bool = False) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
@@ -303,7 +310,7 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
 
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
-            seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+            seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
             perceive: bool = False) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,

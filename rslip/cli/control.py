@@ -153,9 +153,9 @@ def cmd_control_hexapod(args) -> None:
     except ValueError as e:
         raise CliError(f"--robot: {e}") from None
     try:
+        policy = C.Policy(HEXAPOD_POLICIES[args.policy], accurate=False)   # the engine's deadbeat root (feedback)
         out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
-                      seed=args.seed, open_loop=not args.closed_only, policy=C.Policy(HEXAPOD_POLICIES[args.policy]),
-                      perceive=args.perceive)
+                      seed=args.seed, open_loop=not args.closed_only, policy=policy, perceive=args.perceive)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
     emit(args, out, summary_text(out))

@@ -65,7 +65,9 @@ class HexapodSpec:
             default 0.02 s in the mix (measured at 1.5 m/s: ≈ 1 mm sink under load, the flight
             share cut from 0.21 to 0.15 and the speed by 6%).
         solimp: contact impedance (MuJoCo solimp: d at zero and at full width, width in m).
-        timestep: physics step, s.
+        timestep: physics step, s: 1/3 ms, three per control period (measured on the 20 s flat run
+            at 1.5 m/s, spheroid rim: speed 1.4523, 1.4517, 1.4501, 1.4472 m/s and flight share
+            0.2094, 0.2086, 0.2005, 0.1953 at 0.1, 0.2, 1/3 and 0.5 ms; docs/control.md).
         control_period: the hip command's sample period, s, a whole number of physics steps:
             the servo targets ramp linearly between samples inside MuJoCo (a first-order hold
             at 1 kHz by default; docs/control.md, "A hexapod faster than real time").
@@ -86,7 +88,7 @@ class HexapodSpec:
     friction: float = 1.0
     solref: tuple[float, float] = (0.001, 1.0)
     solimp: tuple[float, float, float] = (0.9, 0.95, 0.001)
-    timestep: float = 5e-4
+    timestep: float = 1 / 3000
     control_period: float = 1e-3
 
     def __post_init__(self):

@@ -22,7 +22,7 @@ from rslip.gaitfile import JOINTS
 from rslip.hexapod import stats
 from rslip.hexapod.build import build_model, mujoco
 from rslip.hexapod.command import command_at
-from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint, natural_angle, rim_center
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint, natural_angle
 from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
@@ -37,8 +37,6 @@ MAX_DURATION = 60.0
 COMMAND_CHUNK = 10_000
 #: the body tilted past this angle from upright is a fall, deg
 FALL_TILT_DEG = 45.0
-_LOGGED = (("pos", 3), ("vel", 3), ("quat", 4), ("grf", 3), ("q", 6), ("qc", 6), ("spring", 6), ("tau", 6),
-           ("leg_fz", 6))
 
 
 @dataclass
@@ -148,89 +146,78 @@ def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray
     return raised
 
 
-@dataclass
-class _Contacts:
-    """The floor contacts of one state: total force [N], per-leg vertical force [N] and contact,
-    the arc angles of the contacts (deg past P_T, as :func:`rslip.hexapod.design.arc_points`), and
-    whether the body touches the floor."""
-
-    grf: np.ndarray
-    leg_fz: np.ndarray
-    legs: np.ndarray
-    angles: list
-    body_on_floor: bool
-
-
-def contacts(model, data, ids: _Ids, rim: tuple[np.ndarray, float] | None = None) -> _Contacts:
-    """The floor's contact forces on the robot, by leg (the net contact force on each arc body,
-    MuJoCo's ``cfrc_ext`` from ``mj_rnePostConstraint``: arcs touch only the floor); ``rim``: the
-    rim centre in the arc body's frame (m, (3,)) and the arc angle of the direction π from it
-    (π − φ0, rad), to locate each contact on the arc."""
-    out = _Contacts(np.zeros(3), np.zeros(6), np.zeros(6, dtype=bool), [], False)
-    n = data.ncon
-    if n == 0:
-        return out
-    con = data.contact
-    g = con.geom[:n]
-    other = np.where(g[:, 0] == ids.floor, g[:, 1], np.where(g[:, 1] == ids.floor, g[:, 0], -1))
-    out.body_on_floor = bool(np.any(other == ids.torso))
-    leg = ids.leg_of_geom[np.maximum(other, 0)]
-    on = (other >= 0) & (leg >= 0)
-    if not on.any():
-        return out
-    mujoco.mj_rnePostConstraint(model, data)
-    f = data.cfrc_ext[ids.arc_body, 3:]          # world force on each arc body, (6, 3)
-    out.legs[leg[on]] = True
-    out.leg_fz = f[:, 2].copy()
-    out.grf = f.sum(axis=0)
-    if rim is not None:
-        b = ids.arc_body[leg[on]]
-        rel = con.pos[:n][on] - data.xpos[b]
-        local = (data.xmat[b].reshape(-1, 3, 3).transpose(0, 2, 1) @ rel[:, :, None])[:, :, 0] - rim[0]
-        out.angles = np.degrees((np.arctan2(local[:, 2], local[:, 0]) - rim[1]) % (2 * math.pi)).tolist()
-    return out
-
-
 class _Log:
-    """Preallocated records of n samples."""
+    """Preallocated raw records of n samples (copies of MuJoCo's arrays, a few per sample); the
+    run's quantities are derived from them at the end (:meth:`run`).
 
-    def __init__(self, n: int):
-        self.a = {k: np.zeros((n, w)) for k, w in _LOGGED}
-        self.contact = np.zeros((n, 6), dtype=bool)
+    Contact forces are the net contact force on each arc body and on the torso (MuJoCo's
+    ``cfrc_ext`` after ``mj_rnePostConstraint``: arcs and torso touch only the floor); a leg is
+    on the floor when its force is non-zero."""
+
+    def __init__(self, n: int, model, ids: _Ids):
+        self.ids = ids
         self.t = np.zeros(n)
+        self.qpos, self.qvel = np.zeros((n, model.nq)), np.zeros((n, 3))
+        self.force = np.zeros((n, 7, 3))          # arcs in JOINTS order, then the torso
+        self.target = np.zeros((n, 6))
+        self.tau = np.zeros((n, model.nu))
+        self.down = np.zeros((n, 6, 3))           # world −z seen from each arc body (negated)
+        self.bodies = np.append(ids.arc_body, ids.torso_body)
         self.n = 0
-        self.ang_lo, self.ang_hi, self.off_arc = math.inf, -math.inf, 0
-        self.arc_deg = (0.0, 360.0)
 
-    def record(self, data, ids: _Ids, q_cmd: np.ndarray, con: _Contacts) -> None:
-        k, a = self.n, self.a
-        a["pos"][k], a["vel"][k], a["quat"][k] = data.qpos[:3], data.qvel[:3], data.qpos[3:7]
-        a["grf"][k], a["leg_fz"][k] = con.grf, con.leg_fz
-        a["q"][k], a["qc"][k], a["spring"][k] = data.qpos[ids.hip_q], q_cmd, data.qpos[ids.spring_q]
-        a["tau"][k] = data.actuator_force[ids.pos_act] + data.actuator_force[ids.vel_act]
-        self.contact[k] = con.legs
+    def record(self, data, q_cmd: np.ndarray) -> None:
+        """Log the state now (``mj_rnePostConstraint`` must have run); ``q_cmd``: the command."""
+        k = self.n
         self.t[k] = data.time
-        if con.angles:
-            self.ang_lo, self.ang_hi = min(self.ang_lo, min(con.angles)), max(self.ang_hi, max(con.angles))
-            self.off_arc += sum(not self.arc_deg[0] - 1e-6 <= a <= self.arc_deg[1] + 1e-6 for a in con.angles)
+        self.qpos[k] = data.qpos
+        self.qvel[k] = data.qvel[:3]
+        self.force[k] = data.cfrc_ext[self.bodies, 3:]
+        self.target[k] = q_cmd
+        self.tau[k] = data.actuator_force
+        self.down[k] = data.xmat[self.ids.arc_body, 6:]
         self.n += 1
 
+    def arc_contacts(self, rim_angle: float, arc_deg) -> tuple[float, float, int]:
+        """The arc angles (deg past P_T) of the contacts, lowest and highest, and how many lie
+        outside ``arc_deg``: the rim point under its centre (exact on a flat floor; on a rough
+        one within the floor's local slope), ``rim_angle`` = π − φ0."""
+        n = self.n
+        on = np.any(self.force[:n, :6] != 0, axis=2)
+        if not on.any():
+            return math.inf, -math.inf, 0
+        d = -self.down[:n][on]                    # the arc frame's view of world −z
+        a = np.degrees((np.arctan2(d[:, 2], d[:, 0]) - rim_angle) % (2 * math.pi))
+        off = int(np.sum((a < arc_deg[0] - 1e-6) | (a > arc_deg[1] + 1e-6)))
+        return float(a.min()), float(a.max()), off
+
     def run(self, meta: dict) -> HexapodRun:
-        n, a = self.n, self.a
-        pitch, roll, yaw = stats.euler(a["quat"][:n])
-        contact = self.contact[:n]
-        run = HexapodRun(t=self.t[:n], pos=a["pos"][:n], vel=a["vel"][:n], pitch=pitch, roll=roll, yaw=yaw,
-                         contact=contact, grf=a["grf"][:n], leg_fz=a["leg_fz"][:n], flight=~contact.any(axis=1),  # type: ignore[arg-type]  # numpy's stub: any(axis=) -> bool | ndarray
-                         q=a["q"][:n], q_cmd=a["qc"][:n], spring=a["spring"][:n], torque=a["tau"][:n], meta=meta)
+        n, ids = self.n, self.ids
+        qpos = self.qpos[:n]
+        pitch, roll, yaw = stats.euler(qpos[:, 3:7])
+        legs = self.force[:n, :6]
+        contact = np.any(legs != 0, axis=2)
+        tau = self.tau[:n]
+        run = HexapodRun(t=self.t[:n], pos=qpos[:, :3].copy(), vel=self.qvel[:n], pitch=pitch, roll=roll, yaw=yaw,
+                         contact=contact, grf=legs.sum(axis=1), leg_fz=legs[:, :, 2].copy(),
+                         flight=~contact.any(axis=1),  # type: ignore[arg-type]  # numpy's stub: any(axis=) -> bool | ndarray
+                         q=qpos[:, ids.hip_q], q_cmd=self.target[:n], spring=qpos[:, ids.spring_q],
+                         torque=tau[:, ids.pos_act] + tau[:, ids.vel_act], meta=meta)
         run.flights = stats.intervals(run.flight, run.t)
         return run
 
 
-def _fallen(data, con: _Contacts) -> bool:
-    """The body touches the floor or tilts past :data:`FALL_TILT_DEG`."""
+_COS_FALL = math.cos(math.radians(FALL_TILT_DEG))
+
+
+def _fallen(data, ids: _Ids) -> bool:
+    """The body touches the floor (a contact force on it; ``mj_rnePostConstraint`` must have
+    run) or tilts past :data:`FALL_TILT_DEG`."""
     w, x, y, z = data.qpos[3:7]
     up_z = 1 - 2 * (x * x + y * y)  # body z axis · world z
-    return con.body_on_floor or up_z < math.cos(math.radians(FALL_TILT_DEG))
+    if up_z < _COS_FALL:
+        return True
+    f = data.cfrc_ext[ids.torso_body]
+    return bool(f[3] != 0 or f[4] != 0 or f[5] != 0)
 
 
 def _check_options(duration, settle_periods, log_every, min_flight, max_duration) -> float:
@@ -268,8 +255,8 @@ def _commands(command, gait: gaitfile.GaitFile, times: np.ndarray, model, data) 
 
 def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
            recorder: Recorder | None, frame_every: int, command=None, floor: HeightField | None = None,
-           corners: np.ndarray | None = None, control_steps: int = 1, q0: np.ndarray | None = None,
-           rim=None) -> tuple[str | None, float, float, float]:
+           corners: np.ndarray | None = None, control_steps: int = 1,
+           q0: np.ndarray | None = None) -> tuple[str | None, float, float, float]:
     """Step the physics ``n_steps`` times (whole control periods of ``control_steps`` steps) on
     the gait's command (or the feedback ``command``), logging every ``log_every`` control periods
     and rendering every ``frame_every``; stop at a fall, when the robot's footprint (``corners``)
@@ -290,22 +277,29 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
     n_periods = n_steps // control_steps
     q_prev = np.asarray(q0 if q0 is not None else data.qpos[ids.hip_q], dtype=float).copy()
     block, b0 = np.zeros((0, 6)), 0
+    acts, ctrls = np.zeros((0, model.na)), np.zeros((0, model.nu))
     for c in range(n_periods):
         if c - b0 >= len(block):  # the next commands: a chunk of the file, or until the next decision
             b0 = c
             block = _commands(command, gait, (np.arange(c, min(c + COMMAND_CHUNK, n_periods)) + 1) * T, model, data)
+            start = np.vstack([q_prev, block[:-1]])
+            rate = (block - start) / T
+            acts, ctrls = np.zeros((len(block), model.na)), np.zeros((len(block), model.nu))
+            acts[:, ids.pos_act_adr] = start          # each period's servo targets start here ...
+            ctrls[:, ids.pos_act] = rate              # ... and ramp at this rate
+            ctrls[:, ids.vel_act] = rate
+            q_prev = block[-1]
         qc = block[c - b0]
-        rate = (qc - q_prev) / T
-        data.act[ids.pos_act_adr] = q_prev
-        data.ctrl[ids.pos_act] = rate
-        data.ctrl[ids.vel_act] = rate
+        data.act[:] = acts[c - b0]
+        data.ctrl[:] = ctrls[c - b0]
         mujoco.mj_step(model, data, nstep=control_steps)
-        watch.check(f"t = {data.time:.4f} s")
-        q_prev = qc
+        if watch.messages:
+            watch.check(f"t = {data.time:.4f} s")
         if (c + 1) % log_every == 0 and log.n < len(log.t):
-            con = contacts(model, data, ids, rim)
-            log.record(data, ids, qc, con)
-            end = "fell" if _fallen(data, con) else "left_floor" if _off_floor(data, ids, floor, corners) else None
+            mujoco.mj_rnePostConstraint(model, data)   # the contact forces on the bodies (cfrc_ext)
+            log.record(data, qc)
+            end = ("fell" if _fallen(data, ids) else
+                   "left_floor" if floor is not None and _off_floor(data, ids, floor, corners) else None)
             if end is not None:
                 return end, float(data.time), time.perf_counter() - wall0 - render_time, render_time
         if recorder is not None and (c + 1) % frame_every == 0:
@@ -378,24 +372,23 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
     if n_steps < 1:
         raise ValueError(f"duration must be at least one control period ({k * dt:g} s), got {duration:g}")
     log_periods = max(1, int(round(int(log_every) / k)))
-    log = _Log(n_steps // (k * log_periods))
-    log.arc_deg = spec.arc_deg
+    log = _Log(n_steps // (k * log_periods), model, ids)
     recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
-    rim = (np.array([*rim_center(robot)[:1], 0.0, rim_center(robot)[1]]), math.pi - natural_angle(robot))
     try:
         with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
             q0, qd0 = command_at(gait, [0.0])
             raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
             end, t_end, wall, render_time = _steps(model, data, ids, gait, n_steps, log_periods, log, watch,
                                                    recorder, max(1, int(round(1.0 / (video_fps * k * dt)))),
-                                                   command, floor, footprint(robot, spec), k, q0[0], rim)
+                                                   command, floor, footprint(robot, spec), k, q0[0])
     finally:
         if recorder is not None:
             recorder.close()
     run = log.run(meta)
     run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
                            end=end, t_end=t_end, duration=duration, wall=wall, raised=raised,
-                           arc_contacts=(log.ang_lo, log.ang_hi, log.off_arc), timestep=float(dt))
+                           arc_contacts=log.arc_contacts(math.pi - natural_angle(robot), spec.arc_deg),
+                           timestep=float(dt))
     if recorder is not None:
         run.summary.update(video=str(video), render_time=render_time, video_frames=recorder.frames)
     return run
