@@ -265,8 +265,8 @@ def test_acceptance_five_seconds_at_1_5_m_s(tmp_path, template):
     if template == "rslip":
         assert s["periods_with_flight"] >= 0.9
         assert abs(s["flight_share"] - s["model_flight_share"]) <= 0.05
-        assert s["flight_share"] == pytest.approx(0.208, abs=0.002)
-        assert s["speed_ratio"] == pytest.approx(1.006, abs=0.002)
+        assert s["flight_share"] == pytest.approx(0.196, abs=0.002)   # 0.208 with 80 capsules and a 0.2 ms step
+        assert s["speed_ratio"] == pytest.approx(1.011, abs=0.002)     # 1.006 then
         assert s["pitch_std_deg"] < 5
     assert gaitfile.read(path).meta["gait"]["template"] == template
 

@@ -96,9 +96,10 @@ def period_profiles(run, period: float, *, settle_periods: int = 2, bins: int = 
     vertical velocity and ground force, on a normalised time grid s = t/T − k in [0, 1).
 
     Within a period each bin holds the average of the samples in it (like a force plate's
-    low-pass: the capsule chain's facets make the raw contact force ripple). Returns
-    (s, mean, std, count): s, the bin centres, shape (bins,); mean and std shape (4, bins) for
-    (v_x [m/s], v_z [m/s], f_x [N], f_z [N]); count, the periods averaged.
+    low-pass: the stiff contacts and, with ``rim="capsules"``, the chain's facets make the raw
+    contact force ripple). Returns (s, mean, std, count): s, the bin centres, shape (bins,);
+    mean and std shape (4, bins) for (v_x [m/s], v_z [m/s], f_x [N], f_z [N]); count, the
+    periods averaged.
     """
     s = (np.arange(bins) + 0.5) / bins
     t = run.t

@@ -259,7 +259,7 @@ def section7_gaits(out: Path, quick: bool) -> Section:
     ref = runs[GAITS.index((1.5, 10.0))]
     _acceptance_rows(sec, ref.run.summary, f"acceptance at 1.5 m/s, α = 10°, {duration:g} s")
     sec.figures += _save(draw_figure12(runs), out, "figure12")
-    sec.text = (f"Simulated for {duration:g} s each (MuJoCo, {ref.run.summary['timestep'] * 1e3:g} ms step), "
+    sec.text = (f"Simulated for {duration:g} s each (MuJoCo, {ref.run.summary['timestep'] * 1e3:.3g} ms step), "
                 "open-loop on the exported hip commands, statistics after the first two model periods. Flight share = "
                 "time share with no leg on the floor (the paper: force plates, zero vertical force). The simulated "
                 "body is far steadier than the robot of table 4 (pitch and roll stds of tenths of a degree against "

@@ -276,11 +276,14 @@ def section_control(out: Path, quick: bool) -> Section:
                 "rough terrain the perceiving closed loop knows the next foothold's height; blind, it cannot clear "
                 "a rise of the ground above the flight's apex, like the open loop. Terrain rows use the batched "
                 "engine as the plant (the accurate stride gives the same survival: `python -m pytest -m slow "
-                "tests/test_control.py`). The hexapod rows do not hold: the feedback does not beat the open-loop "
-                "export on rough floors. The robot's own α at β* differs from the template's (12.55° against 10° "
-                "on a flat floor), so each one-stride correction acts on a mismatched map; on the earlier hexapod "
-                "the falls followed a trip at an arc's contact with the floor (not re-measured here; "
-                "docs/control.md).")
+                "tests/test_control.py`). The plant judges each stride against its real next touchdown "
+                "(touchdown_height(β_{i+1}) above the next foothold). The hexapod's rough floor is 6 m wide and "
+                "2.5 times the run long; a run that reaches its edge is reported as left_floor, not as a fall (the "
+                "1 m floor of before was left near 14 s, which counted as falls). With it, neither the closed loop "
+                "nor the export falls at ±4 mm, so the rough-floor row's acceptance (the closed loop survives where "
+                "the export falls) cannot be shown there. The robot's own α at β* differs from the template's "
+                "(13.22° against 10° on a flat floor), so each one-stride correction acts on a mismatched map "
+                "(docs/control.md).")
     return sec
 
 
