@@ -44,7 +44,7 @@ from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
 from rslip.hexapod.simulate import HexapodRun, simulate
-from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
+from rslip.hexapod.terrain import FLOOR_WIDTH, HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.robot import Robot
 from rslip.status import Status
@@ -300,10 +300,13 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
              perceive: bool = False) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
-    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, :data:`~rslip.hexapod.terrain.FLOOR_WIDTH`
-    wide and long enough for 2.5 times the run's distance), ``duration`` s each."""
+    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
+    :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more:
+    the robot drifted sideways by up to 7 % of its distance on ±4 mm floors), ``duration`` s each."""
     gait = export_gait(model, robot, speed, alpha, cycles=2)
-    floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
+    distance = speed * duration
+    floor = (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
+             if terrain > 0 else None)
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
     cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
     return Pair(gait, floor, op, cl)
