@@ -33,7 +33,7 @@ from rslip.robot import Robot
 #: longest simulated time a run accepts unless the caller says otherwise, s (at the default
 #: 1 ms control period: 60,000 log samples, about 30 MB, a few seconds of wall time)
 MAX_DURATION = 60.0
-#: physics steps whose command is interpolated at once
+#: control periods whose command is interpolated at once
 COMMAND_CHUNK = 10_000
 #: the body tilted past this angle from upright is a fall, deg
 FALL_TILT_DEG = 45.0
@@ -161,7 +161,7 @@ class _Log:
         self.force = np.zeros((n, 7, 3))          # arcs in JOINTS order, then the torso
         self.target = np.zeros((n, 6))
         self.tau = np.zeros((n, model.nu))
-        self.down = np.zeros((n, 6, 3))           # world −z seen from each arc body (negated)
+        self.down = np.zeros((n, 6, 3))           # world +z in each arc body's frame (its rotation's row 3)
         self.bodies = np.append(ids.arc_body, ids.torso_body)
         self.n = 0
 
