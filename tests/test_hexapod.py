@@ -152,6 +152,23 @@ def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == [], "no MUJOCO_LOG.TXT or other file in the working directory"
 
 
+def test_a_plain_feedback_callable_is_sampled_each_control_period(gait_csv):
+    """A feedback command without ``block`` is called once per control period for its end time;
+    fed the gait file's own command it reproduces the open-loop run exactly."""
+    g = read(gait_csv)
+    calls = []
+
+    def command(t, model, data):
+        calls.append(t)
+        q, qd = command_at(g, [t])
+        return q[0], qd[0]
+
+    a = simulate(gait_csv, 0.3, settle_periods=0).pos
+    b = simulate(gait_csv, 0.3, settle_periods=0, command=command).pos
+    assert np.array_equal(a, b)
+    assert len(calls) == 300 and calls[:2] == pytest.approx([1e-3, 2e-3])
+
+
 @pytest.mark.parametrize("name, rows, meta, match", [
     ("nan", set_cell(4, 2, "nan"), None, r"nan\.csv: row 5, column 'hip_middle_left': nan is not finite"),
     ("inf", set_cell(7, 9, "inf"), None, r"inf\.csv: row 8, column 'hip_rear_left_rate': inf is not finite"),
