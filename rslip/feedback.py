@@ -44,17 +44,25 @@ from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
 from rslip.hexapod.simulate import HexapodRun, simulate
-from rslip.hexapod.terrain import HeightField, floor_height, rough_floor
+from rslip.hexapod.terrain import FLOOR_WIDTH, HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.robot import Robot
 from rslip.status import Status
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
+#: the default policy on the robot: the deadbeat refined on the batched engine (its root within
+#: ~1e-10 rad of the accurate stride's Newton, far below what the hip servos resolve; each
+#: decision about 3× cheaper)
+ROBOT_POLICY = C.Policy("deadbeat", accurate=False)
+#: tolerance (rtol = atol) of a planned stance's integration (the hip command is sampled from it
+#: every STANCE_SAMPLE s)
+STANCE_TOL = 1e-10
 #: sample spacing of a planned stance's hip angle, s
 STANCE_SAMPLE = 2.5e-4
 #: keys of a run's summary reported by :func:`compare`
-KEYS = ("fell", "fall_time", "duration", "mean_speed", "model_speed", "speed_ratio", "flight_share",
-        "model_flight_share", "periods_with_flight", "pitch_std_deg", "roll_std_deg", "wall_time")
+KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "model_speed", "speed_ratio",
+        "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift", "yaw_end_deg", "pitch_std_deg",
+        "roll_std_deg", "wall_time", "real_time_factor")
 
 
 @dataclass
@@ -78,7 +86,7 @@ class TemplateController:
         terrain_map: the floor as the robot perceives it, or None (blind).
     """
 
-    def __init__(self, gait: Gait, policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
+    def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                  terrain_map: HeightField | None = None):
         self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
@@ -109,6 +117,28 @@ class TemplateController:
     def _eval(self, name, t):
         fn = next(f for t0, f in reversed(self.plan[name]) if t >= t0)
         return tuple(float(np.ravel(a)[0]) for a in fn(np.array([t])))
+
+    def block(self, times: np.ndarray, model, data) -> np.ndarray:
+        """The hip angle commands [rad] at the control instants ``times`` [s] (ascending; the
+        state in ``data`` is the one before the first), shape (m, 6): first the decision, if the
+        first instant reaches the planned lift-off; then the plan at the instants before the next
+        decision (m ≥ 1; :func:`rslip.hexapod.simulate.simulate` asks again from there)."""
+        times = np.asarray(times, dtype=float)
+        X, t_lo = self.next_event
+        if times[0] >= t_lo:
+            self._decide(X, t_lo, model, data)
+        m = max(1, int(np.searchsorted(times, self.next_event[1], side="left")))
+        ts = times[:m]
+        q = np.zeros((m, 6))
+        for name, idx in TRIPOD_INDEX.items():
+            starts = np.array([p[0] for p in self.plan[name]])
+            piece = np.searchsorted(starts, ts, side="right") - 1
+            col = np.zeros(m)
+            for k in np.unique(piece):
+                sel = piece == k
+                col[sel] = np.ravel(self.plan[name][k][1](ts[sel])[0])
+            q[:, idx] = col[:, None]
+        return q
 
     # -- estimation -------------------------------------------------------------------------------
     def estimate(self, model, data, tripod: str) -> tuple[float, float, float]:
@@ -207,7 +237,7 @@ class TemplateController:
         x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
         tu = self.prm.time_scale
         status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
-                                                   time_unit=tu, dense=True)
+                                                   time_unit=tu, dense=True, rtol=STANCE_TOL, atol=STANCE_TOL)
         if status != Status.OK:
             return None
         n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
@@ -239,8 +269,8 @@ def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
 
 
 def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
-                         policy: C.Policy = C.Policy("deadbeat"), spec: HexapodSpec = HexapodSpec(),
-                         log_every: int = 5, perceive: bool = False) -> ControlRun:
+                         policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
+                         log_every: int = 3, perceive: bool = False) -> ControlRun:
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
     (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
     ctl = TemplateController(gait, policy, spec, floor if perceive else None)
@@ -249,7 +279,7 @@ def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | No
 
 
 def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
-                       spec: HexapodSpec = HexapodSpec(), log_every: int = 5) -> HexapodRun:
+                       spec: HexapodSpec = HexapodSpec(), log_every: int = 3) -> HexapodRun:
     """The open-loop export on the same floor (for comparison)."""
     return _simulate(gait, duration, spec=spec, floor=floor, log_every=log_every)
 
@@ -266,20 +296,24 @@ class Pair:
 
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
-             seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
              perceive: bool = False) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
-    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``), ``duration`` s each."""
+    :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
+    :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more:
+    the robot drifted sideways by up to 7 % of its distance on ±4 mm floors), ``duration`` s each."""
     gait = export_gait(model, robot, speed, alpha, cycles=2)
-    floor = rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * speed * duration)) if terrain > 0 else None
+    distance = speed * duration
+    floor = (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
+             if terrain > 0 else None)
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
     cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
     return Pair(gait, floor, op, cl)
 
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
-            seed: int = 0, open_loop: bool = True, policy: C.Policy = C.Policy("deadbeat"),
+            seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
             perceive: bool = False) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
@@ -288,7 +322,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
            "terrain": {"h": terrain, "unit": "m", "seed": seed, "perceived": perceive,
-                       "spacing": None if pair.floor is None else pair.floor.spacing}}
+                       "spacing": None if pair.floor is None else pair.floor.spacing,
+                       "bounds": None if pair.floor is None else list(pair.floor.bounds)}}
     if pair.open_loop is not None:
         out["open_loop"] = {k: pair.open_loop.summary.get(k) for k in KEYS}
     cl = pair.closed_loop
@@ -310,7 +345,10 @@ def summary_text(out: dict) -> str:
     for k in ("open_loop", "closed_loop"):
         if k in out:
             s = out[k]
-            lines.append(f"  {k.replace('_', ' ')}: " + (f"fell at {s['fall_time']:.2f} s" if s["fell"] else "no fall")
-                         + f", speed {s['mean_speed']:.3f} m/s (model {s['model_speed']:.3f}), flight share "
-                           f"{s['flight_share']:.3f} (model {s['model_flight_share']:.3f})")
+            end = (f"fell at {s['fall_time']:.2f} s" if s["fell"] else
+                   f"left the floor at {s['left_floor_time']:.2f} s" if s["left_floor"] else "no fall")
+            lines.append(f"  {k.replace('_', ' ')}: {end}, speed {s['mean_speed']:.3f} m/s (model "
+                         f"{s['model_speed']:.3f}), flight share {s['flight_share']:.3f} (model "
+                         f"{s['model_flight_share']:.3f}), lateral drift {s['lateral_drift']:+.3f} m, yaw "
+                         f"{s['yaw_end_deg']:+.1f}°")
     return "\n".join(lines)

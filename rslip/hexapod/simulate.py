@@ -22,7 +22,7 @@ from rslip.gaitfile import JOINTS
 from rslip.hexapod import stats
 from rslip.hexapod.build import build_model, mujoco
 from rslip.hexapod.command import command_at
-from rslip.hexapod.design import LEG_TAGS, HexapodSpec
+from rslip.hexapod.design import LEG_TAGS, HexapodSpec, footprint, natural_angle
 from rslip.hexapod.terrain import HeightField
 from rslip.hexapod.video import Recorder
 from rslip.hexapod.warn import mujoco_warnings_as_errors
@@ -31,14 +31,12 @@ from rslip.results import jsonable
 from rslip.robot import Robot
 
 #: longest simulated time a run accepts unless the caller says otherwise, s (at the default
-#: 0.2 ms step: 300,000 steps, about two minutes of wall time and 130 MB of logs)
+#: 1 ms control period: 60,000 log samples, about 30 MB, a few seconds of wall time)
 MAX_DURATION = 60.0
-#: physics steps whose command is interpolated at once
+#: control periods whose command is interpolated at once
 COMMAND_CHUNK = 10_000
 #: the body tilted past this angle from upright is a fall, deg
 FALL_TILT_DEG = 45.0
-_LOGGED = (("pos", 3), ("vel", 3), ("quat", 4), ("grf", 3), ("q", 6), ("qc", 6), ("spring", 6), ("tau", 6),
-           ("leg_fz", 6))
 
 
 @dataclass
@@ -100,26 +98,32 @@ class _Ids:
     hip_v: np.ndarray
     spring_q: np.ndarray
     pos_act: np.ndarray
+    pos_act_adr: np.ndarray  # the position servos' activations (their targets), in data.act
     vel_act: np.ndarray
     floor: int
     torso: int
-    leg_of_geom: np.ndarray  # geom id → leg index, −1 for non-arc geoms
-    seg_of_geom: np.ndarray  # geom id → arc segment index, −1 for non-arc geoms
+    torso_body: int
+    leg_of_geom: np.ndarray  # geom id → leg index, −1 for geoms that do not touch the floor as a leg
+    arc_body: np.ndarray     # arc body id per leg
 
     @classmethod
     def of(cls, model) -> _Ids:
-        leg_of, seg_of = np.full(model.ngeom, -1), np.full(model.ngeom, -1)
-        prefix = {f"arc_{LEG_TAGS[j]}_": k for k, j in enumerate(JOINTS)}
+        leg_of = np.full(model.ngeom, -1)
+        tags = {LEG_TAGS[j]: k for k, j in enumerate(JOINTS)}
         for g in range(model.ngeom):
-            head, _, seg = (model.geom(g).name or "").rpartition("_")
-            if f"{head}_" in prefix:
-                leg_of[g], seg_of[g] = prefix[f"{head}_"], int(seg)
+            name = model.geom(g).name or ""
+            parts = name.split("_")
+            if parts[0] in ("arc", "rim") and len(parts) >= 2 and parts[1] in tags and model.geom_contype[g]:
+                leg_of[g] = tags[parts[1]]
         return cls(hip_q=np.array([model.jnt_qposadr[model.joint(j).id] for j in JOINTS]),
                    hip_v=np.array([model.jnt_dofadr[model.joint(j).id] for j in JOINTS]),
                    spring_q=np.array([model.jnt_qposadr[model.joint(f"spring_{LEG_TAGS[j]}").id] for j in JOINTS]),
                    pos_act=np.array([model.actuator(f"pos_{j}").id for j in JOINTS]),
+                   pos_act_adr=np.array([model.actuator_actadr[model.actuator(f"pos_{j}").id] for j in JOINTS]),
                    vel_act=np.array([model.actuator(f"vel_{j}").id for j in JOINTS]),
-                   floor=model.geom("floor").id, torso=model.geom("torso").id, leg_of_geom=leg_of, seg_of_geom=seg_of)
+                   floor=model.geom("floor").id, torso=model.geom("torso").id,
+                   torso_body=model.body("torso").id, leg_of_geom=leg_of,
+                   arc_body=np.array([model.body(f"arc_{LEG_TAGS[j]}").id for j in JOINTS]))
 
 
 def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray) -> float:
@@ -142,81 +146,78 @@ def place(model, data, ids: _Ids, initial: dict, q0: np.ndarray, qd0: np.ndarray
     return raised
 
 
-@dataclass
-class _Contacts:
-    """The floor contacts of one state: total force [N], per-leg vertical force [N] and contact,
-    the arc segments touching, and whether the body touches the floor."""
-
-    grf: np.ndarray
-    leg_fz: np.ndarray
-    legs: np.ndarray
-    segments: list
-    body_on_floor: bool
-
-
-def contacts(model, data, ids: _Ids) -> _Contacts:
-    """Sum the floor's contact forces on the robot, by leg."""
-    out = _Contacts(np.zeros(3), np.zeros(6), np.zeros(6, dtype=bool), [], False)
-    f6 = np.zeros(6)
-    for c in range(data.ncon):
-        con = data.contact[c]
-        g1, g2 = con.geom1, con.geom2
-        other = g2 if g1 == ids.floor else g1 if g2 == ids.floor else -1
-        if other < 0:
-            continue
-        if other == ids.torso:
-            out.body_on_floor = True
-            continue
-        mujoco.mj_contactForce(model, data, c, f6)
-        fw = con.frame.reshape(3, 3).T @ f6[:3]  # on geom2, along the normal geom1 → geom2
-        fw = fw if g2 == other else -fw
-        out.grf += fw
-        leg = ids.leg_of_geom[other]
-        if leg >= 0:
-            out.legs[leg] = True
-            out.leg_fz[leg] += fw[2]
-            out.segments.append(int(ids.seg_of_geom[other]))
-    return out
-
-
 class _Log:
-    """Preallocated records of n samples."""
+    """Preallocated raw records of n samples (copies of MuJoCo's arrays, a few per sample); the
+    run's quantities are derived from them at the end (:meth:`run`).
 
-    def __init__(self, n: int):
-        self.a = {k: np.zeros((n, w)) for k, w in _LOGGED}
-        self.contact = np.zeros((n, 6), dtype=bool)
+    Contact forces are the net contact force on each arc body and on the torso (MuJoCo's
+    ``cfrc_ext`` after ``mj_rnePostConstraint``: arcs and torso touch only the floor); a leg is
+    on the floor when its force is non-zero."""
+
+    def __init__(self, n: int, model, ids: _Ids):
+        self.ids = ids
         self.t = np.zeros(n)
+        self.qpos, self.qvel = np.zeros((n, model.nq)), np.zeros((n, 3))
+        self.force = np.zeros((n, 7, 3))          # arcs in JOINTS order, then the torso
+        self.target = np.zeros((n, 6))
+        self.tau = np.zeros((n, model.nu))
+        self.down = np.zeros((n, 6, 3))           # world +z in each arc body's frame (its rotation's row 3)
+        self.bodies = np.append(ids.arc_body, ids.torso_body)
         self.n = 0
-        self.seg_lo, self.seg_hi = math.inf, -1
 
-    def record(self, data, ids: _Ids, q_cmd: np.ndarray, con: _Contacts) -> None:
-        k, a = self.n, self.a
-        a["pos"][k], a["vel"][k], a["quat"][k] = data.qpos[:3], data.qvel[:3], data.qpos[3:7]
-        a["grf"][k], a["leg_fz"][k] = con.grf, con.leg_fz
-        a["q"][k], a["qc"][k], a["spring"][k] = data.qpos[ids.hip_q], q_cmd, data.qpos[ids.spring_q]
-        a["tau"][k] = data.actuator_force[ids.pos_act] + data.actuator_force[ids.vel_act]
-        self.contact[k] = con.legs
+    def record(self, data, q_cmd: np.ndarray) -> None:
+        """Log the state now (``mj_rnePostConstraint`` must have run); ``q_cmd``: the command."""
+        k = self.n
         self.t[k] = data.time
-        if con.segments:
-            self.seg_lo, self.seg_hi = min(self.seg_lo, min(con.segments)), max(self.seg_hi, max(con.segments))
+        self.qpos[k] = data.qpos
+        self.qvel[k] = data.qvel[:3]
+        self.force[k] = data.cfrc_ext[self.bodies, 3:]
+        self.target[k] = q_cmd
+        self.tau[k] = data.actuator_force
+        self.down[k] = data.xmat[self.ids.arc_body, 6:]
         self.n += 1
 
+    def arc_contacts(self, rim_angle: float, arc_deg) -> tuple[float, float, int]:
+        """The arc angles (deg past P_T) of the contacts, lowest and highest, and how many lie
+        outside ``arc_deg``: the rim point under its centre (exact on a flat floor; on a rough
+        one within the floor's local slope), ``rim_angle`` = π − φ0."""
+        n = self.n
+        on = np.any(self.force[:n, :6] != 0, axis=2)
+        if not on.any():
+            return math.inf, -math.inf, 0
+        d = -self.down[:n][on]                    # the arc frame's view of world −z
+        a = np.degrees((np.arctan2(d[:, 2], d[:, 0]) - rim_angle) % (2 * math.pi))
+        off = int(np.sum((a < arc_deg[0] - 1e-6) | (a > arc_deg[1] + 1e-6)))
+        return float(a.min()), float(a.max()), off
+
     def run(self, meta: dict) -> HexapodRun:
-        n, a = self.n, self.a
-        pitch, roll, yaw = stats.euler(a["quat"][:n])
-        contact = self.contact[:n]
-        run = HexapodRun(t=self.t[:n], pos=a["pos"][:n], vel=a["vel"][:n], pitch=pitch, roll=roll, yaw=yaw,
-                         contact=contact, grf=a["grf"][:n], leg_fz=a["leg_fz"][:n], flight=~contact.any(axis=1),  # type: ignore[arg-type]  # numpy's stub: any(axis=) -> bool | ndarray
-                         q=a["q"][:n], q_cmd=a["qc"][:n], spring=a["spring"][:n], torque=a["tau"][:n], meta=meta)
+        n, ids = self.n, self.ids
+        qpos = self.qpos[:n]
+        pitch, roll, yaw = stats.euler(qpos[:, 3:7])
+        legs = self.force[:n, :6]
+        contact = np.any(legs != 0, axis=2)
+        tau = self.tau[:n]
+        run = HexapodRun(t=self.t[:n], pos=qpos[:, :3].copy(), vel=self.qvel[:n], pitch=pitch, roll=roll, yaw=yaw,
+                         contact=contact, grf=legs.sum(axis=1), leg_fz=legs[:, :, 2].copy(),
+                         flight=~contact.any(axis=1),  # type: ignore[arg-type]  # numpy's stub: any(axis=) -> bool | ndarray
+                         q=qpos[:, ids.hip_q], q_cmd=self.target[:n], spring=qpos[:, ids.spring_q],
+                         torque=tau[:, ids.pos_act] + tau[:, ids.vel_act], meta=meta)
         run.flights = stats.intervals(run.flight, run.t)
         return run
 
 
-def _fallen(data, con: _Contacts) -> bool:
-    """The body touches the floor or tilts past :data:`FALL_TILT_DEG`."""
+_COS_FALL = math.cos(math.radians(FALL_TILT_DEG))
+
+
+def _fallen(data, ids: _Ids) -> bool:
+    """The body touches the floor (a contact force on it; ``mj_rnePostConstraint`` must have
+    run) or tilts past :data:`FALL_TILT_DEG`."""
     w, x, y, z = data.qpos[3:7]
     up_z = 1 - 2 * (x * x + y * y)  # body z axis · world z
-    return con.body_on_floor or up_z < math.cos(math.radians(FALL_TILT_DEG))
+    if up_z < _COS_FALL:
+        return True
+    f = data.cfrc_ext[ids.torso_body]
+    return bool(f[3] != 0 or f[4] != 0 or f[5] != 0)
 
 
 def _check_options(duration, settle_periods, log_every, min_flight, max_duration) -> float:
@@ -231,37 +232,81 @@ def _check_options(duration, settle_periods, log_every, min_flight, max_duration
     return duration
 
 
-def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
-           recorder: Recorder | None, frame_every: int, command=None) -> tuple[bool, float, float, float]:
-    """Step the physics ``n_steps`` times on the gait's command (or the feedback ``command``),
-    logging every ``log_every`` steps and rendering every ``frame_every``; stop at a fall or a
-    MuJoCo warning.
+def _off_floor(data, ids: _Ids, floor: HeightField | None, corners: np.ndarray) -> bool:
+    """A corner of the robot's footprint (:func:`rslip.hexapod.design.footprint`, body frame,
+    shape (4, 2)) is beyond the height field's edge (never on the plane)."""
+    if floor is None:
+        return False
+    R = data.xmat[ids.torso_body].reshape(3, 3)
+    xy = data.xpos[ids.torso_body][:2] + corners @ R[:2, :2].T
+    return not bool(np.all(floor.contains(xy[:, 0], xy[:, 1])))
 
-    Returns (fell, fall time [s] or NaN, wall time of the physics and logging [s], render time [s]).
+
+def _commands(command, gait: gaitfile.GaitFile, times: np.ndarray, model, data) -> np.ndarray:
+    """Hip angle commands [rad] at the control instants ``times`` [s] (the next ones first),
+    shape (m, 6) with 1 ≤ m ≤ len(times): the gait file's (all of them), a feedback command's
+    ``block`` (those before its next decision), or a plain feedback callable's first one."""
+    if command is None:
+        return command_at(gait, times)[0]
+    if hasattr(command, "block"):
+        return np.atleast_2d(command.block(times, model, data))
+    return np.atleast_2d(command(float(times[0]), model, data)[0])
+
+
+def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_every: int, log: _Log, watch,
+           recorder: Recorder | None, frame_every: int, command=None, floor: HeightField | None = None,
+           corners: np.ndarray | None = None, control_steps: int = 1,
+           q0: np.ndarray | None = None) -> tuple[str | None, float, float, float]:
+    """Step the physics ``n_steps`` times (whole control periods of ``control_steps`` steps) on
+    the gait's command (or the feedback ``command``), logging every ``log_every`` control periods
+    and rendering every ``frame_every``; stop at a fall, when the robot's footprint (``corners``)
+    reaches the edge of the ``floor``, or at a MuJoCo warning.
+
+    The hip command is sampled once per control period, at its end: each servo's target (the
+    position actuator's activation) starts the period at the previous sample and ramps to this
+    one at the constant rate of the period (the velocity actuator's target), inside MuJoCo
+    (``mj_step`` with ``nstep``; no Python per physics step). ``q0``: the command at t = 0.
+
+    Returns (why it stopped early: ``"fell"``, ``"left_floor"`` or None; the time of that [s] or
+    NaN; wall time of the physics and logging [s]; render time [s]).
     """
     dt = model.opt.timestep
+    T = control_steps * dt
     render_time, wall0 = 0.0, time.perf_counter()
-    for i in range(n_steps):
-        if command is not None:  # feedback: the command of this step's end time from the state now
-            qc, qdc = command((i + 1) * dt, model, data)
-        else:
-            if i % COMMAND_CHUNK == 0:  # the command of the next steps, a chunk at a time
-                q_cmd, qd_cmd = command_at(gait, (np.arange(i, min(i + COMMAND_CHUNK, n_steps)) + 1) * dt)
-            qc, qdc = q_cmd[i % COMMAND_CHUNK], qd_cmd[i % COMMAND_CHUNK]
-        data.ctrl[ids.pos_act] = qc
-        data.ctrl[ids.vel_act] = qdc
-        mujoco.mj_step(model, data)
-        watch.check(f"t = {data.time:.4f} s")
-        if (i + 1) % log_every == 0 and log.n < len(log.t):
-            con = contacts(model, data, ids)
-            log.record(data, ids, qc, con)
-            if _fallen(data, con):
-                return True, float(data.time), time.perf_counter() - wall0 - render_time, render_time
-        if recorder is not None and (i + 1) % frame_every == 0:
+    corners = np.zeros((0, 2)) if corners is None else corners
+    n_periods = n_steps // control_steps
+    q_prev = np.asarray(q0 if q0 is not None else data.qpos[ids.hip_q], dtype=float).copy()
+    block, b0 = np.zeros((0, 6)), 0
+    acts, ctrls = np.zeros((0, model.na)), np.zeros((0, model.nu))
+    for c in range(n_periods):
+        if c - b0 >= len(block):  # the next commands: a chunk of the file, or until the next decision
+            b0 = c
+            block = _commands(command, gait, (np.arange(c, min(c + COMMAND_CHUNK, n_periods)) + 1) * T, model, data)
+            start = np.vstack([q_prev, block[:-1]])
+            rate = (block - start) / T
+            acts, ctrls = np.zeros((len(block), model.na)), np.zeros((len(block), model.nu))
+            acts[:, ids.pos_act_adr] = start          # each period's servo targets start here ...
+            ctrls[:, ids.pos_act] = rate              # ... and ramp at this rate
+            ctrls[:, ids.vel_act] = rate
+            q_prev = block[-1]
+        qc = block[c - b0]
+        data.act[:] = acts[c - b0]
+        data.ctrl[:] = ctrls[c - b0]
+        mujoco.mj_step(model, data, nstep=control_steps)
+        if watch.messages:
+            watch.check(f"t = {data.time:.4f} s")
+        if (c + 1) % log_every == 0 and log.n < len(log.t):
+            mujoco.mj_rnePostConstraint(model, data)   # the contact forces on the bodies (cfrc_ext)
+            log.record(data, qc)
+            end = ("fell" if _fallen(data, ids) else
+                   "left_floor" if floor is not None and _off_floor(data, ids, floor, corners) else None)
+            if end is not None:
+                return end, float(data.time), time.perf_counter() - wall0 - render_time, render_time
+        if recorder is not None and (c + 1) % frame_every == 0:
             r0 = time.perf_counter()
             recorder.capture(data)
             render_time += time.perf_counter() - r0
-    return False, math.nan, time.perf_counter() - wall0 - render_time, render_time
+    return None, math.nan, time.perf_counter() - wall0 - render_time, render_time
 
 
 def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), settle_periods: int = 2,
@@ -277,16 +322,24 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
         spec: modelling choices (:class:`rslip.hexapod.design.HexapodSpec`).
         settle_periods: model periods at the start left out of the statistics.
         min_flight: shortest no-contact spell counted as a flight phase in ``periods_with_flight``, s.
-        log_every: log every n-th physics step.
+        log_every: log every n-th physics step, rounded to whole control periods (at least one:
+            by default one sample per control period).
         video: optional .mp4 or .gif path (:class:`rslip.hexapod.video.Recorder`).
         max_duration: the cap on ``duration``, s.
         floor: a rough floor (:class:`rslip.hexapod.terrain.HeightField`) instead of the plane.
         command: a feedback command ``command(t, model, data) -> (q, q̇)`` (shape (6,) each,
-            :data:`rslip.gaitfile.JOINTS` order, rad and rad/s), called before each physics step
-            for the step's end time t (e.g. :class:`rslip.feedback.TemplateController`);
-            the gait file then gives only the initial state.
+            :data:`rslip.gaitfile.JOINTS` order, rad and rad/s), called before each control
+            period (``spec.control_period``) for the period's end time t; only q is used (the
+            servo targets ramp linearly from sample to sample). An object with a method
+            ``block(times, model, data) -> q`` (shape (m, 6), 1 ≤ m ≤ len(times)) is asked for
+            the samples up to its next decision at once (e.g.
+            :class:`rslip.feedback.TemplateController`); the gait file then gives only the
+            initial state.
 
     Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
+    ``left_floor`` (the robot reached the edge of the height field: a corner of its footprint,
+    :func:`rslip.hexapod.design.footprint`, beyond it; the run stops there and is not a fall),
+    ``left_floor_time``, ``lateral_drift`` (m, sideways from the start) and ``yaw_end_deg``,
     ``mean_speed``, ``model_speed`` (the template's mean speed), ``speed_ratio``,
     ``flight_share``, ``model_flight_share`` (T_f/T), ``periods_with_flight``, pitch and roll
     statistics (:func:`rslip.hexapod.stats.summary`), wall time (physics, logging and contact
@@ -307,50 +360,53 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
                                      f"not more than six legs of {spec.leg_mass():g} kg (HexapodSpec bar_mass + "
                                      f"arc_mass)")
     try:
-        model = build_model(robot, spec, floor)
+        model = build_model(robot, spec, floor, visual=video is not None)
     except ValueError as e:  # MuJoCo's compiler refuses the robot's numbers
         raise gaitfile.GaitFileError(f"{gaitfile.sidecar_path(gait.path)}: field 'robot': MuJoCo cannot build this "
                                      f"robot: {' '.join(str(e).split())}") from None
     data = mujoco.MjData(model)
     ids = _Ids.of(model)
     dt = model.opt.timestep
-    n_steps = int(round(duration / dt))
+    k = spec.control_steps()
+    n_steps = k * int(round(duration / (k * dt)))
     if n_steps < 1:
-        raise ValueError(f"duration must be at least one physics step ({dt:g} s), got {duration:g}")
-    log = _Log(n_steps // int(log_every))
+        raise ValueError(f"duration must be at least one control period ({k * dt:g} s), got {duration:g}")
+    log_periods = max(1, int(round(int(log_every) / k)))
+    log = _Log(n_steps // (k * log_periods), model, ids)
     recorder = Recorder(model, video, size=video_size, fps=video_fps) if video is not None else None
     try:
         with mujoco_warnings_as_errors(f"simulating {gait.path}") as watch:
             q0, qd0 = command_at(gait, [0.0])
             raised = place(model, data, ids, meta["initial_state"], q0[0], qd0[0])
-            fell, fall_time, wall, render_time = _steps(model, data, ids, gait, n_steps, int(log_every), log, watch,
-                                                        recorder, max(1, int(round(1.0 / (video_fps * dt)))),
-                                                        command)
+            end, t_end, wall, render_time = _steps(model, data, ids, gait, n_steps, log_periods, log, watch,
+                                                   recorder, max(1, int(round(1.0 / (video_fps * k * dt)))),
+                                                   command, floor, footprint(robot, spec), k, q0[0])
     finally:
         if recorder is not None:
             recorder.close()
     run = log.run(meta)
     run.summary = _summary(run, meta, spec, settle_periods, min_flight, robot,
-                           fell=fell, fall_time=fall_time, duration=duration, wall=wall, raised=raised,
-                           segments=(log.seg_lo, log.seg_hi), timestep=float(dt))
+                           end=end, t_end=t_end, duration=duration, wall=wall, raised=raised,
+                           arc_contacts=log.arc_contacts(math.pi - natural_angle(robot), spec.arc_deg),
+                           timestep=float(dt))
     if recorder is not None:
         run.summary.update(video=str(video), render_time=render_time, video_frames=recorder.frames)
     return run
 
 
 def _summary(run: HexapodRun, meta: dict, spec: HexapodSpec, settle_periods: int, min_flight: float, robot: Robot,
-             *, fell, fall_time, duration, wall, raised, segments, timestep) -> dict:
+             *, end, t_end, duration, wall, raised, arc_contacts, timestep) -> dict:
     g = meta["gait"]
     a0, a1 = spec.arc_deg
-    da = (a1 - a0) / spec.arc_segments
-    lo, hi = segments
-    s = {"fell": bool(fell), "fall_time": fall_time,
+    lo, hi, off_arc = arc_contacts
+    s = {"fell": end == "fell", "fall_time": t_end if end == "fell" else math.nan,
+         "left_floor": end == "left_floor", "left_floor_time": t_end if end == "left_floor" else math.nan,
          "duration": float(run.t[-1]) if run.t.size else 0.0, "requested_duration": duration,
          "template": g["template"], "speed_command": g["speed"], "alpha_deg": g["alpha_deg"], "beta_deg": g["beta_deg"],
          "model_speed": float(g["mean_speed"]), "model_flight_share": float(g["flight_share"]),
          "initial_height": float(meta["initial_state"]["height"]) + raised, "initial_height_raised": raised,
-         "arc_contact_deg": [float(a0 + lo * da), float(a0 + (hi + 1) * da)] if hi >= 0 else None,
-         "arc_deg": [a0, a1]}
+         "arc_contact_deg": [float(lo), float(hi)] if hi >= lo else None, "off_arc_contacts": int(off_arc),
+         "arc_deg": [a0, a1], "rim": spec.rim}
     if run.t.size:
         s.update(stats.summary(run, period=float(g["period"]), settle_periods=settle_periods, min_flight=min_flight,
                                weight=robot.mass * robot.g))
