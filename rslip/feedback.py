@@ -274,8 +274,15 @@ def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | No
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
     (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
     ctl = TemplateController(gait, policy, spec, floor if perceive else None)
-    run = _simulate(gait, duration, spec=spec, floor=floor, command=ctl, log_every=log_every)
-    return ControlRun(run, ctl.decisions)
+    return simulate_with(gait, duration, ctl, floor=floor, spec=spec, log_every=log_every)
+
+
+def simulate_with(gait: Gait, duration: float, controller: TemplateController, *, floor: HeightField | None = None,
+                  spec: HexapodSpec = HexapodSpec(), log_every: int = 3) -> ControlRun:
+    """Run the hexapod for ``duration`` s from the gait's initial state under ``controller`` (a
+    :class:`TemplateController` or a subclass, e.g. :class:`rslip.robot_map.ProbeController`)."""
+    run = _simulate(gait, duration, spec=spec, floor=floor, command=controller, log_every=log_every)
+    return ControlRun(run, controller.decisions)
 
 
 def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,

@@ -292,4 +292,6 @@ def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, 
         sol = solver(x0=x0, lbx=lbx, ubx=np.inf, lbg=np.concatenate([np.zeros(n_eq), np.zeros(n_in)]),
                      ubg=np.concatenate([np.zeros(n_eq), np.full(n_in, np.inf)]))
     st = solver.stats()
-    return np.asarray(sol["x"]).ravel()[:k], st["return_status"], int(st["iter_count"])
+    # IPOPT may end a hair outside a bound (its bound relaxation): clip onto the bounds
+    theta = np.maximum(np.asarray(sol["x"]).ravel()[:k], lb / scale)
+    return theta, st["return_status"], int(st["iter_count"])

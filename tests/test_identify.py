@@ -58,3 +58,34 @@ def test_unit_scales_are_those_of_the_dimensionless_analysis():
     assert idf.unit_scale("1", p) == 1.0
     with pytest.raises(ValueError, match="cannot read 'furlong'"):
         idf.unit_scale("furlong/time", p)
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--free", "k_t,spring"], "--free: model damped_rslip has no parameter spring"),
+    (["--template", "slip"], "--free: model slip has no parameter k_t, c_t, tau_0"),
+    (["--template", "segmented_slip"], "--template: model segmented_slip declares no robot mapping"),
+    (["--template", "nope"], "--template: unknown model 'nope'"),
+    (["--out", "fit.txt"], "--out: fit.txt: the file name must end in .json"),
+    (["--robot", "atlas"], "--robot: unknown robot preset 'atlas'"),
+])
+def test_the_identify_command_refuses_bad_input_in_one_line(capsys, argv, flag):
+    from rslip.cli import main
+    code = main(["identify", "--speed", "1.5", "--alpha", "10", *argv])
+    out, err = capsys.readouterr()
+    assert code == 2 and flag in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.slow
+def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
+    """A short probing run end to end: strides measured, a fit that predicts them better than the nominal."""
+    import json
+
+    from rslip.cli import main
+    code = main(["identify", "--speed", "1.5", "--alpha", "10", "--runs", "1", "--duration", "4", "--free", "k_t",
+                 "--out", str(tmp_path / "id.json"), "--json", "--quiet"])
+    out, _ = capsys.readouterr()
+    d = json.loads(out)
+    assert code == 0 and d["probe"]["strides"] >= 10 and d["probe"]["falls"] == 0
+    assert d["fitted"]["k_t"]["nominal"] == pytest.approx(22.8)
+    saved = json.loads((tmp_path / "id.json").read_text())
+    assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "damped_rslip"

@@ -15,11 +15,11 @@ import os
 import sys
 
 from rslip import __version__
-from rslip.cli import control, gaits, leg, maps, model, paper, robot
+from rslip.cli import control, gaits, identify, leg, maps, model, paper, robot
 from rslip.cli.common import Parser, fail
 
 #: command modules, each with ``register(subparsers)``
-GROUPS = (model, maps, gaits, leg, robot, control, paper)
+GROUPS = (model, maps, gaits, leg, robot, control, identify, paper)
 
 
 def build_parser() -> argparse.ArgumentParser:

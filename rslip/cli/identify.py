@@ -1,0 +1,132 @@
+"""``rslip identify``: a template fitted to the simulated hexapod's own stride map.
+
+The hexapod runs the gait of ``--model`` (the exported template, default rslip) under a
+probing landing angle (β* ± ``--amplitude``, :mod:`rslip.robot_map`); its strides (touchdown
+speed, α, β → next speed, α) are split into a fit set and a held-out set (every third stride),
+and the parameters ``--free`` of ``--template`` (default the damped R-SLIP with a hip torque)
+are fitted by least squares on the collocated stride map (:mod:`rslip.identify`). SI units
+(m/s, kg, m, N m); angles in degrees here.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from rslip.cli.common import CliError, add_json, bounded, count, emit, jsonable, output_path
+from rslip.model import available, load
+from rslip.robot import ROBOTS, robot
+
+MAX_RUNS, MAX_DURATION, MAX_SPEED = 50, 120.0, 20.0
+DEFAULT_FREE = "k_t,c_t,tau_0"
+
+
+def _free(text: str) -> tuple[str, ...]:
+    return tuple(n.strip() for n in text.split(",") if n.strip())
+
+
+def cmd_identify(args) -> None:
+    from rslip import identify as idf
+    from rslip import robot_map as RM
+    from rslip.export import ExportError, check_hip_map
+    from rslip.params import Params
+    for flag, name in (("--model", args.model), ("--template", args.template)):
+        if name not in available():
+            raise CliError(f"{flag}: unknown model {name!r}; available: {', '.join(available())}")
+    if not args.alpha < 90:
+        raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
+    try:
+        rob = robot(args.robot)
+    except ValueError as e:
+        raise CliError(f"--robot: {e}") from None
+    model, template = load(args.model), load(args.template)
+    try:
+        check_hip_map(model)
+    except ExportError as e:
+        raise CliError(f"--model: {e}") from None
+    if not template.has_robot:
+        raise CliError(f"--template: model {template.name} declares no robot mapping")
+    nominal = Params.from_robot(template, rob)
+    free = _free(args.free)
+    try:
+        idf._check_free(nominal, free)
+    except ValueError as e:
+        raise CliError(f"--free: {str(e).removeprefix('free: ')}") from None
+    out = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
+
+    def progress(i, r):
+        n = 0 if r.strides is None else len(r.strides)
+        fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
+        print(f"probe run {i + 1}/{args.runs} (seed {r.seed}): {n} strides, {fell}", file=sys.stderr, flush=True)
+
+    try:
+        gait, runs = RM.measure(model, rob, args.speed, math.radians(args.alpha), template=(template, nominal),
+                                runs=args.runs, duration=args.duration, amplitude=math.radians(args.amplitude),
+                                seed=args.seed, progress=None if args.quiet else progress)
+    except ExportError as e:
+        raise CliError(f"--speed/--alpha: {e}") from None
+    parts = [r.strides for r in runs if r.strides is not None]
+    if not parts:
+        raise ValueError("the probing runs gave no strides")
+    strides = RM.concatenate(parts)
+    held = np.arange(len(strides)) % 3 == 2
+    if not args.quiet:
+        print(f"fitting {', '.join(free)} of {template.name} on {int((~held).sum())} strides "
+              f"({int(held.sum())} held out)", file=sys.stderr, flush=True)
+    fit = idf.fit(nominal, strides.take(~held), free, held_out=strides.take(held))
+    data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
+            "beta_star_deg": math.degrees(gait.beta), "probe": {
+                "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
+                "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum())},
+            **fit.to_dict(),
+            "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
+                      "errors": "alpha in degrees, v relative"}}
+    if out is not None:
+        Path(out).write_text(json.dumps(jsonable({"template": template.name, "robot": rob.name, "free": list(free),
+                                                  "params": fit.params.as_dict(), "units": "SI (kg, m, s, rad)"}),
+                                        indent=2) + "\n")
+        data["out"] = str(out)
+    e_fit, e_held = fit.fit, fit.held_out
+    assert e_held is not None
+    lines = [f"{template.name} identified from {len(strides)} hexapod strides ({rob.name}, {args.speed:g} m/s, "
+             f"alpha {args.alpha:g} deg; solver: {fit.status})"]
+    for n in free:
+        lines.append(f"  {n} = {fit.params.as_dict()[n]:.6g} (nominal {nominal.as_dict()[n]:.6g})")
+    for name, err in (("fit", e_fit), ("held out", e_held)):
+        lines.append(f"  {name}: next alpha rms {err.alpha_rms_deg:.3f} deg (max {err.alpha_max_deg:.3f}), "
+                     f"next speed rms {100 * err.v_rms_rel:.2f} % (max {100 * err.v_max_rel:.2f} %), "
+                     f"{err.failed} of {err.n} strides failed")
+    if fit.excluded:
+        lines.append(f"  {fit.excluded} fit strides left out: the nominal template cannot take them")
+    emit(args, data, "\n".join(lines))
+
+
+def register(sub) -> None:
+    desc = ("fit a template to the simulated hexapod's own stride map: probing runs around a gait, then least "
+            "squares on the collocated stride map (docs/control.md)")
+    p = sub.add_parser("identify", help=desc, description=desc)
+    p.add_argument("--robot", default="rhex2014", metavar="NAME", help=f"robot preset: {', '.join(ROBOTS)}")
+    p.add_argument("--model", default="rslip", metavar="NAME",
+                   help="the exported template the hexapod runs (a model with a hip map; default rslip)")
+    p.add_argument("--template", default="damped_rslip", metavar="NAME",
+                   help="the template to fit (a model with a robot mapping; default damped_rslip)")
+    p.add_argument("--free", default=DEFAULT_FREE, metavar="NAMES",
+                   help=f"comma-separated parameters to fit, in SI (default {DEFAULT_FREE})")
+    p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), required=True, metavar="M_PER_S",
+                   help="gait touchdown speed, m/s")
+    p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
+                   help="gait touchdown angle, degrees")
+    p.add_argument("--runs", type=count(MAX_RUNS), default=3, metavar="N",
+                   help=f"probing runs (default 3, at most {MAX_RUNS})")
+    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
+                   help="simulated time per run, s (default 20)")
+    p.add_argument("--amplitude", type=bounded(0.0, 10.0, unit="degrees"), default=1.0, metavar="DEG",
+                   help="probe: beta uniform in beta* +- this, degrees (default 1)")
+    p.add_argument("--seed", type=count(2**32 - 1, lo=0), default=0, metavar="S", help="first probe seed (default 0)")
+    p.add_argument("--out", metavar="FILE.json", help="write the identified template's parameters here")
+    p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    add_json(p)
+    p.set_defaults(fn=cmd_identify)
