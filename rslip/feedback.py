@@ -46,6 +46,7 @@ from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
 from rslip.hexapod.simulate import HexapodRun, simulate
 from rslip.hexapod.terrain import FLOOR_WIDTH, HeightField, floor_height, rough_floor
 from rslip.model import Model
+from rslip.params import Params
 from rslip.robot import Robot
 from rslip.status import Status
 
@@ -84,15 +85,26 @@ class TemplateController:
         policy: the landing-angle policy (:class:`rslip.control.Policy`).
         spec: the simulated hexapod's modelling choices (the estimate reads only the robot's geometry).
         terrain_map: the floor as the robot perceives it, or None (blind).
+        map: the stride map the policy inverts, as (model, parameters), e.g. a template identified
+            from the robot (:mod:`rslip.identify`); default the gait's own template. Its gait at
+            the gait's α (β and, for a non-conservative map, the speed found) is the policy's
+            target; the stances are still planned on the gait's template.
     """
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
-                 terrain_map: HeightField | None = None):
+                 terrain_map: HeightField | None = None, map: tuple[Model, Params] | None = None):
         self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
         self.p = self.prm.vector()
         self.target = C.target_from_fixed_point(self.model, self.prm, gait.speed, gait.alpha, gait.beta)
         self.engine = C.BatchEngine(self.model, self.prm)
+        if map is None:
+            self.map_model, self.map_prm = self.model, self.prm
+            self.map_target, self.map_engine = self.target, self.engine
+        else:
+            self.map_model, self.map_prm = map
+            self.map_target = C.target_gait(*map, gait.speed, gait.alpha, beta_guess=gait.beta)
+            self.map_engine = C.BatchEngine(*map)
         T, Ts = gait.period, gait.stance_time
         # per tripod: list of (start time, fn(t) -> (q, qd, qdd)); the last one started applies
         self.plan = {"A": [(-math.inf, lambda t: gait.leg(t, acceleration=True))],
@@ -175,7 +187,8 @@ class TemplateController:
 
     # -- the decision at a lift-off ---------------------------------------------------------------
     def _choose(self, flight) -> float:
-        ch = C.choose(self.model, self.prm, self.target, self.policy, np.array([[*flight, 0.0]]), engine=self.engine)
+        ch = C.choose(self.map_model, self.map_prm, self.map_target, self.policy, np.array([[*flight, 0.0]]),
+                      engine=self.map_engine)
         return float(ch.beta[0])
 
     def _decide(self, X: str, t_lo: float, model, data):
@@ -255,10 +268,12 @@ class TemplateController:
 
 @dataclass
 class ControlRun:
-    """A hexapod run under feedback: the simulation and the controller's decisions."""
+    """A hexapod run under feedback: the simulation, the controller's decisions and the policy's
+    target gait (on its stride map)."""
 
     run: HexapodRun
     decisions: list = field(default_factory=list)
+    target: C.Target | None = None
 
 
 def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
@@ -270,10 +285,12 @@ def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
 
 def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
                          policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
-                         log_every: int = 3, perceive: bool = False) -> ControlRun:
+                         log_every: int = 3, perceive: bool = False,
+                         map: tuple[Model, Params] | None = None) -> ControlRun:
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
-    (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
-    ctl = TemplateController(gait, policy, spec, floor if perceive else None)
+    (``perceive``: the controller knows the floor; ``map``: the stride map the policy inverts;
+    see :class:`TemplateController`)."""
+    ctl = TemplateController(gait, policy, spec, floor if perceive else None, map=map)
     return simulate_with(gait, duration, ctl, floor=floor, spec=spec, log_every=log_every)
 
 
@@ -282,7 +299,7 @@ def simulate_with(gait: Gait, duration: float, controller: TemplateController, *
     """Run the hexapod for ``duration`` s from the gait's initial state under ``controller`` (a
     :class:`TemplateController` or a subclass, e.g. :class:`rslip.robot_map.ProbeController`)."""
     run = _simulate(gait, duration, spec=spec, floor=floor, command=controller, log_every=log_every)
-    return ControlRun(run, controller.decisions)
+    return ControlRun(run, controller.decisions, controller.map_target)
 
 
 def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
@@ -304,7 +321,7 @@ class Pair:
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
              seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-             perceive: bool = False) -> Pair:
+             perceive: bool = False, map: tuple[Model, Params] | None = None) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
     :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
@@ -315,16 +332,17 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
     floor = (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
              if terrain > 0 else None)
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
-    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
+    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive, map=map)
     return Pair(gait, floor, op, cl)
 
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-            perceive: bool = False) -> dict:
-    """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
+            perceive: bool = False, map: tuple[Model, Params] | None = None) -> dict:
+    """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s); ``map`` (the
+    policy's stride map, default the template's) is reported with its target gait."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
-                    policy=policy, perceive=perceive)
+                    policy=policy, perceive=perceive, map=map)
     out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
@@ -334,6 +352,11 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     if pair.open_loop is not None:
         out["open_loop"] = {k: pair.open_loop.summary.get(k) for k in KEYS}
     cl = pair.closed_loop
+    if map is not None:
+        mt = cl.target
+        assert mt is not None  # a closed-loop run carries its target
+        out["map"] = {"model": map[0].name, "params": map[1].as_dict(), "target_beta_deg": math.degrees(mt.beta),
+                      "target_alpha_deg": math.degrees(mt.alpha), "target_speed": mt.v}
     out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
     betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]
     late = [d["observed_alpha_deg"] for d in cl.decisions

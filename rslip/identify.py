@@ -188,7 +188,7 @@ def unit_scale(unit: str, params: Params) -> float:
     return scale
 
 
-def _check_free(nominal: Params, free: Sequence[str]) -> tuple[str, ...]:
+def check_free(nominal: Params, free: Sequence[str]) -> tuple[str, ...]:
     m = nominal.model
     free = tuple(free)
     if not free:
@@ -222,7 +222,7 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         the :class:`Identified` template, with the accurate stride's errors.
     """
     model = nominal.model
-    free = _check_free(nominal, free)
+    free = check_free(nominal, free)
     if len(strides) < len(free):
         raise ValueError(f"strides: {len(strides)} strides cannot fit {len(free)} parameters")
     p0 = nominal.vector()

@@ -22,8 +22,9 @@ import numpy as np
 
 from rslip import control as C
 from rslip import feedback as F
+from rslip import identify
 from rslip.export import Gait, export_gait
-from rslip.identify import Strides
+from rslip.identify import Identified, Strides
 from rslip.model import Model
 from rslip.params import Params
 from rslip.robot import Robot
@@ -102,3 +103,40 @@ def concatenate(parts: list[Strides]) -> Strides:
     """One :class:`Strides` of several."""
     f = ("v", "alpha", "beta", "v_next", "alpha_next")
     return Strides(*(np.concatenate([getattr(p, k) for p in parts]) for k in f))
+
+
+@dataclass(frozen=True)
+class RobotFit:
+    """A template identified from the hexapod: the fit, the gait the robot ran, the probing runs and
+    all their strides (every third one held out of the fit)."""
+
+    fit: Identified
+    gait: Gait
+    runs: list[ProbeRun]
+    strides: Strides
+
+
+def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
+                   runs: int = 3, duration: float = 20.0, amplitude: float = AMPLITUDE, seed: int = 0,
+                   progress=None) -> RobotFit:
+    """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad) and fit the
+    parameters ``free`` of ``template`` (from the robot's nominal ones) to its strides; every third
+    stride is held out. ``progress(message)`` is called with a line per stage."""
+    nominal = Params.from_robot(template, robot)
+    say = progress or (lambda _m: None)
+
+    def each(i, r):
+        n = 0 if r.strides is None else len(r.strides)
+        fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
+        say(f"probe run {i + 1}/{runs} (seed {r.seed}): {n} strides, {fell}")
+
+    gait, probes = measure(model, robot, speed, alpha, template=(template, nominal), runs=runs, duration=duration,
+                           amplitude=amplitude, seed=seed, progress=each)
+    parts = [r.strides for r in probes if r.strides is not None]
+    if not parts:
+        raise ValueError("the probing runs gave no strides")
+    strides = concatenate(parts)
+    held = np.arange(len(strides)) % 3 == 2
+    say(f"fitting {', '.join(free)} of {template.name} on {int((~held).sum())} strides ({int(held.sum())} held out)")
+    fit = identify.fit(nominal, strides.take(~held), free, held_out=strides.take(held))
+    return RobotFit(fit, gait, probes, strides)

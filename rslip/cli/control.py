@@ -152,13 +152,35 @@ def cmd_control_hexapod(args) -> None:
         raise CliError(f"--model: {e}") from None
     except ValueError as e:
         raise CliError(f"--robot: {e}") from None
+    if args.identified is not None and args.map != "identified":
+        raise CliError("--identified needs --map identified")
+    stride_map = None
+    if args.map == "identified":
+        stride_map = _identified_map(args, model, rob)
     try:
         policy = C.Policy(HEXAPOD_POLICIES[args.policy], accurate=False)   # the engine's deadbeat root (feedback)
         out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
-                      seed=args.seed, open_loop=not args.closed_only, policy=policy, perceive=args.perceive)
+                      seed=args.seed, open_loop=not args.closed_only, policy=policy, perceive=args.perceive,
+                      map=stride_map)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
     emit(args, out, summary_text(out))
+
+
+def _identified_map(args, model, rob):
+    """The identified template of ``--identified FILE``, or identified here (the defaults of
+    ``rslip identify`` at this gait, with progress on stderr)."""
+    import sys
+
+    from rslip.cli.identify import DEFAULT_FREE, read_identified
+    from rslip.model import load
+    from rslip.robot_map import identify_robot
+    if args.identified is not None:
+        return read_identified(args.identified, rob.name)
+    template = load("damped_rslip")
+    rf = identify_robot(model, rob, args.speed, math.radians(args.alpha), template, tuple(DEFAULT_FREE.split(",")),
+                        progress=lambda msg: print(msg, file=sys.stderr, flush=True))
+    return template, rf.fit.params
 
 
 def register(sub) -> None:
@@ -213,5 +235,11 @@ def register(sub) -> None:
     p.add_argument("--perceive", action="store_true",
                    help="the controller knows the floor height under the next footholds (terrain map)")
     p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
+    p.add_argument("--map", choices=("template", "identified"), default="template",
+                   help="the stride map the policy inverts: the gait's template (default) or a damped R-SLIP "
+                        "identified from the robot's own strides (`rslip identify`; identified here unless "
+                        "--identified gives its file); the stances are planned on the template either way")
+    p.add_argument("--identified", metavar="FILE.json",
+                   help="with --map identified: the identified template written by `rslip identify --out`")
     add_json(p)
     p.set_defaults(fn=cmd_control_hexapod)

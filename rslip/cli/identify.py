@@ -52,31 +52,20 @@ def cmd_identify(args) -> None:
     nominal = Params.from_robot(template, rob)
     free = _free(args.free)
     try:
-        idf._check_free(nominal, free)
+        idf.check_free(nominal, free)
     except ValueError as e:
         raise CliError(f"--free: {str(e).removeprefix('free: ')}") from None
     out = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
 
-    def progress(i, r):
-        n = 0 if r.strides is None else len(r.strides)
-        fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
-        print(f"probe run {i + 1}/{args.runs} (seed {r.seed}): {n} strides, {fell}", file=sys.stderr, flush=True)
-
+    say = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     try:
-        gait, runs = RM.measure(model, rob, args.speed, math.radians(args.alpha), template=(template, nominal),
-                                runs=args.runs, duration=args.duration, amplitude=math.radians(args.amplitude),
-                                seed=args.seed, progress=None if args.quiet else progress)
+        rf = RM.identify_robot(model, rob, args.speed, math.radians(args.alpha), template, free, runs=args.runs,
+                               duration=args.duration, amplitude=math.radians(args.amplitude), seed=args.seed,
+                               progress=say)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
-    parts = [r.strides for r in runs if r.strides is not None]
-    if not parts:
-        raise ValueError("the probing runs gave no strides")
-    strides = RM.concatenate(parts)
+    fit, gait, runs, strides = rf.fit, rf.gait, rf.runs, rf.strides
     held = np.arange(len(strides)) % 3 == 2
-    if not args.quiet:
-        print(f"fitting {', '.join(free)} of {template.name} on {int((~held).sum())} strides "
-              f"({int(held.sum())} held out)", file=sys.stderr, flush=True)
-    fit = idf.fit(nominal, strides.take(~held), free, held_out=strides.take(held))
     data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
             "beta_star_deg": math.degrees(gait.beta), "probe": {
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
@@ -85,9 +74,7 @@ def cmd_identify(args) -> None:
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
-        Path(out).write_text(json.dumps(jsonable({"template": template.name, "robot": rob.name, "free": list(free),
-                                                  "params": fit.params.as_dict(), "units": "SI (kg, m, s, rad)"}),
-                                        indent=2) + "\n")
+        write_identified(out, fit, rob.name)
         data["out"] = str(out)
     e_fit, e_held = fit.fit, fit.held_out
     assert e_held is not None
@@ -130,3 +117,31 @@ def register(sub) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     add_json(p)
     p.set_defaults(fn=cmd_identify)
+
+
+def write_identified(path, fit, robot_name: str) -> None:
+    """The identified template as JSON: its model, the robot, the fitted names and every parameter (SI)."""
+    Path(path).write_text(json.dumps(jsonable({"template": fit.params.model.name, "robot": robot_name,
+                                               "free": list(fit.free), "params": fit.params.as_dict(),
+                                               "units": "SI (kg, m, s, rad)"}), indent=2) + "\n")
+
+
+def read_identified(path, robot_name: str):
+    """(model, Params) of an identified template file written by ``rslip identify --out``;
+    CliError naming ``--identified`` and the field when it is not one."""
+    from rslip.params import Params
+    try:
+        d = json.loads(Path(path).read_text())
+    except OSError as e:
+        raise CliError(f"--identified: {path}: {e.strerror or e}") from None
+    except json.JSONDecodeError as e:
+        raise CliError(f"--identified: {path}: not JSON ({e.msg}, line {e.lineno})") from None
+    if not isinstance(d, dict) or not isinstance(d.get("params"), dict) or d.get("template") not in available():
+        raise CliError(f"--identified: {path}: expected the JSON of `rslip identify --out` (template, params)")
+    if d.get("robot") != robot_name:
+        raise CliError(f"--identified: {path}: identified on robot {d.get('robot')!r}, not {robot_name!r}")
+    model = load(d["template"])
+    try:
+        return model, Params.of(model, **d["params"])
+    except (TypeError, ValueError) as e:
+        raise CliError(f"--identified: {path}: params: {e}") from None
