@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from derive import arc, rslip_leg
+from derive import arc, legs, rslip_leg
 from derive.codegen import module_source, package_init
 from derive.mechanics import derive
 
@@ -45,19 +45,24 @@ def _declaration(folder: Path, name: str):
 def render(folder: Path = MODELS_DIR) -> dict[str, str]:
     """File name → text of every file of generated/."""
     files = {}
-    names = model_names(folder)
-    for name in names:
+    names, legged = [], []
+    for name in model_names(folder):
         model = _declaration(folder, name)
         if model.name != name:
             raise SystemExit(f"{folder / name}.py declares model name {model.name!r}")
         try:
-            files[f"{name}.py"] = module_source(derive(model), folder / f"{name}.py", ROOT)
+            if isinstance(model, legs.LeggedModel):  # a body on several legs (derive/legs.py)
+                files[f"{name}.py"] = legs.module_source(model, folder / f"{name}.py", ROOT)
+                legged.append(name)
+            else:
+                files[f"{name}.py"] = module_source(derive(model), folder / f"{name}.py", ROOT)
+                names.append(name)
         except ValueError as e:
             raise SystemExit(f"{folder / name}.py: {e}") from None
     # the half-circular leg (section 2), not stance models
     files["arc.py"] = arc.module_source(ROOT)
     files["rslip_leg.py"] = rslip_leg.module_source(ROOT)
-    files["__init__.py"] = package_init(names)
+    files["__init__.py"] = package_init(names) + legs.package_line(legged)
     return files
 
 
