@@ -394,20 +394,20 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
                       ("foot", sp.Matrix([k.foot_landing])))))
     out.append(f("fall", "the body's height over the length scale: positive while it is off the ground", X,
                  (("guard", sp.Matrix([q[1] / ell])),)))
-    for section, leg in section_instances(model):
-        iname = instance_name(section, leg)
-        if leg is None:  # apex: zd falls through zero
+    for section, sleg in section_instances(model):
+        iname = instance_name(section, sleg)
+        if sleg is None:  # apex: zd falls through zero
             g_s = -qd[1] / sp.sqrt(b.gravity * ell)
             legs_in: tuple[SpringLeg, ...] = ()
         else:  # VLO: the center of mass passes over the foot, moving forward
-            g_s = (q[0] - feet[model.legs.index(leg)]) / ell
-            legs_in = (leg,)
+            g_s = (q[0] - feet[model.legs.index(sleg)]) / ell
+            legs_in = (sleg,)
         out.append(f(f"section_{iname}", f"section guard of {iname} (zero on the section, rising through it) "
                      "and its rate", X, (("guard", sp.Matrix([g_s])), ("rate", sp.Matrix([_rate(g_s, q, qd)])))))
         # the state on the section from its free coordinates and the energy
         fixed = _section_fixed(b, section)
-        if leg is not None:
-            fixed[feet[model.legs.index(leg)]] = sp.Integer(0)
+        if sleg is not None:
+            fixed[feet[model.legs.index(sleg)]] = sp.Integer(0)
         s_syms = tuple(sp.Symbol(f"s_{c.name}") for c in section.coordinates)
         E = sp.Symbol("E")
         sub = {**fixed, **dict(zip(section.coordinates, s_syms))}

@@ -285,6 +285,11 @@ def available() -> tuple[str, ...]:
     return tuple(_package(_folder()).MODELS)
 
 
+def available_legged() -> tuple[str, ...]:
+    """Names of the generated models of a body on several legs (loaded by :mod:`rslip.legged`)."""
+    return tuple(getattr(_package(_folder()), "LEGGED_MODELS", ()))
+
+
 @functools.cache
 def _load(name: str, folder: Path | None) -> Model:
     models = tuple(_package(folder).MODELS)

@@ -1,0 +1,262 @@
+"""The accurate hybrid multi-phase stride of a legged model: phases follow from the events.
+
+A legged model (:mod:`rslip.legged`) moves in one contact mode at a time (flight, single
+support, double support, …) under its generated ``ode_<mode>``. From a hybrid state x = (q,
+q̇, feet) and a mode, :func:`simulate` integrates with DOP853 (scipy's, the accurate stride's
+integrator, rtol = atol = 1e-12 by default) and watches, after each step, every guard of the
+mode; each guard rises through zero at its event:
+
+* ``liftoff_<leg>`` of each stance leg: its force back at zero — the leg leaves the mode;
+* ``touchdown_<leg>`` of each swing leg: its foot, held at the angle of attack, reaches the
+  ground — the foot is placed where the generated function puts it and the leg joins the
+  mode (a leg that would land in tension, its force falling at once, is ``spring_tension``);
+* ``section_<name>`` of each section to stop at that is crossed in this mode (VLO, apex);
+* the fall: the body's height (``fall``) down to :data:`rslip.rules.LEG_GUARD_EPS` times the
+  length scale is ``singular_leg``.
+
+A crossing is located by Brent's method on the step's dense output (never the nearest step);
+when several guards cross in one step, the earliest wins. The run stops at a section, at a
+fall, at a step below :data:`rslip.rules.MIN_STEP` (a stall, ``singular_leg``), after
+``max_events`` events, or at ``t_max`` (``no_liftoff``: no section reached).
+
+Units are those of the parameters (dimensionless, or SI); times in the parameters' time unit.
+"""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.integrate import DOP853, OdeSolution
+from scipy.optimize import brentq
+
+from rslip.legged import LeggedModel, Mode, SectionSpec
+from rslip.params import Params
+from rslip.results import jsonable
+from rslip.rules import LEG_GUARD_EPS, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS
+from rslip.status import Status
+
+#: the most events (touchdowns, lift-offs) one run handles before it stops
+MAX_EVENTS = 64
+
+
+@dataclass(frozen=True)
+class Phase:
+    """One phase of a run: a contact mode over [t_start, t_end], and the event that ended it.
+
+    Attributes:
+        mode: the contact mode's name (``flight``, ``left``, ``left_right``).
+        legs: the names of its stance legs.
+        t_start, t_end: its times (parameters' time unit).
+        ended_by: ``touchdown_<leg>``, ``liftoff_<leg>``, ``section_<name>``, ``fall``,
+            ``stall`` or ``time``.
+    """
+
+    mode: str
+    legs: tuple[str, ...]
+    t_start: float
+    t_end: float
+    ended_by: str
+
+    @property
+    def duration(self) -> float:
+        return self.t_end - self.t_start
+
+    def to_dict(self) -> dict:
+        return jsonable({"mode": self.mode, "legs": list(self.legs), "t_start": self.t_start, "t_end": self.t_end,
+                         "duration": self.duration, "ended_by": self.ended_by})
+
+
+@dataclass(frozen=True)
+class HybridRun:
+    """The outcome of :func:`simulate`.
+
+    Attributes:
+        status: ``Status.OK`` (a section reached), ``SINGULAR_LEG`` (a fall or a stall),
+            ``SPRING_TENSION`` (a leg that would land in tension) or ``NO_LIFTOFF`` (no section
+            within ``t_max`` or ``max_events``).
+        phases: the phases in order.
+        x0: the initial hybrid state, shape (nx,).
+        x_end: the state where the run ended (at the located event), shape (nx,).
+        mode_end: the contact mode there.
+        section: the section instance reached (``Status.OK``), else None.
+        energy_rel_error: the largest |E − E(x0)| / (m g ℓ) at the run's events and end.
+        solutions: with ``dense``, each phase's dense solution x(t) (scipy OdeSolution), else ().
+    """
+
+    status: Status
+    phases: tuple[Phase, ...]
+    x0: np.ndarray = field(repr=False)
+    x_end: np.ndarray = field(repr=False)
+    mode_end: Mode
+    section: SectionSpec | None
+    energy_rel_error: float
+    solutions: tuple[Any, ...] = field(default=(), repr=False, compare=False)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == Status.OK
+
+    @property
+    def t_end(self) -> float:
+        return self.phases[-1].t_end if self.phases else 0.0
+
+    @property
+    def sequence(self) -> tuple[str, ...]:
+        """The phase sequence: each phase's mode name."""
+        return tuple(ph.mode for ph in self.phases)
+
+    def time_in(self, n_legs: int) -> float:
+        """The time spent with exactly ``n_legs`` legs in stance (2: double support)."""
+        return sum(ph.duration for ph in self.phases if len(ph.legs) == n_legs)
+
+
+def _scalar(a) -> float:
+    return float(np.asarray(a, dtype=float).ravel()[0])
+
+
+@dataclass(frozen=True)
+class _Guard:
+    name: str
+    fn: Any  # x -> float, rises through zero at the event
+    kind: str  # "touchdown", "liftoff", "section", "fall"
+    index: int  # leg index (touchdown, lift-off) or section index
+
+
+def _guards(model: LeggedModel, p, mode: Mode, stop: Sequence[SectionSpec], length: float) -> list[_Guard]:
+    out = []
+    for i, leg in enumerate(model.legs):
+        if i in mode.legs:
+            f = model.native(f"liftoff_{leg.name}")
+            out.append(_Guard(f"liftoff_{leg.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "liftoff", i))
+        else:
+            f = model.native(f"touchdown_{leg.name}")
+            out.append(_Guard(f"touchdown_{leg.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "touchdown", i))
+    for j, s in enumerate(stop):
+        if s.mode == mode:
+            f = model.native(f"section_{s.name}")
+            out.append(_Guard(f"section_{s.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "section", j))
+    fall = model.native("fall")
+    out.append(_Guard("fall", lambda x: LEG_GUARD_EPS - float(fall(x, p)[0][0, 0]), "fall", -1))
+    return out
+
+
+def _integrate(model: LeggedModel, p, mode: Mode, t0: float, x0: np.ndarray, guards: list[_Guard],
+               started_on: set[str], t_max: float, *, min_step: float, rtol: float, atol: float, dense: bool):
+    """One phase from (t0, x0) until a guard crosses: (guard or None, t, x, reason, OdeSolution)."""
+    ode = model.native(f"ode_{mode.name}")
+
+    def rhs(t, x):
+        return ode(x, p)[0].ravel()
+
+    # a guard that is zero where the phase starts (the event that began it, the section it starts
+    # on) must first leave zero: it is not crossing
+    prev = [max(g.fn(x0), 0.0) if g.name in started_on else g.fn(x0) for g in guards]
+    ts: list[float] = [t0]
+    pieces: list[Any] = []
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        solver = DOP853(rhs, t0, x0, t_max, rtol=rtol, atol=atol)
+        while solver.status == "running":
+            solver.step()
+            if solver.status == "failed" or (solver.status == "running" and solver.step_size < min_step):
+                return None, solver.t, solver.y, "stall", _solution(ts, pieces, dense)
+            interp = solver.dense_output()
+            if dense:
+                ts.append(solver.t)
+                pieces.append(interp)
+            new = [g.fn(solver.y) for g in guards]
+            crossed = [i for i, (a, b) in enumerate(zip(prev, new)) if a < 0 <= b]
+            if crossed:
+                roots = [(brentq(lambda t, g=guards[i], f=interp: g.fn(f(t)), solver.t_old, solver.t, xtol=1e-15,
+                                 rtol=4 * np.finfo(float).eps), i) for i in crossed]
+                t_ev, i = min(roots)
+                return guards[i], t_ev, interp(t_ev), guards[i].kind, _solution(ts, pieces, dense)
+            if not np.all(np.isfinite(solver.y)):
+                return None, solver.t, solver.y, "stall", _solution(ts, pieces, dense)
+            prev = new
+    return None, solver.t, solver.y, "time", _solution(ts, pieces, dense)
+
+
+def _solution(ts, pieces, dense):
+    return OdeSolution(ts, pieces) if dense and pieces else None
+
+
+def energy(model: LeggedModel, params: Params, x: np.ndarray, mode: Mode) -> float:
+    """The total energy of the hybrid state x in contact mode ``mode`` (parameters' unit)."""
+    return _scalar(model.native(f"energy_{mode.name}")(np.asarray(x, dtype=float), params.vector())[0])
+
+
+def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequence[SectionSpec] = (),
+             t_max: float | None = None, max_events: int = MAX_EVENTS, rtol: float = 1e-12, atol: float = 1e-12,
+             dense: bool = False, started_on: Sequence[str] = ()) -> HybridRun:
+    """Run a legged model from the hybrid state x0 (shape (nx,)) in contact mode ``mode``.
+
+    Args:
+        model, params: the legged model and its parameters.
+        x0: the initial hybrid state (q, q̇, feet); the feet of the legs not in stance are unused.
+        mode: the initial contact mode (:meth:`rslip.legged.LeggedModel.mode`).
+        stop: the section instances at which the run stops (each crossed in its own mode).
+        t_max: the run's time limit (parameters' time unit); default
+            :data:`rslip.rules.MAX_STANCE_TIME` time units sqrt(ℓ/g).
+        max_events: the most touchdowns and lift-offs handled.
+        rtol, atol: DOP853 tolerances.
+        dense: keep each phase's dense solution (``HybridRun.solutions``).
+        started_on: names of guards that are zero at x0 and must leave zero before they count
+            (``section_vlo_left`` when x0 lies on that section).
+
+    Returns:
+        HybridRun: the status, the phases and the final state (module docstring).
+    """
+    if params.model != model:
+        raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
+    p = params.vector()
+    tu = params.time_scale
+    length = params.length_scale
+    t_limit = MAX_STANCE_TIME * tu if t_max is None else float(t_max)
+    x = np.array(x0, dtype=float)
+    if x.shape != (model.nx,):
+        raise ValueError(f"model {model.name}: the hybrid state has {model.nx} entries "
+                         f"({', '.join(model.state_names)}), got shape {x.shape}")
+    e0 = energy(model, params, x, mode)
+    e_scale = params.mass * params.gravity * length
+    err = 0.0
+    t = 0.0
+    phases: list[Phase] = []
+    sols: list[Any] = []
+    zero = set(started_on)
+    status, section = Status.NO_LIFTOFF, None
+    for _ in range(int(max_events) + 1):
+        guards = _guards(model, p, mode, stop, length)
+        g, t_ev, x_ev, reason, sol = _integrate(model, p, mode, t, x, guards, zero, t_limit,
+                                                min_step=MIN_STEP * tu, rtol=rtol, atol=atol, dense=dense)
+        legs = tuple(model.legs[i].name for i in mode.legs)
+        phases.append(Phase(mode.name, legs, t, float(t_ev), g.name if g is not None else reason))
+        sols.append(sol)
+        t, x = float(t_ev), np.array(x_ev, dtype=float)
+        if np.all(np.isfinite(x)):
+            err = max(err, abs(energy(model, params, x, mode) - e0) / e_scale)
+        if g is None:
+            status = Status.SINGULAR_LEG if reason == "stall" else Status.NO_LIFTOFF
+            break
+        if g.kind == "fall":
+            status = Status.SINGULAR_LEG
+            break
+        if g.kind == "section":
+            status, section = Status.OK, stop[g.index]
+            break
+        leg = model.legs[g.index]
+        if g.kind == "touchdown":
+            foot = _scalar(model.native(f"touchdown_{leg.name}")(x, p)[2])
+            x[model.feet.start + g.index] = foot
+            mode = model.mode(mode.legs + (g.index,))
+            rate = _scalar(model.native(f"liftoff_{leg.name}")(x, p)[1])
+            if rate * tu > TENSION_EPS * max(1.0, float(np.abs(x[model.rates]).max()) * tu / length):
+                status = Status.SPRING_TENSION
+                break
+            zero = {f"liftoff_{leg.name}"}
+        else:  # lift-off
+            mode = model.mode(tuple(i for i in mode.legs if i != g.index))
+            zero = {f"touchdown_{leg.name}"}
+    return HybridRun(status, tuple(phases), np.array(x0, dtype=float), x, mode, section, err,
+                     tuple(sols) if dense else ())

@@ -1,0 +1,314 @@
+"""Poincaré sections of a legged model: the section map at fixed energy, its fixed points and
+every eigenvalue.
+
+A legged model declares its sections (:class:`rslip.legged.SectionSpec`): the vertical leg
+orientation (VLO: the body above a stance foot in single support) or the apex. A section state
+is its free coordinates s (the bipedal SLIP's VLO: s = (z, ż)); the energy E fixes one more
+rate (ẋ > 0), the section's kind the rest (x above the stance foot; ż = 0 at the apex).
+
+The **section map** P(s) runs the accurate hybrid stride (:func:`rslip.phases.simulate`) from
+the section's first instance to the next crossing of the section: at any of its instances
+when its legs are identical (``symmetric``: a step, VLO of one leg to VLO of the other), else
+at the same instance (a stride). ``stride=True`` always returns at the same instance (two
+steps of a symmetric gait).
+
+A **gait** is a fixed point s* = P(s*), found by Newton's method on P(s) − s with the Jacobian
+DP from central differences of the accurate map; its stability is every eigenvalue of DP(s*)
+(the energy is fixed, so its multiplier 1 is not among them): stable when all lie inside the
+unit circle.
+
+Units are the parameters' (dimensionless, or SI); times in the parameters' time unit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rslip.legged import LeggedModel, SectionSpec
+from rslip.params import Params
+from rslip.phases import HybridRun, simulate
+from rslip.results import jsonable
+from rslip.status import Status
+
+#: central-difference step of the section map's Jacobian, relative to the coordinate's scale
+#: (the length scale, or the speed scale sqrt(g ℓ))
+FD_STEP = 1e-5
+#: Newton stops when |P(s) − s| (relative to the coordinates' scales) is below this
+NEWTON_TOL = 1e-12
+#: two fixed points closer than this (relative to the scales) are one
+SAME_GAIT = 1e-7
+
+
+@dataclass(frozen=True)
+class SectionStep:
+    """One application of the section map.
+
+    Attributes:
+        start: the section instance the map starts on.
+        s: the start's section coordinates, shape (n,).
+        energy: the system energy E (parameters' unit).
+        run: the hybrid run (:class:`rslip.phases.HybridRun`), its phases and states.
+        end: the section instance it reached, or None (the run failed: ``run.status``).
+        s_next: the section coordinates there, shape (n,), or None.
+    """
+
+    start: SectionSpec
+    s: np.ndarray
+    energy: float
+    run: HybridRun = field(repr=False)
+    end: SectionSpec | None
+    s_next: np.ndarray | None
+
+    @property
+    def ok(self) -> bool:
+        return self.run.ok
+
+    @property
+    def status(self) -> Status:
+        return self.run.status
+
+    @property
+    def period(self) -> float:
+        """The time from section to section."""
+        return self.run.t_end
+
+    @property
+    def step_length(self) -> float:
+        """The body's horizontal travel from section to section (parameters' length unit)."""
+        return float(self.run.x_end[0] - self.run.x0[0])
+
+
+def _scales(model: LeggedModel, params: Params, names) -> np.ndarray:
+    """The scale of each named state entry: ℓ for a length or angle, sqrt(g ℓ) for a rate."""
+    out = []
+    for n in names:
+        unit = model.state_units[model.state_names.index(n)]
+        out.append(params.speed_scale if "/time" in unit else params.length_scale if unit == "length" else 1.0)
+    return np.array(out)
+
+
+def _first(model: LeggedModel, section: str) -> SectionSpec:
+    return model.instances(section)[0]
+
+
+def section_state(model: LeggedModel, params: Params, instance: SectionSpec, s, energy: float) -> np.ndarray:
+    """The hybrid state on the section instance from its coordinates s and the energy E, shape
+    (nx,). ValueError when E cannot reach s (the fixed rate would be imaginary)."""
+    s = np.asarray(s, dtype=float).ravel()
+    if s.shape != (len(instance.coordinates),):
+        raise ValueError(f"section {instance.section}: give its coordinates ({', '.join(instance.coordinates)}), "
+                         f"got {s.size} values")
+    x = np.asarray(model.native(f"section_{instance.name}_state")(s, float(energy), params.vector())[0],
+                   dtype=float).ravel()
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"section {instance.section}: the energy E = {energy:.10g} is below the potential energy at "
+                         f"{dict(zip(instance.coordinates, s.tolist()))} (no real {instance.energy_fixes})")
+    return x
+
+
+def section_coords(model: LeggedModel, params: Params, instance: SectionSpec, x) -> np.ndarray:
+    """The coordinates s of the section instance of the hybrid state x, shape (n,)."""
+    return np.asarray(model.native(f"section_{instance.name}_coords")(np.asarray(x, dtype=float),
+                                                                       params.vector())[0], dtype=float).ravel()
+
+
+def section_map(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
+                dense: bool = False, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
+    """P(s): from the section's first instance at coordinates s and energy E to its next crossing.
+
+    Args:
+        model, params: the legged model and its parameters.
+        section: the declared section's name (``vlo``, ``apex``).
+        s: the section coordinates (:attr:`rslip.legged.SectionSpec.coordinates`), shape (n,).
+        energy: the system energy E (parameters' unit).
+        stride: return at the same instance (a full stride), also for a symmetric section.
+        dense, rtol, atol: as :func:`rslip.phases.simulate`.
+    """
+    start = _first(model, section)
+    stops = model.instances(section) if start.symmetric and not stride else (start,)
+    x0 = section_state(model, params, start, s, energy)
+    run = simulate(model, params, x0, start.mode, stop=stops, dense=dense, rtol=rtol, atol=atol,
+                   started_on=(f"section_{start.name}",))
+    end = run.section
+    s_next = section_coords(model, params, end, run.x_end) if end is not None else None
+    return SectionStep(start, np.asarray(s, dtype=float).ravel(), float(energy), run, end, s_next)
+
+
+def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
+             step: float = FD_STEP) -> np.ndarray:
+    """DP(s), shape (n, n), by central differences of the accurate section map (steps ``step``
+    times each coordinate's scale). ValueError when a perturbed map fails."""
+    s = np.asarray(s, dtype=float).ravel()
+    h = step * _scales(model, params, _first(model, section).coordinates)
+    J = np.empty((s.size, s.size))
+    for j in range(s.size):
+        e = np.zeros(s.size)
+        e[j] = h[j]
+        plus, minus = (section_map(model, params, section, s + d, energy, stride=stride) for d in (e, -e))
+        if not (plus.ok and minus.ok):
+            bad = plus if not plus.ok else minus
+            raise ValueError(f"the section map fails next to s = {s.tolist()} ({bad.status})")
+        assert plus.s_next is not None and minus.s_next is not None  # an ok map reached the section
+        J[:, j] = (plus.s_next - minus.s_next) / (2 * h[j])
+    return J
+
+
+@dataclass(frozen=True)
+class SectionGait:
+    """A periodic gait: a fixed point of a section map, with every eigenvalue of the map there.
+
+    Attributes:
+        model: the model's name.
+        section: the declared section (``vlo``).
+        coordinates: the section coordinates' names.
+        state: s*, shape (n,).
+        energy: the system energy E.
+        fixed_rate: (name, value) of the rate the energy fixes on the section (ẋ at VLO).
+        eigenvalues: every eigenvalue of DP(s*), complex, shape (n,), largest modulus first.
+        phases: the phase sequence from section to section (mode names).
+        period: the time from section to section.
+        step_length: the body's travel from section to section.
+        double_support: the time with two legs in stance.
+        residual: |P(s*) − s*| relative to the scales.
+        stride: whether the map is the full stride (else a step of a symmetric section).
+        energy_rel_error: the run's largest |ΔE| / (m g ℓ).
+    """
+
+    model: str
+    section: str
+    coordinates: tuple[str, ...]
+    state: np.ndarray
+    energy: float
+    fixed_rate: tuple[str, float]
+    eigenvalues: np.ndarray
+    phases: tuple[str, ...]
+    period: float
+    step_length: float
+    double_support: float
+    residual: float
+    stride: bool
+    energy_rel_error: float
+
+    @property
+    def stable(self) -> bool:
+        """Every eigenvalue strictly inside the unit circle."""
+        return bool(np.all(np.abs(self.eigenvalues) < 1.0))
+
+    @property
+    def multipliers(self) -> np.ndarray:
+        """|λ| of each eigenvalue, largest first."""
+        return np.abs(self.eigenvalues)
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``section`` (its name and state {name: value} with the energy-fixed rate),
+        ``eigenvalues`` as [re, im] pairs, ``stable``, ``phases``, ``period``, ``step_length``,
+        ``double_support_time``, ``energy``, ``residual``, ``map`` (``step`` or ``stride``)."""
+        state = dict(zip(self.coordinates, self.state.tolist()))
+        state[self.fixed_rate[0]] = self.fixed_rate[1]
+        return jsonable({"model": self.model, "section": {"name": self.section, "state": state},
+                         "eigenvalues": [[float(e.real), float(e.imag)] for e in self.eigenvalues],
+                         "multipliers": self.multipliers, "stable": self.stable, "phases": list(self.phases),
+                         "period": self.period, "step_length": self.step_length,
+                         "double_support_time": self.double_support, "energy": self.energy,
+                         "residual": self.residual, "map": "stride" if self.stride else "step",
+                         "energy_rel_error": self.energy_rel_error})
+
+
+class NoConvergence(ValueError):
+    """Newton's method on the section map did not converge (the message says why)."""
+
+
+def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float, *, stride: bool = False,
+                tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
+    """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy.
+
+    Args:
+        model, params, section, energy, stride: as :func:`section_map`.
+        s0: the first guess of the section coordinates, shape (n,).
+        tol: convergence on |P(s) − s| relative to the coordinates' scales.
+        max_iter: the most Newton steps.
+
+    Raises:
+        NoConvergence: the map failed on the way, or Newton did not converge.
+    """
+    start = _first(model, section)
+    scale = _scales(model, params, start.coordinates)
+    s = np.asarray(s0, dtype=float).ravel().copy()
+    for _ in range(int(max_iter)):
+        try:
+            step = section_map(model, params, section, s, energy, stride=stride)
+        except ValueError as e:
+            raise NoConvergence(str(e)) from None
+        if not step.ok:
+            raise NoConvergence(f"the section map fails at s = {s.tolist()} ({step.status})")
+        assert step.s_next is not None
+        F = step.s_next - s
+        if np.max(np.abs(F) / scale) < tol:
+            return _gait(model, params, section, s, energy, step, stride, float(np.max(np.abs(F) / scale)))
+        try:
+            J = jacobian(model, params, section, s, energy, stride=stride)
+            ds = np.linalg.solve(J - np.eye(s.size), -F)
+        except (ValueError, np.linalg.LinAlgError) as e:
+            raise NoConvergence(str(e)) from None
+        # damp a step that would leave the region where the energy reaches the state
+        for _ in range(20):
+            try:
+                section_state(model, params, start, s + ds, energy)
+                break
+            except ValueError:
+                ds = ds / 2
+        s = s + ds
+    raise NoConvergence(f"Newton on the {section} map did not converge in {max_iter} steps from s0 = "
+                        f"{np.asarray(s0).tolist()}")
+
+
+def _gait(model, params, section, s, energy, step: SectionStep, stride, residual) -> SectionGait:
+    start = step.start
+    J = jacobian(model, params, section, s, energy, stride=stride)
+    eig = np.linalg.eigvals(J)
+    eig = eig[np.argsort(-np.abs(eig), kind="stable")]
+    x0 = step.run.x0
+    fixed = start.energy_fixes
+    return SectionGait(model.name, start.section, start.coordinates, s.copy(), float(energy),
+                       (fixed, float(x0[model.state_names.index(fixed)])), eig, step.run.sequence,
+                       step.period, step.step_length, step.run.time_in(2), residual, bool(stride),
+                       step.run.energy_rel_error)
+
+
+def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) -> list[np.ndarray]:
+    """First guesses for :func:`fixed_points`: each length coordinate over [0.85, 1] ℓ in ``n``
+    values, each rate 0 (the symmetric gaits have none at the VLO and the apex)."""
+    start = _first(model, section)
+    axes = []
+    for name in start.coordinates:
+        unit = model.state_units[model.state_names.index(name)]
+        axes.append(np.linspace(0.85, 1.0, n) * params.length_scale if unit == "length" else np.zeros(1))
+    return [np.array(c) for c in np.array(np.meshgrid(*axes, indexing="ij")).reshape(len(axes), -1).T]
+
+
+def fixed_points(model: LeggedModel, params: Params, section: str, energy: float, *, seeds=None,
+                 stride: bool = False) -> list[SectionGait]:
+    """Every gait Newton finds from ``seeds`` (default :func:`default_seeds`), one per fixed
+    point, ordered by their first coordinate."""
+    start = _first(model, section)
+    scale = _scales(model, params, start.coordinates)
+    found: list[SectionGait] = []
+    for s0 in default_seeds(model, params, section) if seeds is None else seeds:
+        try:
+            gait = fixed_point(model, params, section, s0, energy, stride=stride)
+        except NoConvergence:
+            continue
+        if all(np.max(np.abs(gait.state - f.state) / scale) > SAME_GAIT for f in found):
+            found.append(gait)
+    return sorted(found, key=lambda f: tuple(f.state))
+
+
+def landing_angle_params(model: LeggedModel, params: Params, beta: float) -> Params:
+    """``params`` with every angle of attack of the model set to the landing angle β (rad)."""
+    if not model.landing_angles:
+        raise ValueError(f"model {model.name} declares no angle of attack")
+    if not (math.isfinite(beta) and 0 < beta < math.pi / 2):
+        raise ValueError(f"the landing angle beta must lie in (0, 90)°, got {math.degrees(beta):g}°")
+    return params.replace(**{name: float(beta) for name in model.landing_angles})
