@@ -189,15 +189,15 @@ class LeggedModel:
             raise ValueError(f"model {self.name}: a rigid body (x, z, pitch) needs its pitch inertia")
         if not self.legs:
             raise ValueError(f"model {self.name}: declare at least one leg")
+        lnames = [leg.name for leg in self.legs]
+        if len(set(lnames)) != len(lnames) or not all(n.isidentifier() for n in lnames):
+            raise ValueError(f"model {self.name}: leg names must be unique identifiers, got {lnames}")
         names = [q.name for q in b.coordinates + b.rates + self.params] + [f"foot_{leg.name}" for leg in self.legs]
         if len(set(names)) != len(names):
             raise ValueError(f"model {self.name}: duplicate symbol names {names}")
         psyms = set(self.p)
         for q in self.params:
             q.effective_bound  # noqa: B018 - validates the bound
-        lnames = [leg.name for leg in self.legs]
-        if len(set(lnames)) != len(lnames) or not all(n.isidentifier() for n in lnames):
-            raise ValueError(f"model {self.name}: leg names must be unique identifiers, got {lnames}")
         for leg in self.legs:
             if leg.frame not in FRAMES:
                 raise ValueError(f"model {self.name}: leg {leg.name}: frame must be one of {FRAMES}, got {leg.frame!r}")

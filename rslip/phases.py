@@ -51,6 +51,8 @@ class Phase:
         t_start, t_end: its times (parameters' time unit).
         ended_by: ``touchdown_<leg>``, ``liftoff_<leg>``, ``section_<name>``, ``fall``,
             ``stall`` or ``time``.
+        x_end: the hybrid state at its end (at the located event, before the event's reset),
+            shape (nx,).
     """
 
     mode: str
@@ -58,6 +60,7 @@ class Phase:
     t_start: float
     t_end: float
     ended_by: str
+    x_end: np.ndarray = field(repr=False, compare=False, default_factory=lambda: np.zeros(0))
 
     @property
     def duration(self) -> float:
@@ -143,7 +146,8 @@ def _guards(model: LeggedModel, p, mode: Mode, stop: Sequence[SectionSpec], leng
 
 
 def _integrate(model: LeggedModel, p, mode: Mode, t0: float, x0: np.ndarray, guards: list[_Guard],
-               started_on: set[str], t_max: float, *, min_step: float, rtol: float, atol: float, dense: bool):
+               started_on: set[str], t_max: float, *, min_step: float, rtol: float, atol: float, dense: bool,
+               swing_since: dict[int, float], tie: float):
     """One phase from (t0, x0) until a guard crosses: (guard or None, t, x, reason, OdeSolution)."""
     ode = model.native(f"ode_{mode.name}")
 
@@ -170,12 +174,23 @@ def _integrate(model: LeggedModel, p, mode: Mode, t0: float, x0: np.ndarray, gua
             if crossed:
                 roots = [(brentq(lambda t, g=guards[i], f=interp: g.fn(f(t)), solver.t_old, solver.t, xtol=1e-15,
                                  rtol=4 * np.finfo(float).eps), i) for i in crossed]
-                t_ev, i = min(roots)
+                t_first = min(t for t, _ in roots)
+                # events at one instant: the fall first, then lift-offs, then touchdowns (of the leg
+                # longest in swing first: identical legs alternate), then sections
+                tied = [(_PRIORITY[guards[i].kind], swing_since.get(guards[i].index, -np.inf), i, t)
+                        for t, i in roots if t - t_first <= tie]
+                *_, i, t_ev = min(tied)
                 return guards[i], t_ev, interp(t_ev), guards[i].kind, _solution(ts, pieces, dense)
             if not np.all(np.isfinite(solver.y)):
                 return None, solver.t, solver.y, "stall", _solution(ts, pieces, dense)
             prev = new
     return None, solver.t, solver.y, "time", _solution(ts, pieces, dense)
+
+
+_PRIORITY = {"fall": 0, "liftoff": 1, "touchdown": 2, "section": 3}
+#: a guard within this of zero where a phase starts is at its event already: it must leave zero
+#: before it counts (the other leg's identical touchdown guard at a touchdown, a start on a section)
+AT_ZERO = 1e-12
 
 
 def _solution(ts, pieces, dense):
@@ -225,15 +240,20 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
     phases: list[Phase] = []
     sols: list[Any] = []
     zero = set(started_on)
+    swing_since = {i: -np.inf for i in range(len(model.legs)) if i not in mode.legs}
     status, section = Status.NO_LIFTOFF, None
-    for _ in range(int(max_events) + 1):
+    for n in range(int(max_events) + 1):
         guards = _guards(model, p, mode, stop, length)
+        if n > 0:
+            zero = {gd.name for gd in guards if abs(gd.fn(x)) <= AT_ZERO} | zero
         g, t_ev, x_ev, reason, sol = _integrate(model, p, mode, t, x, guards, zero, t_limit,
-                                                min_step=MIN_STEP * tu, rtol=rtol, atol=atol, dense=dense)
+                                                min_step=MIN_STEP * tu, rtol=rtol, atol=atol, dense=dense,
+                                                swing_since=swing_since, tie=AT_ZERO * tu)
         legs = tuple(model.legs[i].name for i in mode.legs)
-        phases.append(Phase(mode.name, legs, t, float(t_ev), g.name if g is not None else reason))
-        sols.append(sol)
         t, x = float(t_ev), np.array(x_ev, dtype=float)
+        phases.append(Phase(mode.name, legs, phases[-1].t_end if phases else 0.0, t,
+                            g.name if g is not None else reason, x.copy()))
+        sols.append(sol)
         if np.all(np.isfinite(x)):
             err = max(err, abs(energy(model, params, x, mode) - e0) / e_scale)
         if g is None:
@@ -255,8 +275,10 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
                 status = Status.SPRING_TENSION
                 break
             zero = {f"liftoff_{leg.name}"}
+            swing_since.pop(g.index, None)
         else:  # lift-off
             mode = model.mode(tuple(i for i in mode.legs if i != g.index))
             zero = {f"touchdown_{leg.name}"}
+            swing_since[g.index] = t
     return HybridRun(status, tuple(phases), np.array(x0, dtype=float), x, mode, section, err,
                      tuple(sols) if dense else ())

@@ -1,0 +1,64 @@
+"""Section maps and gaits of a legged model (rslip/sections.py): the bipedal SLIP's symmetric
+walking gait of issue 16's acceptance, found by Newton on the VLO map at fixed energy."""
+import math
+
+import numpy as np
+import pytest
+
+from rslip import legged, sections
+from rslip.params import Params
+
+
+@pytest.fixture(scope="module")
+def biped():
+    m = legged.load("bipedal_slip")
+    return m, Params.of(m, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69))
+
+
+@pytest.fixture(scope="module")
+def walk(biped):
+    m, p = biped
+    return sections.fixed_point(m, p, "vlo", [0.97, 0.05], 820.0)
+
+
+def test_the_acceptance_walking_gait(walk):
+    """k = 20 kN/m, α0 = 69°, E = 820 J, m = 80 kg, l0 = 1 m: at VLO height 0.9782 m and speed
+    1.090 m/s; step length 0.561 m, step time 0.475 s, 0.120 s of it double support; unstable,
+    a complex pair of multipliers of modulus 1.160 (issue 16)."""
+    state = walk.to_dict()["section"]["state"]
+    assert round(state["z"], 4) == 0.9782
+    assert round(state["x_dot"], 3) == 1.090
+    assert abs(state["z_dot"]) < 1e-9  # symmetric about VLO
+    assert round(walk.step_length, 3) == 0.561
+    assert round(walk.period, 3) == 0.475
+    assert round(walk.double_support, 3) == 0.120
+    assert walk.phases == ("left", "left_right", "right")
+    lam = walk.eigenvalues
+    assert lam.shape == (2,) and abs(lam[0].imag) > 0.1 and lam[1] == pytest.approx(np.conj(lam[0]), abs=1e-9)
+    assert round(float(abs(lam[0])), 3) == 1.160 and not walk.stable
+    assert walk.residual < 1e-12 and walk.energy_rel_error < 1e-9
+
+
+def test_the_full_stride_map_is_the_step_map_twice(biped, walk):
+    """The legs are identical, so the stride (VLO left → VLO left) is the step (VLO left → VLO
+    right) applied twice: the same fixed point, its multipliers the squares of the step's."""
+    m, p = biped
+    stride = sections.fixed_point(m, p, "vlo", walk.state, 820.0, stride=True)
+    np.testing.assert_allclose(stride.state, walk.state, atol=1e-10)
+    assert stride.period == pytest.approx(2 * walk.period, rel=1e-10)
+    assert stride.phases == ("left", "left_right", "right", "left_right", "left")
+    np.testing.assert_allclose(np.sort_complex(stride.eigenvalues), np.sort_complex(walk.eigenvalues**2), atol=1e-6)
+
+
+def test_fixed_points_finds_the_walking_gait_from_its_default_seeds(biped, walk):
+    m, p = biped
+    found = sections.fixed_points(m, p, "vlo", 820.0, seeds=sections.default_seeds(m, p, "vlo", n=3))
+    assert any(np.max(np.abs(f.state - walk.state)) < 1e-9 for f in found)
+
+
+def test_an_unreachable_section_state_names_the_energy(biped):
+    m, p = biped
+    with pytest.raises(ValueError, match="energy E = 100 is below the potential energy"):
+        sections.section_map(m, p, "vlo", [0.97, 0.0], 100.0)
+    with pytest.raises(ValueError, match=r"give its coordinates \(z, z_dot\)"):
+        sections.section_map(m, p, "vlo", [0.97], 820.0)
