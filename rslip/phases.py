@@ -10,7 +10,9 @@ mode; each guard rises through zero at its event:
 * ``touchdown_<leg>`` of each swing leg: its foot, held at the angle of attack, reaches the
   ground — the foot is placed where the generated function puts it and the leg joins the
   mode (a leg that would land in tension, its force falling at once, is ``spring_tension``);
-* ``section_<name>`` of each section to stop at that is crossed in this mode (VLO, apex);
+* ``section_<name>`` of each section to stop at that is crossed in this mode (VLO, apex); a
+  crossing with the section's energy-fixed rate not positive (moving backward) is
+  ``backward_liftoff``;
 * the fall: the body's height (``fall``) down to :data:`rslip.rules.LEG_GUARD_EPS` times the
   length scale is ``singular_leg``.
 
@@ -77,7 +79,8 @@ class HybridRun:
 
     Attributes:
         status: ``Status.OK`` (a section reached), ``SINGULAR_LEG`` (a fall or a stall),
-            ``SPRING_TENSION`` (a leg that would land in tension) or ``NO_LIFTOFF`` (no section
+            ``SPRING_TENSION`` (a leg that would land in tension), ``BACKWARD_LIFTOFF`` (the
+            section crossed moving backward: the body turned back) or ``NO_LIFTOFF`` (no section
             within ``t_max`` or ``max_events``).
         phases: the phases in order.
         x0: the initial hybrid state, shape (nx,).
@@ -263,7 +266,11 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             status = Status.SINGULAR_LEG
             break
         if g.kind == "section":
-            status, section = Status.OK, stop[g.index]
+            spec = stop[g.index]
+            # the section's states have the energy-fixed rate positive (moving forward): a crossing
+            # moving backward is not on it, and the body has turned back
+            moving_back = x[model.state_names.index(spec.energy_fixes)] <= 0
+            status, section = (Status.BACKWARD_LIFTOFF, None) if moving_back else (Status.OK, spec)
             break
         leg = model.legs[g.index]
         if g.kind == "touchdown":

@@ -277,14 +277,21 @@ def _gait(model, params, section, s, energy, step: SectionStep, stride, residual
                        step.run.energy_rel_error)
 
 
+#: the range of the length coordinates of :func:`default_seeds`, in length scales, per section kind:
+#: a VLO has its stance leg compressed (below ℓ = l0), an apex in flight rises above the touchdown
+SEED_RANGE = {"vlo": (0.85, 1.0), "apex": (0.9, 1.3)}
+
+
 def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) -> list[np.ndarray]:
-    """First guesses for :func:`fixed_points`: each length coordinate over [0.85, 1] ℓ in ``n``
-    values, each rate 0 (the symmetric gaits have none at the VLO and the apex)."""
+    """First guesses for :func:`fixed_points`: each length coordinate over its kind's
+    :data:`SEED_RANGE` in ``n`` values, each rate 0 (the symmetric gaits have none at the VLO and
+    the apex)."""
     start = _first(model, section)
+    lo, hi = SEED_RANGE[start.kind]
     axes = []
     for name in start.coordinates:
         unit = model.state_units[model.state_names.index(name)]
-        axes.append(np.linspace(0.85, 1.0, n) * params.length_scale if unit == "length" else np.zeros(1))
+        axes.append(np.linspace(lo, hi, n) * params.length_scale if unit == "length" else np.zeros(1))
     return [np.array(c) for c in np.array(np.meshgrid(*axes, indexing="ij")).reshape(len(axes), -1).T]
 
 

@@ -62,3 +62,27 @@ def test_an_unreachable_section_state_names_the_energy(biped):
         sections.section_map(m, p, "vlo", [0.97, 0.0], 100.0)
     with pytest.raises(ValueError, match=r"give its coordinates \(z, z_dot\)"):
         sections.section_map(m, p, "vlo", [0.97], 820.0)
+
+
+def test_a_running_gait_of_the_biped_is_the_slip_fixed_point():
+    """The same model runs (single stance and flight, the legs alternating): its apex gaits at
+    k̃ = 25, α0 = β = 69° are the one-leg SLIP's fixed points at the same touchdown speed and
+    landing angle (issue 16), multipliers included (a 1-D section map: its one eigenvalue is the
+    SLIP's slope dα'/dα)."""
+    from rslip import shooting
+    from rslip.model import load
+    beta = math.radians(69)
+    m = legged.load("bipedal_slip")
+    p = Params.dimensionless(m, k_tilde=25.0, alpha0=beta)
+    gaits = sections.fixed_points(m, p, "apex", 2.0, seeds=[[0.95], [1.2]])  # E = 2 m g l0
+    assert len(gaits) == 2 and all(g.phases == ("flight", "left", "flight") for g in gaits)
+    slip = load("slip")
+    ps = Params.dimensionless(slip, figure_k=25.0)
+    zd = [math.sqrt(2 * (g.state[0] - math.sin(beta))) for g in gaits]  # falling to the touchdown height
+    speeds = [math.hypot(g.fixed_rate[1], w) for g, w in zip(gaits, zd)]
+    assert speeds[1] == pytest.approx(speeds[0], rel=1e-12)  # one energy, one touchdown speed
+    fps = shooting.fixed_points_given_beta(slip, ps, speeds[0], beta)
+    assert len(fps) == 2
+    for g, w, f in zip(gaits, zd, sorted(fps, key=lambda f: f.alpha)):
+        assert math.atan2(w, g.fixed_rate[1]) == pytest.approx(f.alpha, abs=1e-9)
+        assert g.eigenvalues[0].real == pytest.approx(f.slope, abs=1e-6) and g.eigenvalues[0].imag == 0

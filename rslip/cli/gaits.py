@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+from rslip.cli import legged as legged_cli
 from rslip.cli.common import (
     CliError,
     add_json,
@@ -33,7 +34,10 @@ def fp_dict(fp, eig=None) -> dict:
 
 
 def cmd_fixed_points(args):
+    if legged_cli.is_legged(args):  # a body on several legs: gaits on its declared section
+        return legged_cli.cmd_fixed_points(args)
     from rslip import collocation, shooting
+    args.method = args.method or "collocation"
     if (args.alpha is None) == (args.beta is None):
         raise CliError("--alpha/--beta: give exactly one of --alpha (find β) and --beta (find α)")
     s = resolve(args)
@@ -159,8 +163,10 @@ def register(sub) -> None:
     g = p.add_argument_group("the given angle (one of)")
     g.add_argument("--alpha", type=angle, metavar="DEG", help="given touchdown angle α (find β), degrees")
     g.add_argument("--beta", type=angle, metavar="DEG", help="given landing angle β (find α), degrees")
-    p.add_argument("--method", choices=("collocation", "shooting"), default="collocation",
-                   help="collocation NLP (default) or root-finding on the accurate stride")
+    p.add_argument("--method", choices=("collocation", "shooting"), default=None,
+                   help="collocation NLP (default) or root-finding on the accurate stride (a legged model: "
+                        "shooting, Newton on its section map at fixed --energy)")
+    legged_cli.add_args(p, stride=False)
     add_json(p)
     p.set_defaults(fn=cmd_fixed_points)
     desc = ("follow a fixed point's branch as one parameter changes (β, α, ṽ or --speed, k, or any parameter or "

@@ -8,6 +8,7 @@ import casadi as ca
 import numpy as np
 
 from rslip import __version__
+from rslip.cli import legged as legged_cli
 from rslip.cli.common import (
     CliError,
     add_json,
@@ -31,8 +32,9 @@ MAX_TRAJ_SAMPLES = 2_000_000  # strides × samples × 2 phases
 
 def add_touchdown(p) -> None:
     g = p.add_argument_group("touchdown")
-    g.add_argument("--alpha", type=angle, required=True, metavar="DEG",
-                   help="touchdown angle α: the touchdown velocity's angle below the horizontal, degrees")
+    g.add_argument("--alpha", type=angle, metavar="DEG",
+                   help="touchdown angle α: the touchdown velocity's angle below the horizontal, degrees "
+                        "(required, but for a legged model)")
     g.add_argument("--beta", type=angle, required=True, metavar="DEG",
                    help="landing angle β, degrees (R-SLIP: the mass on the rim β above the horizontal "
                         "behind the rim center; SLIP: the leg's angle from the horizontal)")
@@ -140,6 +142,8 @@ def cmd_params(args):
 
 
 def _ic(args):
+    if args.alpha is None:
+        raise CliError("--alpha: the touchdown angle (degrees) is required")
     return math.radians(args.alpha), math.radians(args.beta)
 
 
@@ -156,6 +160,8 @@ def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
 
 
 def cmd_stride(args):
+    if legged_cli.is_legged(args):  # a body on several legs: a multi-phase stride between sections
+        return legged_cli.cmd_stride(args)
     from rslip.accurate import stride
     s = resolve(args)
     a, b = _ic(args)
@@ -244,7 +250,10 @@ def register(sub) -> None:
 
     command("params", cmd_params, "print every parameter and derived group of a setting, with units",
             speed=False, ic=False)
-    command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown")
+    p = command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown; "
+                                      "for a legged model, from a section state to the next section crossing "
+                                      "through its phases")
+    legged_cli.add_args(p, stride=True)
     p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5)")
     p.add_argument("--cap", "--strides", dest="strides", type=count(MAX_STEPS_STRIDES), default=24, metavar="N",
                    help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES}; --strides is its "

@@ -1,0 +1,137 @@
+"""``stride`` and ``fixed-points`` on a legged model (a body on several legs: ``--model bipedal_slip``).
+
+The model's setting is its parameters (``--set``, ``--k``), the landing angle ``--beta`` (every
+angle of attack the model declares) and the system energy ``--energy`` (the model's energy
+unit: J with SI parameters). The gaits are fixed points of a section map the model declares
+(``--section``, default its first: the VLO), found by shooting on the accurate multi-phase
+stride, with every eigenvalue of the section map.
+"""
+from __future__ import annotations
+
+import math
+
+from rslip import legged
+from rslip.cli.common import CliError, assignment, emit, finite, params_summary
+from rslip.params import MissingParameters, Params, Setting
+
+
+def is_legged(args) -> bool:
+    """Whether ``--model`` names a legged model."""
+    return args.model in legged.available()
+
+
+def resolve(args) -> tuple[Setting, str, float]:
+    """(setting, section name, energy) of a legged model's options; CliError naming the flag."""
+    model = legged.load(args.model)
+    for flag, dest in (("--v", "v"), ("--speed", "speed"), ("--robot", "robot"), ("--kt-tilde", "kt_tilde"),
+                       ("--l-over-r", "l_over_r")):
+        if getattr(args, dest, None) is not None:
+            raise CliError(f"{flag}: the legged model {model.name} takes --energy (and --set), not {flag}")
+    given: dict[str, float] = {}
+    for name, value in args.set:
+        if name in given:
+            raise CliError(f"--set {name}: given twice")
+        if name in model.landing_angles:
+            raise CliError(f"--set {name}: the angle of attack is --beta (degrees)")
+        given[name] = value
+    if args.beta is None or not 0 < args.beta < 90:
+        raise CliError("--beta: the legged model's angle of attack is required, in (0, 90) degrees")
+    given.update({name: math.radians(args.beta) for name in model.landing_angles})
+    try:
+        params = Params.dimensionless(model, figure_k=args.k, **given)
+    except MissingParameters as e:
+        raise CliError(f"--set: {e}") from None
+    except ValueError as e:
+        raise CliError(f"--set/--k: {e}") from None
+    energy = getattr(args, "energy", None)
+    if energy is None:
+        raise CliError(f"--energy: the legged model {model.name} needs the system energy (its energy unit)")
+    section = args.section or model.section_names()[0]
+    if section not in model.section_names():
+        raise CliError(f"--section: model {model.name} has no section {section!r}; it has "
+                       f"{', '.join(model.section_names())}")
+    return Setting(params, math.nan), section, float(energy)
+
+
+def _units(setting: Setting) -> dict:
+    u = setting.units()
+    return {**u, "energy": "mg " + u["length"] if setting.dimensionless else "mass length^2/time^2"}
+
+
+def cmd_fixed_points(args) -> None:
+    if args.alpha is not None:
+        raise CliError("--alpha: a legged model's gaits are found at a given --beta and --energy")
+    if args.method == "collocation":
+        raise CliError("--method collocation: not available for legged models yet; use --method shooting")
+    from rslip import sections  # scipy: loaded by the command, not by `rslip --help`
+    s, section, energy = resolve(args)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    found = sections.fixed_points(model, s.params, section, energy)
+    fps = [{**g.to_dict(), "method": "shooting"} for g in found]
+    lines = []
+    for g in found:
+        d = g.to_dict()
+        state = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
+        lines.append(f"{section}: {state}; |eigenvalues| " + ", ".join(f"{abs(e):.5f}" for e in g.eigenvalues)
+                     + f" ({'stable' if g.stable else 'unstable'}); phases {' > '.join(g.phases)}; "
+                       f"period {g.period:.6g} {s.time_unit}, step length {g.step_length:.6g} {s.length_unit}")
+    emit(args, {"model": model.name, "method": "shooting", "section": section, "energy": energy,
+                "beta_deg": args.beta, "fixed_points": fps, "units": _units(s), "params": params_summary(s)},
+         "\n".join(lines) if lines else f"no fixed point found on {section} at E = {energy:g}")
+
+
+def cmd_stride(args) -> None:
+    if args.alpha is not None:
+        raise CliError("--alpha: a legged model's stride starts from a section state (--state NAME=VALUE)")
+    from rslip import sections
+    s, section, energy = resolve(args)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    start = model.instances(section)[0]
+    given = dict(args.state)
+    unknown = sorted(set(given) - set(start.coordinates))
+    missing = [c for c in start.coordinates if c not in given]
+    if unknown or missing:
+        raise CliError(f"--state: section {section} of {model.name} takes {', '.join(start.coordinates)} "
+                       f"(NAME=VALUE each); " + (f"unknown {', '.join(unknown)}" if unknown else
+                                                 f"missing {', '.join(missing)}"))
+    s0 = [given[c] for c in start.coordinates]
+    try:
+        step = sections.section_map(model, s.params, section, s0, energy, stride=args.full_stride)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    run = step.run
+    d = {"model": model.name, "status": str(run.status), "ok": step.ok, "section": section, "energy": energy,
+         "beta_deg": args.beta, "start": {"instance": start.name, "state": dict(zip(start.coordinates, s0))},
+         "end": None if step.end is None else {
+             "instance": step.end.name,
+             "state": dict(zip(step.end.coordinates, [] if step.s_next is None else step.s_next.tolist()))},
+         "phases": [ph.to_dict() for ph in run.phases], "period": step.period,
+         "step_length": step.step_length if step.ok else None, "double_support_time": run.time_in(2),
+         "energy_rel_error": run.energy_rel_error, "units": _units(s), "params": params_summary(s)}
+    if step.ok:
+        end = ", ".join(f"{k} {v:.8g}" for k, v in d["end"]["state"].items())  # type: ignore[index]
+        text = (f"{model.name}: ok, {start.name} -> {step.end.name if step.end else ''}: {end}\n"
+                f"phases {' > '.join(run.sequence)}; period {step.period:.6g} {s.time_unit}, step length "
+                f"{step.step_length:.6g} {s.length_unit}, double support {run.time_in(2):.6g} {s.time_unit}, "
+                f"energy error {run.energy_rel_error:.2e}")
+    else:
+        text = f"{model.name}: {run.status} after phases {' > '.join(run.sequence)}"
+    emit(args, d, text)
+
+
+def add_args(p, *, stride: bool) -> None:
+    """The legged models' options of ``stride`` and ``fixed-points``."""
+    g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
+    g.add_argument("--energy", type=finite, metavar="E",
+                   help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
+                        "dimensionless analysis); the angle of attack is --beta (degrees)")
+    g.add_argument("--section", metavar="NAME",
+                   help="the Poincaré section the model declares (bipedal_slip: vlo, apex; default the first)")
+    if stride:
+        g.add_argument("--state", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                       help="a coordinate of the start on the section (bipedal_slip's VLO: z=..., z_dot=...), in "
+                            "the parameters' units (repeatable)")
+        g.add_argument("--full-stride", action="store_true",
+                       help="run to the same leg's section (two steps of a symmetric gait), not the next leg's")

@@ -1,0 +1,60 @@
+"""`rslip stride` and `rslip fixed-points` on a legged model (rslip/cli/legged.py): issue 16's
+acceptance command, its JSON, and one-line errors."""
+import json
+
+import pytest
+
+from rslip.cli import main
+
+SETTING = ("--model", "bipedal_slip", "--set", "k=20000", "--set", "m=80", "--set", "l0=1", "--set", "g=9.81")
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_fixed_points_lists_the_walking_gait_with_its_section_state_and_eigenvalues(capsys):
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["method"] == "shooting" and d["section"] == "vlo"
+    (fp,) = d["fixed_points"]
+    assert fp["section"]["name"] == "vlo" and set(fp["section"]["state"]) == {"z", "z_dot", "x_dot"}
+    assert round(fp["section"]["state"]["z"], 4) == 0.9782 and round(fp["section"]["state"]["x_dot"], 3) == 1.090
+    assert len(fp["eigenvalues"]) == 2 and all(len(e) == 2 for e in fp["eigenvalues"])
+    assert round(abs(complex(*fp["eigenvalues"][0])), 3) == 1.160 and fp["stable"] is False
+    assert fp["phases"] == ["left", "left_right", "right"]
+    assert round(fp["period"], 3) == 0.475 and round(fp["step_length"], 3) == 0.561
+    assert d["params"]["parameters"]["alpha0"]["value"] == pytest.approx(1.2042771838760873)
+
+
+def test_stride_runs_through_the_phases_to_the_next_section(capsys):
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                       "--state", "z_dot=0", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["ok"] and d["end"]["instance"] == "vlo_right"
+    assert [ph["mode"] for ph in d["phases"]] == ["left", "left_right", "right"]
+    assert d["end"]["state"]["z"] == pytest.approx(0.9782346411, abs=1e-8) and d["energy_rel_error"] < 1e-9
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                       "--state", "z_dot=0", "--full-stride", "--json")
+    assert [ph["mode"] for ph in json.loads(out)["phases"]] == ["left", "left_right", "right", "left_right", "left"]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"), "--energy: the legged model"),
+    (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.97"), "--state: section vlo of "
+                                                                                   "bipedal_slip takes z, z_dot"),
+    (("stride", *SETTING, "--energy", "100", "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
+     "--state/--energy: section vlo: the energy E = 100 is below"),
+    (("stride", *SETTING, "--energy", "820", "--beta", "69", "--alpha", "20", "--state", "z=0.97"), "--alpha: "),
+    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--section", "hop"), "--section: model "
+                                                                                         "bipedal_slip has no section"),
+    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--method", "collocation"), "--method collocation"),
+    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--v", "1"), "--v: the legged model"),
+    (("params", *SETTING), "--model: bipedal_slip is a legged model"),
+    (("stride", "--model", "slip", "--k", "20", "--v", "2", "--beta", "60"), "--alpha: the touchdown angle"),
+])
+def test_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and message in err and err.count("\n") == 1
