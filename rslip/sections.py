@@ -33,8 +33,10 @@ from rslip.results import jsonable
 from rslip.status import Status
 
 #: central-difference step of the section map's Jacobian, relative to the coordinate's scale
-#: (the length scale, or the speed scale sqrt(g ℓ))
-FD_STEP = 1e-5
+#: (the length scale, or the speed scale sqrt(g ℓ)). Measured on the bipedal SLIP's walking gait
+#: against the multi-phase collocation's exact Jacobian: the eigenvalues' error is ~1.2e3 h²
+#: (1.2e-7 at h = 1e-5) down to 2e-9 at h = 1e-6, where the integrator's noise begins
+FD_STEP = 1e-6
 #: Newton stops when |P(s) − s| (relative to the coordinates' scales) is below this
 NEWTON_TOL = 1e-12
 #: two fixed points closer than this (relative to the scales) are one
