@@ -29,6 +29,16 @@ def test_fixed_points_lists_the_walking_gait_with_its_section_state_and_eigenval
     assert d["params"]["parameters"]["alpha0"]["value"] == pytest.approx(1.2042771838760873)
 
 
+def test_fixed_points_by_collocation_agrees_with_shooting(capsys):
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--method",
+                       "collocation", "--json")
+    d = json.loads(out)
+    (fp,) = d["fixed_points"]
+    assert code == 0 and d["method"] == fp["method"] == "collocation" and fp["shooting_difference"] < 1e-9
+    assert round(fp["section"]["state"]["z"], 4) == 0.9782 and round(abs(complex(*fp["eigenvalues"][0])), 3) == 1.160
+    assert fp["resimulation_residual"] < 1e-9
+
+
 def test_stride_runs_through_the_phases_to_the_next_section(capsys):
     code, out, _ = run(capsys, "stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
                        "--state", "z_dot=0", "--json")
@@ -50,7 +60,6 @@ def test_stride_runs_through_the_phases_to_the_next_section(capsys):
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--alpha", "20", "--state", "z=0.97"), "--alpha: "),
     (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--section", "hop"), "--section: model "
                                                                                          "bipedal_slip has no section"),
-    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--method", "collocation"), "--method collocation"),
     (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--v", "1"), "--v: the legged model"),
     (("params", *SETTING), "--model: bipedal_slip is a legged model"),
     (("stride", "--model", "slip", "--k", "20", "--v", "2", "--beta", "60"), "--alpha: the touchdown angle"),

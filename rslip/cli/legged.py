@@ -61,22 +61,39 @@ def _units(setting: Setting) -> dict:
 def cmd_fixed_points(args) -> None:
     if args.alpha is not None:
         raise CliError("--alpha: a legged model's gaits are found at a given --beta and --energy")
-    if args.method == "collocation":
-        raise CliError("--method collocation: not available for legged models yet; use --method shooting")
     from rslip import sections  # scipy: loaded by the command, not by `rslip --help`
     s, section, energy = resolve(args)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
+    method = args.method or "shooting"
     found = sections.fixed_points(model, s.params, section, energy)
     fps = [{**g.to_dict(), "method": "shooting"} for g in found]
+    if method == "collocation":  # each gait again as one multi-phase NLP over its phase sequence
+        from rslip import multiphase
+        for fp, g in zip(fps, found):
+            col = multiphase.solve(model, s.params, section, g.state, energy)
+            if not col.success:
+                fp["collocation_failure"] = col.status
+                continue
+            state = dict(zip(col.coordinates, col.state.tolist()))
+            state[g.fixed_rate[0]] = fp["section"]["state"][g.fixed_rate[0]]
+            fp.update({"method": "collocation", "section": {"name": section, "state": state},
+                       "eigenvalues": [[float(e.real), float(e.imag)] for e in col.eigenvalues],
+                       "multipliers": [abs(e) for e in col.eigenvalues], "stable": col.stable,
+                       "period": col.period, "step_length": col.step_length,
+                       "double_support_time": col.double_support,
+                       "resimulation_residual": col.resimulation_residual,
+                       "mesh": {"intervals": col.mesh[0], "degree": col.mesh[1]},
+                       "shooting_difference": float(max(abs(col.state - g.state)))})
     lines = []
-    for g in found:
-        d = g.to_dict()
+    for d in fps:
         state = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
-        lines.append(f"{section}: {state}; |eigenvalues| " + ", ".join(f"{abs(e):.5f}" for e in g.eigenvalues)
-                     + f" ({'stable' if g.stable else 'unstable'}); phases {' > '.join(g.phases)}; "
-                       f"period {g.period:.6g} {s.time_unit}, step length {g.step_length:.6g} {s.length_unit}")
-    emit(args, {"model": model.name, "method": "shooting", "section": section, "energy": energy,
+        lines.append(f"{section}: {state}; |eigenvalues| " + ", ".join(f"{m:.5f}" for m in d["multipliers"])
+                     + f" ({'stable' if d['stable'] else 'unstable'}); phases {' > '.join(d['phases'])}; "
+                       f"period {d['period']:.6g} {s.time_unit}, step length {d['step_length']:.6g} "
+                       f"{s.length_unit}; {d['method']}"
+                     + (f" (collocation failed: {d['collocation_failure']})" if "collocation_failure" in d else ""))
+    emit(args, {"model": model.name, "method": method, "section": section, "energy": energy,
                 "beta_deg": args.beta, "fixed_points": fps, "units": _units(s), "params": params_summary(s)},
          "\n".join(lines) if lines else f"no fixed point found on {section} at E = {energy:g}")
 
