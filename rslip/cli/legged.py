@@ -87,8 +87,8 @@ def cmd_fixed_points(args) -> None:
                        "shooting_difference": float(max(abs(col.state - g.state)))})
     lines = []
     for d in fps:
-        state = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
-        lines.append(f"{section}: {state}; |eigenvalues| " + ", ".join(f"{m:.5f}" for m in d["multipliers"])
+        text = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
+        lines.append(f"{section}: {text}; |eigenvalues| " + ", ".join(f"{m:.5f}" for m in d["multipliers"])
                      + f" ({'stable' if d['stable'] else 'unstable'}); phases {' > '.join(d['phases'])}; "
                        f"period {d['period']:.6g} {s.time_unit}, step length {d['step_length']:.6g} "
                        f"{s.length_unit}; {d['method']}"
