@@ -116,10 +116,9 @@ def _problem(model: LeggedModel, plan: Plan, N: int, d: int) -> _Problem:
         elif kind == "liftoff":
             res.append(fn[f"liftoff_{name}"](end, p)[0])
             nxt = end
-        elif kind == "section":
-            if k != K - 1:
-                raise ValueError(f"the plan's section event {event} is not its last")
+        elif kind == "section":  # the last, or a crossing on the way (an apex of each flight)
             res.append(fn[event](end, p)[0])
+            nxt = end
         else:
             raise ValueError(f"a phase that ends by {event!r} cannot be collocated")
     if end is None or not plan.events[-1].startswith("section_"):
@@ -211,14 +210,17 @@ class CollocatedGait:
 
 
 def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *, intervals: int = INTERVALS,
-          degree: int = DEGREE, stride: bool = False) -> CollocatedGait:
+          degree: int = DEGREE, stride: bool = False, crossings: int = 1) -> CollocatedGait:
     """The gait near the section state s0 at energy E by multi-phase collocation.
 
     The phase sequence and the initial guess are the accurate section map's from s0
     (:func:`rslip.sections.section_map`); ``intervals`` × ``degree`` is each phase's mesh.
-    ``stride``: collocate the full stride (back at the same leg's section), else a step.
+    ``stride``: collocate the full stride (back at the same leg's section), else a step;
+    ``crossings``: the map returns at this crossing of the section (the earlier ones split a
+    phase, their guard zero there).
     """
-    first = sections.section_map(model, params, section, s0, energy, stride=stride, dense=True)
+    first = sections.section_map(model, params, section, s0, energy, stride=stride, crossings=crossings,
+                                 dense=True)
     plan = Plan.of(first.run, model, section)
     prob = _problem(model, plan, int(intervals), int(degree))
     solver, ng = _solver(model, plan, int(intervals), int(degree))
@@ -248,7 +250,7 @@ def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *
     start = model.instances(section)[0]
     scale = sections._scales(model, params, start.coordinates)
     try:
-        re = sections.section_map(model, params, section, s, energy, stride=stride)
+        re = sections.section_map(model, params, section, s, energy, stride=stride, crossings=crossings)
         resim = float(np.max(np.abs(re.s_next - s) / scale)) if re.ok and re.s_next is not None else math.inf
     except ValueError:
         resim = math.inf

@@ -110,8 +110,13 @@ class HybridRun:
 
     @property
     def sequence(self) -> tuple[str, ...]:
-        """The phase sequence: each phase's mode name."""
-        return tuple(ph.mode for ph in self.phases)
+        """The phase sequence: each phase's mode name (a phase split by a section crossing on the
+        way, such as the apex of a flight, once)."""
+        out: list[str] = []
+        for ph, prev in zip(self.phases, (None,) + self.phases[:-1]):
+            if not (prev is not None and prev.mode == ph.mode and prev.ended_by.startswith("section_")):
+                out.append(ph.mode)
+        return tuple(out)
 
     def time_in(self, n_legs: int) -> float:
         """The time spent with exactly ``n_legs`` legs in stance (2: double support)."""
@@ -207,7 +212,7 @@ def energy(model: LeggedModel, params: Params, x: np.ndarray, mode: Mode) -> flo
 
 def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequence[SectionSpec] = (),
              t_max: float | None = None, max_events: int = MAX_EVENTS, rtol: float = 1e-12, atol: float = 1e-12,
-             dense: bool = False, started_on: Sequence[str] = ()) -> HybridRun:
+             dense: bool = False, started_on: Sequence[str] = (), crossings: int = 1) -> HybridRun:
     """Run a legged model from the hybrid state x0 (shape (nx,)) in contact mode ``mode``.
 
     Args:
@@ -222,6 +227,8 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
         dense: keep each phase's dense solution (``HybridRun.solutions``).
         started_on: names of guards that are zero at x0 and must leave zero before they count
             (``section_vlo_left`` when x0 lies on that section).
+        crossings: stop at this crossing of a section of ``stop`` (the earlier ones end a phase
+            and the run goes on in the same mode).
 
     Returns:
         HybridRun: the status, the phases and the final state (module docstring).
@@ -245,7 +252,10 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
     zero = set(started_on)
     swing_since = {i: -np.inf for i in range(len(model.legs)) if i not in mode.legs}
     status, section = Status.NO_LIFTOFF, None
-    for n in range(int(max_events) + 1):
+    n_crossed = 0
+    if int(crossings) != crossings or crossings < 1:
+        raise ValueError(f"crossings must be a positive whole number, got {crossings!r}")
+    for n in range(int(max_events) + int(crossings)):
         guards = _guards(model, p, mode, stop, length)
         if n > 0:
             zero = {gd.name for gd in guards if abs(gd.fn(x)) <= AT_ZERO} | zero
@@ -269,9 +279,15 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             spec = stop[g.index]
             # the section's states have the energy-fixed rate positive (moving forward): a crossing
             # moving backward is not on it, and the body has turned back
-            moving_back = x[model.state_names.index(spec.energy_fixes)] <= 0
-            status, section = (Status.BACKWARD_LIFTOFF, None) if moving_back else (Status.OK, spec)
-            break
+            if x[model.state_names.index(spec.energy_fixes)] <= 0:
+                status = Status.BACKWARD_LIFTOFF
+                break
+            n_crossed += 1
+            if n_crossed >= crossings:
+                status, section = Status.OK, spec
+                break
+            zero = {g.name}  # on through the section, in the same mode
+            continue
         leg = model.legs[g.index]
         if g.kind == "touchdown":
             foot = _scalar(model.native(f"touchdown_{leg.name}")(x, p)[2])

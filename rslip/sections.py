@@ -41,6 +41,8 @@ FD_STEP = 1e-6
 NEWTON_TOL = 1e-12
 #: two fixed points closer than this (relative to the scales) are one
 SAME_GAIT = 1e-7
+#: the most halvings of one Newton step (backtracking)
+MAX_HALVINGS = 12
 
 
 @dataclass(frozen=True)
@@ -117,7 +119,7 @@ def section_coords(model: LeggedModel, params: Params, instance: SectionSpec, x)
 
 
 def section_map(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-                dense: bool = False, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
+                crossings: int = 1, dense: bool = False, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
     """P(s): from the section's first instance at coordinates s and energy E to its next crossing.
 
     Args:
@@ -126,20 +128,22 @@ def section_map(model: LeggedModel, params: Params, section: str, s, energy: flo
         s: the section coordinates (:attr:`rslip.legged.SectionSpec.coordinates`), shape (n,).
         energy: the system energy E (parameters' unit).
         stride: return at the same instance (a full stride), also for a symmetric section.
+        crossings: return at this crossing (2: a bounding stride from apex to apex has two
+            flights, each with its apex).
         dense, rtol, atol: as :func:`rslip.phases.simulate`.
     """
     start = _first(model, section)
     stops = model.instances(section) if start.symmetric and not stride else (start,)
     x0 = section_state(model, params, start, s, energy)
     run = simulate(model, params, x0, start.mode, stop=stops, dense=dense, rtol=rtol, atol=atol,
-                   started_on=(f"section_{start.name}",))
+                   started_on=(f"section_{start.name}",), crossings=crossings)
     end = run.section
     s_next = section_coords(model, params, end, run.x_end) if end is not None else None
     return SectionStep(start, np.asarray(s, dtype=float).ravel(), float(energy), run, end, s_next)
 
 
 def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-             step: float = FD_STEP) -> np.ndarray:
+             crossings: int = 1, step: float = FD_STEP) -> np.ndarray:
     """DP(s), shape (n, n), by central differences of the accurate section map (steps ``step``
     times each coordinate's scale). ValueError when a perturbed map fails."""
     s = np.asarray(s, dtype=float).ravel()
@@ -148,7 +152,8 @@ def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float,
     for j in range(s.size):
         e = np.zeros(s.size)
         e[j] = h[j]
-        plus, minus = (section_map(model, params, section, s + d, energy, stride=stride) for d in (e, -e))
+        plus, minus = (section_map(model, params, section, s + d, energy, stride=stride, crossings=crossings)
+                       for d in (e, -e))
         if not (plus.ok and minus.ok):
             bad = plus if not plus.ok else minus
             raise ValueError(f"the section map fails next to s = {s.tolist()} ({bad.status})")
@@ -176,6 +181,7 @@ class SectionGait:
         residual: |P(s*) − s*| relative to the scales.
         stride: whether the map is the full stride (else a step of a symmetric section).
         energy_rel_error: the run's largest |ΔE| / (m g ℓ).
+        crossings: the map returns at this crossing of the section.
     """
 
     model: str
@@ -192,6 +198,7 @@ class SectionGait:
     residual: float
     stride: bool
     energy_rel_error: float
+    crossings: int = 1
 
     @property
     def stable(self) -> bool:
@@ -215,6 +222,7 @@ class SectionGait:
                          "period": self.period, "step_length": self.step_length,
                          "double_support_time": self.double_support, "energy": self.energy,
                          "residual": self.residual, "map": "stride" if self.stride else "step",
+                         "crossings": self.crossings,
                          "energy_rel_error": self.energy_rel_error})
 
 
@@ -223,11 +231,12 @@ class NoConvergence(ValueError):
 
 
 def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float, *, stride: bool = False,
-                tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
-    """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy.
+                crossings: int = 1, tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
+    """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy, each step
+    halved (at most :data:`MAX_HALVINGS` times) until the map succeeds and |P(s) − s| decreases.
 
     Args:
-        model, params, section, energy, stride: as :func:`section_map`.
+        model, params, section, energy, stride, crossings: as :func:`section_map`.
         s0: the first guess of the section coordinates, shape (n,).
         tol: convergence on |P(s) − s| relative to the coordinates' scales.
         max_iter: the most Newton steps.
@@ -238,37 +247,47 @@ def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: fl
     start = _first(model, section)
     scale = _scales(model, params, start.coordinates)
     s = np.asarray(s0, dtype=float).ravel().copy()
+
+    def residual(s):
+        """(step, F) of the map at s, or (None, None) where it fails."""
+        try:
+            st = section_map(model, params, section, s, energy, stride=stride, crossings=crossings)
+        except ValueError:
+            return None, None
+        if not st.ok or st.s_next is None:
+            return st, None
+        return st, st.s_next - s
+
+    step, F = residual(s)
+    if F is None:
+        why = "no section state there" if step is None else str(step.status)
+        raise NoConvergence(f"the section map fails at s0 = {s.tolist()} ({why})")
     for _ in range(int(max_iter)):
+        assert step is not None
+        size = float(np.max(np.abs(F) / scale))
+        if size < tol:
+            return _gait(model, params, section, s, energy, step, stride, crossings, size)
         try:
-            step = section_map(model, params, section, s, energy, stride=stride)
-        except ValueError as e:
-            raise NoConvergence(str(e)) from None
-        if not step.ok:
-            raise NoConvergence(f"the section map fails at s = {s.tolist()} ({step.status})")
-        assert step.s_next is not None
-        F = step.s_next - s
-        if np.max(np.abs(F) / scale) < tol:
-            return _gait(model, params, section, s, energy, step, stride, float(np.max(np.abs(F) / scale)))
-        try:
-            J = jacobian(model, params, section, s, energy, stride=stride)
+            J = jacobian(model, params, section, s, energy, stride=stride, crossings=crossings)
             ds = np.linalg.solve(J - np.eye(s.size), -F)
         except (ValueError, np.linalg.LinAlgError) as e:
             raise NoConvergence(str(e)) from None
-        # damp a step that would leave the region where the energy reaches the state
-        for _ in range(20):
-            try:
-                section_state(model, params, start, s + ds, energy)
+        # backtracking: halve the step until the map succeeds and the residual decreases
+        for _ in range(MAX_HALVINGS):
+            st, Fc = residual(s + ds)
+            if Fc is not None and float(np.max(np.abs(Fc) / scale)) < size:
                 break
-            except ValueError:
-                ds = ds / 2
-        s = s + ds
+            ds = ds / 2
+        else:
+            raise NoConvergence(f"no Newton step from s = {s.tolist()} decreases |P(s) - s| = {size:.3g}")
+        s, step, F = s + ds, st, Fc
     raise NoConvergence(f"Newton on the {section} map did not converge in {max_iter} steps from s0 = "
                         f"{np.asarray(s0).tolist()}")
 
 
-def _gait(model, params, section, s, energy, step: SectionStep, stride, residual) -> SectionGait:
+def _gait(model, params, section, s, energy, step: SectionStep, stride, crossings, residual) -> SectionGait:
     start = step.start
-    J = jacobian(model, params, section, s, energy, stride=stride)
+    J = jacobian(model, params, section, s, energy, stride=stride, crossings=crossings)
     eig = np.linalg.eigvals(J)
     eig = eig[np.argsort(-np.abs(eig), kind="stable")]
     x0 = step.run.x0
@@ -276,7 +295,7 @@ def _gait(model, params, section, s, energy, step: SectionStep, stride, residual
     return SectionGait(model.name, start.section, start.coordinates, s.copy(), float(energy),
                        (fixed, float(x0[model.state_names.index(fixed)])), eig, step.run.sequence,
                        step.period, step.step_length, step.run.time_in(2), residual, bool(stride),
-                       step.run.energy_rel_error)
+                       step.run.energy_rel_error, int(crossings))
 
 
 #: the range of the length coordinates of :func:`default_seeds`, in length scales, per section kind:
@@ -298,7 +317,7 @@ def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) 
 
 
 def fixed_points(model: LeggedModel, params: Params, section: str, energy: float, *, seeds=None,
-                 stride: bool = False) -> list[SectionGait]:
+                 stride: bool = False, crossings: int = 1) -> list[SectionGait]:
     """Every gait Newton finds from ``seeds`` (default :func:`default_seeds`), one per fixed
     point, ordered by their first coordinate."""
     start = _first(model, section)
@@ -306,7 +325,7 @@ def fixed_points(model: LeggedModel, params: Params, section: str, energy: float
     found: list[SectionGait] = []
     for s0 in default_seeds(model, params, section) if seeds is None else seeds:
         try:
-            gait = fixed_point(model, params, section, s0, energy, stride=stride)
+            gait = fixed_point(model, params, section, s0, energy, stride=stride, crossings=crossings)
         except NoConvergence:
             continue
         if all(np.max(np.abs(gait.state - f.state) / scale) > SAME_GAIT for f in found):

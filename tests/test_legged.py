@@ -109,3 +109,25 @@ def test_a_legged_declaration_refuses_what_it_cannot_derive():
     open_section = dataclasses.replace(decl.sections[0], coordinates=(b.z,))
     with pytest.raises(ValueError, match=r"section vlo leaves \['z_dot'\] undetermined"):
         dataclasses.replace(decl, sections=(open_section,))
+
+
+def test_a_body_frame_angle_of_attack_turns_with_the_pitch():
+    """A leg declared with frame="body" lands at α from the body's axis: its foot, held at l0
+    from the hip, points α − pitch below the horizontal."""
+    sp = pytest.importorskip("sympy")
+    import dataclasses
+
+    from derive.legs import derive_legged
+    from derive.models import bounding_quadruped as q
+    decl = q.MODEL
+    body = dataclasses.replace(decl, legs=tuple(dataclasses.replace(leg, frame="body") for leg in decl.legs))
+    fn = {f.name: f for f in derive_legged(body)}["touchdown_front"]
+    syms = [s for _, group in fn.inputs for s in group]
+    guard, _, foot = (sp.lambdify(syms, mat, "numpy") for _, mat in fn.outputs)
+    x = dict(x=0.1, z=0.9, pitch=0.2, x_dot=1, z_dot=0, pitch_dot=0, foot_hind=0, foot_front=0)
+    p = dict(m=1, g=1, l0=1, k=20, J=0.5, d=0.85, alpha_hind=1.2, alpha_front=1.2)
+    vals = [x.get(s.name, p.get(s.name)) for s in syms]
+    hip = np.array([0.1 + 0.85 * math.cos(0.2), 0.9 + 0.85 * math.sin(0.2)])
+    world = 1.2 - 0.2
+    assert float(foot(*vals)[0, 0]) == pytest.approx(hip[0] + math.cos(world), abs=1e-14)
+    assert float(guard(*vals)[0, 0]) == pytest.approx(-(hip[1] - math.sin(world)), abs=1e-14)
