@@ -134,6 +134,8 @@ class Section:
         legs: for ``"vlo"``, the names of the legs whose VLO it is (default every leg).
         symmetric: the legs of ``legs`` are identical, so the section map may return at any of
             them (a step); else it returns at the same leg (a stride).
+        crossings: the section map returns at this crossing (a bounding stride has two flights,
+            each with its apex: 2).
     """
 
     name: str
@@ -143,6 +145,7 @@ class Section:
     energy_fixes: sp.Symbol
     legs: tuple[str, ...] = ()
     symmetric: bool = True
+    crossings: int = 1
 
 
 @dataclass(frozen=True)
@@ -224,6 +227,8 @@ class LeggedModel:
             unknown = set(s.legs) - set(lnames)
             if unknown:
                 raise ValueError(f"model {self.name}: section {s.name} names unknown legs {sorted(unknown)}")
+            if int(s.crossings) != s.crossings or s.crossings < 1:
+                raise ValueError(f"model {self.name}: section {s.name}: crossings must be a positive whole number")
             free = state - set(s.coordinates) - {s.energy_fixes} - set(_section_fixed(b, s))
             if free:
                 raise ValueError(f"model {self.name}: section {s.name} leaves {sorted(map(str, free))} undetermined")
@@ -455,7 +460,8 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
     modes = tuple((mode_name(legs), tuple(leg.name for leg in legs)) for legs in model.modes())
     legs = tuple((leg.name, leg.description, leg.frame) for leg in model.legs)
     sections = tuple((instance_name(s, leg), s.name, s.kind, () if leg is None else (leg.name,),
-                      tuple(c.name for c in s.coordinates), s.energy_fixes.name, s.symmetric, s.description)
+                      tuple(c.name for c in s.coordinates), s.energy_fixes.name, s.symmetric, s.description,
+                      int(s.crossings))
                      for s, leg in section_instances(model))
     doc = (
         f"{model.doc.strip()}\n\n"
@@ -484,7 +490,7 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
         "#: (name, legs in stance) per contact mode; ode_<name>, energy_<name>",
         f"MODES = {modes!r}",
         "#: (name, section, kind, its stance legs, coordinate names, rate fixed by the energy, symmetric, "
-        "description)",
+        "description, the crossing its map returns at)",
         f"SECTIONS = {sections!r}",
         "#: the parameters that are angles of attack (set from a landing angle)",
         f"LANDING_ANGLES = {tuple(s.name for s in model.landing_angles)!r}",

@@ -1,5 +1,5 @@
 # generated from derive/models/bounding_quadruped.py by `python -m derive` (sympy 1.14.0) -- do not edit;
-# regenerate with `python -m derive`. Source sha256: 99d2e24110f0d6ca18c08c996918248033805a446248e7d9027ef15c187895b7
+# regenerate with `python -m derive`. Source sha256: 5e5e90b86a250361ef237a293d59be1d4bd196163765738cd0899757ffd09a06
 r"""Sagittal bounding quadruped: a rigid body with pitch inertia on a hind and a front spring leg
 (Poulakakis, Papadopoulos & Buehler 2006, Int. J. Robot. Res. 25:669; the slip_quadruped of
 Legged_Model_Zoo).
@@ -19,7 +19,9 @@ l0, stiffness k) with a point foot that stays put on the ground in its stance::
 pitch is positive nose up. A leg in flight is held at its angle of attack (alpha_hind,
 alpha_front, from the ground, foot in front of its hip) and lands when its foot reaches the
 ground; it lifts off when its force is back at zero (L = l0). Section: the flight apex
-(z_dot = 0 descending) with state (z, pitch, pitch_dot); the system energy fixes x_dot.
+(z_dot = 0 descending) with state (z, pitch, pitch_dot); the system energy fixes x_dot. A
+bounding stride (hind stance, flight, front stance, flight) crosses it twice: its map returns
+at the second apex.
 
 Hybrid state vector x (STATE_NAMES):
      0  x          [length]  horizontal position of the center of mass
@@ -44,7 +46,7 @@ Parameter vector p (PARAM_NAMES):
 Contact modes (MODES): flight (no leg), hind (hind), front (front), hind_front (hind, front)
 
 Sections (SECTIONS):
-    apex         flight apex: z_dot = 0 descending, no foot on the ground
+    apex         flight apex: z_dot = 0 descending, no foot on the ground; a bounding stride returns at the second apex
 
 Functions (casadi.Function, named inputs and outputs):
     ode_flight(x, p) -> xdot: x' = f(x, p) with no leg in stance (the feet do not move)
@@ -86,8 +88,8 @@ PARAM_UNITS = ('mass', 'length/time^2', 'length', 'mass/time^2', 'mass length^2'
 LEGS = (('hind', 'the hind leg: a linear spring k (l0 - L), hip at -d on the body axis', 'world'), ('front', 'the front leg: a linear spring k (l0 - L), hip at d on the body axis', 'world'))
 #: (name, legs in stance) per contact mode; ode_<name>, energy_<name>
 MODES = (('flight', ()), ('hind', ('hind',)), ('front', ('front',)), ('hind_front', ('hind', 'front')))
-#: (name, section, kind, its stance legs, coordinate names, rate fixed by the energy, symmetric, description)
-SECTIONS = (('apex', 'apex', 'apex', (), ('z', 'pitch', 'pitch_dot'), 'x_dot', True, 'flight apex: z_dot = 0 descending, no foot on the ground'),)
+#: (name, section, kind, its stance legs, coordinate names, rate fixed by the energy, symmetric, description, the crossing its map returns at)
+SECTIONS = (('apex', 'apex', 'apex', (), ('z', 'pitch', 'pitch_dot'), 'x_dot', True, 'flight apex: z_dot = 0 descending, no foot on the ground; a bounding stride returns at the second apex', 2),)
 #: the parameters that are angles of attack (set from a landing angle)
 LANDING_ANGLES = ('alpha_hind', 'alpha_front')
 FUNCTIONS = ('ode_flight', 'energy_flight', 'ode_hind', 'energy_hind', 'ode_front', 'energy_front', 'ode_hind_front', 'energy_hind_front', 'leg_hind', 'liftoff_hind', 'touchdown_hind', 'leg_front', 'liftoff_front', 'touchdown_front', 'fall', 'section_apex', 'section_apex_state', 'section_apex_coords', 'scales', 'relations', 'groups', 'solve_k_tilde', 'solve_J_tilde')

@@ -57,6 +57,7 @@ class SectionSpec:
         energy_fixes: the name of the rate the energy fixes.
         symmetric: the section's legs are identical: its map may return at any of its instances.
         description: one line.
+        crossings: its map returns at this crossing (2 for a bounding stride's two apexes).
     """
 
     name: str
@@ -67,6 +68,7 @@ class SectionSpec:
     energy_fixes: str
     symmetric: bool
     description: str
+    crossings: int = 1
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,8 +136,8 @@ def _load(name: str, folder: str | None) -> LeggedModel:
     modes = tuple(Mode(n, tuple(index[leg] for leg in ls)) for n, ls in mod.MODES)
     by_legs = {m.legs: m for m in modes}
     sections = tuple(SectionSpec(n, sec, kind, by_legs[tuple(index[leg] for leg in ls)], tuple(coords), fixed,
-                                 bool(sym), desc)
-                     for n, sec, kind, ls, coords, fixed, sym, desc in mod.SECTIONS)
+                                 bool(sym), desc, int(crossings))
+                     for n, sec, kind, ls, coords, fixed, sym, desc, crossings in mod.SECTIONS)
     return LeggedModel(
         name=mod.NAME, label=getattr(mod, "LABEL", mod.NAME), state_names=tuple(mod.STATE_NAMES),
         state_units=tuple(mod.STATE_UNITS), params=tuple(ParamSpec(*row) for row in mod.PARAMS),

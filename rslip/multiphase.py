@@ -210,14 +210,14 @@ class CollocatedGait:
 
 
 def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *, intervals: int = INTERVALS,
-          degree: int = DEGREE, stride: bool = False, crossings: int = 1) -> CollocatedGait:
+          degree: int = DEGREE, stride: bool = False, crossings: int | None = None) -> CollocatedGait:
     """The gait near the section state s0 at energy E by multi-phase collocation.
 
     The phase sequence and the initial guess are the accurate section map's from s0
     (:func:`rslip.sections.section_map`); ``intervals`` × ``degree`` is each phase's mesh.
     ``stride``: collocate the full stride (back at the same leg's section), else a step;
-    ``crossings``: the map returns at this crossing of the section (the earlier ones split a
-    phase, their guard zero there).
+    ``crossings``: the map returns at this crossing of the section, default its declared one
+    (the earlier ones split a phase, their guard zero there).
     """
     first = sections.section_map(model, params, section, s0, energy, stride=stride, crossings=crossings,
                                  dense=True)

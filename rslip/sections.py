@@ -119,7 +119,8 @@ def section_coords(model: LeggedModel, params: Params, instance: SectionSpec, x)
 
 
 def section_map(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-                crossings: int = 1, dense: bool = False, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
+                crossings: int | None = None, dense: bool = False, rtol: float = 1e-12,
+                atol: float = 1e-12) -> SectionStep:
     """P(s): from the section's first instance at coordinates s and energy E to its next crossing.
 
     Args:
@@ -128,11 +129,12 @@ def section_map(model: LeggedModel, params: Params, section: str, s, energy: flo
         s: the section coordinates (:attr:`rslip.legged.SectionSpec.coordinates`), shape (n,).
         energy: the system energy E (parameters' unit).
         stride: return at the same instance (a full stride), also for a symmetric section.
-        crossings: return at this crossing (2: a bounding stride from apex to apex has two
-            flights, each with its apex).
+        crossings: return at this crossing; default the section's declared one (2 for a bounding
+            stride from apex to apex: it has two flights, each with its apex).
         dense, rtol, atol: as :func:`rslip.phases.simulate`.
     """
     start = _first(model, section)
+    crossings = start.crossings if crossings is None else crossings
     stops = model.instances(section) if start.symmetric and not stride else (start,)
     x0 = section_state(model, params, start, s, energy)
     run = simulate(model, params, x0, start.mode, stop=stops, dense=dense, rtol=rtol, atol=atol,
@@ -143,7 +145,7 @@ def section_map(model: LeggedModel, params: Params, section: str, s, energy: flo
 
 
 def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-             crossings: int = 1, step: float = FD_STEP) -> np.ndarray:
+             crossings: int | None = None, step: float = FD_STEP) -> np.ndarray:
     """DP(s), shape (n, n), by central differences of the accurate section map (steps ``step``
     times each coordinate's scale). ValueError when a perturbed map fails."""
     s = np.asarray(s, dtype=float).ravel()
@@ -231,7 +233,7 @@ class NoConvergence(ValueError):
 
 
 def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float, *, stride: bool = False,
-                crossings: int = 1, tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
+                crossings: int | None = None, tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
     """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy, each step
     halved (at most :data:`MAX_HALVINGS` times) until the map succeeds and |P(s) − s| decreases.
 
@@ -295,7 +297,7 @@ def _gait(model, params, section, s, energy, step: SectionStep, stride, crossing
     return SectionGait(model.name, start.section, start.coordinates, s.copy(), float(energy),
                        (fixed, float(x0[model.state_names.index(fixed)])), eig, step.run.sequence,
                        step.period, step.step_length, step.run.time_in(2), residual, bool(stride),
-                       step.run.energy_rel_error, int(crossings))
+                       step.run.energy_rel_error, int(start.crossings if crossings is None else crossings))
 
 
 #: the range of the length coordinates of :func:`default_seeds`, in length scales, per section kind:
@@ -317,7 +319,7 @@ def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) 
 
 
 def fixed_points(model: LeggedModel, params: Params, section: str, energy: float, *, seeds=None,
-                 stride: bool = False, crossings: int = 1) -> list[SectionGait]:
+                 stride: bool = False, crossings: int | None = None) -> list[SectionGait]:
     """Every gait Newton finds from ``seeds`` (default :func:`default_seeds`), one per fixed
     point, ordered by their first coordinate."""
     start = _first(model, section)

@@ -25,7 +25,7 @@ def quad():
 @pytest.fixture(scope="module")
 def bound(quad):
     m, p = quad
-    return sections.fixed_point(m, p, "apex", SEED, ENERGY, crossings=2)
+    return sections.fixed_point(m, p, "apex", SEED, ENERGY)
 
 
 def test_each_mode_is_gravity_plus_the_legs_forces_and_moments(quad, rng):
@@ -68,7 +68,7 @@ def test_a_passive_bounding_gait_with_pitch_in_its_eigenvalues(quad, bound):
 
 def test_energy_is_conserved_over_the_bounding_stride_to_1e_9(quad, bound):
     m, p = quad
-    run = sections.section_map(m, p, "apex", bound.state, ENERGY, crossings=2, dense=True).run
+    run = sections.section_map(m, p, "apex", bound.state, ENERGY, dense=True).run
     worst = 0.0
     for ph, sol in zip(run.phases, run.solutions):
         mode = m.mode(tuple(i for i, leg in enumerate(m.legs) if leg.name in ph.legs))
@@ -85,7 +85,7 @@ def test_energy_is_conserved_over_the_bounding_stride_to_1e_9(quad, bound):
 
 def test_collocation_agrees_with_shooting_on_the_bounding_gait(quad, bound):
     m, p = quad
-    col = multiphase.solve(m, p, "apex", SEED, ENERGY, crossings=2)
+    col = multiphase.solve(m, p, "apex", SEED, ENERGY)
     assert col.success
     np.testing.assert_allclose(col.state, bound.state, atol=1e-9)
     np.testing.assert_allclose(np.sort_complex(col.eigenvalues), np.sort_complex(bound.eigenvalues), atol=1e-6)

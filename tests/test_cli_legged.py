@@ -67,3 +67,16 @@ def test_stride_runs_through_the_phases_to_the_next_section(capsys):
 def test_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
     code, out, err = run(capsys, *argv)
     assert code == 2 and out == "" and message in err and err.count("\n") == 1
+
+
+def test_fixed_points_of_the_bounding_quadruped_from_a_seed(capsys):
+    code, out, _ = run(capsys, "fixed-points", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
+                       "--set", "J_tilde=0.8", "--beta", "72.0546", "--energy", "2.2", "--seed", "z=1", "--seed",
+                       "pitch_dot=-0.44", "--json")
+    (fp,) = json.loads(out)["fixed_points"]
+    assert code == 0 and set(fp["section"]["state"]) == {"z", "pitch", "pitch_dot", "x_dot"}
+    assert len(fp["eigenvalues"]) == 3 and fp["stable"] and fp["crossings"] == 2
+    assert fp["phases"] == ["flight", "front", "flight", "hind", "flight"]
+    code, _, err = run(capsys, "fixed-points", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
+                       "--set", "J_tilde=0.8", "--beta", "72", "--energy", "2.2", "--seed", "roll=1")
+    assert code == 2 and "--seed: section apex of bounding_quadruped has the coordinates z, pitch, pitch_dot" in err

@@ -17,7 +17,9 @@ l0, stiffness k) with a point foot that stays put on the ground in its stance::
 pitch is positive nose up. A leg in flight is held at its angle of attack (alpha_hind,
 alpha_front, from the ground, foot in front of its hip) and lands when its foot reaches the
 ground; it lifts off when its force is back at zero (L = l0). Section: the flight apex
-(z_dot = 0 descending) with state (z, pitch, pitch_dot); the system energy fixes x_dot.
+(z_dot = 0 descending) with state (z, pitch, pitch_dot); the system energy fixes x_dot. A
+bounding stride (hind stance, flight, front stance, flight) crosses it twice: its map returns
+at the second apex.
 '''
 import sympy as sp
 
@@ -58,8 +60,8 @@ MODEL = LeggedModel(
         Quantity(alpha_front, "angle of attack of the front leg, from the ground", "rad"),
     ),
     sections=(
-        Section("apex", "apex", "flight apex: z_dot = 0 descending, no foot on the ground",
-                coordinates=(z, pitch, pitch_dot), energy_fixes=x_dot),
+        Section("apex", "apex", "flight apex: z_dot = 0 descending, no foot on the ground; a bounding stride "
+                "returns at the second apex", coordinates=(z, pitch, pitch_dot), energy_fixes=x_dot, crossings=2),
     ),
     landing_angles=(alpha_hind, alpha_front),
     label="bounding quadruped",

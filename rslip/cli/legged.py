@@ -66,7 +66,16 @@ def cmd_fixed_points(args) -> None:
     model = s.model
     assert isinstance(model, legged.LeggedModel)
     method = args.method or "shooting"
-    found = sections.fixed_points(model, s.params, section, energy)
+    seeds = None
+    if args.seed:  # one first guess: the given coordinates, the others 0
+        coords = model.instances(section)[0].coordinates
+        given = dict(args.seed)
+        unknown = sorted(set(given) - set(coords))
+        if unknown:
+            raise CliError(f"--seed: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
+                           f"not {', '.join(unknown)}")
+        seeds = [[given.get(c, 0.0) for c in coords]]
+    found = sections.fixed_points(model, s.params, section, energy, seeds=seeds)
     fps = [{**g.to_dict(), "method": "shooting"} for g in found]
     if method == "collocation":  # each gait again as one multi-phase NLP over its phase sequence
         from rslip import multiphase
@@ -146,6 +155,10 @@ def add_args(p, *, stride: bool) -> None:
                         "dimensionless analysis); the angle of attack is --beta (degrees)")
     g.add_argument("--section", metavar="NAME",
                    help="the Poincaré section the model declares (bipedal_slip: vlo, apex; default the first)")
+    if not stride:
+        g.add_argument("--seed", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                       help="a first guess of a section coordinate (repeatable; the others 0); default a grid of "
+                            "heights with no rates (bounding_quadruped's apex: z=1 --seed pitch_dot=-0.44)")
     if stride:
         g.add_argument("--state", type=assignment, action="append", default=[], metavar="NAME=VALUE",
                        help="a coordinate of the start on the section (bipedal_slip's VLO: z=..., z_dot=...), in "
