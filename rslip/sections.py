@@ -342,3 +342,44 @@ def landing_angle_params(model: LeggedModel, params: Params, beta: float) -> Par
     if not (math.isfinite(beta) and 0 < beta < math.pi / 2):
         raise ValueError(f"the landing angle beta must lie in (0, 90)°, got {math.degrees(beta):g}°")
     return params.replace(**{name: float(beta) for name in model.landing_angles})
+
+
+#: the default cap on the steps counted by :func:`steps_to_fall` (section 5 of the paper: 24)
+STEP_CAP = 24
+
+
+@dataclass(frozen=True)
+class SectionSteps:
+    """Steps-to-fall of a legged model from one section state.
+
+    Attributes:
+        steps: successful section-to-section maps before the fall (≤ the cap).
+        reason: why the last map failed (:class:`rslip.status.Status`: a fall or a stall is
+            ``singular_leg``, turning back ``backward_liftoff``, no section ``no_liftoff``), or
+            None at the cap.
+        states: the section states visited, the first the given one, shape (steps + 1, n).
+        cap: the most steps counted.
+    """
+
+    steps: int
+    reason: Status | None
+    states: np.ndarray
+    cap: int
+
+    def to_dict(self) -> dict:
+        return jsonable({"steps": self.steps, "reason": self.reason, "states": self.states, "cap": self.cap})
+
+
+def steps_to_fall(model: LeggedModel, params: Params, section: str, s, energy: float, *, cap: int = STEP_CAP,
+                  stride: bool = False, crossings: int | None = None) -> SectionSteps:
+    """Apply the section map from s at energy E until it fails (a fall: the body on the ground or
+    a failed leg event) or ``cap`` maps succeed; arguments as :func:`section_map`."""
+    if int(cap) != cap or cap < 1:
+        raise ValueError(f"cap must be a positive whole number, got {cap!r}")
+    states = [np.asarray(s, dtype=float).ravel()]
+    for _ in range(int(cap)):
+        step = section_map(model, params, section, states[-1], energy, stride=stride, crossings=crossings)
+        if not step.ok or step.s_next is None:
+            return SectionSteps(len(states) - 1, step.status, np.array(states), int(cap))
+        states.append(step.s_next)
+    return SectionSteps(len(states) - 1, None, np.array(states), int(cap))

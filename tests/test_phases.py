@@ -103,3 +103,18 @@ def test_a_bad_state_names_its_shape(biped):
     m, p = biped
     with pytest.raises(ValueError, match="hybrid state has 6 entries"):
         phases.simulate(m, p, np.zeros(4), m.mode(()))
+
+
+def test_kinetic_and_gravitational_potential_energy_exchange_out_of_phase(biped):
+    """Walking exchanges kinetic and gravitational potential energy like a pendulum (their
+    correlation over the stride is −0.998, measured); the springs hold the rest."""
+    m, p = biped
+    pv = p.vector()
+    run = _walk(biped, stride=True).run
+    T, Vg = [], []
+    for ph, sol in zip(run.phases, run.solutions):
+        mode = m.mode(tuple(i for i, leg in enumerate(m.legs) if leg.name in ph.legs))
+        for x in sol(np.linspace(ph.t_start, ph.t_end, 50)).T:
+            T.append(float(m.fn[f"energy_{mode.name}"](x, pv)[1]))
+            Vg.append(p.mass * p.gravity * x[1])
+    assert np.corrcoef(T, Vg)[0, 1] < -0.99

@@ -86,3 +86,22 @@ def test_a_running_gait_of_the_biped_is_the_slip_fixed_point():
     for g, w, f in zip(gaits, zd, sorted(fps, key=lambda f: f.alpha)):
         assert math.atan2(w, g.fixed_rate[1]) == pytest.approx(f.alpha, abs=1e-9)
         assert g.eigenvalues[0].real == pytest.approx(f.slope, abs=1e-6) and g.eigenvalues[0].imag == 0
+
+
+def test_steps_to_fall_from_the_unstable_and_a_stable_walking_gait(biped, walk):
+    """Off the unstable gait (|λ| = 1.16 per step) the biped falls; off the stable one at α0 = 72°,
+    E = 830 J it walks the 24 steps."""
+    m, p = biped
+    off = sections.steps_to_fall(m, p, "vlo", walk.state + [0.003, 0.0], 820.0)
+    assert off.reason is not None and 0 < off.steps < off.cap and off.states.shape == (off.steps + 1, 2)
+    # the deviation grows by about the multipliers' modulus per step before the fall
+    dev = np.abs(off.states[: off.steps] - walk.state).max(axis=1)
+    assert dev[-1] > 3 * dev[0]
+    p72 = p.replace(alpha0=math.radians(72))
+    stable = sections.fixed_point(m, p72, "vlo", [0.985, 0.0], 830.0)
+    on = sections.steps_to_fall(m, p72, "vlo", stable.state + [0.003, 0.0], 830.0)
+    assert on.reason is None and on.steps == on.cap == 24
+    # the deviation turns with the complex pair and shrinks by its modulus 0.878 per step
+    # (0.878^24 = 0.04): after 24 steps it is below a tenth of its size over the first steps
+    dev = np.abs(on.states - stable.state).max(axis=1)
+    assert dev[-1] < 0.1 * dev[:4].max()
