@@ -51,6 +51,14 @@ def test_stride_runs_through_the_phases_to_the_next_section(capsys):
     assert [ph["mode"] for ph in json.loads(out)["phases"]] == ["left", "left_right", "right", "left_right", "left"]
 
 
+def test_steps_counts_section_to_section_steps_to_a_fall(capsys):
+    code, out, _ = run(capsys, "steps", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.975", "--state",
+                       "z_dot=0", "--json")
+    d = json.loads(out)
+    assert code == 0 and 0 < d["steps"] < d["cap"] == 24 and d["reason"] == "singular_leg"
+    assert len(d["states"]) == d["steps"] + 1 and d["states"][0] == {"z": 0.975, "z_dot": 0.0}
+
+
 @pytest.mark.parametrize("argv, message", [
     (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"), "--energy: the legged model"),
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.97"), "--state: section vlo of "

@@ -1,4 +1,4 @@
-"""``stride`` and ``fixed-points`` on a legged model (a body on several legs: ``--model bipedal_slip``).
+"""``stride``, ``steps`` and ``fixed-points`` on a legged model (a body on several legs: ``--model bipedal_slip``).
 
 The model's setting is its parameters (``--set``, ``--k``), the landing angle ``--beta`` (every
 angle of attack the model declares) and the system energy ``--energy`` (the model's energy
@@ -107,10 +107,10 @@ def cmd_fixed_points(args) -> None:
          "\n".join(lines) if lines else f"no fixed point found on {section} at E = {energy:g}")
 
 
-def cmd_stride(args) -> None:
+def _start(args, command: str):
+    """(setting, section, energy, model, start instance, start coordinates) of ``stride``/``steps``."""
     if args.alpha is not None:
-        raise CliError("--alpha: a legged model's stride starts from a section state (--state NAME=VALUE)")
-    from rslip import sections
+        raise CliError(f"--alpha: a legged model's {command} starts from a section state (--state NAME=VALUE)")
     s, section, energy = resolve(args)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
@@ -122,7 +122,27 @@ def cmd_stride(args) -> None:
         raise CliError(f"--state: section {section} of {model.name} takes {', '.join(start.coordinates)} "
                        f"(NAME=VALUE each); " + (f"unknown {', '.join(unknown)}" if unknown else
                                                  f"missing {', '.join(missing)}"))
-    s0 = [given[c] for c in start.coordinates]
+    return s, section, energy, model, start, [given[c] for c in start.coordinates]
+
+
+def cmd_steps(args) -> None:
+    from rslip import sections
+    s, section, energy, model, start, s0 = _start(args, "steps")
+    try:
+        r = sections.steps_to_fall(model, s.params, section, s0, energy, cap=args.strides)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    d = {"model": model.name, "section": section, "energy": energy, "beta_deg": args.beta, "steps": r.steps,
+         "cap": r.cap, "reason": None if r.reason is None else str(r.reason),
+         "states": [dict(zip(start.coordinates, row)) for row in r.states.tolist()], "units": _units(s),
+         "params": params_summary(s)}
+    fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
+    emit(args, d, f"{r.steps} of {r.cap} section-to-section steps on {section}{fell}")
+
+
+def cmd_stride(args) -> None:
+    from rslip import sections
+    s, section, energy, model, start, s0 = _start(args, "stride")
     try:
         step = sections.section_map(model, s.params, section, s0, energy, stride=args.full_stride)
     except ValueError as e:
@@ -147,8 +167,9 @@ def cmd_stride(args) -> None:
     emit(args, d, text)
 
 
-def add_args(p, *, stride: bool) -> None:
-    """The legged models' options of ``stride`` and ``fixed-points``."""
+def add_args(p, *, stride: bool, full_stride: bool = True) -> None:
+    """The legged models' options of ``stride``, ``steps`` (``stride=True``: a start state) and
+    ``fixed-points``."""
     g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
     g.add_argument("--energy", type=finite, metavar="E",
                    help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
@@ -163,5 +184,6 @@ def add_args(p, *, stride: bool) -> None:
         g.add_argument("--state", type=assignment, action="append", default=[], metavar="NAME=VALUE",
                        help="a coordinate of the start on the section (bipedal_slip's VLO: z=..., z_dot=...), in "
                             "the parameters' units (repeatable)")
-        g.add_argument("--full-stride", action="store_true",
-                       help="run to the same leg's section (two steps of a symmetric gait), not the next leg's")
+        if full_stride:
+            g.add_argument("--full-stride", action="store_true",
+                           help="run to the same leg's section (two steps of a symmetric gait), not the next leg's")

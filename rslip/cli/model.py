@@ -179,6 +179,8 @@ def cmd_stride(args):
 
 
 def cmd_steps(args):
+    if legged_cli.is_legged(args):  # steps-to-fall on the model's section
+        return legged_cli.cmd_steps(args)
     from rslip.accurate import steps_to_fall
     s = resolve(args)
     a, b = _ic(args)
@@ -254,7 +256,9 @@ def register(sub) -> None:
                                       "for a legged model, from a section state to the next section crossing "
                                       "through its phases")
     legged_cli.add_args(p, stride=True)
-    p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5)")
+    p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5); for a legged model, "
+                                    "section-to-section steps from a section state")
+    legged_cli.add_args(p, stride=True, full_stride=False)
     p.add_argument("--cap", "--strides", dest="strides", type=count(MAX_STEPS_STRIDES), default=24, metavar="N",
                    help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES}; --strides is its "
                         f"old name)")
