@@ -385,8 +385,9 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
     for leg in model.legs:
         k = kin[leg.name]
         out.append(f(f"leg_{leg.name}", f"the {leg.name} leg in stance: its length, axial force (positive "
-                     "pushing) and the ground force on it (fx, fz)", X,
-                     (("length", sp.Matrix([k.length])), ("force", sp.Matrix([k.force])), ("grf", k.grf))))
+                     "pushing), the ground force on it (fx, fz) and its hip's position (x, z)", X,
+                     (("length", sp.Matrix([k.length])), ("force", sp.Matrix([k.force])), ("grf", k.grf),
+                      ("hip", k.hip))))
         g_lo = -k.force / mg
         out.append(f(f"liftoff_{leg.name}", f"lift-off guard of the {leg.name} leg, -F/(m g): negative while it "
                      "pushes, zero at lift-off; and its rate", X,

@@ -50,10 +50,10 @@ Functions (casadi.Function, named inputs and outputs):
     energy_right(x, p) -> E, T, V: energy E = T + V with right in stance (gravity and leg springs)
     ode_left_right(x, p) -> xdot: x' = f(x, p) with left, right in stance (the feet do not move)
     energy_left_right(x, p) -> E, T, V: energy E = T + V with left, right in stance (gravity and leg springs)
-    leg_left(x, p) -> length, force, grf: the left leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)
+    leg_left(x, p) -> length, force, grf, hip: the left leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)
     liftoff_left(x, p) -> guard, rate: lift-off guard of the left leg, -F/(m g): negative while it pushes, zero at lift-off; and its rate
     touchdown_left(x, p) -> guard, rate, foot: touchdown guard of the left leg held at its angle of attack: minus its foot height over the length scale (zero at touchdown, rising); its rate; and the ground x where the foot lands
-    leg_right(x, p) -> length, force, grf: the right leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)
+    leg_right(x, p) -> length, force, grf, hip: the right leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)
     liftoff_right(x, p) -> guard, rate: lift-off guard of the right leg, -F/(m g): negative while it pushes, zero at lift-off; and its rate
     touchdown_right(x, p) -> guard, rate, foot: touchdown guard of the right leg held at its angle of attack: minus its foot height over the length scale (zero at touchdown, rising); its rate; and the ground x where the foot lands
     fall(x, p) -> guard: the body's height over the length scale: positive while it is off the ground
@@ -239,7 +239,7 @@ energy_left_right = _build("energy_left_right", [("x", 6), ("p", 5)], ["E", "T",
 
 
 def _leg_left(x, p):
-    """the left leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)"""
+    """the left leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)"""
     x, z, x_dot, z_dot, foot_left, foot_right, = ca.vertsplit(x)
     m, g, l0, k, alpha0, = ca.vertsplit(p)
     w0 = x - foot_left
@@ -249,10 +249,11 @@ def _leg_left(x, p):
     length = ca.vertcat(w1)
     force = ca.vertcat(w2)
     grf = ca.vertcat(w0*w3, w3*z)
-    return [length, force, grf]
+    hip = ca.vertcat(x, z)
+    return [length, force, grf, hip]
 
 
-leg_left = _build("leg_left", [("x", 6), ("p", 5)], ["length", "force", "grf"], _leg_left)
+leg_left = _build("leg_left", [("x", 6), ("p", 5)], ["length", "force", "grf", "hip"], _leg_left)
 
 
 def _liftoff_left(x, p):
@@ -286,7 +287,7 @@ touchdown_left = _build("touchdown_left", [("x", 6), ("p", 5)], ["guard", "rate"
 
 
 def _leg_right(x, p):
-    """the right leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)"""
+    """the right leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)"""
     x, z, x_dot, z_dot, foot_left, foot_right, = ca.vertsplit(x)
     m, g, l0, k, alpha0, = ca.vertsplit(p)
     w0 = x - foot_right
@@ -296,10 +297,11 @@ def _leg_right(x, p):
     length = ca.vertcat(w1)
     force = ca.vertcat(w2)
     grf = ca.vertcat(w0*w3, w3*z)
-    return [length, force, grf]
+    hip = ca.vertcat(x, z)
+    return [length, force, grf, hip]
 
 
-leg_right = _build("leg_right", [("x", 6), ("p", 5)], ["length", "force", "grf"], _leg_right)
+leg_right = _build("leg_right", [("x", 6), ("p", 5)], ["length", "force", "grf", "hip"], _leg_right)
 
 
 def _liftoff_right(x, p):

@@ -57,10 +57,10 @@ Functions (casadi.Function, named inputs and outputs):
     energy_front(x, p) -> E, T, V: energy E = T + V with front in stance (gravity and leg springs)
     ode_hind_front(x, p) -> xdot: x' = f(x, p) with hind, front in stance (the feet do not move)
     energy_hind_front(x, p) -> E, T, V: energy E = T + V with hind, front in stance (gravity and leg springs)
-    leg_hind(x, p) -> length, force, grf: the hind leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)
+    leg_hind(x, p) -> length, force, grf, hip: the hind leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)
     liftoff_hind(x, p) -> guard, rate: lift-off guard of the hind leg, -F/(m g): negative while it pushes, zero at lift-off; and its rate
     touchdown_hind(x, p) -> guard, rate, foot: touchdown guard of the hind leg held at its angle of attack: minus its foot height over the length scale (zero at touchdown, rising); its rate; and the ground x where the foot lands
-    leg_front(x, p) -> length, force, grf: the front leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)
+    leg_front(x, p) -> length, force, grf, hip: the front leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)
     liftoff_front(x, p) -> guard, rate: lift-off guard of the front leg, -F/(m g): negative while it pushes, zero at lift-off; and its rate
     touchdown_front(x, p) -> guard, rate, foot: touchdown guard of the front leg held at its angle of attack: minus its foot height over the length scale (zero at touchdown, rising); its rate; and the ground x where the foot lands
     fall(x, p) -> guard: the body's height over the length scale: positive while it is off the ground
@@ -252,21 +252,23 @@ energy_hind_front = _build("energy_hind_front", [("x", 8), ("p", 8)], ["E", "T",
 
 
 def _leg_hind(x, p):
-    """the hind leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)"""
+    """the hind leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)"""
     x, z, pitch, x_dot, z_dot, pitch_dot, foot_hind, foot_front, = ca.vertsplit(x)
     m, g, l0, k, J, d, alpha_hind, alpha_front, = ca.vertsplit(p)
     w0 = z - d*ca.sin(pitch)
-    w1 = x - foot_hind - d*ca.cos(pitch)
-    w2 = ca.sqrt(w0**2 + w1**2)
-    w3 = k*(l0 - w2)
-    w4 = w3/w2
-    length = ca.vertcat(w2)
-    force = ca.vertcat(w3)
-    grf = ca.vertcat(w1*w4, w0*w4)
-    return [length, force, grf]
+    w1 = -x + d*ca.cos(pitch)
+    w2 = -foot_hind - w1
+    w3 = ca.sqrt(w0**2 + w2**2)
+    w4 = k*(l0 - w3)
+    w5 = w4/w3
+    length = ca.vertcat(w3)
+    force = ca.vertcat(w4)
+    grf = ca.vertcat(w2*w5, w0*w5)
+    hip = ca.vertcat(-w1, w0)
+    return [length, force, grf, hip]
 
 
-leg_hind = _build("leg_hind", [("x", 8), ("p", 8)], ["length", "force", "grf"], _leg_hind)
+leg_hind = _build("leg_hind", [("x", 8), ("p", 8)], ["length", "force", "grf", "hip"], _leg_hind)
 
 
 def _liftoff_hind(x, p):
@@ -304,21 +306,23 @@ touchdown_hind = _build("touchdown_hind", [("x", 8), ("p", 8)], ["guard", "rate"
 
 
 def _leg_front(x, p):
-    """the front leg in stance: its length, axial force (positive pushing) and the ground force on it (fx, fz)"""
+    """the front leg in stance: its length, axial force (positive pushing), the ground force on it (fx, fz) and its hip's position (x, z)"""
     x, z, pitch, x_dot, z_dot, pitch_dot, foot_hind, foot_front, = ca.vertsplit(x)
     m, g, l0, k, J, d, alpha_hind, alpha_front, = ca.vertsplit(p)
     w0 = z + d*ca.sin(pitch)
-    w1 = x - foot_front + d*ca.cos(pitch)
-    w2 = ca.sqrt(w0**2 + w1**2)
-    w3 = k*(l0 - w2)
-    w4 = w3/w2
-    length = ca.vertcat(w2)
-    force = ca.vertcat(w3)
-    grf = ca.vertcat(w1*w4, w0*w4)
-    return [length, force, grf]
+    w1 = x + d*ca.cos(pitch)
+    w2 = w1 - foot_front
+    w3 = ca.sqrt(w0**2 + w2**2)
+    w4 = k*(l0 - w3)
+    w5 = w4/w3
+    length = ca.vertcat(w3)
+    force = ca.vertcat(w4)
+    grf = ca.vertcat(w2*w5, w0*w5)
+    hip = ca.vertcat(w1, w0)
+    return [length, force, grf, hip]
 
 
-leg_front = _build("leg_front", [("x", 8), ("p", 8)], ["length", "force", "grf"], _leg_front)
+leg_front = _build("leg_front", [("x", 8), ("p", 8)], ["length", "force", "grf", "hip"], _leg_front)
 
 
 def _liftoff_front(x, p):

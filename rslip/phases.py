@@ -305,3 +305,71 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             swing_since[g.index] = t
     return HybridRun(status, tuple(phases), np.array(x0, dtype=float), x, mode, section, err,
                      tuple(sols) if dense else ())
+
+
+@dataclass(frozen=True)
+class Samples:
+    """Runs of a legged model sampled in time (for figures and files).
+
+    Attributes (N samples, n legs; the parameters' units):
+        t: time, shape (N,).
+        mode: the contact mode's index in ``model.modes``, shape (N,).
+        step: the index of the run (section-to-section step) each sample belongs to, shape (N,).
+        state: the hybrid state, shape (N, nx); x measured from the first run's start.
+        hip: each leg's hip position (x, z), shape (N, n, 2).
+        foot: each leg's foot x on the ground while in stance, NaN out of it, shape (N, n).
+        grf: each leg's ground force (fx, fz), zero out of stance, shape (N, n, 2).
+        energy: the total energy, shape (N,).
+    """
+
+    t: np.ndarray
+    mode: np.ndarray
+    step: np.ndarray
+    state: np.ndarray
+    hip: np.ndarray
+    foot: np.ndarray
+    grf: np.ndarray
+    energy: np.ndarray
+
+
+def sample(model: LeggedModel, params: Params, runs: Sequence[HybridRun], samples: int = 100, *,
+           shift_x: bool = True) -> Samples:
+    """Sample consecutive runs (each with ``dense=True``) at ``samples`` times per phase; each run
+    follows the last (its times shifted so; with ``shift_x`` its x too, for runs that each start
+    at x = 0, else their own x is kept: runs continued from the last one's end state)."""
+    p = params.vector()
+    n = len(model.legs)
+    parts: dict[str, list] = {k: [] for k in ("t", "mode", "step", "state", "hip", "foot", "grf", "energy")}
+    t0, x0 = 0.0, 0.0
+    for k, run in enumerate(runs):
+        if not run.solutions:
+            raise ValueError("sample needs runs simulated with dense=True")
+        for ph, sol in zip(run.phases, run.solutions):
+            if sol is None:
+                continue
+            mode = model.mode(tuple(i for i, leg in enumerate(model.legs) if leg.name in ph.legs))
+            ts = np.linspace(ph.t_start, ph.t_end, int(samples))
+            X = np.asarray(sol(ts)).T
+            legs = [[np.asarray(a, dtype=float).ravel() for a in model.native(f"leg_{leg.name}")(x, p)] for x in X
+                    for leg in model.legs]
+            hip = np.array([out[3] for out in legs]).reshape(len(ts), n, 2)
+            grf = np.array([out[2] for out in legs]).reshape(len(ts), n, 2)
+            stance = np.array([i in mode.legs for i in range(n)])
+            grf[:, ~stance] = 0.0
+            foot = np.where(stance, X[:, model.feet], np.nan)
+            shift = np.zeros(model.nx)
+            shift[0] = x0
+            shift[model.feet] = x0
+            parts["t"].append(t0 + ts)
+            parts["mode"].append(np.full(len(ts), model.modes.index(mode)))
+            parts["step"].append(np.full(len(ts), k))
+            parts["state"].append(X + shift)
+            parts["hip"].append(hip + np.array([x0, 0.0]))
+            parts["foot"].append(foot + x0)
+            parts["grf"].append(grf)
+            parts["energy"].append(np.array([energy(model, params, x, mode) for x in X]))
+        t0 += run.t_end
+        x0 += float(run.x_end[0] - run.x0[0]) if shift_x else 0.0
+    if not parts["t"]:
+        raise ValueError("no phase to sample")
+    return Samples(**{key: np.concatenate(v) for key, v in parts.items()})

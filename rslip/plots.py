@@ -9,6 +9,7 @@ import numpy as np  # noqa: E402
 
 from rslip.accurate import Trajectory  # noqa: E402
 from rslip.model import available, load  # noqa: E402
+from rslip.phases import Samples  # noqa: E402
 
 
 def stride_figure(traj: Trajectory, *, title: str = "", length_unit: str = "l0", time_unit: str = "sqrt(l0/g)",
@@ -36,6 +37,42 @@ def stride_figure(traj: Trajectory, *, title: str = "", length_unit: str = "l0",
     ax2.set_ylabel(f"ground reaction force [{force_unit}]")
     ax2.set_title("(f) ground reaction force")
     ax2.legend()
+    return fig
+
+
+def legged_figure(smp: Samples, legs: tuple[str, ...], *, title: str = "", length_unit: str = "l0",
+                  time_unit: str = "sqrt(l0/g)", force_unit: str = "mg", snapshots: int = 24):
+    """A legged model's runs: (a) the body's path with every leg in stance drawn from its hip to
+    its foot (and a rigid body's axis through its hips) at ``snapshots`` instants; (b) each leg's
+    vertical ground force and their sum against time (walking's two humps, double support where
+    two legs carry load)."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), constrained_layout=True)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    ax1.plot(smp.state[:, 0], smp.state[:, 1], color="k", lw=1.2, label="body", zorder=3)
+    for j in np.linspace(0, smp.t.size - 1, int(snapshots)).astype(int):
+        hips = smp.hip[j]
+        if np.ptp(hips[:, 0]) > 0:  # a rigid body: its axis through the hips
+            ax1.plot(hips[:, 0], hips[:, 1], color="0.6", lw=0.8, alpha=0.6)
+        for i in range(len(legs)):
+            if np.isfinite(smp.foot[j, i]):
+                ax1.plot([smp.hip[j, i, 0], smp.foot[j, i]], [smp.hip[j, i, 1], 0.0],
+                         color=colours[i % len(colours)], lw=0.9, alpha=0.8)
+    for i, name in enumerate(legs):
+        ax1.plot([], [], color=colours[i % len(colours)], label=f"{name} leg")
+    ax1.axhline(0.0, color="k", lw=0.8)
+    ax1.set_xlabel(f"x [{length_unit}]")
+    ax1.set_ylabel(f"z [{length_unit}]")
+    ax1.set_aspect("equal", adjustable="box")
+    ax1.set_title(f"(a) body and legs in stance{': ' + title if title else ''}")
+    ax1.legend(loc="lower right", fontsize="small")
+    for i, name in enumerate(legs):
+        ax2.plot(smp.t, smp.grf[:, i, 1], color=colours[i % len(colours)], label=f"$f_z$ {name}")
+    ax2.plot(smp.t, smp.grf[:, :, 1].sum(axis=1), color="k", lw=0.8, ls="--", label="$f_z$ sum")
+    ax2.axhline(0.0, color="k", lw=0.8)
+    ax2.set_xlabel(f"t [{time_unit}]")
+    ax2.set_ylabel(f"vertical ground force [{force_unit}]")
+    ax2.set_title("(b) vertical ground force of each leg")
+    ax2.legend(fontsize="small")
     return fig
 
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from rslip.legged import LeggedModel, SectionSpec
 from rslip.params import Params
-from rslip.phases import HybridRun, simulate
+from rslip.phases import HybridRun, sample, simulate
 from rslip.results import jsonable
 from rslip.status import Status
 
@@ -383,3 +383,23 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, s, energy: f
             return SectionSteps(len(states) - 1, step.status, np.array(states), int(cap))
         states.append(step.s_next)
     return SectionSteps(len(states) - 1, None, np.array(states), int(cap))
+
+
+def trajectory(model: LeggedModel, params: Params, section: str, s, energy: float, *, steps: int = 1,
+               samples: int = 100, stride: bool = False, crossings: int | None = None):
+    """Up to ``steps`` consecutive section maps from s, sampled (:func:`rslip.phases.sample`):
+    ``(samples, runs)``, the :class:`rslip.phases.HybridRun` of each (the last may have failed).
+
+    Each map after the first goes on from the last one's end state (its legs as they are: the
+    next step of a symmetric gait starts on the other leg), so the legs keep their names."""
+    first = section_map(model, params, section, s, energy, stride=stride, crossings=crossings, dense=True)
+    start = first.start
+    crossings = start.crossings if crossings is None else crossings
+    stops = model.instances(section) if start.symmetric and not stride else (start,)
+    runs = [first.run]
+    while len(runs) < int(steps) and runs[-1].ok:
+        last = runs[-1]
+        assert last.section is not None  # an ok run reached a section
+        runs.append(simulate(model, params, last.x_end, last.mode_end, stop=stops, dense=True,
+                             started_on=(f"section_{last.section.name}",), crossings=crossings))
+    return sample(model, params, runs, samples, shift_x=False), runs

@@ -44,7 +44,9 @@ def test_each_mode_is_gravity_plus_the_legs_forces_and_moments(quad, rng):
                 leg = m.legs[i].name
                 off = -d if leg == "hind" else d
                 hip = x[:2] + off * np.array([math.cos(x[2]), math.sin(x[2])])
-                length, f, grf = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](x, pv))
+                length, f, grf, hip_gen = (np.asarray(a, dtype=float).ravel()
+                                           for a in m.fn[f"leg_{leg}"](x, pv))
+                np.testing.assert_allclose(hip_gen, hip, rtol=1e-14)
                 rel = hip - np.array([x[6 + i], 0.0])
                 np.testing.assert_allclose(length[0], np.hypot(*rel), rtol=1e-13)
                 np.testing.assert_allclose(grf, f[0] * rel / length[0], rtol=1e-12)

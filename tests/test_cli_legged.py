@@ -88,3 +88,22 @@ def test_fixed_points_of_the_bounding_quadruped_from_a_seed(capsys):
     code, _, err = run(capsys, "fixed-points", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
                        "--set", "J_tilde=0.8", "--beta", "72", "--energy", "2.2", "--seed", "roll=1")
     assert code == 2 and "--seed: section apex of bounding_quadruped has the coordinates z, pitch, pitch_dot" in err
+
+
+def test_trajectory_writes_every_leg_and_its_ground_force(capsys, tmp_path):
+    import csv
+    out, plot = tmp_path / "walk.csv", tmp_path / "walk.png"
+    code, text, _ = run(capsys, "trajectory", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                        "--state", "z_dot=0", "--strides", "2", "--samples", "50", "--out", str(out), "--plot",
+                        str(plot), "--json")
+    d = json.loads(text)
+    assert code == 0 and d["steps"] == ["ok", "ok"] and plot.stat().st_size > 0
+    assert d["phases"] == [["left", "left_right", "right"], ["right", "left_right", "left"]]  # the legs alternate
+    rows = list(csv.DictReader(line for line in out.read_text().splitlines() if not line.startswith("#")))
+    assert len(rows) == d["samples"] == 2 * 3 * 50
+    for r in rows:  # a leg out of stance has no contact and no force; the energy is the setting's
+        for leg in ("left", "right"):
+            if r[f"contact_x_{leg}"] == "nan":
+                assert float(r[f"fz_{leg}"]) == 0.0
+        assert abs(float(r["energy"]) - 820.0) < 1e-6
+    assert float(rows[-1]["x"]) == pytest.approx(2 * 0.5606888, abs=1e-6)  # two steps, the legs keep their names

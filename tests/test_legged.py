@@ -81,7 +81,8 @@ def test_each_mode_is_gravity_plus_its_legs_ground_forces(rng):
             force = np.array([0.0, -mass * g])
             for i in mode.legs:
                 leg = m.legs[i].name
-                length, f, grf = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](x, p))
+                length, f, grf, hip = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](x, p))
+                np.testing.assert_allclose(hip, x[:2])  # a point mass: the hip is the mass
                 d = np.array([x[0] - x[4 + i], x[1]])
                 np.testing.assert_allclose(length[0], np.hypot(*d), rtol=1e-14)
                 np.testing.assert_allclose(f[0], k * (l0 - length[0]), rtol=1e-12)

@@ -65,12 +65,12 @@ def test_legs_land_at_the_angle_of_attack_and_lift_off_with_zero_ground_force(bi
             foot = float(m.fn[f"touchdown_{leg}"](ph.x_end, pv)[2])
             x = ph.x_end.copy()
             x[4 + i] = foot
-            length, force, _ = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](x, pv))
+            length, force, _, _ = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](x, pv))
             assert abs(length[0] - 1.0) < 1e-12 and abs(force[0]) < 1e-8 * weight
             assert math.atan2(x[1], foot - x[0]) == pytest.approx(ALPHA0, abs=1e-12)
         elif kind == "liftoff":
             lifts += 1
-            _, _, grf = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](ph.x_end, pv))
+            _, _, grf, _ = (np.asarray(a, dtype=float).ravel() for a in m.fn[f"leg_{leg}"](ph.x_end, pv))
             assert np.abs(grf).max() < 1e-9 * weight
     assert touchdowns == lifts == 2
 

@@ -1,4 +1,5 @@
-"""``stride``, ``steps`` and ``fixed-points`` on a legged model (a body on several legs: ``--model bipedal_slip``).
+"""``stride``, ``steps``, ``trajectory`` and ``fixed-points`` on a legged model (a body on several
+legs: ``--model bipedal_slip``).
 
 The model's setting is its parameters (``--set``, ``--k``), the landing angle ``--beta`` (every
 angle of attack the model declares) and the system energy ``--energy`` (the model's energy
@@ -9,6 +10,8 @@ stride, with every eigenvalue of the section map.
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from rslip import legged
 from rslip.cli.common import CliError, assignment, emit, finite, params_summary
@@ -138,6 +141,50 @@ def cmd_steps(args) -> None:
          "params": params_summary(s)}
     fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
     emit(args, d, f"{r.steps} of {r.cap} section-to-section steps on {section}{fell}")
+
+
+def cmd_trajectory(args) -> None:
+    import csv
+
+    from rslip import __version__, sections
+    from rslip.cli.common import output_path
+    out = output_path(args.out, "--out", suffixes=(".csv",))
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    s, section, energy, model, start, s0 = _start(args, "trajectory")
+    try:
+        smp, runs = sections.trajectory(model, s.params, section, s0, energy, steps=args.strides,
+                                        samples=args.samples)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    legs = tuple(leg.name for leg in model.legs)
+    u = _units(s)
+    cols = ["t", "step", "mode", *model.state_names, *(f"{c}_{leg}" for leg in legs
+                                                       for c in ("hip_x", "hip_z", "contact_x", "fx", "fz")), "energy"]
+    with open(out, "w", newline="") as fh:
+        fh.write(f"# rslip {__version__} trajectory: model {model.name}, section {section}, start "
+                 + ", ".join(f"{c} = {v:g}" for c, v in zip(start.coordinates, s0))
+                 + f", energy {energy:g}, beta {args.beta:g} deg; time [{u['time']}], length [{u['length']}], "
+                 f"force [{u['force']}]; mode: "
+                 + ", ".join(f"{i} {m.name}" for i, m in enumerate(model.modes)) + "; contact_x NaN out of stance\n")
+        w = csv.writer(fh)
+        w.writerow(cols)
+        per_leg = np.concatenate([np.column_stack([smp.hip[:, i, 0], smp.hip[:, i, 1], smp.foot[:, i],
+                                                   smp.grf[:, i, 0], smp.grf[:, i, 1]]) for i in range(len(legs))],
+                                 axis=1)
+        data = np.column_stack([smp.t, smp.step, smp.mode, smp.state, per_leg, smp.energy])
+        for row in data:
+            w.writerow([f"{v:.10g}" for v in row])
+    written = [str(out)]
+    if plot is not None:
+        from rslip.plots import legged_figure
+        fig = legged_figure(smp, legs, title=f"{model.label}, E {energy:g}, beta {args.beta:g}°",
+                            length_unit=u["length"], time_unit=u["time"], force_unit=u["force"])
+        fig.savefig(plot, dpi=150)
+        written.append(str(plot))
+    statuses = [str(r.status) for r in runs]
+    emit(args, {"files": written, "samples": int(smp.t.size), "steps": statuses,
+                "phases": [list(r.sequence) for r in runs]},
+         f"wrote {', '.join(written)} ({smp.t.size} samples; steps: {', '.join(statuses)})")
 
 
 def cmd_stride(args) -> None:

@@ -195,6 +195,8 @@ def cmd_steps(args):
 
 
 def cmd_trajectory(args):
+    if legged_cli.is_legged(args):  # every leg, from a section state
+        return legged_cli.cmd_trajectory(args)
     out = output_path(args.out, "--out", suffixes=(".csv",))
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     if args.strides * args.samples * 2 > MAX_TRAJ_SAMPLES:
@@ -263,7 +265,9 @@ def register(sub) -> None:
                    help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES}; --strides is its "
                         f"old name)")
     p = command("trajectory", cmd_trajectory, "write the time series of one or more strides (CSV) and a figure "
-                                              "like the paper's figure 3(e)(f)")
+                                              "like the paper's figure 3(e)(f); for a legged model, section-to-"
+                                              "section steps from --state with every leg drawn")
+    legged_cli.add_args(p, stride=True, full_stride=False)
     p.add_argument("--out", required=True, metavar="FILE.csv", help="CSV output file")
     p.add_argument("--plot", metavar="FILE.png", help="also draw the mass path and ground force")
     p.add_argument("--strides", type=count(MAX_TRAJ_STRIDES), default=1,
