@@ -107,3 +107,20 @@ def test_trajectory_writes_every_leg_and_its_ground_force(capsys, tmp_path):
                 assert float(r[f"fz_{leg}"]) == 0.0
         assert abs(float(r["energy"]) - 820.0) < 1e-6
     assert float(rows[-1]["x"]) == pytest.approx(2 * 0.5606888, abs=1e-6)  # two steps, the legs keep their names
+
+
+def test_models_lists_the_legged_models_apart(capsys):
+    from rslip.model import available
+    code, out, _ = run(capsys, "models", "--json")
+    d = json.loads(out)
+    assert code == 0 and {m["name"] for m in d["models"]} == set(available())
+    legged = {m["name"]: m for m in d["legged_models"]}
+    assert set(legged) == {"bipedal_slip", "bounding_quadruped"}
+    q = legged["bounding_quadruped"]
+    assert [leg["name"] for leg in q["legs"]] == ["hind", "front"] and q["landing_angles"] == ["alpha_hind",
+                                                                                                "alpha_front"]
+    assert q["sections"] == [{"name": "apex", "kind": "apex", "instances": ["apex"],
+                              "coordinates": ["z", "pitch", "pitch_dot"], "energy_fixes": "x_dot", "crossings": 2,
+                              "description": q["sections"][0]["description"]}]
+    code, out, _ = run(capsys, "models", "bipedal_slip", "--json")
+    assert code == 0 and json.loads(out)["legged_models"][0]["sections"][0]["instances"] == ["vlo_left", "vlo_right"]

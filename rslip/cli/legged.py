@@ -18,6 +18,42 @@ from rslip.cli.common import CliError, assignment, emit, finite, params_summary
 from rslip.params import MissingParameters, Params, Setting
 
 
+def available() -> tuple[str, ...]:
+    """The legged models' names."""
+    return legged.available()
+
+
+def model_entry(name: str) -> dict:
+    """What ``rslip models`` says of a legged model: states, parameters, groups, legs, contact
+    modes and sections."""
+    m = legged.load(name)
+    return {"name": m.name, "label": m.label, "kind": "legged",
+            "states": [{"name": n, "unit": u} for n, u in zip(m.state_names, m.state_units)],
+            "parameters": [{"name": s.name, "unit": s.unit, "bound": s.bound, "default": s.default,
+                            "description": s.description} for s in m.params],
+            "groups": [{"name": g.name, "unit": g.unit, "description": g.description, "sets": g.sets}
+                       for g in m.groups],
+            "length_unit": m.length_unit,
+            "legs": [{"name": leg.name, "description": leg.description, "frame": leg.frame} for leg in m.legs],
+            "modes": [{"name": md.name, "legs": [m.legs[i].name for i in md.legs]} for md in m.modes],
+            "sections": [{"name": sec, "kind": m.instances(sec)[0].kind,
+                          "instances": [i.name for i in m.instances(sec)],
+                          "coordinates": list(m.instances(sec)[0].coordinates),
+                          "energy_fixes": m.instances(sec)[0].energy_fixes,
+                          "crossings": m.instances(sec)[0].crossings,
+                          "description": m.instances(sec)[0].description} for sec in m.section_names()],
+            "landing_angles": list(m.landing_angles), "conservative": True}
+
+
+def entry_text(e: dict) -> str:
+    params = ", ".join(f"{p['name']} [{p['unit']}]" + (f" = {p['default']:g}" if p["default"] is not None else "")
+                       for p in e["parameters"])
+    secs = "; ".join(f"{s['name']} ({', '.join(s['coordinates'])}; {s['energy_fixes']} from E)" for s in e["sections"])
+    return (f"{e['name']} ({e['label']}, legged: legs {', '.join(leg['name'] for leg in e['legs'])}; "
+            f"modes {', '.join(md['name'] for md in e['modes'])})\n  parameters: {params}\n  sections: {secs}\n"
+            f"  --beta sets {', '.join(e['landing_angles'])}; runs: stride, steps, trajectory, fixed-points")
+
+
 def is_legged(args) -> bool:
     """Whether ``--model`` names a legged model."""
     return args.model in legged.available()

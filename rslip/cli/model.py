@@ -82,11 +82,18 @@ def _models_text(entries) -> str:
 
 
 def cmd_models(args):
+    legged = legged_cli.available()
+    if args.name is not None and args.name in legged:  # a body on several legs
+        entry = legged_cli.model_entry(args.name)
+        emit(args, {"models": [], "legged_models": [entry]}, legged_cli.entry_text(entry))
+        return
     names = available() if args.name is None else (args.name,)
     if args.name is not None and args.name not in available():
-        raise CliError(f"name: unknown model {args.name!r}; available: {', '.join(available())}")
+        raise CliError(f"name: unknown model {args.name!r}; available: {', '.join(available() + legged)}")
     entries = [model_entry(n) for n in names]
-    emit(args, {"models": entries}, _models_text(entries))
+    extra = [legged_cli.model_entry(n) for n in legged] if args.name is None else []
+    emit(args, {"models": entries, "legged_models": extra},
+         "\n".join([_models_text(entries)] + [legged_cli.entry_text(e) for e in extra]))
 
 
 def missing_summary(e: MissingParameters) -> dict:
