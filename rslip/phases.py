@@ -135,7 +135,9 @@ class _Guard:
     index: int  # leg index (touchdown, lift-off) or section index
 
 
-def _guards(model: LeggedModel, p, mode: Mode, stop: Sequence[SectionSpec], length: float) -> list[_Guard]:
+def _guards(model: LeggedModel, p, mode: Mode, stop: Sequence[SectionSpec]) -> list[_Guard]:
+    """The guards watched in ``mode``: each stance leg's lift-off, each swing leg's touchdown, the
+    sections of ``stop`` crossed in this mode, and the fall."""
     out = []
     for i, leg in enumerate(model.legs):
         if i in mode.legs:
@@ -256,7 +258,7 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
     if int(crossings) != crossings or crossings < 1:
         raise ValueError(f"crossings must be a positive whole number, got {crossings!r}")
     for n in range(int(max_events) + int(crossings)):
-        guards = _guards(model, p, mode, stop, length)
+        guards = _guards(model, p, mode, stop)
         if n > 0:
             zero = {gd.name for gd in guards if abs(gd.fn(x)) <= AT_ZERO} | zero
         g, t_ev, x_ev, reason, sol = _integrate(model, p, mode, t, x, guards, zero, t_limit,
