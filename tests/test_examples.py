@@ -28,8 +28,10 @@ EXPECTED = {
     "hexapod": [r"template gait: β\* = 49\.057°", r"hexapod, 3 s: fell False"],
     "own_model": [r"periodic at ṽ = 2, α = 10°: β\* = 56\.310°, slope \+0\.813, stable: True",
                   r"its stride: ok, α' = 10\.00000000\d°"],
+    "walking_region": [r"81 cells \(alpha0 66-74 deg, k 14-30 kN/m, E = 820 J\): 65 walk, 6 of them stable",
+                       r"k   20 kN/m  uuuuuuuu\."],
 }
-SLOW = {"own_model"}  # derives a model with sympy first
+SLOW = {"own_model", "walking_region"}  # derives a model with sympy first; 81 walking gaits (2 min)
 
 
 def test_every_script_is_in_the_gallery_and_tested():
