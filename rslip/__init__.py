@@ -8,6 +8,9 @@ The curated API, one name per concept (angles in radians unless a name ends in `
     r = rslip.stride(m, p, 2.0, math.radians(10), math.radians(55))     # a StrideResult
     grid = rslip.steps_to_fall(m, p, 2.0, alpha_deg=range(0, 91, 5), beta_deg=range(0, 91, 5))
     fps = rslip.fixed_points(m, p, 2.0, alpha=math.radians(10))          # FixedPoint list
+    b = rslip.load_legged("bipedal_slip")                 # a body on several legs
+    q = rslip.Params.of(b, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69))
+    walk = rslip.section_gait(b, q, "vlo", [0.97, 0.0], 820.0)           # a SectionGait (VLO, E = 820 J)
 
 Every name of ``__all__`` is loaded on first use (PEP 562), so ``import rslip`` and
 ``rslip --help`` stay light; the modules (``rslip.accurate``, ``rslip.engine``, ``rslip.maps``,
@@ -60,12 +63,21 @@ _EXPORTS = {
     "Target": ("rslip.control", "Target"),
     "Policy": ("rslip.control", "Policy"),
     "control_run": ("rslip.control", "run"),
+    # bodies on several legs: multi-phase strides and section maps
+    "load_legged": ("rslip.legged", "load"),
+    "LeggedModel": ("rslip.legged", "LeggedModel"),
+    "simulate_phases": ("rslip.phases", "simulate"),
+    "HybridRun": ("rslip.phases", "HybridRun"),
+    "section_map": ("rslip.sections", "section_map"),
+    "section_gait": ("rslip.sections", "fixed_point"),
+    "SectionGait": ("rslip.sections", "SectionGait"),
+    "collocate_gait": ("rslip.multiphase", "solve"),
 }
 
 #: submodules reachable as attributes of the package without an import statement
 _SUBMODULES = ("accurate", "api", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
-               "flight", "gaitfile", "gaits", "hexapod", "kernel", "leg", "maps", "model", "params", "plots",
-               "robot", "shooting", "status", "sweep")
+               "flight", "gaitfile", "gaits", "hexapod", "kernel", "leg", "legged", "maps", "model", "multiphase",
+               "params", "phases", "plots", "robot", "sections", "shooting", "status", "sweep")
 
 __all__ = sorted(_EXPORTS)
 
