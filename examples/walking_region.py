@@ -1,9 +1,9 @@
 """The bipedal SLIP's walking gaits over (angle of attack, leg stiffness) at one system energy,
 stable and unstable marked (after Geyer, Seyfarth & Blickhan 2006, figure 3).
 
-Each cell is the symmetric walking gait at VLO (z, ż = 0, ẋ from E) found by Newton on the
+Each cell holds the symmetric walking gaits at VLO (z, ż = 0, ẋ from E) found by Newton on the
 section map from a few heights (and the neighbouring cell's gait), with every eigenvalue of the
-map: stable when both lie inside the unit circle. SI units: m = 80 kg, l0 = 1 m, g = 9.81 m/s²,
+map: a gait is stable when both lie inside the unit circle, a cell when one of its gaits is. SI units: m = 80 kg, l0 = 1 m, g = 9.81 m/s²,
 E = 820 J.
 
     python examples/walking_region.py [--out DIR]
@@ -31,13 +31,12 @@ for i, k in enumerate(ks):
     last = None
     for j, a in enumerate(alphas):
         p = Params.of(model, m=80, g=9.81, l0=1, k=float(k), alpha0=math.radians(a))
-        seeds = ([last] if last is not None else []) + [np.array([z, 0.0]) for z in (0.95, 0.97, 0.99)]
+        seeds = ([last] if last is not None else []) + [np.array([z, 0.0]) for z in (0.93, 0.95, 0.97, 0.99)]
         found = [g for g in sections.fixed_points(model, p, "vlo", ENERGY, seeds=seeds)
                  if abs(g.state[1]) < 1e-6 and g.phases == ("left", "left_right", "right")]
-        if found:
-            gait = max(found, key=lambda g: g.state[0])
-            verdict[i, j] = 2 if gait.stable else 1
-            last = gait.state
+        if found:  # a cell with a stable gait among its gaits is stable
+            verdict[i, j] = 2 if any(g.stable for g in found) else 1
+            last = max(found, key=lambda g: (g.stable, g.state[0])).state
         else:
             last = None
 print(f"{verdict.size} cells (alpha0 {alphas[0]:g}-{alphas[-1]:g} deg, k {ks[0] / 1e3:g}-{ks[-1] / 1e3:g} kN/m, "

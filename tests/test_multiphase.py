@@ -50,14 +50,16 @@ def test_a_stable_walking_gait_at_a_steeper_leg_and_more_energy():
 @pytest.mark.slow
 def test_walking_gaits_over_a_grid_of_settings_agree():
     """α0 = 66…72°, E = 800…830 J at k = 20 kN/m (issue 16's 4 × 3 grid). Measured: from the seeds
-    z = 0.95, 0.97, 0.99 m shooting finds one symmetric walking gait at 10 of the 12 settings (none
-    at E = 800 J with α0 = 66° or 68°); collocation agrees at each."""
+    z = 0.93, 0.95, 0.97, 0.99 m shooting finds 13 symmetric walking gaits, at least one at each of
+    the 12 settings (two at α0 = 68°, E = 800 J: z = 0.9277 m, stable, and 0.9785 m); collocation
+    agrees with each, to 4e-11 in the state and 6e-8 in the eigenvalues."""
     found = 0
     for a in (66, 68, 70, 72):
         m, p = _params(a)
         for energy in (800.0, 815.0, 830.0):
-            gaits = sections.fixed_points(m, p, "vlo", energy, seeds=[[z, 0.0] for z in (0.95, 0.97, 0.99)])
+            gaits = sections.fixed_points(m, p, "vlo", energy, seeds=[[z, 0.0] for z in (0.93, 0.95, 0.97, 0.99)])
+            assert gaits, (a, energy)
             for g in gaits:
                 _agree(m, p, g, energy)
             found += len(gaits)
-    assert found >= 10
+    assert found == 13
