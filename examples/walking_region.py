@@ -3,8 +3,8 @@ stable and unstable marked (after Geyer, Seyfarth & Blickhan 2006, figure 3).
 
 Each cell holds the symmetric walking gaits at VLO (z, ż = 0, ẋ from E) found by Newton on the
 section map from a few heights (and the neighbouring cell's gait), with every eigenvalue of the
-map: a gait is stable when both lie inside the unit circle, a cell when one of its gaits is. SI units: m = 80 kg, l0 = 1 m, g = 9.81 m/s²,
-E = 820 J.
+map: a gait is stable when both lie inside the unit circle, a cell when one of its gaits is.
+SI units: m = 80 kg, l0 = 1 m, g = 9.81 m/s², E = 820 J.
 
     python examples/walking_region.py [--out DIR]
 """

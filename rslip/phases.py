@@ -75,7 +75,7 @@ class Phase:
 
 @dataclass(frozen=True)
 class HybridRun:
-    """The outcome of :func:`simulate`.
+    """The outcome of :func:`rslip.phases.simulate`.
 
     Attributes:
         status: ``Status.OK`` (a section reached), ``SINGULAR_LEG`` (a fall or a stall),

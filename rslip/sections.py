@@ -235,10 +235,10 @@ class NoConvergence(ValueError):
 def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float, *, stride: bool = False,
                 crossings: int | None = None, tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
     """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy, each step
-    halved (at most :data:`MAX_HALVINGS` times) until the map succeeds and |P(s) − s| decreases.
+    halved (at most :data:`rslip.sections.MAX_HALVINGS` times) until the map succeeds and |P(s) − s| decreases.
 
     Args:
-        model, params, section, energy, stride, crossings: as :func:`section_map`.
+        model, params, section, energy, stride, crossings: as :func:`rslip.sections.section_map`.
         s0: the first guess of the section coordinates, shape (n,).
         tol: convergence on |P(s) − s| relative to the coordinates' scales.
         max_iter: the most Newton steps.
