@@ -169,8 +169,9 @@ class CollocatedGait:
         coordinates: their names.
         energy: the system energy E.
         eigenvalues: every eigenvalue of the discretised section map DP(s*), largest modulus first.
-        durations: each phase's duration, in the plan's order.
-        phases: the plan's contact modes.
+        durations: each phase's duration, in the plan's order (a phase split by a section
+            crossing on the way counts twice).
+        phases: the phase sequence (:attr:`rslip.phases.HybridRun.sequence` of the plan).
         period, step_length, double_support: the step's time, the body's travel, the time with
             two legs in stance.
         resimulation_residual: |P(s*) − s*| of the accurate section map, relative to the scales.
@@ -255,7 +256,7 @@ def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *
     except ValueError:
         resim = math.inf
     return CollocatedGait(bool(stats["success"]), str(stats["return_status"]), s, start.coordinates, float(energy),
-                          eig, durations, tuple(m.name for m in plan.modes), float(sum(durations)),
+                          eig, durations, first.run.sequence, float(sum(durations)),
                           float(x_end[0] - x_start[0]),
                           float(sum(T for T, m in zip(durations, plan.modes) if len(m.legs) == 2)), resim,
                           (int(intervals), int(degree)), int(stats["iter_count"]), seconds)

@@ -79,7 +79,8 @@ class HybridRun:
 
     Attributes:
         status: ``Status.OK`` (a section reached), ``SINGULAR_LEG`` (a fall or a stall),
-            ``SPRING_TENSION`` (a leg that would land in tension), ``BACKWARD_LIFTOFF`` (the
+            ``SPRING_TENSION`` (a leg that would land in tension, or a stance leg of x0 that
+            pulls: no phase is run), ``BACKWARD_LIFTOFF`` (the
             section crossed moving backward: the body turned back) or ``NO_LIFTOFF`` (no section
             within ``t_max`` or ``max_events``).
         phases: the phases in order.
@@ -247,6 +248,9 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
                          f"({', '.join(model.state_names)}), got shape {x.shape}")
     e0 = energy(model, params, x, mode)
     e_scale = params.mass * params.gravity * length
+    for i in mode.legs:  # a stance leg must push (or be unloaded): one that pulls has lifted off already
+        if _scalar(model.native(f"liftoff_{model.legs[i].name}")(x, p)[0]) > AT_ZERO:
+            return HybridRun(Status.SPRING_TENSION, (), x.copy(), x.copy(), mode, None, 0.0)
     err = 0.0
     t = 0.0
     phases: list[Phase] = []

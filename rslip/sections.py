@@ -302,7 +302,7 @@ def _gait(model, params, section, s, energy, step: SectionStep, stride, crossing
 
 #: the range of the length coordinates of :func:`default_seeds`, in length scales, per section kind:
 #: a VLO has its stance leg compressed (below ℓ = l0), an apex in flight rises above the touchdown
-SEED_RANGE = {"vlo": (0.85, 1.0), "apex": (0.9, 1.3)}
+SEED_RANGE = {"vlo": (0.85, 0.99), "apex": (0.9, 1.3)}
 
 
 def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) -> list[np.ndarray]:

@@ -118,3 +118,10 @@ def test_kinetic_and_gravitational_potential_energy_exchange_out_of_phase(biped)
             T.append(float(m.fn[f"energy_{mode.name}"](x, pv)[1]))
             Vg.append(p.mass * p.gravity * x[1])
     assert np.corrcoef(T, Vg)[0, 1] < -0.99
+
+
+def test_a_stance_leg_that_would_pull_is_spring_tension(biped):
+    """A VLO above the leg's rest length would start the stance leg in tension: refused, no phase run."""
+    m, p = biped
+    run = sections.section_map(m, p, "vlo", [1.01, 0.0], 820.0).run
+    assert run.status == Status.SPRING_TENSION and run.phases == () and run.t_end == 0.0
