@@ -8,6 +8,7 @@ import casadi as ca
 import numpy as np
 
 from rslip import __version__
+from rslip.cli import legged as legged_cli
 from rslip.cli.common import (
     CliError,
     add_json,
@@ -31,8 +32,9 @@ MAX_TRAJ_SAMPLES = 2_000_000  # strides × samples × 2 phases
 
 def add_touchdown(p) -> None:
     g = p.add_argument_group("touchdown")
-    g.add_argument("--alpha", type=angle, required=True, metavar="DEG",
-                   help="touchdown angle α: the touchdown velocity's angle below the horizontal, degrees")
+    g.add_argument("--alpha", type=angle, metavar="DEG",
+                   help="touchdown angle α: the touchdown velocity's angle below the horizontal, degrees "
+                        "(required, but for a legged model)")
     g.add_argument("--beta", type=angle, required=True, metavar="DEG",
                    help="landing angle β, degrees (R-SLIP: the mass on the rim β above the horizontal "
                         "behind the rim center; SLIP: the leg's angle from the horizontal)")
@@ -80,11 +82,18 @@ def _models_text(entries) -> str:
 
 
 def cmd_models(args):
+    legged = legged_cli.available()
+    if args.name is not None and args.name in legged:  # a body on several legs
+        entry = legged_cli.model_entry(args.name)
+        emit(args, {"models": [], "legged_models": [entry]}, legged_cli.entry_text(entry))
+        return
     names = available() if args.name is None else (args.name,)
     if args.name is not None and args.name not in available():
-        raise CliError(f"name: unknown model {args.name!r}; available: {', '.join(available())}")
+        raise CliError(f"name: unknown model {args.name!r}; available: {', '.join(available() + legged)}")
     entries = [model_entry(n) for n in names]
-    emit(args, {"models": entries}, _models_text(entries))
+    extra = [legged_cli.model_entry(n) for n in legged] if args.name is None else []
+    emit(args, {"models": entries, "legged_models": extra},
+         "\n".join([_models_text(entries)] + [legged_cli.entry_text(e) for e in extra]))
 
 
 def missing_summary(e: MissingParameters) -> dict:
@@ -140,6 +149,8 @@ def cmd_params(args):
 
 
 def _ic(args):
+    if args.alpha is None:
+        raise CliError("--alpha: the touchdown angle (degrees) is required")
     return math.radians(args.alpha), math.radians(args.beta)
 
 
@@ -156,6 +167,8 @@ def stride_dict(s, res, alpha_deg, beta_deg) -> dict:
 
 
 def cmd_stride(args):
+    if legged_cli.is_legged(args):  # a body on several legs: a multi-phase stride between sections
+        return legged_cli.cmd_stride(args)
     from rslip.accurate import stride
     s = resolve(args)
     a, b = _ic(args)
@@ -173,6 +186,8 @@ def cmd_stride(args):
 
 
 def cmd_steps(args):
+    if legged_cli.is_legged(args):  # steps-to-fall on the model's section
+        return legged_cli.cmd_steps(args)
     from rslip.accurate import steps_to_fall
     s = resolve(args)
     a, b = _ic(args)
@@ -187,6 +202,8 @@ def cmd_steps(args):
 
 
 def cmd_trajectory(args):
+    if legged_cli.is_legged(args):  # every leg, from a section state
+        return legged_cli.cmd_trajectory(args)
     out = output_path(args.out, "--out", suffixes=(".csv",))
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     if args.strides * args.samples * 2 > MAX_TRAJ_SAMPLES:
@@ -244,13 +261,20 @@ def register(sub) -> None:
 
     command("params", cmd_params, "print every parameter and derived group of a setting, with units",
             speed=False, ic=False)
-    command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown")
-    p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5)")
+    p = command("stride", cmd_stride, "simulate one stride: touchdown -> stance -> lift-off -> flight -> touchdown; "
+                                      "for a legged model, from a section state to the next section crossing "
+                                      "through its phases")
+    legged_cli.add_args(p, stride=True)
+    p = command("steps", cmd_steps, "steps-to-fall from one touchdown state (section 5); for a legged model, "
+                                    "section-to-section steps from a section state")
+    legged_cli.add_args(p, stride=True, full_stride=False)
     p.add_argument("--cap", "--strides", dest="strides", type=count(MAX_STEPS_STRIDES), default=24, metavar="N",
                    help=f"stride cap (default 24, as in the paper; at most {MAX_STEPS_STRIDES}; --strides is its "
                         f"old name)")
     p = command("trajectory", cmd_trajectory, "write the time series of one or more strides (CSV) and a figure "
-                                              "like the paper's figure 3(e)(f)")
+                                              "like the paper's figure 3(e)(f); for a legged model, section-to-"
+                                              "section steps from --state with every leg drawn")
+    legged_cli.add_args(p, stride=True, full_stride=False)
     p.add_argument("--out", required=True, metavar="FILE.csv", help="CSV output file")
     p.add_argument("--plot", metavar="FILE.png", help="also draw the mass path and ground force")
     p.add_argument("--strides", type=count(MAX_TRAJ_STRIDES), default=1,

@@ -1,0 +1,272 @@
+"""``stride``, ``steps``, ``trajectory`` and ``fixed-points`` on a legged model (a body on several
+legs: ``--model bipedal_slip``).
+
+The model's setting is its parameters (``--set``, ``--k``), the landing angle ``--beta`` (every
+angle of attack the model declares) and the system energy ``--energy`` (the model's energy
+unit: J with SI parameters). The gaits are fixed points of a section map the model declares
+(``--section``, default its first: the VLO), found by shooting on the accurate multi-phase
+stride, with every eigenvalue of the section map.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rslip import legged
+from rslip.cli.common import CliError, assignment, emit, finite, params_summary
+from rslip.params import MissingParameters, Params, Setting
+
+
+def available() -> tuple[str, ...]:
+    """The legged models' names."""
+    return legged.available()
+
+
+def model_entry(name: str) -> dict:
+    """What ``rslip models`` says of a legged model: states, parameters, groups, legs, contact
+    modes and sections."""
+    m = legged.load(name)
+    return {"name": m.name, "label": m.label, "kind": "legged",
+            "states": [{"name": n, "unit": u} for n, u in zip(m.state_names, m.state_units)],
+            "parameters": [{"name": s.name, "unit": s.unit, "bound": s.bound, "default": s.default,
+                            "description": s.description} for s in m.params],
+            "groups": [{"name": g.name, "unit": g.unit, "description": g.description, "sets": g.sets}
+                       for g in m.groups],
+            "length_unit": m.length_unit,
+            "legs": [{"name": leg.name, "description": leg.description, "frame": leg.frame} for leg in m.legs],
+            "modes": [{"name": md.name, "legs": [m.legs[i].name for i in md.legs]} for md in m.modes],
+            "sections": [{"name": sec, "kind": m.instances(sec)[0].kind,
+                          "instances": [i.name for i in m.instances(sec)],
+                          "coordinates": list(m.instances(sec)[0].coordinates),
+                          "energy_fixes": m.instances(sec)[0].energy_fixes,
+                          "crossings": m.instances(sec)[0].crossings,
+                          "description": m.instances(sec)[0].description} for sec in m.section_names()],
+            "landing_angles": list(m.landing_angles), "conservative": True}
+
+
+def entry_text(e: dict) -> str:
+    params = ", ".join(f"{p['name']} [{p['unit']}]" + (f" = {p['default']:g}" if p["default"] is not None else "")
+                       for p in e["parameters"])
+    secs = "; ".join(f"{s['name']} ({', '.join(s['coordinates'])}; {s['energy_fixes']} from E)" for s in e["sections"])
+    return (f"{e['name']} ({e['label']}, legged: legs {', '.join(leg['name'] for leg in e['legs'])}; "
+            f"modes {', '.join(md['name'] for md in e['modes'])})\n  parameters: {params}\n  sections: {secs}\n"
+            f"  --beta sets {', '.join(e['landing_angles'])}; runs: stride, steps, trajectory, fixed-points")
+
+
+def is_legged(args) -> bool:
+    """Whether ``--model`` names a legged model."""
+    return args.model in legged.available()
+
+
+def resolve(args) -> tuple[Setting, str, float]:
+    """(setting, section name, energy) of a legged model's options; CliError naming the flag."""
+    model = legged.load(args.model)
+    for flag, dest in (("--v", "v"), ("--speed", "speed"), ("--robot", "robot"), ("--kt-tilde", "kt_tilde"),
+                       ("--l-over-r", "l_over_r")):
+        if getattr(args, dest, None) is not None:
+            raise CliError(f"{flag}: the legged model {model.name} takes --energy (and --set), not {flag}")
+    given: dict[str, float] = {}
+    for name, value in args.set:
+        if name in given:
+            raise CliError(f"--set {name}: given twice")
+        if name in model.landing_angles:
+            raise CliError(f"--set {name}: the angle of attack is --beta (degrees)")
+        given[name] = value
+    if args.beta is None or not 0 < args.beta < 90:
+        raise CliError("--beta: the legged model's angle of attack is required, in (0, 90) degrees")
+    given.update({name: math.radians(args.beta) for name in model.landing_angles})
+    try:
+        params = Params.dimensionless(model, figure_k=args.k, **given)
+    except MissingParameters as e:
+        raise CliError(f"--set: {e}") from None
+    except ValueError as e:
+        raise CliError(f"--set/--k: {e}") from None
+    energy = getattr(args, "energy", None)
+    if energy is None:
+        raise CliError(f"--energy: the legged model {model.name} needs the system energy (its energy unit)")
+    section = args.section or model.section_names()[0]
+    if section not in model.section_names():
+        raise CliError(f"--section: model {model.name} has no section {section!r}; it has "
+                       f"{', '.join(model.section_names())}")
+    return Setting(params, math.nan), section, float(energy)
+
+
+def _units(setting: Setting) -> dict:
+    u = setting.units()
+    return {**u, "energy": "mg " + u["length"] if setting.dimensionless else "mass length^2/time^2"}
+
+
+def cmd_fixed_points(args) -> None:
+    if args.alpha is not None:
+        raise CliError("--alpha: a legged model's gaits are found at a given --beta and --energy")
+    from rslip import sections  # scipy: loaded by the command, not by `rslip --help`
+    s, section, energy = resolve(args)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    method = args.method or "shooting"
+    seeds = None
+    if args.seed:  # one first guess: the given coordinates, the others 0
+        coords = model.instances(section)[0].coordinates
+        given = dict(args.seed)
+        unknown = sorted(set(given) - set(coords))
+        if unknown:
+            raise CliError(f"--seed: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
+                           f"not {', '.join(unknown)}")
+        seeds = [[given.get(c, 0.0) for c in coords]]
+    found = sections.fixed_points(model, s.params, section, energy, seeds=seeds)
+    fps = [{**g.to_dict(), "method": "shooting"} for g in found]
+    if method == "collocation":  # each gait again as one multi-phase NLP over its phase sequence
+        from rslip import multiphase
+        for fp, g in zip(fps, found):
+            col = multiphase.solve(model, s.params, section, g.state, energy)
+            if not col.success:
+                fp["collocation_failure"] = col.status
+                continue
+            state = dict(zip(col.coordinates, col.state.tolist()))
+            state[g.fixed_rate[0]] = fp["section"]["state"][g.fixed_rate[0]]
+            fp.update({"method": "collocation", "section": {"name": section, "state": state},
+                       "eigenvalues": [[float(e.real), float(e.imag)] for e in col.eigenvalues],
+                       "multipliers": [abs(e) for e in col.eigenvalues], "stable": col.stable,
+                       "period": col.period, "step_length": col.step_length,
+                       "double_support_time": col.double_support,
+                       "resimulation_residual": col.resimulation_residual,
+                       "mesh": {"intervals": col.mesh[0], "degree": col.mesh[1]},
+                       "shooting_difference": float(max(abs(col.state - g.state)))})
+    lines = []
+    for d in fps:
+        text = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
+        lines.append(f"{section}: {text}; |eigenvalues| " + ", ".join(f"{m:.5f}" for m in d["multipliers"])
+                     + f" ({'stable' if d['stable'] else 'unstable'}); phases {' > '.join(d['phases'])}; "
+                       f"period {d['period']:.6g} {s.time_unit}, step length {d['step_length']:.6g} "
+                       f"{s.length_unit}; {d['method']}"
+                     + (f" (collocation failed: {d['collocation_failure']})" if "collocation_failure" in d else ""))
+    emit(args, {"model": model.name, "method": method, "section": section, "energy": energy,
+                "beta_deg": args.beta, "fixed_points": fps, "units": _units(s), "params": params_summary(s)},
+         "\n".join(lines) if lines else f"no fixed point found on {section} at E = {energy:g}")
+
+
+def _start(args, command: str):
+    """(setting, section, energy, model, start instance, start coordinates) of ``stride``/``steps``."""
+    if args.alpha is not None:
+        raise CliError(f"--alpha: a legged model's {command} starts from a section state (--state NAME=VALUE)")
+    s, section, energy = resolve(args)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    start = model.instances(section)[0]
+    given = dict(args.state)
+    unknown = sorted(set(given) - set(start.coordinates))
+    missing = [c for c in start.coordinates if c not in given]
+    if unknown or missing:
+        raise CliError(f"--state: section {section} of {model.name} takes {', '.join(start.coordinates)} "
+                       f"(NAME=VALUE each); " + (f"unknown {', '.join(unknown)}" if unknown else
+                                                 f"missing {', '.join(missing)}"))
+    return s, section, energy, model, start, [given[c] for c in start.coordinates]
+
+
+def cmd_steps(args) -> None:
+    from rslip import sections
+    s, section, energy, model, start, s0 = _start(args, "steps")
+    try:
+        r = sections.steps_to_fall(model, s.params, section, s0, energy, cap=args.strides)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    d = {"model": model.name, "section": section, "energy": energy, "beta_deg": args.beta, "steps": r.steps,
+         "cap": r.cap, "reason": None if r.reason is None else str(r.reason),
+         "states": [dict(zip(start.coordinates, row)) for row in r.states.tolist()], "units": _units(s),
+         "params": params_summary(s)}
+    fell = ", no fall" if r.reason is None else f", fell: {r.reason}"
+    emit(args, d, f"{r.steps} of {r.cap} section-to-section steps on {section}{fell}")
+
+
+def cmd_trajectory(args) -> None:
+    import csv
+
+    from rslip import __version__, sections
+    from rslip.cli.common import output_path
+    out = output_path(args.out, "--out", suffixes=(".csv",))
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    s, section, energy, model, start, s0 = _start(args, "trajectory")
+    try:
+        smp, runs = sections.trajectory(model, s.params, section, s0, energy, steps=args.strides,
+                                        samples=args.samples)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    legs = tuple(leg.name for leg in model.legs)
+    u = _units(s)
+    cols = ["t", "step", "mode", *model.state_names, *(f"{c}_{leg}" for leg in legs
+                                                       for c in ("hip_x", "hip_z", "contact_x", "fx", "fz")), "energy"]
+    with open(out, "w", newline="") as fh:
+        fh.write(f"# rslip {__version__} trajectory: model {model.name}, section {section}, start "
+                 + ", ".join(f"{c} = {v:g}" for c, v in zip(start.coordinates, s0))
+                 + f", energy {energy:g}, beta {args.beta:g} deg; time [{u['time']}], length [{u['length']}], "
+                 f"force [{u['force']}]; mode: "
+                 + ", ".join(f"{i} {m.name}" for i, m in enumerate(model.modes)) + "; contact_x NaN out of stance\n")
+        w = csv.writer(fh)
+        w.writerow(cols)
+        per_leg = np.concatenate([np.column_stack([smp.hip[:, i, 0], smp.hip[:, i, 1], smp.foot[:, i],
+                                                   smp.grf[:, i, 0], smp.grf[:, i, 1]]) for i in range(len(legs))],
+                                 axis=1)
+        data = np.column_stack([smp.t, smp.step, smp.mode, smp.state, per_leg, smp.energy])
+        for row in data:
+            w.writerow([f"{v:.10g}" for v in row])
+    written = [str(out)]
+    if plot is not None:
+        from rslip.plots import legged_figure
+        fig = legged_figure(smp, legs, title=f"{model.label}, E {energy:g}, beta {args.beta:g}°",
+                            length_unit=u["length"], time_unit=u["time"], force_unit=u["force"])
+        fig.savefig(plot, dpi=150)
+        written.append(str(plot))
+    statuses = [str(r.status) for r in runs]
+    emit(args, {"files": written, "samples": int(smp.t.size), "steps": statuses,
+                "phases": [list(r.sequence) for r in runs]},
+         f"wrote {', '.join(written)} ({smp.t.size} samples; steps: {', '.join(statuses)})")
+
+
+def cmd_stride(args) -> None:
+    from rslip import sections
+    s, section, energy, model, start, s0 = _start(args, "stride")
+    try:
+        step = sections.section_map(model, s.params, section, s0, energy, stride=args.full_stride)
+    except ValueError as e:
+        raise CliError(f"--state/--energy: {e}") from None
+    run = step.run
+    d = {"model": model.name, "status": str(run.status), "ok": step.ok, "section": section, "energy": energy,
+         "beta_deg": args.beta, "start": {"instance": start.name, "state": dict(zip(start.coordinates, s0))},
+         "end": None if step.end is None else {
+             "instance": step.end.name,
+             "state": dict(zip(step.end.coordinates, [] if step.s_next is None else step.s_next.tolist()))},
+         "phases": [ph.to_dict() for ph in run.phases], "period": step.period,
+         "step_length": step.step_length if step.ok else None, "double_support_time": run.time_in(2),
+         "energy_rel_error": run.energy_rel_error, "units": _units(s), "params": params_summary(s)}
+    if step.ok:
+        end = ", ".join(f"{k} {v:.8g}" for k, v in d["end"]["state"].items())  # type: ignore[index]
+        text = (f"{model.name}: ok, {start.name} -> {step.end.name if step.end else ''}: {end}\n"
+                f"phases {' > '.join(run.sequence)}; period {step.period:.6g} {s.time_unit}, step length "
+                f"{step.step_length:.6g} {s.length_unit}, double support {run.time_in(2):.6g} {s.time_unit}, "
+                f"energy error {run.energy_rel_error:.2e}")
+    else:
+        text = f"{model.name}: {run.status} after phases {' > '.join(run.sequence)}"
+    emit(args, d, text)
+
+
+def add_args(p, *, stride: bool, full_stride: bool = True) -> None:
+    """The legged models' options of ``stride``, ``steps`` (``stride=True``: a start state) and
+    ``fixed-points``."""
+    g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
+    g.add_argument("--energy", type=finite, metavar="E",
+                   help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
+                        "dimensionless analysis); the angle of attack is --beta (degrees)")
+    g.add_argument("--section", metavar="NAME",
+                   help="the Poincaré section the model declares (bipedal_slip: vlo, apex; default the first)")
+    if not stride:
+        g.add_argument("--seed", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                       help="a first guess of a section coordinate (repeatable; the others 0); default a grid of "
+                            "heights with no rates (bounding_quadruped's apex: z=1 --seed pitch_dot=-0.44)")
+    if stride:
+        g.add_argument("--state", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                       help="a coordinate of the start on the section (bipedal_slip's VLO: z=..., z_dot=...), in "
+                            "the parameters' units (repeatable)")
+        if full_stride:
+            g.add_argument("--full-stride", action="store_true",
+                           help="run to the same leg's section (two steps of a symmetric gait), not the next leg's")

@@ -1,0 +1,126 @@
+"""`rslip stride` and `rslip fixed-points` on a legged model (rslip/cli/legged.py): issue 16's
+acceptance command, its JSON, and one-line errors."""
+import json
+
+import pytest
+
+from rslip.cli import main
+
+SETTING = ("--model", "bipedal_slip", "--set", "k=20000", "--set", "m=80", "--set", "l0=1", "--set", "g=9.81")
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_fixed_points_lists_the_walking_gait_with_its_section_state_and_eigenvalues(capsys):
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["method"] == "shooting" and d["section"] == "vlo"
+    (fp,) = d["fixed_points"]
+    assert fp["section"]["name"] == "vlo" and set(fp["section"]["state"]) == {"z", "z_dot", "x_dot"}
+    assert round(fp["section"]["state"]["z"], 4) == 0.9782 and round(fp["section"]["state"]["x_dot"], 3) == 1.090
+    assert len(fp["eigenvalues"]) == 2 and all(len(e) == 2 for e in fp["eigenvalues"])
+    assert round(abs(complex(*fp["eigenvalues"][0])), 3) == 1.160 and fp["stable"] is False
+    assert fp["phases"] == ["left", "left_right", "right"]
+    assert round(fp["period"], 3) == 0.475 and round(fp["step_length"], 3) == 0.561
+    assert d["params"]["parameters"]["alpha0"]["value"] == pytest.approx(1.2042771838760873)
+
+
+def test_fixed_points_by_collocation_agrees_with_shooting(capsys):
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--method",
+                       "collocation", "--json")
+    d = json.loads(out)
+    (fp,) = d["fixed_points"]
+    assert code == 0 and d["method"] == fp["method"] == "collocation" and fp["shooting_difference"] < 1e-9
+    assert round(fp["section"]["state"]["z"], 4) == 0.9782 and round(abs(complex(*fp["eigenvalues"][0])), 3) == 1.160
+    assert fp["resimulation_residual"] < 1e-9
+
+
+def test_stride_runs_through_the_phases_to_the_next_section(capsys):
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                       "--state", "z_dot=0", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["ok"] and d["end"]["instance"] == "vlo_right"
+    assert [ph["mode"] for ph in d["phases"]] == ["left", "left_right", "right"]
+    assert d["end"]["state"]["z"] == pytest.approx(0.9782346411, abs=1e-8) and d["energy_rel_error"] < 1e-9
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                       "--state", "z_dot=0", "--full-stride", "--json")
+    assert [ph["mode"] for ph in json.loads(out)["phases"]] == ["left", "left_right", "right", "left_right", "left"]
+
+
+def test_steps_counts_section_to_section_steps_to_a_fall(capsys):
+    code, out, _ = run(capsys, "steps", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.975", "--state",
+                       "z_dot=0", "--json")
+    d = json.loads(out)
+    assert code == 0 and 0 < d["steps"] < d["cap"] == 24 and d["reason"] == "singular_leg"
+    assert len(d["states"]) == d["steps"] + 1 and d["states"][0] == {"z": 0.975, "z_dot": 0.0}
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"), "--energy: the legged model"),
+    (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.97"), "--state: section vlo of "
+                                                                                   "bipedal_slip takes z, z_dot"),
+    (("stride", *SETTING, "--energy", "100", "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
+     "--state/--energy: section vlo: the energy E = 100 is below"),
+    (("stride", *SETTING, "--energy", "820", "--beta", "69", "--alpha", "20", "--state", "z=0.97"), "--alpha: "),
+    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--section", "hop"), "--section: model "
+                                                                                         "bipedal_slip has no section"),
+    (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--v", "1"), "--v: the legged model"),
+    (("params", *SETTING), "--model: bipedal_slip is a legged model"),
+    (("stride", "--model", "slip", "--k", "20", "--v", "2", "--beta", "60"), "--alpha: the touchdown angle"),
+])
+def test_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and message in err and err.count("\n") == 1
+
+
+def test_fixed_points_of_the_bounding_quadruped_from_a_seed(capsys):
+    code, out, _ = run(capsys, "fixed-points", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
+                       "--set", "J_tilde=0.8", "--beta", "72.0546", "--energy", "2.2", "--seed", "z=1", "--seed",
+                       "pitch_dot=-0.44", "--json")
+    (fp,) = json.loads(out)["fixed_points"]
+    assert code == 0 and set(fp["section"]["state"]) == {"z", "pitch", "pitch_dot", "x_dot"}
+    assert len(fp["eigenvalues"]) == 3 and fp["stable"] and fp["crossings"] == 2
+    assert fp["phases"] == ["flight", "front", "flight", "hind", "flight"]
+    code, _, err = run(capsys, "fixed-points", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
+                       "--set", "J_tilde=0.8", "--beta", "72", "--energy", "2.2", "--seed", "roll=1")
+    assert code == 2 and "--seed: section apex of bounding_quadruped has the coordinates z, pitch, pitch_dot" in err
+
+
+def test_trajectory_writes_every_leg_and_its_ground_force(capsys, tmp_path):
+    import csv
+    out, plot = tmp_path / "walk.csv", tmp_path / "walk.png"
+    code, text, _ = run(capsys, "trajectory", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.9782346411",
+                        "--state", "z_dot=0", "--strides", "2", "--samples", "50", "--out", str(out), "--plot",
+                        str(plot), "--json")
+    d = json.loads(text)
+    assert code == 0 and d["steps"] == ["ok", "ok"] and plot.stat().st_size > 0
+    assert d["phases"] == [["left", "left_right", "right"], ["right", "left_right", "left"]]  # the legs alternate
+    rows = list(csv.DictReader(line for line in out.read_text().splitlines() if not line.startswith("#")))
+    assert len(rows) == d["samples"] == 2 * 3 * 50
+    for r in rows:  # a leg out of stance has no contact and no force; the energy is the setting's
+        for leg in ("left", "right"):
+            if r[f"contact_x_{leg}"] == "nan":
+                assert float(r[f"fz_{leg}"]) == 0.0
+        assert abs(float(r["energy"]) - 820.0) < 1e-6
+    assert float(rows[-1]["x"]) == pytest.approx(2 * 0.5606888, abs=1e-6)  # two steps, the legs keep their names
+
+
+def test_models_lists_the_legged_models_apart(capsys):
+    from rslip.model import available
+    code, out, _ = run(capsys, "models", "--json")
+    d = json.loads(out)
+    assert code == 0 and {m["name"] for m in d["models"]} == set(available())
+    legged = {m["name"]: m for m in d["legged_models"]}
+    assert set(legged) == {"bipedal_slip", "bounding_quadruped"}
+    q = legged["bounding_quadruped"]
+    assert [leg["name"] for leg in q["legs"]] == ["hind", "front"] and q["landing_angles"] == ["alpha_hind",
+                                                                                                "alpha_front"]
+    assert q["sections"] == [{"name": "apex", "kind": "apex", "instances": ["apex"],
+                              "coordinates": ["z", "pitch", "pitch_dot"], "energy_fixes": "x_dot", "crossings": 2,
+                              "description": q["sections"][0]["description"]}]
+    code, out, _ = run(capsys, "models", "bipedal_slip", "--json")
+    assert code == 0 and json.loads(out)["legged_models"][0]["sections"][0]["instances"] == ["vlo_left", "vlo_right"]
