@@ -413,6 +413,33 @@ def target_gait(model: Model, params: Params, v: float, alpha: float, *, beta_gu
     return target_from_fixed_point(model, params, u, alpha, b)
 
 
+def target_at_speed(model: Model, params: Params, v: float, alpha: float, beta_guess: float, *,
+                    span: float = math.radians(10.0), step: float = math.radians(0.25)) -> Target:
+    """The target whose stride returns α at the touchdown speed v: the β in ``beta_guess`` ± ``span``
+    (rad) with α'(v, α, β) = α nearest ``beta_guess`` (a crossing of the return map at this speed,
+    by a scan of ``step`` and Brent's method on the accurate stride). For a non-conservative map
+    whose own gaits are at other speeds (a template identified from a robot, whose speed dynamics
+    it matches only near the robot's speed) this is the target at the robot's speed; for a
+    conservative one it is a fixed point. ValueError when there is none."""
+    import scipy.optimize as so
+
+    def resid(b):
+        r = stride(model, params, v, alpha, b)
+        return r.alpha_next - alpha if r.ok else math.nan
+
+    bs = np.arange(beta_guess - span, beta_guess + span + step / 2, step)
+    bs = bs[(bs > 0) & (bs < math.pi / 2)]
+    fs = np.array([resid(b) for b in bs])
+    brackets = [(bs[i], bs[i + 1]) for i in range(bs.size - 1)
+                if np.isfinite(fs[i]) and np.isfinite(fs[i + 1]) and fs[i] * fs[i + 1] <= 0]
+    if not brackets:
+        raise ValueError(f"no landing angle within {math.degrees(span):g} deg of {math.degrees(beta_guess):.4g} deg "
+                         f"returns alpha = {math.degrees(alpha):g} deg at v = {v:g}")
+    lo, hi = min(brackets, key=lambda ab: abs(0.5 * (ab[0] + ab[1]) - beta_guess))
+    beta = float(so.brentq(resid, lo, hi, xtol=1e-13, rtol=1e-13)) if resid(lo) * resid(hi) < 0 else float(lo)
+    return target_from_fixed_point(model, params, v, alpha, beta)
+
+
 def target_at_energy(model: Model, params: Params, energy: float, alpha: float, *,
                      beta_guess: float | None = None) -> Target:
     """The periodic gait with touchdown angle alpha at specific energy v²/2 + g h_td(β).

@@ -77,6 +77,18 @@ class _Stance:
     x_lo: np.ndarray
 
 
+@dataclass(frozen=True)
+class StrideMap:
+    """A stride map for the policy: a template's (model, parameters) and the touchdown speed
+    (m/s) of its target: the landing angle whose stride returns the gait's α at that speed
+    (:func:`rslip.control.target_at_speed`), e.g. a template identified from the robot at the
+    robot's own touchdown speed."""
+
+    model: Model
+    params: Params
+    speed: float
+
+
 class TemplateController:
     """The feedback command of :func:`rslip.hexapod.simulate.simulate` (``command(t, model, data)``).
 
@@ -85,14 +97,13 @@ class TemplateController:
         policy: the landing-angle policy (:class:`rslip.control.Policy`).
         spec: the simulated hexapod's modelling choices (the estimate reads only the robot's geometry).
         terrain_map: the floor as the robot perceives it, or None (blind).
-        map: the stride map the policy inverts, as (model, parameters), e.g. a template identified
-            from the robot (:mod:`rslip.identify`); default the gait's own template. Its gait at
-            the gait's α (β and, for a non-conservative map, the speed found) is the policy's
-            target; the stances are still planned on the gait's template.
+        map: the stride map the policy inverts (:class:`StrideMap`, e.g. a template identified
+            from the robot, :mod:`rslip.identify`); default the gait's own template and its gait.
+            The stances are still planned on the gait's template.
     """
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
-                 terrain_map: HeightField | None = None, map: tuple[Model, Params] | None = None):
+                 terrain_map: HeightField | None = None, map: StrideMap | None = None):
         self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
         self.p = self.prm.vector()
@@ -102,9 +113,9 @@ class TemplateController:
             self.map_model, self.map_prm = self.model, self.prm
             self.map_target, self.map_engine = self.target, self.engine
         else:
-            self.map_model, self.map_prm = map
-            self.map_target = C.target_gait(*map, gait.speed, gait.alpha, beta_guess=gait.beta)
-            self.map_engine = C.BatchEngine(*map)
+            self.map_model, self.map_prm = map.model, map.params
+            self.map_target = C.target_at_speed(map.model, map.params, map.speed, gait.alpha, gait.beta)
+            self.map_engine = C.BatchEngine(map.model, map.params)
         T, Ts = gait.period, gait.stance_time
         # per tripod: list of (start time, fn(t) -> (q, qd, qdd)); the last one started applies
         self.plan = {"A": [(-math.inf, lambda t: gait.leg(t, acceleration=True))],
@@ -286,7 +297,7 @@ def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
 def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
                          policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                          log_every: int = 3, perceive: bool = False,
-                         map: tuple[Model, Params] | None = None) -> ControlRun:
+                         map: StrideMap | None = None) -> ControlRun:
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
     (``perceive``: the controller knows the floor; ``map``: the stride map the policy inverts;
     see :class:`TemplateController`)."""
@@ -321,7 +332,7 @@ class Pair:
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
              seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-             perceive: bool = False, map: tuple[Model, Params] | None = None) -> Pair:
+             perceive: bool = False, map: StrideMap | None = None) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
     :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
@@ -338,7 +349,7 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-            perceive: bool = False, map: tuple[Model, Params] | None = None) -> dict:
+            perceive: bool = False, map: StrideMap | None = None) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s); ``map`` (the
     policy's stride map, default the template's) is reported with its target gait."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
@@ -355,7 +366,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     if map is not None:
         mt = cl.target
         assert mt is not None  # a closed-loop run carries its target
-        out["map"] = {"model": map[0].name, "params": map[1].as_dict(), "target_beta_deg": math.degrees(mt.beta),
+        out["map"] = {"model": map.model.name, "params": map.params.as_dict(), "speed": map.speed,
+                      "target_beta_deg": math.degrees(mt.beta),
                       "target_alpha_deg": math.degrees(mt.alpha), "target_speed": mt.v}
     out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
     betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]

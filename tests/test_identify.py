@@ -89,3 +89,48 @@ def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
     assert d["fitted"]["k_t"]["nominal"] == pytest.approx(22.8)
     saved = json.loads((tmp_path / "id.json").read_text())
     assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "damped_rslip"
+
+
+def test_the_target_at_a_speed_of_a_conservative_map_is_its_fixed_point():
+    from rslip import control as C
+    from rslip.robot import robot
+    m = load("rslip")
+    p = Params.from_robot(m, robot("rhex2014"))
+    a = math.radians(10.0)
+    fp = min(C.fixed_points_given_alpha(m, p, 1.5, a), key=lambda f: abs(f.beta - math.radians(49)))
+    t = C.target_at_speed(m, p, 1.5, a, fp.beta + math.radians(0.7))
+    assert t.beta == pytest.approx(fp.beta, abs=1e-10) and t.v == 1.5
+    r = stride(m, p, 1.5, a, t.beta)
+    assert abs(r.alpha_next - a) < 1e-11
+    with pytest.raises(ValueError, match="no landing angle within 1 deg"):
+        C.target_at_speed(m, p, 1.5, a, fp.beta + math.radians(5), span=math.radians(1))
+
+
+@pytest.mark.parametrize("content, message", [
+    ("{", "not JSON"),
+    ('{"template": "damped_rslip", "robot": "other", "params": {}}', "identified on robot 'other'"),
+    ('{"template": "damped_rslip", "robot": "rhex2014", "params": {"k_t": 1}, "touchdown_speed": 1.5}',
+     "params: model damped_rslip: give parameter"),
+    ('{"template": "damped_rslip", "robot": "rhex2014", "params": {}, "touchdown_speed": -1}',
+     "touchdown_speed must be a positive number"),
+])
+def test_control_hexapod_refuses_a_bad_identified_file_in_one_line(capsys, tmp_path, content, message):
+    from rslip.cli import main
+    f = tmp_path / "id.json"
+    f.write_text(content)
+    code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--map", "identified", "--identified", str(f)])
+    err = capsys.readouterr().err
+    assert code == 2 and "--identified" in err and message in err and len(err.strip().splitlines()) == 1, err
+    code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--identified", str(f)])
+    assert code == 2 and "--identified needs --map identified" in capsys.readouterr().err
+
+
+def test_a_controller_on_its_own_templates_map_has_the_gaits_target():
+    from rslip.export import export_gait
+    from rslip.feedback import StrideMap, TemplateController
+    from rslip.robot import robot
+    gait = export_gait(load("rslip"), robot("rhex2014"), 1.5, math.radians(10), cycles=2)
+    own = TemplateController(gait)
+    mapped = TemplateController(gait, map=StrideMap(gait.model, gait.params, gait.speed))
+    assert mapped.map_target.beta == pytest.approx(own.target.beta, abs=1e-10)
+    assert mapped.map_target.alpha == own.target.alpha and mapped.map_target.v == own.target.v

@@ -173,6 +173,7 @@ def _identified_map(args, model, rob):
     import sys
 
     from rslip.cli.identify import DEFAULT_FREE, read_identified
+    from rslip.feedback import StrideMap
     from rslip.model import load
     from rslip.robot_map import identify_robot
     if args.identified is not None:
@@ -180,7 +181,7 @@ def _identified_map(args, model, rob):
     template = load("damped_rslip")
     rf = identify_robot(model, rob, args.speed, math.radians(args.alpha), template, tuple(DEFAULT_FREE.split(",")),
                         progress=lambda msg: print(msg, file=sys.stderr, flush=True))
-    return template, rf.fit.params
+    return StrideMap(template, rf.fit.params, float(np.median(rf.strides.v)))
 
 
 def register(sub) -> None:

@@ -70,11 +70,11 @@ def cmd_identify(args) -> None:
             "beta_star_deg": math.degrees(gait.beta), "probe": {
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
                 "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum())},
-            **fit.to_dict(),
+            "touchdown_speed": float(np.median(strides.v)), **fit.to_dict(),
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
-        write_identified(out, fit, rob.name)
+        write_identified(out, fit, rob.name, float(np.median(strides.v)))
         data["out"] = str(out)
     e_fit, e_held = fit.fit, fit.held_out
     assert e_held is not None
@@ -119,16 +119,19 @@ def register(sub) -> None:
     p.set_defaults(fn=cmd_identify)
 
 
-def write_identified(path, fit, robot_name: str) -> None:
-    """The identified template as JSON: its model, the robot, the fitted names and every parameter (SI)."""
+def write_identified(path, fit, robot_name: str, speed: float) -> None:
+    """The identified template as JSON: its model, the robot, the fitted names, every parameter (SI)
+    and the robot's median touchdown speed over the strides (m/s, the policy's target speed)."""
     Path(path).write_text(json.dumps(jsonable({"template": fit.params.model.name, "robot": robot_name,
                                                "free": list(fit.free), "params": fit.params.as_dict(),
-                                               "units": "SI (kg, m, s, rad)"}), indent=2) + "\n")
+                                               "touchdown_speed": speed, "units": "SI (kg, m, s, rad)"}),
+                                     indent=2) + "\n")
 
 
 def read_identified(path, robot_name: str):
-    """(model, Params) of an identified template file written by ``rslip identify --out``;
-    CliError naming ``--identified`` and the field when it is not one."""
+    """The :class:`~rslip.feedback.StrideMap` of an identified template file written by ``rslip
+    identify --out``; CliError naming ``--identified`` and the field when it is not one."""
+    from rslip.feedback import StrideMap
     from rslip.params import Params
     try:
         d = json.loads(Path(path).read_text())
@@ -140,8 +143,11 @@ def read_identified(path, robot_name: str):
         raise CliError(f"--identified: {path}: expected the JSON of `rslip identify --out` (template, params)")
     if d.get("robot") != robot_name:
         raise CliError(f"--identified: {path}: identified on robot {d.get('robot')!r}, not {robot_name!r}")
+    speed = d.get("touchdown_speed")
+    if not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
+        raise CliError(f"--identified: {path}: touchdown_speed must be a positive number (m/s)")
     model = load(d["template"])
     try:
-        return model, Params.of(model, **d["params"])
+        return StrideMap(model, Params.of(model, **d["params"]), float(speed))
     except (TypeError, ValueError) as e:
         raise CliError(f"--identified: {path}: params: {e}") from None
