@@ -155,8 +155,11 @@ def predict(params: Params, strides: Strides) -> tuple[np.ndarray, np.ndarray]:
 
 def errors(params: Params, strides: Strides) -> Errors:
     """The accurate stride's prediction errors on ``strides`` at ``params``."""
-    a, v = predict(params, strides)
-    ok = np.isfinite(a)
+    return _errors_of(strides, *predict(params, strides))
+
+
+def _errors_of(strides: Strides, a: np.ndarray, v: np.ndarray) -> Errors:
+    ok = np.isfinite(a) & np.isfinite(v)
     da = np.degrees(np.abs(a[ok] - strides.alpha_next[ok]))
     dv = np.abs(v[ok] - strides.v_next[ok]) / strides.v_next[ok]
 
@@ -165,6 +168,18 @@ def errors(params: Params, strides: Strides) -> Errors:
 
     return Errors(len(strides), rms(da), float(da.max()) if da.size else math.nan, rms(dv),
                   float(dv.max()) if dv.size else math.nan, int((~ok).sum()))
+
+
+def affine_errors(train: Strides, test: Strides) -> Errors:
+    """The errors on ``test`` of the affine map (α', v') = A (1, v, α, β) fitted by least squares on
+    ``train``: what any smooth map of the touchdown (v, α, β) can reach near a gait, the yardstick
+    of a template's fit (strides it cannot predict carry state the touchdown does not hold)."""
+    def design(s):
+        return np.column_stack([np.ones(len(s)), s.v, s.alpha, s.beta])
+
+    coef, *_ = np.linalg.lstsq(design(train), np.column_stack([train.alpha_next, train.v_next]), rcond=None)
+    pred = design(test) @ coef
+    return _errors_of(test, pred[:, 0], pred[:, 1])
 
 
 _UNIT = re.compile(r"^(mass|length|time|rad)(?:\^(-?\d+))?$")

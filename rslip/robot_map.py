@@ -117,7 +117,7 @@ class RobotFit:
 
 
 def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
-                   runs: int = 3, duration: float = 20.0, amplitude: float = AMPLITUDE, seed: int = 0,
+                   runs: int = 2, duration: float = 10.0, amplitude: float = AMPLITUDE, seed: int = 0,
                    progress=None) -> RobotFit:
     """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad) and fit the
     parameters ``free`` of ``template`` (from the robot's nominal ones) to its strides; every third

@@ -134,3 +134,13 @@ def test_a_controller_on_its_own_templates_map_has_the_gaits_target():
     mapped = TemplateController(gait, map=StrideMap(gait.model, gait.params, gait.speed))
     assert mapped.map_target.beta == pytest.approx(own.target.beta, abs=1e-10)
     assert mapped.map_target.alpha == own.target.alpha and mapped.map_target.v == own.target.v
+
+
+def test_the_affine_yardstick_is_exact_on_an_affine_map():
+    rng = np.random.default_rng(3)
+    v, a, b = rng.uniform(1, 2, 20), rng.uniform(0.1, 0.3, 20), rng.uniform(0.8, 0.9, 20)
+    s = idf.Strides(v, a, b, 0.5 + 0.4 * v - 0.1 * b, 2.0 + 0.7 * a - 3.0 * b + 0.01 * v)
+    e = idf.affine_errors(s.take(slice(0, 12)), s.take(slice(12, 20)))
+    assert e.alpha_max_deg < 1e-9 and e.v_max_rel < 1e-12
+    bent = idf.Strides(v, a, b, s.v_next, s.alpha_next + 0.05 * np.sin(40 * v))
+    assert idf.affine_errors(bent.take(slice(0, 12)), bent.take(slice(12, 20))).alpha_max_deg > 0.1

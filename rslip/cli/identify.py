@@ -71,6 +71,7 @@ def cmd_identify(args) -> None:
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
                 "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum())},
             "touchdown_speed": float(np.median(strides.v)), **fit.to_dict(),
+            "affine_held_out_errors": idf.affine_errors(strides.take(~held), strides.take(held)).to_dict(),
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
@@ -86,6 +87,9 @@ def cmd_identify(args) -> None:
         lines.append(f"  {name}: next alpha rms {err.alpha_rms_deg:.3f} deg (max {err.alpha_max_deg:.3f}), "
                      f"next speed rms {100 * err.v_rms_rel:.2f} % (max {100 * err.v_max_rel:.2f} %), "
                      f"{err.failed} of {err.n} strides failed")
+    base = idf.affine_errors(strides.take(~held), strides.take(held))
+    lines.append(f"  yardstick, an affine map of (v, alpha, beta) on the same split: held-out next alpha rms "
+                 f"{base.alpha_rms_deg:.3f} deg, next speed rms {100 * base.v_rms_rel:.2f} %")
     if fit.excluded:
         lines.append(f"  {fit.excluded} fit strides left out: the nominal template cannot take them")
     emit(args, data, "\n".join(lines))
@@ -106,10 +110,10 @@ def register(sub) -> None:
                    help="gait touchdown speed, m/s")
     p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
                    help="gait touchdown angle, degrees")
-    p.add_argument("--runs", type=count(MAX_RUNS), default=3, metavar="N",
-                   help=f"probing runs (default 3, at most {MAX_RUNS})")
-    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
-                   help="simulated time per run, s (default 20)")
+    p.add_argument("--runs", type=count(MAX_RUNS), default=2, metavar="N",
+                   help=f"probing runs (default 2, at most {MAX_RUNS}); the fit's time grows with the strides")
+    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=10.0, metavar="S",
+                   help="simulated time per run, s (default 10: about 50 strides)")
     p.add_argument("--amplitude", type=bounded(0.0, 10.0, unit="degrees"), default=1.0, metavar="DEG",
                    help="probe: beta uniform in beta* +- this, degrees (default 1)")
     p.add_argument("--seed", type=count(2**32 - 1, lo=0), default=0, metavar="S", help="first probe seed (default 0)")
