@@ -30,6 +30,25 @@ class CasadiPrinter(StrPrinter):
 
     _print_Abs = _print_Function
 
+    def _print_Max(self, expr):
+        args = [self._print(a) for a in expr.args]
+        out = args[0]
+        for a in args[1:]:
+            out = f"ca.fmax({out}, {a})"
+        return out
+
+    def _print_Piecewise(self, expr):
+        *pieces, (last, cond) = expr.args
+        if cond != sp.true:
+            raise ValueError("a Piecewise needs a last piece for every other case (True)")
+        out = self._print(last)
+        for e, c in reversed(pieces):
+            out = f"ca.if_else({self._print(c)}, {self._print(e)}, {out})"
+        return out
+
+    def _print_Relational(self, expr):
+        return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
+
     def _print_Pi(self, expr):
         return "ca.pi"
 

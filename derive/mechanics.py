@@ -140,6 +140,33 @@ def stance_states(model: Model) -> tuple[Quantity, ...]:
                               "mass length^2/time^2"))
 
 
+def _rate(expr: sp.Expr, model: Model, qdd: sp.Matrix) -> sp.Expr:
+    """d/dt of an expression of (q, q̇, t) along the stance: ∂/∂q q̇ + ∂/∂q̇ q̈ + ∂/∂t."""
+    out = sum(sp.diff(expr, s) * r for s, r in zip(model.q, model.qd))
+    out += sum(sp.diff(expr, s) * a for s, a in zip(model.qd, qdd))
+    if model.time is not None:
+        out += sp.diff(expr, model.time)
+    return out
+
+
+def liftoff_guards(model: Model, grf: sp.Matrix, qdd: sp.Matrix):
+    """The lift-off guard of a non-conservative model and its components.
+
+    Components (each negative while the ground pushes on the foot, zero where it stops): the
+    declared guard g_leg (the leg's spring and damper force) and g_fz = −f_z/(m g), f_z the
+    vertical ground force (it depends on q̈, so on q, q̇ and t). The guard is max(g_leg, g_fz):
+    lift-off is the first zero of either. Its rate is the rate of the larger component (at a
+    lift-off the crossing one). Returns ((components (2, 1), rates (2, 1)), guard (1, 1),
+    rate (1, 1)).
+    """
+    g_leg = sp.sympify(model.liftoff_guard)
+    g_fz = -grf[1] / (model.mass * model.gravity)
+    r_leg, r_fz = _rate(g_leg, model, qdd), _rate(g_fz, model, qdd)
+    guard = sp.Max(g_leg, g_fz, evaluate=False)
+    rate = sp.Piecewise((r_leg, g_leg >= g_fz), (r_fz, True), evaluate=False)
+    return (sp.Matrix([g_leg, g_fz]), sp.Matrix([r_leg, r_fz])), sp.Matrix([guard]), sp.Matrix([rate])
+
+
 def derive(model: Model) -> Derived:
     """Derive every contract quantity of ``model``."""
     q, qd, p = model.q, model.qd, model.p
@@ -182,6 +209,13 @@ def derive(model: Model) -> Derived:
     guard = sp.Matrix([model.liftoff_guard])
     # d/dt of the guard; a guard of the rates (a damped leg's force) needs the accelerations
     guard_rate = guard.jacobian(q) * qd + guard.jacobian(qd) * qdd
+    guards = None
+    if aug:
+        # lift-off is where the ground stops pushing: the first zero of the leg's force (the
+        # declared guard) or of the vertical ground force f_z. A hip torque's reaction can drive
+        # f_z negative before the leg force vanishes (the ground would pull on the foot); a
+        # conservative leg's f_z vanishes with its spring, so its guard stays the declared one.
+        guards, guard, guard_rate = liftoff_guards(model, grf, qdd)
     leg = sp.Matrix([lg.expr for lg in model.leg_guards])
 
     xs = tuple(s.symbol for s in states)
@@ -214,8 +248,15 @@ def derive(model: Model) -> Derived:
           (("beta", (beta,)), ("p", ps)), (("z", sp.Matrix([h_td])),)),
         f("velocity_jacobian", "J = d(x, z)/dq, the matrix of eq. (13): (xd, zd) = J q̇", X,
           (("J", J),)),
-        f("liftoff_guard", "zero at lift-off (spring back at rest), negative in compression; and its rate", X,
+        f("liftoff_guard", "zero at lift-off (spring back at rest), negative in compression; and its rate"
+          if guards is None else "zero at lift-off, negative while the ground pushes: the larger of the leg force's "
+          "and the vertical ground force's guard (liftoff_guards); and its rate", X,
           (("guard", guard), ("rate", guard_rate))),
+    ) + ((
+        f("liftoff_guards", "the lift-off guard's components, each negative while the ground pushes: the leg force "
+                            "(the declared guard) and -f_z/(m g) (the vertical ground force); and their rates", X,
+          (("guards", guards[0]), ("rates", guards[1]))),
+    ) if guards is not None else ()) + (
         f("leg_guard", "positive while the leg can carry load; zero in a singular leg configuration", X,
           (("guard", leg),)),
         f("grf", "ground reaction force on the leg (fx, fz)", X, (("f", grf),)),

@@ -69,7 +69,8 @@ Functions (casadi.Function, named inputs and outputs):
     touchdown(v, alpha, beta, p) -> x: stance state at touchdown from speed v, angle alpha, landing angle beta, eq. (13)
     touchdown_height(beta, p) -> z: mass height at touchdown for landing angle beta
     velocity_jacobian(x, p) -> J: J = d(x, z)/dq, the matrix of eq. (13): (xd, zd) = J q̇
-    liftoff_guard(x, p) -> guard, rate: zero at lift-off (spring back at rest), negative in compression; and its rate
+    liftoff_guard(x, p) -> guard, rate: zero at lift-off, negative while the ground pushes: the larger of the leg force's and the vertical ground force's guard (liftoff_guards); and its rate
+    liftoff_guards(x, p) -> guards, rates: the lift-off guard's components, each negative while the ground pushes: the leg force (the declared guard) and -f_z/(m g) (the vertical ground force); and their rates
     leg_guard(x, p) -> guard: positive while the leg can carry load; zero in a singular leg configuration
     grf(x, p) -> f: ground reaction force on the leg (fx, fz)
     mass_matrix(x, p) -> M: stance mass matrix M(q) of eq. (10)
@@ -97,7 +98,7 @@ CONSERVATIVE = False
 PARAM_NAMES = ('m', 'g', 'l0', 'k', 'c', 'k_p', 'k_d', 'omega_c', 'psi_c0')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'mass/time^2', 'mass/time', 'mass length^2/time^2/rad', 'mass length^2/time/rad', 'rad/time', 'rad')
 LEG_GUARDS = ('height of the mass above the ground / l0',)
-FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_k_tilde', 'solve_c_tilde', 'solve_kp_tilde', 'solve_kd_tilde', 'solve_omega_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
+FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'liftoff_guards', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_k_tilde', 'solve_c_tilde', 'solve_kp_tilde', 'solve_kd_tilde', 'solve_omega_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
 LABEL = 'clock-torqued SLIP'
 #: (name, unit, bound, dimensionless default, description) per parameter, in p order
 PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('l0', 'length', 'positive', 1.0, 'leg rest length'), ('k', 'mass/time^2', 'positive', None, 'leg spring stiffness'), ('c', 'mass/time', 'nonnegative', 0.0, 'viscous damping of the leg spring'), ('k_p', 'mass length^2/time^2/rad', 'nonnegative', 0.0, 'proportional gain of the hip torque'), ('k_d', 'mass length^2/time/rad', 'nonnegative', 0.0, 'derivative gain of the hip torque'), ('omega_c', 'rad/time', 'nonnegative', 1.0, "clock rate: the leg angle's reference speed"), ('psi_c0', 'rad', None, 0.7853981633974483, "the clock's leg angle at touchdown"))
@@ -238,17 +239,75 @@ velocity_jacobian = _build("velocity_jacobian", [("x", 6), ("p", 9)], ["J"], _ve
 
 
 def _liftoff_guard(x, p):
-    """zero at lift-off (spring back at rest), negative in compression; and its rate"""
+    """zero at lift-off, negative while the ground pushes: the larger of the leg force's and the vertical ground force's guard (liftoff_guards); and its rate"""
     L, psi, L_dot, psi_dot, t, W, = ca.vertsplit(x)
     m, g, l0, k, c, k_p, k_d, omega_c, psi_c0, = ca.vertsplit(p)
     w0 = 1/k
     w1 = L_dot*c
-    guard = ca.vertcat(L - l0 + w0*w1)
-    rate = ca.vertcat(L_dot + w0*c*(-w1 - k*(-2*l0 + 2*L)/2 + L*m*psi_dot**2 - g*m*ca.sin(psi))/m)
+    w2 = L - l0 + w0*w1
+    w3 = 1/g
+    w4 = ca.cos(psi)
+    w5 = L_dot*w4
+    w6 = ca.sin(psi)
+    w7 = L*psi_dot
+    w8 = g*m
+    w9 = w6*w8
+    w10 = psi_dot**2
+    w11 = 2*L
+    w12 = -w1 - w9 - k*(w11 - 2*l0)/2 + L*w10*m
+    w13 = 1/m
+    w14 = w13*w6
+    w15 = L_dot*m
+    w16 = psi_dot*w15
+    w17 = w4*w8
+    w18 = k_d*(omega_c - psi_dot) + k_p*(psi_c0 - psi + t*omega_c) - L*w17 - w11*w16
+    w19 = 1/L
+    w20 = w13*w4
+    w21 = w19*w20
+    w22 = -w3*(g + psi_dot*w5 + psi_dot*(L_dot*w4 - w6*w7) + w12*w14 + w18*w21)
+    w23 = w18/L**2
+    w24 = L_dot*w6
+    guard = ca.vertcat(ca.fmax(w2, w22))
+    rate = ca.vertcat(ca.if_else((w2 >= w22), L_dot + w0*w12*w13*c, -L_dot*w3*(-w10*w6 - w20*w23 + w13*w6*(-k + w10*m) + w13*w19*w4*(-w17 - 2*w16)) - psi_dot*w3*(psi_dot*(-w24 - w4*w7) - psi_dot*w24 + w12*w13*w4 - w14*w18*w19 - w4*w6*g + w13*w19*w4*(-k_p + L*w9)) - w13*w23*w3*(2*w5 + w21*(-k_d - w11*w15)) - w21*w3*k_p*omega_c + w12*w3*w6*c/m**2))
     return [guard, rate]
 
 
 liftoff_guard = _build("liftoff_guard", [("x", 6), ("p", 9)], ["guard", "rate"], _liftoff_guard)
+
+
+def _liftoff_guards(x, p):
+    """the lift-off guard's components, each negative while the ground pushes: the leg force (the declared guard) and -f_z/(m g) (the vertical ground force); and their rates"""
+    L, psi, L_dot, psi_dot, t, W, = ca.vertsplit(x)
+    m, g, l0, k, c, k_p, k_d, omega_c, psi_c0, = ca.vertsplit(p)
+    w0 = 1/k
+    w1 = L_dot*c
+    w2 = 1/g
+    w3 = ca.cos(psi)
+    w4 = L_dot*w3
+    w5 = ca.sin(psi)
+    w6 = L*psi_dot
+    w7 = g*m
+    w8 = w5*w7
+    w9 = psi_dot**2
+    w10 = 2*L
+    w11 = -w1 - w8 - k*(w10 - 2*l0)/2 + L*w9*m
+    w12 = 1/m
+    w13 = w12*w5
+    w14 = L_dot*m
+    w15 = psi_dot*w14
+    w16 = w3*w7
+    w17 = k_d*(omega_c - psi_dot) + k_p*(psi_c0 - psi + t*omega_c) - L*w16 - w10*w15
+    w18 = 1/L
+    w19 = w12*w3
+    w20 = w18*w19
+    w21 = w17/L**2
+    w22 = L_dot*w5
+    guards = ca.vertcat(L - l0 + w0*w1, -w2*(g + psi_dot*w4 + psi_dot*(L_dot*w3 - w5*w6) + w11*w13 + w17*w20))
+    rates = ca.vertcat(L_dot + w0*w11*w12*c, -L_dot*w2*(-w19*w21 - w5*w9 + w12*w5*(-k + w9*m) + w12*w18*w3*(-w16 - 2*w15)) - psi_dot*w2*(psi_dot*(-w22 - w3*w6) - psi_dot*w22 + w11*w12*w3 - w13*w17*w18 - w3*w5*g + w12*w18*w3*(-k_p + L*w8)) - w12*w2*w21*(2*w4 + w20*(-k_d - w10*w14)) - w2*w20*k_p*omega_c + w11*w2*w5*c/m**2)
+    return [guards, rates]
+
+
+liftoff_guards = _build("liftoff_guards", [("x", 6), ("p", 9)], ["guards", "rates"], _liftoff_guards)
 
 
 def _leg_guard(x, p):

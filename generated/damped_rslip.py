@@ -85,7 +85,8 @@ Functions (casadi.Function, named inputs and outputs):
     touchdown(v, alpha, beta, p) -> x: stance state at touchdown from speed v, angle alpha, landing angle beta, eq. (13)
     touchdown_height(beta, p) -> z: mass height at touchdown for landing angle beta
     velocity_jacobian(x, p) -> J: J = d(x, z)/dq, the matrix of eq. (13): (xd, zd) = J q̇
-    liftoff_guard(x, p) -> guard, rate: zero at lift-off (spring back at rest), negative in compression; and its rate
+    liftoff_guard(x, p) -> guard, rate: zero at lift-off, negative while the ground pushes: the larger of the leg force's and the vertical ground force's guard (liftoff_guards); and its rate
+    liftoff_guards(x, p) -> guards, rates: the lift-off guard's components, each negative while the ground pushes: the leg force (the declared guard) and -f_z/(m g) (the vertical ground force); and their rates
     leg_guard(x, p) -> guard: positive while the leg can carry load; zero in a singular leg configuration
     grf(x, p) -> f: ground reaction force on the leg (fx, fz)
     mass_matrix(x, p) -> M: stance mass matrix M(q) of eq. (10)
@@ -115,7 +116,7 @@ CONSERVATIVE = False
 PARAM_NAMES = ('m', 'g', 'r', 'l', 'k_t', 'c_t', 'tau_0', 'tau_1', 'omega_h')
 PARAM_UNITS = ('mass', 'length/time^2', 'length', 'length', 'mass length^2/time^2/rad', 'mass length^2/time/rad', 'mass length^2/time^2', 'mass length^2/time^2', 'rad/time')
 LEG_GUARDS = ('height of the spring point above the ground / r', '(distance of P_T from the contact -> mass line) |CM| / (r l)')
-FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_l_over_r', 'solve_kt_tilde', 'solve_k10_tilde', 'solve_ct_tilde', 'solve_tau0_tilde', 'solve_tau1_tilde', 'solve_omega_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
+FUNCTIONS = ('stance_ode', 'energy', 'power', 'work', 'com', 'contact', 'touchdown', 'touchdown_height', 'velocity_jacobian', 'liftoff_guard', 'liftoff_guards', 'leg_guard', 'grf', 'mass_matrix', 'scales', 'relations', 'groups', 'solve_l_over_r', 'solve_kt_tilde', 'solve_k10_tilde', 'solve_ct_tilde', 'solve_tau0_tilde', 'solve_tau1_tilde', 'solve_omega_tilde', 'from_robot', 'hip', 'anchor_landing_angle')
 LABEL = 'damped R-SLIP'
 #: (name, unit, bound, dimensionless default, description) per parameter, in p order
 PARAMS = (('m', 'mass', 'positive', 1.0, 'point mass'), ('g', 'length/time^2', 'positive', 1.0, 'gravitational acceleration'), ('r', 'length', 'positive', 0.5, 'rim radius'), ('l', 'length', 'positive', 0.5466666666666667, 'bar length, spring point to mass'), ('k_t', 'mass length^2/time^2/rad', 'positive', None, 'torsion spring stiffness'), ('c_t', 'mass length^2/time/rad', 'nonnegative', 0.0, 'viscous damping of the torsion spring'), ('tau_0', 'mass length^2/time^2', 'nonnegative', 0.0, 'constant part of the stance hip torque'), ('tau_1', 'mass length^2/time^2', 'nonnegative', 0.0, 'amplitude of the clock-driven part of the hip torque'), ('omega_h', 'rad/time', 'nonnegative', 3.141592653589793, 'clock rate of the hip torque, from touchdown'))
@@ -297,47 +298,235 @@ velocity_jacobian = _build("velocity_jacobian", [("x", 6), ("p", 9)], ["J"], _ve
 
 
 def _liftoff_guard(x, p):
-    """zero at lift-off (spring back at rest), negative in compression; and its rate"""
+    """zero at lift-off, negative while the ground pushes: the larger of the leg force's and the vertical ground force's guard (liftoff_guards); and its rate"""
     theta, phi, theta_dot, phi_dot, t, W, = ca.vertsplit(x)
     m, g, r, l, k_t, c_t, tau_0, tau_1, omega_h, = ca.vertsplit(p)
     w0 = 1/k_t
     w1 = phi_dot*c_t
-    w2 = ca.acos(l/(2*r))
-    w3 = l**2
-    w4 = r**2
-    w5 = ca.sin(phi)
-    w6 = ca.cos(theta)
-    w7 = ca.sin(theta)
-    w8 = l*r
-    w9 = w8*m
-    w10 = ca.cos(phi)
-    w11 = 2*m
-    w12 = w11*w4
-    w13 = phi - theta
-    w14 = w12 + w12*ca.sin(w13)
-    w15 = w6*l
-    w16 = ca.cos(w13)
-    w17 = w16*r
-    w18 = g*m
-    w19 = -2*theta_dot
-    w20 = phi_dot + w19
-    w21 = w5*w8
-    w22 = w19 + 2*phi_dot
-    w23 = w16*w4
-    w24 = -w22*w23
-    w25 = phi_dot*m
-    w26 = w15*r
-    w27 = theta_dot*m
-    w28 = -theta_dot**2 + phi_dot*theta_dot
-    w29 = w23*(phi_dot - theta_dot)**2
-    w30 = w11*w8
-    w31 = w22*w23
-    guard = ca.vertcat(phi - w2 + w0*w1)
-    rate = ca.vertcat(phi_dot + w0*c_t*((w14 + w7*w9 - w10*w9)*(-tau_0 + m*(-w29 - w26*w28) - w18*(w15 - w17) - w25*(w24 - w20*w21) - w27*(-w24 - w20*w26) - tau_1*ca.sin(t*omega_h)) + (w14 + w3*m + w30*w7 - w10*w30)*(-w1 + m*(w29 - w21*w28) - w17*w18 - w25*(w31 - theta_dot*w21) - w27*(-w31 - theta_dot*w26) - k_t*(-2*w2 + 2*phi)/2))/(w3*w4*m**2*(1 + w5**2 - w7**2 + 2*w5*w6)))
+    w2 = 1/r
+    w3 = ca.acos(w2*l/2)
+    w4 = phi - w3 + w0*w1
+    w5 = 1/g
+    w6 = phi - theta
+    w7 = ca.sin(w6)
+    w8 = w7*r
+    w9 = phi_dot*w8
+    w10 = ca.sin(theta)
+    w11 = w10*l
+    w12 = -w11 - w8
+    w13 = theta_dot*w12
+    w14 = r**2
+    w15 = 2*w14
+    w16 = w15*m
+    w17 = w16 + w16*w7
+    w18 = t*omega_h
+    w19 = ca.cos(theta)
+    w20 = w19*l
+    w21 = ca.cos(w6)
+    w22 = w21*r
+    w23 = w20 - w22
+    w24 = g*m
+    w25 = 2*theta_dot
+    w26 = -w25
+    w27 = phi_dot + w26
+    w28 = ca.sin(phi)
+    w29 = l*r
+    w30 = w28*w29
+    w31 = 2*phi_dot
+    w32 = w26 + w31
+    w33 = -w32
+    w34 = w14*w21
+    w35 = w33*w34
+    w36 = m*(w35 - w27*w30)
+    w37 = w20*r
+    w38 = theta_dot*m
+    w39 = -theta_dot**2 + phi_dot*theta_dot
+    w40 = (phi_dot - theta_dot)**2
+    w41 = w34*w40
+    w42 = -tau_0 + m*(-w41 - w37*w39) - phi_dot*w36 - w23*w24 - w38*(-w35 - w27*w37) - tau_1*ca.sin(w18)
+    w43 = w11*r
+    w44 = w43*m
+    w45 = ca.cos(phi)
+    w46 = w29*w45
+    w47 = w46*m
+    w48 = w17 + w44 - w47
+    w49 = w32*w34
+    w50 = phi_dot*m
+    w51 = m*(-w49 - theta_dot*w37)
+    w52 = -w1 + m*(w41 - w30*w39) - theta_dot*w51 - w22*w24 - w50*(w49 - theta_dot*w30) - k_t*(-2*w3 + 2*phi)/2
+    w53 = w17*w42 + w48*w52
+    w54 = 1/w14
+    w55 = 2*w19
+    w56 = 1 + w28**2 - w10**2 + w28*w55
+    w57 = l**2
+    w58 = 1/(w57*m**2)
+    w59 = w58/w56
+    w60 = w54*w59
+    w61 = w23*w60
+    w62 = w17 - 2*w47 + 2*w44 + w57*m
+    w63 = w42*w48 + w52*w62
+    w64 = w2*w59
+    w65 = w21*w64
+    w66 = -w5*(g + phi_dot*(-w9 + theta_dot*w7*r) + theta_dot*(w13 + w9) + w53*w61 + w63*w65)
+    w67 = w60*w63
+    w68 = omega_h*tau_1*ca.cos(w18)
+    w69 = w31*w8
+    w70 = -c_t - w31*w34*m + 2*theta_dot*w14*w21*m
+    w71 = w15*w21
+    w72 = -w71
+    w73 = w38*(-w37 - w72) + w50*(-w30 - w71)
+    w74 = w51 - w36 - w73
+    w75 = 2*w28
+    w76 = w29*w75
+    w77 = -w38*(w72 + 2*w37) - w50*(w71 + w76)
+    w78 = w36 - w51 - w73
+    w79 = w53*w60
+    w80 = phi_dot*w22
+    w81 = w80 - theta_dot*w21*r
+    w82 = w64*w7
+    w83 = w63*w82
+    w84 = w58/w56**2
+    w85 = w84*(-w45*w55 - w45*w75)
+    w86 = w23*w53*w54
+    w87 = w2*w21*w63
+    w88 = w14*w7
+    w89 = w33*w88
+    w90 = w24*w8
+    w91 = w90 - w14*w40*w7*m
+    w92 = -w91 - w38*w89 - w50*(-w89 - w27*w46)
+    w93 = w32*w88
+    w94 = w40*w88
+    w95 = w90 - k_t + m*(-w94 - w39*w46) - w38*w93 - w50*(-w93 - theta_dot*w46)
+    w96 = w16*w21
+    w97 = w42*w96
+    w98 = w96 + w30*m
+    w99 = w84*(w10*w55 + w10*w75)
+    w100 = -w91 - w38*(-w93 + theta_dot*w43) - w50*w93
+    w101 = m*(-w94 + w39*w43) - w12*w24 - w38*(-w89 + w27*w43) - w50*w89
+    w102 = w37*m
+    w103 = -w96
+    w104 = w102 + w103
+    guard = ca.vertcat(ca.fmax(w4, w66))
+    rate = ca.vertcat(ca.if_else((w4 >= w66), phi_dot + w0*w67*c_t, -w5*(-w17*w61*w68 - w48*w65*w68) - phi_dot*w5*(-w83 + theta_dot*w81 + w53*w82 + w61*(w97 + w17*w92 + w48*w95 + w52*w98) + w65*(w42*w98 + w48*w92 + w52*(w96 + w76*m) + w62*w95) + w85*w86 + w85*w87 - phi_dot*w81) - theta_dot*w5*(w83 + phi_dot*w81 + theta_dot*(-w80 - theta_dot*w23) + w12*w79 + w61*(-w97 + w100*w48 + w101*w17 + w104*w52) + w65*(w100*w62 + w101*w48 + w104*w42 + w52*(w103 + 2*w102)) + w86*w99 + w87*w99) - w5*w67*(-w69 + w25*w8 + w61*(w17*w74 + w48*w70) + w65*(w48*w74 + w62*w70)) - w5*w79*(w69 + 2*w13 + w61*(w17*w77 + w48*w78) + w65*(w48*w77 + w62*w78))))
     return [guard, rate]
 
 
 liftoff_guard = _build("liftoff_guard", [("x", 6), ("p", 9)], ["guard", "rate"], _liftoff_guard)
+
+
+def _liftoff_guards(x, p):
+    """the lift-off guard's components, each negative while the ground pushes: the leg force (the declared guard) and -f_z/(m g) (the vertical ground force); and their rates"""
+    theta, phi, theta_dot, phi_dot, t, W, = ca.vertsplit(x)
+    m, g, r, l, k_t, c_t, tau_0, tau_1, omega_h, = ca.vertsplit(p)
+    w0 = 1/k_t
+    w1 = phi_dot*c_t
+    w2 = 1/r
+    w3 = ca.acos(w2*l/2)
+    w4 = 1/g
+    w5 = phi - theta
+    w6 = ca.sin(w5)
+    w7 = w6*r
+    w8 = phi_dot*w7
+    w9 = ca.sin(theta)
+    w10 = w9*l
+    w11 = -w10 - w7
+    w12 = theta_dot*w11
+    w13 = r**2
+    w14 = 2*w13
+    w15 = w14*m
+    w16 = w15 + w15*w6
+    w17 = t*omega_h
+    w18 = ca.cos(theta)
+    w19 = w18*l
+    w20 = ca.cos(w5)
+    w21 = w20*r
+    w22 = w19 - w21
+    w23 = g*m
+    w24 = 2*theta_dot
+    w25 = -w24
+    w26 = phi_dot + w25
+    w27 = ca.sin(phi)
+    w28 = l*r
+    w29 = w27*w28
+    w30 = 2*phi_dot
+    w31 = w25 + w30
+    w32 = -w31
+    w33 = w13*w20
+    w34 = w32*w33
+    w35 = m*(w34 - w26*w29)
+    w36 = w19*r
+    w37 = theta_dot*m
+    w38 = -theta_dot**2 + phi_dot*theta_dot
+    w39 = (phi_dot - theta_dot)**2
+    w40 = w33*w39
+    w41 = -tau_0 + m*(-w40 - w36*w38) - phi_dot*w35 - w22*w23 - w37*(-w34 - w26*w36) - tau_1*ca.sin(w17)
+    w42 = w10*r
+    w43 = w42*m
+    w44 = ca.cos(phi)
+    w45 = w28*w44
+    w46 = w45*m
+    w47 = w16 + w43 - w46
+    w48 = w31*w33
+    w49 = phi_dot*m
+    w50 = m*(-w48 - theta_dot*w36)
+    w51 = -w1 + m*(w40 - w29*w38) - theta_dot*w50 - w21*w23 - w49*(w48 - theta_dot*w29) - k_t*(-2*w3 + 2*phi)/2
+    w52 = w16*w41 + w47*w51
+    w53 = 1/w13
+    w54 = 2*w18
+    w55 = 1 + w27**2 - w9**2 + w27*w54
+    w56 = l**2
+    w57 = 1/(w56*m**2)
+    w58 = w57/w55
+    w59 = w53*w58
+    w60 = w22*w59
+    w61 = w16 - 2*w46 + 2*w43 + w56*m
+    w62 = w41*w47 + w51*w61
+    w63 = w2*w58
+    w64 = w20*w63
+    w65 = w59*w62
+    w66 = omega_h*tau_1*ca.cos(w17)
+    w67 = w30*w7
+    w68 = -c_t - w30*w33*m + 2*theta_dot*w13*w20*m
+    w69 = w14*w20
+    w70 = -w69
+    w71 = w37*(-w36 - w70) + w49*(-w29 - w69)
+    w72 = w50 - w35 - w71
+    w73 = 2*w27
+    w74 = w28*w73
+    w75 = -w37*(w70 + 2*w36) - w49*(w69 + w74)
+    w76 = w35 - w50 - w71
+    w77 = w52*w59
+    w78 = phi_dot*w21
+    w79 = w78 - theta_dot*w20*r
+    w80 = w6*w63
+    w81 = w62*w80
+    w82 = w57/w55**2
+    w83 = w82*(-w44*w54 - w44*w73)
+    w84 = w22*w52*w53
+    w85 = w2*w20*w62
+    w86 = w13*w6
+    w87 = w32*w86
+    w88 = w23*w7
+    w89 = w88 - w13*w39*w6*m
+    w90 = -w89 - w37*w87 - w49*(-w87 - w26*w45)
+    w91 = w31*w86
+    w92 = w39*w86
+    w93 = w88 - k_t + m*(-w92 - w38*w45) - w37*w91 - w49*(-w91 - theta_dot*w45)
+    w94 = w15*w20
+    w95 = w41*w94
+    w96 = w94 + w29*m
+    w97 = w82*(w54*w9 + w73*w9)
+    w98 = -w89 - w37*(-w91 + theta_dot*w42) - w49*w91
+    w99 = m*(-w92 + w38*w42) - w11*w23 - w37*(-w87 + w26*w42) - w49*w87
+    w100 = w36*m
+    w101 = -w94
+    w102 = w100 + w101
+    guards = ca.vertcat(phi - w3 + w0*w1, -w4*(g + phi_dot*(-w8 + theta_dot*w6*r) + theta_dot*(w12 + w8) + w52*w60 + w62*w64))
+    rates = ca.vertcat(phi_dot + w0*w65*c_t, -w4*(-w16*w60*w66 - w47*w64*w66) - phi_dot*w4*(-w81 + theta_dot*w79 + w52*w80 + w60*(w95 + w16*w90 + w47*w93 + w51*w96) + w64*(w41*w96 + w47*w90 + w51*(w94 + w74*m) + w61*w93) + w83*w84 + w83*w85 - phi_dot*w79) - theta_dot*w4*(w81 + phi_dot*w79 + theta_dot*(-w78 - theta_dot*w22) + w11*w77 + w60*(-w95 + w102*w51 + w16*w99 + w47*w98) + w64*(w102*w41 + w47*w99 + w51*(w101 + 2*w100) + w61*w98) + w84*w97 + w85*w97) - w4*w65*(-w67 + w24*w7 + w60*(w16*w72 + w47*w68) + w64*(w47*w72 + w61*w68)) - w4*w77*(w67 + 2*w12 + w60*(w16*w75 + w47*w76) + w64*(w47*w75 + w61*w76)))
+    return [guards, rates]
+
+
+liftoff_guards = _build("liftoff_guards", [("x", 6), ("p", 9)], ["guards", "rates"], _liftoff_guards)
 
 
 def _leg_guard(x, p):

@@ -5,8 +5,9 @@ free stance duration T_s), the flight time t_f and the free angle of the fixed p
 α, or α given β). Constraints (paper equations in brackets):
 
 * the touchdown state from (ṽ, α, β) [13]; collocation of the generated ``stance_ode`` [11];
-* the lift-off guard zero at the end of stance [14] and non-positive inside (spring compressed),
-  the leg guards positive (no singular leg);
+* the lift-off guard zero at the end of stance [14] and non-positive inside (spring compressed;
+  for a torqued model each of its components, the leg force and the vertical ground force, is
+  non-positive inside and the larger is zero at the end), the leg guards positive (no singular leg);
 * forward lift-off [15]; ballistic flight to the touchdown height with t_f a variable and the
   descending branch required [12, 16] (a closed-form flight time with a square root gives IPOPT
   invalid numbers, docs/numerics.md);
@@ -158,6 +159,10 @@ def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
     X = [w[i * nx:(i + 1) * nx] for i in range(npts)]
     Ts, tf = w[npts * nx], w[npts * nx + 1]
     g_grav = m.fn.scales(p)[1]
+    # inside the stance every component of the lift-off guard stays non-positive (a torqued model's:
+    # the leg force and the vertical ground force, each smooth; their max, the guard, is kinked)
+    inside = (lambda x: m.fn.liftoff_guards(x, p)[0]) if "liftoff_guards" in m.fn else \
+        (lambda x: m.fn.liftoff_guard(x, p)[0])
     res = [X[0] - m.fn.touchdown(v, alpha, beta, p)]
     ineq, defects = [], []
     for k in range(N):
@@ -169,7 +174,7 @@ def _problem(m: Model, N: int = N_INTERVALS, d: int = DEGREE) -> _Problem:
         res.append(Xk[d + 1] - sum(D[j] * Xk[j] for j in range(d + 1)))
         for r in range(1, d + 2):
             if not (k == N - 1 and r == d + 1):
-                ineq.append(-m.fn.liftoff_guard(Xk[r], p)[0])     # spring compressed inside
+                ineq.append(-inside(Xk[r]))                        # the ground pushes inside
             ineq.append(m.fn.leg_guard(Xk[r], p) - LEG_GUARD_EPS)  # no singular leg
         dk = []
         for i in range(mid.size):

@@ -73,10 +73,13 @@ def _reduced(m: Model) -> dict[str, ca.Function]:
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
     g, gd = m.fn.liftoff_guard(x, p)
+    # the touchdown checks read each component of the guard (rslip.rules.touchdown_guards)
+    gs, gsd = m.fn.liftoff_guards(x, p) if "liftoff_guards" in m.fn else (g, gd)
     pos, vel = m.fn.com(x, p)
     F = ca.Function
     return {"ode": F("ode", [x, p], [m.fn.stance_ode(x, p)], ["x", "p"], ["xdot"]),
             "guard": F("guard", [x, p], [g, gd], ["x", "p"], ["g", "gd"]),
+            "tdguards": F("tdguards", [x, p], [ca.densify(gs), ca.densify(gsd)], ["x", "p"], ["g", "gd"]),
             "leg_guard": F("leg_guard", [x, p], [ca.densify(m.fn.leg_guard(x, p))], ["x", "p"], ["leg"]),
             "com": F("com", [x, p], [ca.densify(pos), ca.densify(vel)], ["x", "p"], ["pos", "vel"]),
             "energy": F("energy", [x, p], [m.fn.energy(x, p)[0]], ["x", "p"], ["E"]),
@@ -153,12 +156,13 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     """The kernel's C source for model ``m`` and facts about it (operation counts per RHS call)."""
     fns = {k: emit(f, k) for k, f in _reduced(m).items()}
     nl = fns["leg_guard"].out_sizes[0]
+    ng = fns["tdguards"].out_sizes[0]
     used = set().union(*(fns[k].math_functions for k in ("ode", "guard", "leg_guard")))
     decls = "\n".join(f"extern double {f}(double{', double' if f == 'pow' else ''}) "
                       f'__attribute__((__simd__("notinbranch"), __const__));'
                       for f in VECTOR_MATH if vector_math and f in used)
     codes = kernel_codes()
-    fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "W": LANES,
+    fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "NG": ng, "W": LANES,
               "CONSERVATIVE": int(m.conservative),
               "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,

@@ -14,9 +14,12 @@ The order (docs/numerics.md, "The stride's rules"):
 
 1. touchdown (:func:`touchdown_status`): the lift-off guard above TENSION_EPS (relative to
    max(1, the largest generalized rate): a damped leg whose damper pulls), or within it and its
-   rate above TENSION_EPS (a spring at rest about to stretch), is ``spring_tension``; a leg guard at or below
-   LEG_GUARD_EPS, a non-finite state or derivative, or a rate above MAX_RATE is
-   ``singular_leg``;
+   rate above TENSION_EPS (a spring at rest about to stretch), is ``spring_tension``; for a
+   non-conservative model each component of the guard is checked so (``liftoff_guards``: the
+   leg force, then the vertical ground force), and the vertical ground force's is
+   ``ground_pull`` (a hip torque's reaction would make the ground pull on the foot); a leg
+   guard at or below LEG_GUARD_EPS, a non-finite state or derivative, or a rate above MAX_RATE
+   is ``singular_leg``;
 2. stance, after each accepted step: a step below MIN_STEP is ``singular_leg`` (a stall); a step
    that crosses lift-off is judged at the located lift-off state with :func:`singular` (the leg
    guard wins over the lift-off: a lift-off below ground is a fall in stance); otherwise
@@ -63,15 +66,32 @@ def singular(model: Model, p, x: np.ndarray, time_unit: float = 1.0) -> bool:
                 or np.abs(x[model.rates]).max() > MAX_RATE / time_unit)
 
 
+#: the touchdown failure of each component of the lift-off guard, in the order of ``liftoff_guards``
+#: (a conservative model's guard is its first component only)
+GUARD_STATUS = (Status.SPRING_TENSION, Status.GROUND_PULL)
+
+
+def touchdown_guards(model: Model, p, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The components of the lift-off guard at the stance state x (shape (nx,)) and their rates,
+    each shape (n,): for a non-conservative model ``liftoff_guards`` (the leg force, −f_z/(m g);
+    n = 2), for a conservative one the lift-off guard itself (n = 1). Each is negative while the
+    ground pushes on the foot."""
+    fn = model.fn.liftoff_guards if "liftoff_guards" in model.fn else model.fn.liftoff_guard
+    g, r = fn(x, p)
+    return _flat(g), _flat(r)
+
+
 def touchdown_status(model: Model, p, x_td: np.ndarray, time_unit: float = 1.0) -> Status:
     """The touchdown checks of a stance state x_td, in their order: ``Status.OK`` when the stance
-    may start, else ``SPRING_TENSION`` or ``SINGULAR_LEG``."""
-    guard, rate = (float(_flat(a)[0]) for a in model.fn.liftoff_guard(x_td, p))
+    may start, else ``SPRING_TENSION``, ``GROUND_PULL`` or ``SINGULAR_LEG``."""
+    guards, rates = touchdown_guards(model, p, x_td)
     max_rate = float(np.abs(x_td[model.rates]).max())
     eps = TENSION_EPS * max(1.0, max_rate)  # round-off is not tension
-    # a spring at rest whose guard rises, or a damped leg whose damper already pulls
-    if guard > eps or (guard >= -eps and rate > eps):
-        return Status.SPRING_TENSION
+    # a spring at rest whose guard rises, or a damped leg whose damper already pulls; then a
+    # vertical ground force that is, or is about to turn, negative: the ground would pull
+    for guard, rate, status in zip(guards, rates, GUARD_STATUS):
+        if guard > eps or (guard >= -eps and rate > eps):
+            return status
     if np.min(_flat(model.fn.leg_guard(x_td, p))) <= LEG_GUARD_EPS:
         return Status.SINGULAR_LEG
     # a touchdown already beyond the rate bound (or not finite) is singular: it would not integrate
@@ -84,7 +104,7 @@ def touchdown_status(model: Model, p, x_td: np.ndarray, time_unit: float = 1.0) 
 #: the kernel's status codes (the ``ST_*`` fields of the C driver) by their C names
 KERNEL_CODES = {"ST_OK": Status.OK, "ST_TENSION": Status.SPRING_TENSION, "ST_SINGULAR": Status.SINGULAR_LEG,
                 "ST_NO_LIFTOFF": Status.NO_LIFTOFF, "ST_BACKWARD": Status.BACKWARD_LIFTOFF,
-                "ST_APEX": Status.APEX_TOO_LOW}
+                "ST_APEX": Status.APEX_TOO_LOW, "ST_GROUND": Status.GROUND_PULL}
 
 
 def kernel_codes() -> dict[str, int]:

@@ -6,7 +6,9 @@ engine's arrays, of the C kernel and of the NetCDF ``reason`` variables (``flag_
 ``flag_meanings``); its ``str()`` is the lowercase reason written in JSON and text outputs
 (``"ok"``, ``"spring_tension"``, …). The members are in the order the checks run: spring
 tension at touchdown, then the singular leg and the missing lift-off in stance, then the
-backward lift-off (eq. 15) and the low apex (eq. 16) in flight (docs/conventions.md).
+backward lift-off (eq. 15) and the low apex (eq. 16) in flight (docs/conventions.md); the
+last, a ground that would pull at touchdown (a torqued model's second touchdown check, after
+the spring tension), came later and keeps the earlier members' codes.
 """
 from __future__ import annotations
 
@@ -36,6 +38,10 @@ class Status(enum.IntEnum):
     BACKWARD_LIFTOFF = 4
     #: the flight's apex does not clear the next touchdown height (eq. 16)
     APEX_TOO_LOW = 5
+    #: the touchdown would need the ground to pull on the foot: a hip torque's reaction makes the
+    #: vertical ground force negative (or about to turn negative) at touchdown; a touchdown check,
+    #: after the spring tension (its code follows the earlier members')
+    GROUND_PULL = 6
 
     @property
     def reason(self) -> str:

@@ -7,6 +7,7 @@ import numpy as np
 from rslip import dop853
 from rslip import flight as fl
 from rslip import kernel as kn
+from rslip.rules import GUARD_STATUS, touchdown_guards
 from rslip.status import Status
 
 
@@ -41,11 +42,12 @@ def _start(fn, cfg, v, alpha, beta):
     energy minus the work at touchdown."""
     m, p = fn.m, fn.p
     x0 = np.asarray(m.fn.touchdown(v, alpha, beta, p), dtype=float).ravel()
-    g0, rate = fn.guard(x0)
     maxq = float(np.max(np.abs(x0[m.rates])))
     eps = cfg["tension_eps"] * max(1.0, maxq)
-    if g0 > eps or (g0 >= -eps and rate > eps):
-        return Status.SPRING_TENSION, None
+    for g, rate, status in zip(*touchdown_guards(m, p, x0), GUARD_STATUS):
+        if g > eps or (g >= -eps and rate > eps):
+            return status, None
+    g0, _ = fn.guard(x0)
     if fn.leg(x0) <= cfg["leg_eps"]:
         return Status.SINGULAR_LEG, None
     f0 = fn.ode(x0)
@@ -107,6 +109,8 @@ def _stance(fn, cfg, x, f, g):
                     evals += 11
                     gs, gd = fn.guard(x_lo)
                     if abs(gs) <= 1e-15 * (1 + np.max(np.abs(x_lo[:2 * fn.m.nq]))) or hi - lo <= 4e-16 * (1 + tau):
+                        break
+                    if not fn.m.conservative and abs(gs) <= 1e-15 * (1 + tau) * abs(gd):
                         break
                     lo, hi = (tau, hi) if gs < 0 else (lo, tau)
                     tn = tau - gs / gd

@@ -1,4 +1,5 @@
-"""Helpers shared by the tests: the paper's dimensionless settings by model name."""
+"""Helpers shared by the tests: the paper's dimensionless settings by model name; the damper's work and the
+vertical ground force along a forced stance."""
 from rslip.model import load
 from rslip.params import Params
 
@@ -6,3 +7,33 @@ from rslip.params import Params
 def dimensionless(name: str, k=None, **given) -> Params:
     """``Params.dimensionless`` of the model ``name`` at figure stiffness ``k``."""
     return Params.dimensionless(load(name), figure_k=k, **given)
+
+
+#: the leg damper of each damped zoo model: (its parameter, the rate it damps); D = ½ c rate²
+DAMPERS = {"damped_rslip": ("c_t", "phi_dot"), "clock_slip": ("c", "L_dot")}
+
+
+def damper_work(model, params, r, nodes: int = 8) -> float:
+    """The damper's work −∫ c rate² dt over the dense stance of the stride ``r`` (``dense=True``):
+    Gauss–Legendre with ``nodes`` points on every solver step (the last one cut at lift-off).
+    With the generated power's work W, W − damper_work is the hip torque's work."""
+    import numpy as np
+    c_name, rate = DAMPERS[model.name]
+    c, i = params.as_dict()[c_name], model.state_names.index(rate)
+    sol = r.stance
+    ts = np.append(sol.ts[sol.ts < r.stance_time], r.stance_time)
+    x, w = np.polynomial.legendre.leggauss(nodes)
+    total = 0.0
+    for a, b in zip(ts[:-1], ts[1:]):
+        t = 0.5 * (a + b) + 0.5 * (b - a) * x
+        total += 0.5 * (b - a) * float(w @ (sol(t)[i] ** 2))
+    return -c * total
+
+
+def vertical_ground_force(model, params, r, n: int = 400):
+    """The vertical ground force f_z (generated ``grf``) on n evenly spaced times of the dense
+    stance of ``r`` (touchdown to lift-off), shape (n,), in the parameters' force unit."""
+    import numpy as np
+    X = r.stance(np.linspace(0.0, r.stance_time, n))
+    p = params.vector()
+    return np.array([float(np.asarray(model.fn.grf(X[:, j], p)).ravel()[1]) for j in range(n)])

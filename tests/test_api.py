@@ -23,7 +23,7 @@ from rslip.params import Setting
 ROOT = Path(__file__).resolve().parents[1]
 d = math.radians
 #: the reasons in code order as files and JSON of earlier releases wrote them
-REASONS = ("ok", "spring_tension", "singular_leg", "no_liftoff", "backward_liftoff", "apex_too_low")
+REASONS = ("ok", "spring_tension", "singular_leg", "no_liftoff", "backward_liftoff", "apex_too_low", "ground_pull")
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +76,7 @@ def test_the_top_level_names_resolve_and_import_rslip_stays_light():
 
 def test_status_round_trips_through_codes_and_reasons():
     Status = rslip.Status
-    assert [int(s) for s in Status] == list(range(6)) and Status.reasons() == REASONS
+    assert [int(s) for s in Status] == list(range(7)) and Status.reasons() == REASONS
     for code, reason in enumerate(REASONS):
         s = Status(code)
         assert Status(reason) is s and Status[reason.upper()] is s
@@ -88,7 +88,7 @@ def test_status_round_trips_through_codes_and_reasons():
     codes = np.array([0, 2, 5])
     assert list(codes == Status.SINGULAR_LEG) == [False, True, False]
     attrs = maps._reason_attrs()
-    assert list(attrs["flag_values"]) == list(range(6)) and attrs["flag_meanings"].split() == list(REASONS)
+    assert list(attrs["flag_values"]) == list(range(7)) and attrs["flag_meanings"].split() == list(REASONS)
 
 
 def test_every_layer_reports_one_status(m, p):

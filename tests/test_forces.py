@@ -18,9 +18,12 @@ import math
 import numpy as np
 import pytest
 
-from rslip.accurate import energy_scale, stride
+from rslip.accurate import energy_scale, stride, touchdown_state
 from rslip.model import available, load
 from rslip.params import Params
+from rslip.status import Status
+
+from support import damper_work, vertical_ground_force
 
 MODELS = available()
 #: Gauss–Legendre nodes per solver step of the power's quadrature
@@ -195,10 +198,15 @@ def test_generated_power_is_the_one_of_the_declaration(name, rng):
 
 
 def test_a_forward_hip_torque_does_positive_work_and_a_damper_negative(rng):
+    """The torque's work is W less the damper's (−∫ c φ̇² dt by quadrature). With the torque alone
+    the ground would pull at touchdown (the spring is at rest there: nothing holds the foot down
+    against the torque's reaction), so the torque runs beside a damper."""
     model = load("damped_rslip")
-    torque = Params.dimensionless(model, figure_k=20.0, tau0_tilde=0.04)
-    for _, r in random_stances(model, rng, 4, params=torque):
-        assert r.work > 1e-3 * energy_scale(torque)
+    torque = Params.dimensionless(model, figure_k=20.0, ct_tilde=0.08, tau0_tilde=0.04)
+    for _, r in random_stances(model, rng, 4, params=torque, dense=True):
+        assert r.work - damper_work(model, torque, r) > 1e-3 * energy_scale(torque)
+    alone = Params.dimensionless(model, figure_k=20.0, tau0_tilde=0.04)
+    assert stride(model, alone, *_touchdown(rng)).status == Status.GROUND_PULL
     for name, given in (("damped_rslip", {"ct_tilde": 0.08}), ("clock_slip", {"c_tilde": 0.3})):
         m = load(name)
         damper = Params.dimensionless(m, figure_k=20.0, **given)
@@ -218,14 +226,113 @@ def test_models_says_which_models_are_non_conservative(capsys):
     assert [s["name"] for s in entries["damped_rslip"]["states"]][-2:] == ["t", "W"]
 
 
-@pytest.mark.xfail(strict=True, reason="open defect (docs/models.md, 'Not yet right: lift-off under a hip torque'): "
-                   "lift-off is the leg force's zero, and a hip torque's reaction pulls the ground before it")
-def test_the_ground_never_pulls_in_a_torqued_stance():
-    """The README's stable damped R-SLIP gait: the vertical ground force stays ≥ 0 up to lift-off."""
-    m = load("damped_rslip")
-    p = Params.dimensionless(m, figure_k=30, ct_tilde=0.6, tau0_tilde=0.8)
-    r = stride(m, p, 1.4953064, math.radians(26.225133), math.radians(40), dense=True)
-    assert r.ok
-    X = r.stance(np.linspace(0.0, r.stance_time, 200))
-    fz = [float(np.asarray(m.fn.grf(X[:, i], p.vector())).ravel()[1]) for i in range(X.shape[1])]
-    assert min(fz) >= -1e-9 * p.mass * p.gravity
+#: the README's gaits of the torqued models (section "The zoo"): model, parameters, ṽ*, α*, β (deg)
+README_GAITS = [
+    ("damped_rslip", dict(figure_k=30, ct_tilde=0.6, tau0_tilde=0.8), 0.8387532384947362, 36.71654348229074, 40.0),
+    ("clock_slip", dict(figure_k=25, c_tilde=0.1, kp_tilde=0.3, kd_tilde=0.1, omega_tilde=2, psi_c0=1.1345),
+     1.854221793393071, 9.762429242478023, 65.0),
+    ("clock_slip", dict(figure_k=25, c_tilde=0.1, kp_tilde=0.3, kd_tilde=0.1, omega_tilde=2, psi_c0=1.1345),
+     1.919298393926503, 37.23987671222853, 65.0),
+]
+TORQUED = ("damped_rslip", "clock_slip")
+
+
+def _components(model, p, x):
+    g, r = model.fn.liftoff_guards(x, p)
+    return _vec(lambda: g), _vec(lambda: r)
+
+
+def _liftoff_on_the_ground_force(model, params, r):
+    """The stance of a successful stride ``r`` (dense): f_z ≥ −1e-9 m g throughout, and the
+    lift-off is a zero of the leg force's guard or of f_z, the other still negative. Returns
+    which one ended the stance ("fz" or "leg")."""
+    mg = params.mass * params.gravity
+    fz = vertical_ground_force(model, params, r)
+    assert fz.min() >= -1e-9 * mg, (fz.min(), int(np.argmin(fz)), fz.size)
+    (g_leg, g_fz), _ = _components(model, params.vector(), r.liftoff_state)
+    assert max(g_leg, g_fz) == pytest.approx(0.0, abs=1e-10)
+    assert min(g_leg, g_fz) < -1e-6  # one branch at a time
+    assert fz[-1] == pytest.approx(-g_fz * mg, abs=1e-12)
+    return "fz" if g_fz > g_leg else "leg"
+
+
+@pytest.mark.parametrize("name", TORQUED)
+def test_the_ground_never_pulls_in_a_torqued_stance(name, rng):
+    """Random dampers, torques and touchdowns: from touchdown to lift-off the vertical ground
+    force stays ≥ 0 (the ground pushes, never pulls), and the stance ends at the first zero of
+    the leg force or of f_z (the ground force's zero comes first in some of them at least)."""
+    model = load(name)
+    ends = set()
+    for params, r in random_stances(model, rng, 8, dense=True):
+        ends.add(_liftoff_on_the_ground_force(model, params, r))
+    assert "fz" in ends
+
+
+@pytest.mark.parametrize("name, given, v, alpha, beta", README_GAITS)
+def test_the_readme_gaits_lift_off_where_the_ground_stops_pushing(name, given, v, alpha, beta):
+    """The README's torqued gaits (a strong hip torque): the ground force's zero comes first, the
+    leg (spring and damper) still compressed and pushing there; the stride is periodic."""
+    model = load(name)
+    params = Params.dimensionless(model, **given)
+    r = stride(model, params, v, math.radians(alpha), math.radians(beta), dense=True)
+    assert r.ok and abs(r.alpha_next - math.radians(alpha)) < 1e-9 and abs(r.v_next - v) < 1e-9 * v
+    assert _liftoff_on_the_ground_force(model, params, r) == "fz"
+    (g_leg, _), _ = _components(model, params.vector(), r.liftoff_state)
+    assert g_leg < -1e-3
+    # the spring still holds energy at lift-off, which the massless leg loses in flight: W balances
+    # E_lo − E_td with it
+    assert r.energy_rel_error < 1e-9
+    e = model.fn.energy(r.liftoff_state, params.vector())
+    assert float(e[2]) - float(model.fn.energy(r.touchdown_state, params.vector())[2]) > 1e-4 * energy_scale(params)
+
+
+@pytest.mark.parametrize("name", TORQUED)
+def test_the_liftoff_guard_is_the_first_zero_of_the_leg_force_and_the_vertical_ground_force(name, rng):
+    """Along random stances (states off the dense output), against physics written here: the first
+    component is the declared guard, the second −f_z/(m g) with f_z = m (z̈ + g) by a central
+    difference of the mass velocity along the flow; the guard is their max, and every rate is
+    the central difference of its guard along the flow, t included (x' = f(x))."""
+    sp = pytest.importorskip("sympy")
+    decl = importlib.import_module(f"derive.models.{name}").MODEL
+    declared = sp.lambdify((*decl.q, *decl.qd, *decl.p), decl.liftoff_guard, "numpy")
+    model = load(name)
+    ode = model.native("stance_ode")
+    h = 1e-6
+    n = 0
+    for params, r in random_stances(model, rng, 4, dense=True):
+        p, mg = params.vector(), params.mass * params.gravity
+        for t in rng.uniform(0.0, r.stance_time, 5):
+            x = r.stance(t)
+            f = np.asarray(ode(x, p)[0]).ravel()
+            (g_leg, g_fz), (r_leg, r_fz) = _components(model, p, x)
+            assert g_leg == pytest.approx(float(declared(*x[:2 * model.nq], *p)), rel=1e-12, abs=1e-14)
+            zd = [_vec(model.fn.com, x + s * h * f, p)[3] for s in (1, -1)]
+            assert g_fz == pytest.approx(-params.mass * ((zd[0] - zd[1]) / (2 * h) + params.gravity) / mg,
+                                         rel=1e-6, abs=1e-6)
+            for k, rate in ((0, r_leg), (1, r_fz)):
+                gs = [_components(model, p, x + s * h * f)[0][k] for s in (1, -1)]
+                assert rate == pytest.approx((gs[0] - gs[1]) / (2 * h), rel=1e-6, abs=1e-6)
+            g, rate = (float(a) for a in model.fn.liftoff_guard(x, p))
+            assert g == max(g_leg, g_fz) and rate == (r_leg if g_leg >= g_fz else r_fz)
+            n += 1
+    assert n == 20
+
+
+def test_a_touchdown_where_the_ground_would_pull_fails_as_ground_pull():
+    """A hip torque with no damper: at touchdown the spring is at rest, nothing presses the foot
+    down, and the torque's reaction lifts it (f_z < 0): ``ground_pull``, in the accurate stride and
+    the kernel alike; a damper beside the spring holds the foot down."""
+    from rslip.engine import BatchEngine
+    model = load("damped_rslip")
+    params = Params.dimensionless(model, figure_k=20.0, tau0_tilde=0.04)
+    x = touchdown_state(model, params, 2.0, math.radians(10), math.radians(60))
+    (g_leg, g_fz), (r_leg, _) = _components(model, params.vector(), x)
+    assert g_leg == 0.0 and r_leg < 0 and g_fz > 1e-3      # the leg would load, the ground would pull
+    assert stride(model, params, 2.0, math.radians(10), math.radians(60)).status == Status.GROUND_PULL
+    r = BatchEngine(model, params).strides(np.array([2.0]), np.radians([10.0]), np.radians([60.0]))
+    assert r.status[0] == Status.GROUND_PULL and str(r.reason(0)) == "ground_pull"
+    # a damper beside the spring presses the foot down from touchdown on (its force ∝ the compression rate)
+    damped = params.replace(ct_tilde=0.08)
+    (g_leg, g_fz), _ = _components(model, damped.vector(), x)
+    assert g_leg < 0 and g_fz < 0
+    assert stride(model, damped, 2.0, math.radians(10), math.radians(60)).status != Status.GROUND_PULL

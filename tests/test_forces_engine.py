@@ -30,9 +30,11 @@ SETTINGS = {
     "damped_rslip": (dict(figure_k=20.0, ct_tilde=0.05, tau0_tilde=0.02), 55.0, 1.75),
     "clock_slip": (dict(figure_k=10.0, c_tilde=0.3, kp_tilde=0.5, psi_c0=1.2, omega_tilde=2.0), 50.0, 2.08),
 }
-#: steps-to-fall cells (α°, β°) from ṽ = 2: a gait at the cap and falls after several strides
+#: steps-to-fall cells (α°, β°) from ṽ = 2: a gait at the cap and falls after several strides (the
+#: clock-torqued SLIP's fall from (55°, 60°) left out since lift-off is where f_z vanishes: its strides
+#: expand errors fivefold, |∂α'/∂α| = 5.4, and the run's 1e-8 tolerance reached 1.4e-6 after 4 strides)
 CELLS = {"damped_rslip": [(10.0, 55.0), (25.0, 50.0), (10.0, 45.0), (55.0, 60.0)],
-         "clock_slip": [(10.0, 50.0), (15.0, 45.0), (5.0, 45.0), (55.0, 60.0)]}
+         "clock_slip": [(10.0, 50.0), (15.0, 45.0), (5.0, 45.0), (10.0, 40.0)]}
 
 
 def _params(name) -> Params:
