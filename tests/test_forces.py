@@ -279,11 +279,13 @@ def test_the_readme_gaits_lift_off_where_the_ground_stops_pushing(name, given, v
     assert _liftoff_on_the_ground_force(model, params, r) == "fz"
     (g_leg, _), _ = _components(model, params.vector(), r.liftoff_state)
     assert g_leg < -1e-3
-    # the spring still holds energy at lift-off, which the massless leg loses in flight: W balances
-    # E_lo − E_td with it
+    # the spring still holds energy at lift-off, which the massless leg loses in flight: over a periodic
+    # stride the forces' net work W = E_lo − E_td is that energy
     assert r.energy_rel_error < 1e-9
-    e = model.fn.energy(r.liftoff_state, params.vector())
-    assert float(e[2]) - float(model.fn.energy(r.touchdown_state, params.vector())[2]) > 1e-4 * energy_scale(params)
+    lo = r.liftoff
+    e_mass = 0.5 * params.mass * (lo.xd ** 2 + lo.zd ** 2) + params.mass * params.gravity * lo.z
+    spring = float(model.fn.energy(r.liftoff_state, params.vector())[0]) - e_mass
+    assert spring > 1e-4 * energy_scale(params) and r.work == pytest.approx(spring, abs=1e-8)
 
 
 @pytest.mark.parametrize("name", TORQUED)

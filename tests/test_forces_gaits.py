@@ -17,9 +17,10 @@ from rslip.control import section_step
 from rslip.model import load
 from rslip.params import Params
 
+from support import damper_work
+
 d = math.radians
 CASES = list(zip(SETTINGS, GAITS))
-DAMPER = {"damped_rslip": "c_t", "clock_slip": "c"}
 TORQUE = {"damped_rslip": ("tau_0", "tau_1"), "clock_slip": ("k_p", "k_d")}
 IDS = [f"{name}-{i}" for i, ((name, _, _), _) in enumerate(CASES)]
 
@@ -56,14 +57,21 @@ def _check(case):
     r = stride(m, p, fp.v, fp.alpha, fp.beta)
     assert r.ok and abs(r.alpha_next - fp.alpha) < 1e-10 and abs(r.v_next - fp.v) < 1e-10 * fp.v
     assert fp.residual < 1e-10
-    # loss and injection balance: from the gait's touchdown, the damper alone slows the mass, the torque alone
-    # speeds it up
-    damper, torque = DAMPER[name], TORQUE[name]
-    assert abs(r.v_next - fp.v) < 1e-10 * fp.v
+    # loss and injection balance: over the gait's stance the damper takes energy and the torque puts it
+    # back (its work W less the damper's, by quadrature); from the gait's touchdown the damper alone
+    # slows the mass. (The torque alone is no stride of the damped R-SLIP: with no damper the spring is
+    # at rest at touchdown, nothing holds the foot down against the torque's reaction, ground_pull.)
+    torque = TORQUE[name]
+    dense = stride(m, p, fp.v, fp.alpha, fp.beta, dense=True)
+    w_damper = damper_work(m, p, dense)
+    assert w_damper < -1e-3 and dense.work - w_damper > 1e-3
+    # the net work is the energy the spring still holds at lift-off, which the massless leg loses in flight
+    lo = dense.liftoff
+    e_mass = 0.5 * p.mass * (lo.xd ** 2 + lo.zd ** 2) + p.mass * p.gravity * lo.z
+    spring = float(m.fn.energy(dense.liftoff_state, p.vector())[0]) - e_mass
+    assert spring > 0 and dense.work == pytest.approx(spring, abs=1e-9)
     only_damper = stride(m, p.replace(**{t: 0.0 for t in torque}), fp.v, fp.alpha, fp.beta)
-    only_torque = stride(m, p.replace(**{damper: 0.0}), fp.v, fp.alpha, fp.beta)
     assert only_damper.ok and only_damper.v_next < fp.v - 1e-3
-    assert only_torque.ok and only_torque.v_next > fp.v + 1e-3
     return m, p, fp
 
 
