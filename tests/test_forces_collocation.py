@@ -29,13 +29,13 @@ CLOCK = [i for i, s in enumerate(SETTINGS) if s[0] == "clock_slip"]
 #: the default suite's settings: the table's first two of each model
 QUICK = DAMPED[:2] + CLOCK[:2]
 #: this file's own settings (model, parameters, β) with a gait's (ṽ, α) near it, the reference
-#: re-found by Newton in each test: a damped R-SLIP gait that folds in τ̃0 (below 0.0271), and
-#: a stable clock-torqued SLIP gait (eigenvalues 0.93, −0.86) whose negative eigenvalue leaves
+#: re-found by Newton in each test: a damped R-SLIP gait that folds in τ̃0 (below 0.02726), and
+#: a stable clock-torqued SLIP gait (eigenvalues 0.93, −0.85) whose negative eigenvalue leaves
 #: the unit circle as ψ_c0 grows
 DAMPED_FOLD = ("damped_rslip", {"k10_tilde": 20, "ct_tilde": 0.05, "tau0_tilde": 0.05}, math.radians(55),
-               1.6898, 0.2840)
+               1.6926, 0.2818)
 CLOCK_FLIP = ("clock_slip", {"k_tilde": 15, "c_tilde": 0.1, "kp_tilde": 0.1, "kd_tilde": 0.1, "omega_tilde": 2.0,
-                             "psi_c0": math.radians(70)}, math.radians(60), 1.8829, 0.0945)
+                             "psi_c0": math.radians(70)}, math.radians(60), 1.8809, 0.0949)
 
 
 def _section(model, prm, x, beta):
@@ -195,7 +195,7 @@ def test_continuation_in_a_force_parameter_traces_the_gait_with_its_speed():
 @pytest.mark.slow
 def test_continuation_goes_round_a_fold_where_an_eigenvalue_is_one():
     """damped_rslip (k̃10% = 20, c̃t = 0.05, β = 55°) from τ̃0 = 0.04 down: the gait speeds up
-    until a fold near τ̃0 = 0.02709, where the section map has the eigenvalue 1 (det(A − I) = 0
+    until a fold near τ̃0 = 0.02726, where the section map has the eigenvalue 1 (det(A − I) = 0
     on the accurate stride), and comes back on a faster branch."""
     name, kw, beta, _, _ = DAMPED_FOLD
     model = load(name)
@@ -207,7 +207,7 @@ def test_continuation_goes_round_a_fold_where_an_eigenvalue_is_one():
                          max_steps=26)
     assert br.folds and br.end != "completed", br.end
     f = br.folds[0]
-    assert 0.0270 < f.value < 0.0272
+    assert 0.0272 < f.value < 0.0273
     assert min(abs(e - 1) for e in f.eigenvalues) < 1e-6
     # the fold by other means: the eigenvalue-1 condition on the accurate stride's Jacobian
     J = _jacobian(model, prm.replace(tau0_tilde=f.value), np.array([f.point.v, f.point.alpha]), beta)
@@ -227,7 +227,7 @@ def test_continuation_goes_round_a_fold_where_an_eigenvalue_is_one():
 
 
 def test_continuation_reports_a_stability_change_from_all_eigenvalues():
-    """clock_slip from a stable gait (eigenvalues 0.93, −0.86) in ψ_c0: the negative eigenvalue
+    """clock_slip from a stable gait (eigenvalues 0.93, −0.85) in ψ_c0: the negative eigenvalue
     leaves the unit circle (a period doubling; |slope| alone says nothing of it)."""
     model, prm, beta, sol = _start(CLOCK_FLIP)
     assert co.stable(model, sol.point)
