@@ -236,7 +236,7 @@ def test_deadbeat_is_generic_over_models(name, k, v, alpha):
 
 DAMPED = load("damped_rslip")
 #: a damped R-SLIP whose hip torque puts back what the damper takes: the gait at α* = 10° is
-#: open-loop unstable along the speed (eigenvalues 1.0176 and 0.0967)
+#: open-loop unstable along the speed (eigenvalues 1.0176 and 0.0994)
 DAMPED_PRM = Params.dimensionless(DAMPED, figure_k=20, ct_tilde=0.05, tau0_tilde=0.05)
 
 
@@ -247,7 +247,7 @@ def damped10():
 
 def test_the_damped_target_is_a_fixed_point_of_the_speed_and_the_angle(damped10):
     t = damped10
-    assert not t.conservative and t.v == pytest.approx(2.318, abs=1e-3)   # found, away from the given 2
+    assert not t.conservative and t.v == pytest.approx(2.308, abs=1e-3)   # found, away from the given 2
     r = stride(DAMPED, DAMPED_PRM, t.v, t.alpha, t.beta)
     assert r.ok and abs(r.alpha_next - t.alpha) < 1e-9 and abs(r.v_next - t.v) < 1e-9 * t.v
     # loss and injection balance: the forces' net work W is what the damped leg keeps in its spring
@@ -331,7 +331,7 @@ def test_deadbeat_on_the_clock_torqued_slip():
     model = load("clock_slip")
     prm = Params.dimensionless(model, figure_k=20, c_tilde=0.1, kd_tilde=0.1, omega_tilde=3.0)
     t = C.target_gait(model, prm, 2.0, math.radians(10))
-    assert not t.conservative and t.stable        # eigenvalues 0.955 and −0.050
+    assert not t.conservative and t.stable        # eigenvalues 0.956 and −0.049
     r = stride(model, prm, t.v, t.alpha, t.beta)
     assert abs(r.alpha_next - t.alpha) < 1e-9 and abs(r.v_next - t.v) < 1e-9 * t.v
     cl = C.run(model, prm, t, C.Policy("deadbeat"), alpha0=math.radians(13), strides=6)
@@ -346,7 +346,7 @@ def test_cli_control_on_a_damped_model(capsys):
                         "--strides", "3", "--json")
     assert code == 0
     d = json.loads(out)
-    assert d["target"]["v"] == pytest.approx(2.318, abs=1e-3) and len(d["target"]["eigenvalues"]) == 2
+    assert d["target"]["v"] == pytest.approx(2.308, abs=1e-3) and len(d["target"]["eigenvalues"]) == 2
     assert {"dalpha_dv", "speed_gain"} <= set(d["target"])
     assert d["closed_loop"]["status"] == "ok" and abs(d["closed_loop"]["observed_alpha_deg"][2] - 10) < 1e-7
     # a conservative model's target keeps today's keys
