@@ -58,7 +58,9 @@ class Functions(Mapping):
     Every model has the contract's functions (:data:`CONTRACT`: ``stance_ode(x, p)``,
     ``energy(x, p)``, ``touchdown(v, alpha, beta, p)``, …) and, by its declaration, ``scales(p)``,
     ``relations(p)``, ``groups(p)``, ``solve_<group>(value, p)``, ``from_robot(robot)``,
-    ``hip(x, xdot, beta, robot)`` and ``anchor_landing_angle(beta, robot)`` (docs/models.md).
+    ``hip(x, xdot, beta, robot)`` and ``anchor_landing_angle(beta, robot)`` (docs/models.md);
+    a non-conservative model also ``liftoff_guards(x, p)``, the components of its lift-off
+    guard (the leg force, the vertical ground force) with their rates.
     A name the model lacks is an AttributeError (a KeyError by subscript) naming it.
     """
 
