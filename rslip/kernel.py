@@ -69,24 +69,26 @@ def template() -> str:
 
 def _reduced(m: Model) -> dict[str, ca.Function]:
     """The model's functions as the kernel calls them (SX, one argument order, the outputs used);
-    ``work`` for a non-conservative model only (a conservative one's is 0)."""
+    ``work`` and ``tdguards`` (the components of the lift-off guard) for a non-conservative model
+    only (a conservative one's work is 0, its guard has one component)."""
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
     g, gd = m.fn.liftoff_guard(x, p)
-    # the touchdown checks read each component of the guard (rslip.rules.touchdown_guards)
-    gs, gsd = m.fn.liftoff_guards(x, p) if "liftoff_guards" in m.fn else (g, gd)
     pos, vel = m.fn.com(x, p)
     F = ca.Function
+    # a non-conservative model's touchdown checks read each component of its guard
+    # (rslip.rules.touchdown_guards); a conservative one's, the guard itself
+    extra = {} if m.conservative else {
+        "work": F("work", [x, p], [m.fn.work(x, p)], ["x", "p"], ["W"]),
+        "tdguards": F("tdguards", [x, p], [ca.densify(a) for a in m.fn.liftoff_guards(x, p)], ["x", "p"], ["g", "gd"])}
     return {"ode": F("ode", [x, p], [m.fn.stance_ode(x, p)], ["x", "p"], ["xdot"]),
             "guard": F("guard", [x, p], [g, gd], ["x", "p"], ["g", "gd"]),
-            "tdguards": F("tdguards", [x, p], [ca.densify(gs), ca.densify(gsd)], ["x", "p"], ["g", "gd"]),
             "leg_guard": F("leg_guard", [x, p], [ca.densify(m.fn.leg_guard(x, p))], ["x", "p"], ["leg"]),
             "com": F("com", [x, p], [ca.densify(pos), ca.densify(vel)], ["x", "p"], ["pos", "vel"]),
             "energy": F("energy", [x, p], [m.fn.energy(x, p)[0]], ["x", "p"], ["E"]),
             "contact": F("contact", [x, p], [ca.densify(m.fn.contact(x, p))], ["x", "p"], ["xc"]),
             "td": F("td", [v, a, b, p], [m.fn.touchdown(v, a, b, p)], ["v", "alpha", "beta", "p"], ["x"]),
-            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"]),
-            **({} if m.conservative else {"work": F("work", [x, p], [m.fn.work(x, p)], ["x", "p"], ["W"])})}
+            "htd": F("htd", [b, p], [m.fn.touchdown_height(b, p)], ["beta", "p"], ["z"]), **extra}
 
 
 def _lin(coefs, term) -> str:
@@ -156,7 +158,7 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     """The kernel's C source for model ``m`` and facts about it (operation counts per RHS call)."""
     fns = {k: emit(f, k) for k, f in _reduced(m).items()}
     nl = fns["leg_guard"].out_sizes[0]
-    ng = fns["tdguards"].out_sizes[0]
+    ng = fns["tdguards"].out_sizes[0] if "tdguards" in fns else 1
     used = set().union(*(fns[k].math_functions for k in ("ode", "guard", "leg_guard")))
     decls = "\n".join(f"extern double {f}(double{', double' if f == 'pow' else ''}) "
                       f'__attribute__((__simd__("notinbranch"), __const__));'
