@@ -7,7 +7,9 @@ The shared derivation for every model in ``derive/models/``:
 * the total energy, the mass position and velocity, the ground contact point;
 * the velocity Jacobian of eq. (13), J = d(x, z)/dq, and the touchdown state from (v, α, β);
 * the ground reaction force on the leg, m (a + g e_z) (the mass is the only massive body);
-* the lift-off guard with its rate, and the leg guards;
+* the lift-off guard with its rate (for a non-conservative model the first zero of the leg's
+  force or of the vertical ground force, with the two components, :func:`liftoff_guards`), and
+  the leg guards;
 * the declaration's metadata as functions of p: the scales (m, g, length), the relations, the
   derived groups and, for each settable group, its inverse solved symbolically for the
   parameter it sets; the hip map with its rate and acceleration; the robot mapping.
