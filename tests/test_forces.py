@@ -10,7 +10,12 @@
   SLIP without damper and gains is the SLIP (stride to 1e-9);
 * the generated power equals (Q − ∂D/∂q̇)·q̇ written from the declaration, and x' carries t' = 1
   and W' = P;
-* the signs: a hip torque that drives the body forward does positive work, a damper negative work.
+* the signs: a hip torque that drives the body forward does positive work, a damper negative work;
+* lift-off where the ground stops pushing: the vertical ground force never pulls (random torqued
+  stances, the README's gaits, every gait of tests/forces_settings.py), the stance ends at the
+  first zero of the leg force or of f_z, the guard's components against the declaration and a
+  finite-difference f_z = m (z̈ + g), their rates against finite differences along the flow, and a
+  touchdown where the ground would pull fails as ``ground_pull``.
 """
 import importlib
 import math
@@ -286,6 +291,19 @@ def test_the_readme_gaits_lift_off_where_the_ground_stops_pushing(name, given, v
     e_mass = 0.5 * params.mass * (lo.xd ** 2 + lo.zd ** 2) + params.mass * params.gravity * lo.z
     spring = float(model.fn.energy(r.liftoff_state, params.vector())[0]) - e_mass
     assert spring > 1e-4 * energy_scale(params) and r.work == pytest.approx(spring, abs=1e-8)
+
+
+def test_the_ground_never_pulls_in_the_gaits_of_the_table():
+    """Every gait of tests/forces_settings.py: f_z ≥ −1e-9 m g from touchdown to lift-off, and the
+    stance ends where f_z vanishes, the leg still pushing (all 30 of them: their torques unload the
+    foot first)."""
+    from forces_settings import GAITS, SETTINGS
+    for (name, kw, beta), (v, alpha, _) in zip(SETTINGS, GAITS):
+        model = load(name)
+        params = Params.dimensionless(model, **kw)
+        r = stride(model, params, v, alpha, beta, dense=True)
+        assert r.ok and abs(r.alpha_next - alpha) < 1e-9, (name, kw)
+        assert _liftoff_on_the_ground_force(model, params, r) == "fz", (name, kw)
 
 
 @pytest.mark.parametrize("name", TORQUED)
