@@ -69,8 +69,9 @@ def template() -> str:
 
 def _reduced(m: Model) -> dict[str, ca.Function]:
     """The model's functions as the kernel calls them (SX, one argument order, the outputs used);
-    ``work`` and ``tdguards`` (the components of the lift-off guard) for a non-conservative model
-    only (a conservative one's work is 0, its guard has one component)."""
+    ``work``, ``tdguards`` (the components of the lift-off guard) and ``guardv`` (the guard's
+    value alone) for a non-conservative model only (a conservative one's work is 0, its guard has
+    one component and its kernel stays the code it was)."""
     x, p = ca.SX.sym("x", m.nx), ca.SX.sym("p", len(m.param_names))
     v, a, b = ca.SX.sym("v"), ca.SX.sym("alpha"), ca.SX.sym("beta")
     g, gd = m.fn.liftoff_guard(x, p)
@@ -80,7 +81,9 @@ def _reduced(m: Model) -> dict[str, ca.Function]:
     # (rslip.rules.touchdown_guards); a conservative one's, the guard itself
     extra = {} if m.conservative else {
         "work": F("work", [x, p], [m.fn.work(x, p)], ["x", "p"], ["W"]),
-        "tdguards": F("tdguards", [x, p], [ca.densify(a) for a in m.fn.liftoff_guards(x, p)], ["x", "p"], ["g", "gd"])}
+        "tdguards": F("tdguards", [x, p], [ca.densify(a) for a in m.fn.liftoff_guards(x, p)], ["x", "p"], ["g", "gd"]),
+        # the trial steps read the guard's value only: its rate (both components') costs twice an ODE call
+        "guardv": F("guardv", [x, p], [g], ["x", "p"], ["g"])}
     return {"ode": F("ode", [x, p], [m.fn.stance_ode(x, p)], ["x", "p"], ["xdot"]),
             "guard": F("guard", [x, p], [g, gd], ["x", "p"], ["g", "gd"]),
             "leg_guard": F("leg_guard", [x, p], [ca.densify(m.fn.leg_guard(x, p))], ["x", "p"], ["leg"]),
@@ -97,8 +100,10 @@ def _lin(coefs, term) -> str:
     return "(" + " + ".join(parts) + ")" if parts else "0.0"
 
 
-def _stages(nx: int) -> str:
-    """The trial step of lanes [0, nv) as C: stages 1–11, the 8th-order solution, the error norm."""
+def _stages(nx: int, value_guard: bool = False) -> str:
+    """The trial step of lanes [0, nv) as C: stages 1–11, the 8th-order solution, the error norm;
+    the guard at the new state by ``guardv`` (its value only) when ``value_guard``, else by
+    ``guard`` (value and rate; a conservative model's code as it was)."""
     A, B, E3, E5 = dop853.A, dop853.B, dop853.E3, dop853.E5
     out = ["int k;"]
     for s in range(1, dop853.N_STAGES):
@@ -114,7 +119,8 @@ def _stages(nx: int) -> str:
                  f"e = {_lin(E5, lambda j: f'b->K[{j}][{i}][k]')} / sc; n5 += e * e;",
                  f"e = {_lin(E3, lambda j: f'b->K[{j}][{i}][k]')} / sc; n3 += e * e;"]
     body += ["b->ERR[k] = (n5 == 0.0 && n3 == 0.0) ? 0.0 : fabs(b->HS[k]) * n5 / sqrt((n5 + 0.01 * n3) * NX);",
-             "guard(yn, p, hc->c_guard, gr, gr + 1);", "b->GN[k] = gr[0];",
+             "guardv(yn, p, hc->c_guardv, gr);" if value_guard else "guard(yn, p, hc->c_guard, gr, gr + 1);",
+             "b->GN[k] = gr[0];",
              "leg_guard(yn, p, hc->c_leg, leg);", "lm = leg[0];",
              "for (int j = 1; j < NL; ++j) lm = fmin(lm, leg[j]);", "b->LEGN[k] = lm;"]
     body += [f"b->XN[{i}][k] = yn[{i}];" for i in range(nx)]
@@ -166,7 +172,7 @@ def source(m: Model, vector_math: bool = True) -> tuple[str, dict]:
     codes = kernel_codes()
     fields = {"MATH_DECLS": decls, "NX": m.nx, "NQ": m.nq, "NL": nl, "NG": ng, "W": LANES,
               "CONSERVATIVE": int(m.conservative),
-              "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx),
+              "FUNCTIONS": "\n".join(fns[k].source for k in fns), "STAGES": _stages(m.nx, "guardv" in fns),
               "EXTRA_STAGES": _extra_stages(m.nx), "RESTEP": _restep(m.nx), "DENSE_D": _dense_d(), "NAME": m.name,
               "MAX_FACTOR": repr(dop853.MAX_FACTOR), "MIN_FACTOR": repr(dop853.MIN_FACTOR),
               "SAFETY": repr(dop853.SAFETY), "ERROR_EXPONENT": repr(dop853.ERROR_EXPONENT), **codes}
