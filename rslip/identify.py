@@ -275,6 +275,17 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
                       tuple(history))
 
 
+def _touchdown_rule(model, W, p, n: int):
+    """Inequalities (≥ 0) that every stride's touchdown may start its stance, as the accurate stride
+    asks (:func:`rslip.rules.touchdown_status`): each component of the lift-off guard non-positive
+    and not rising (a torque whose reaction would lift the foot at touchdown fails the stride there,
+    which the collocation of the stance alone does not see)."""
+    fn = model.fn.liftoff_guards if "liftoff_guards" in model.fn else model.fn.liftoff_guard
+    X0 = W[:model.nx, :]
+    g, r = (ca.densify(a) for a in fn.map(n)(X0, ca.repmat(p, 1, n)))
+    return ca.vec(ca.vertcat(-g, -r))
+
+
 def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v):
     """One IPOPT solve of the fit: (θ, status, iterations)."""
     prob = col._problem(model, *shape)
@@ -289,7 +300,7 @@ def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, 
     Hf = np.column_stack([np.asarray(m.fractions) for _, m in guesses])
     P = ca.repmat(p, 1, n)
     G = prob.G.map(n)(W, U, P, Hf)
-    Hq = prob.H.map(n)(W, U, P, Hf)
+    Hq = ca.vertcat(ca.vec(prob.H.map(n)(W, U, P, Hf)), _touchdown_rule(model, W, p, n))
     out = prob.out.map(n)(W, U, P, Hf)
     a_next = out[0, :]
     v_next = ca.sqrt(out[1, :] ** 2 + out[2, :] ** 2)
