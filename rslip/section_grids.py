@@ -1,0 +1,292 @@
+"""Grids over a legged model's section states and settings: return maps and steps-to-fall.
+
+A legged model's section map (:mod:`rslip.sections`) acts on the section's coordinates s (the
+bipedal SLIP's VLO: s = (z, ż); the bounding quadruped's apex: (z, pitch, pitch rate)) at a
+fixed system energy E. A grid here has one axis per varied quantity, each one of:
+
+* a section coordinate (its name, in the parameters' units);
+* ``beta``: every angle of attack of the model (degrees, as the one-leg maps' β axis);
+* ``energy``: the system energy E (the parameters' energy unit);
+* a parameter or settable group of the model (its declared units; not an angle of attack).
+
+The section coordinates not on an axis are fixed (``state``). :func:`return_map` gives, per
+cell, the next section state ``<coordinate>_next`` (every coordinate: the map of whatever
+dimension); :func:`steps_to_fall` counts section-to-section maps to a fall (the body at the
+ground, or a failed leg event), capped. Both return labelled xarray datasets like the one-leg
+grids (:mod:`rslip.maps`): the axes as coordinates with units, a ``reason`` per cell
+(:class:`rslip.status.Status` codes, and ``-1`` where the energy cannot reach the cell's
+section state), the model, parameters, energy, section and rslip version in the attributes.
+Cells run in chunks on every core or a Dask cluster (:mod:`rslip.sweep`, processes: the
+accurate stride is Python-level).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from rslip import __version__, sweep
+from rslip.crossings import crossings
+from rslip.legged import LeggedModel
+from rslip.params import Params
+from rslip.sections import STEP_CAP, landing_angle_params, section_map
+from rslip.status import Status
+
+#: the reason code of a cell whose section state the energy cannot reach (below the potential energy)
+UNREACHABLE = -1
+#: cells per chunk of work
+CHUNK = 8
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One axis of a grid: its ``name`` (a section coordinate, ``beta``, ``energy`` or a
+    parameter), its values (degrees for ``beta``), ``kind`` and ``unit``."""
+
+    name: str
+    values: np.ndarray
+    kind: str  # "coordinate", "beta", "energy", "parameter"
+    unit: str
+
+
+def axes_of(model: LeggedModel, params: Params, section: str, axes: dict) -> list[Axis]:
+    """Validate ``axes`` (name → values) for the model's section; ValueError naming the axis."""
+    coords = model.instances(section)[0].coordinates
+    out = []
+    for name, vals in axes.items():
+        v = np.atleast_1d(np.asarray(vals, dtype=float))
+        if v.ndim != 1 or v.size < 1 or not np.all(np.isfinite(v)):
+            raise ValueError(f"axis {name}: give finite values")
+        if name in coords:
+            unit = model.state_units[model.state_names.index(name)]
+            out.append(Axis(name, v, "coordinate", unit))
+        elif name == "beta":
+            if not np.all((v > 0) & (v < 90)):
+                raise ValueError("axis beta: the angle of attack must lie in (0, 90) degrees")
+            out.append(Axis(name, v, "beta", "degree"))
+        elif name == "energy":
+            out.append(Axis(name, v, "energy", "energy"))
+        elif name in model.landing_angles:
+            raise ValueError(f"axis {name}: an angle of attack is the beta axis (degrees)")
+        elif name in model.param_names or name in model.settable:
+            spec = next((s for s in model.params if s.name == name), None)
+            unit = spec.unit if spec is not None else next(g.unit for g in model.groups if g.name == name)
+            params.replace(**{name: float(v[0])})  # a bad value names the parameter
+            out.append(Axis(name, v, "parameter", unit))
+        else:
+            raise ValueError(f"axis {name}: section {section} of {model.name} has the coordinates "
+                             f"{', '.join(coords)}; or give beta, energy or a parameter "
+                             f"({', '.join(n for n in model.param_names if n not in model.landing_angles)})")
+    names = [a.name for a in out]
+    if len(set(names)) != len(names):
+        raise ValueError("axes: each axis once")
+    return out
+
+
+def _cells(model, params, section, energy, axes: list[Axis], state: dict):
+    """Each cell's (parameter changes, energy, s), C order over the axes."""
+    coords = model.instances(section)[0].coordinates
+    on_axis = {a.name for a in axes if a.kind == "coordinate"}
+    missing = [c for c in coords if c not in on_axis and c not in state]
+    extra = sorted(set(state) - set(coords))
+    if missing or extra:
+        raise ValueError(f"state: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
+                         + (f"give {', '.join(missing)} (a value or an axis)" if missing else
+                            f"not {', '.join(extra)}"))
+    both = sorted(on_axis & set(state))
+    if both:
+        raise ValueError(f"state: {', '.join(both)} is an axis already")
+    out = []
+    for idx in np.ndindex(*(a.values.size for a in axes)):
+        vals = {a.name: float(a.values[i]) for a, i in zip(axes, idx)}
+        changes = {a.name: vals[a.name] for a in axes if a.kind == "parameter"}
+        if "beta" in vals:
+            changes.update({n: math.radians(vals["beta"]) for n in model.landing_angles})
+        e = vals.get("energy", float(energy))
+        s = [vals[c] if c in on_axis else float(state[c]) for c in coords]
+        out.append((changes, e, s))
+    return out
+
+
+def _params(params: Params, changes: dict) -> Params:
+    return params.replace(**changes) if changes else params
+
+
+def _steps_chunk(model, params, section, cells, cap, stride):
+    from rslip.sections import steps_to_fall as one
+    steps = np.zeros(len(cells), dtype=np.int16)
+    reason = np.zeros(len(cells), dtype=np.int8)
+    maps = 0
+    for i, (changes, e, s) in enumerate(cells):
+        try:
+            r = one(model, _params(params, changes), section, s, e, cap=cap, stride=stride)
+        except ValueError:
+            reason[i] = UNREACHABLE
+            continue
+        steps[i] = r.steps
+        reason[i] = int(Status.OK if r.reason is None else r.reason)
+        maps += r.steps + (r.reason is not None)
+    return {"steps": steps, "status": reason, "maps": np.array([maps])}
+
+
+def _return_chunk(model, params, section, cells, stride):
+    n = len(model.instances(section)[0].coordinates)
+    nxt = np.full((len(cells), n), np.nan)
+    period = np.full(len(cells), np.nan)
+    reason = np.zeros(len(cells), dtype=np.int8)
+    for i, (changes, e, s) in enumerate(cells):
+        try:
+            st = section_map(model, _params(params, changes), section, s, e, stride=stride)
+        except ValueError:
+            reason[i] = UNREACHABLE
+            continue
+        reason[i] = int(st.status)
+        if st.ok and st.s_next is not None:
+            nxt[i] = st.s_next
+            period[i] = st.period
+    return {"next": nxt, "period": period, "status": reason}
+
+
+def _reason_attrs() -> dict:
+    return {"long_name": "why the run ended ('ok': the cap was reached, or the map succeeded; 'unreachable': the "
+                         "energy is below the potential energy of the cell's section state)",
+            "flag_values": np.array([UNREACHABLE] + [int(s) for s in Status], dtype=np.int8),
+            "flag_meanings": " ".join(["unreachable", *Status.reasons()])}
+
+
+def _attrs(model: LeggedModel, params: Params, section: str, energy: float, state: dict, title: str) -> dict:
+    a = {"model": model.name, "section": section, "energy": float(energy), "rslip_version": __version__,
+         "title": title, "beta_deg": math.degrees(float(getattr(params, model.landing_angles[0])))
+         if model.landing_angles else math.nan}
+    for name in model.param_names:
+        spec = next(s for s in model.params if s.name == name)
+        a[f"param_{name}"] = float(getattr(params, name))
+        a[f"param_{name}_unit"] = spec.unit
+    for name, v in state.items():
+        a[f"state_{name}"] = float(v)
+    return a
+
+
+def _coords(axes: list[Axis]) -> dict:
+    long = {"coordinate": "section coordinate", "beta": "angle of attack (every leg's)", "energy": "system energy E",
+            "parameter": "parameter"}
+    return {a.name: (a.name, a.values, {"units": a.unit, "long_name": f"{long[a.kind]} {a.name}"}) for a in axes}
+
+
+def _run(model, params, section, energy, axes, state, fn, extra, *, workers, scheduler, progress, desc,
+         store=None, resume=False, chunk=CHUNK):
+    ax = axes_of(model, params, section, axes)
+    if not ax:
+        raise ValueError("axes: give at least one axis")
+    cells = _cells(model, params, section, energy, ax, dict(state))
+    chunks = [sweep.Chunk(i, fn, (model, params, section, cells[c:c + chunk], *extra))
+              for i, c in enumerate(range(0, len(cells), chunk))]
+    res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
+                    desc=desc)
+    return ax, res
+
+
+def return_map(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
+               state: dict | None = None, stride: bool = False, workers: int | None = None, scheduler=None,
+               progress: bool = True) -> xr.Dataset:
+    """The section map P(s) on a grid: per cell, every next section coordinate.
+
+    Args:
+        model, params, section, energy, stride: as :func:`rslip.sections.section_map`.
+        axes: name → values (module docstring), e.g. ``{"z": np.linspace(0.96, 0.99, 31)}``.
+        state: the section coordinates not on an axis (name → value).
+        workers, scheduler, progress: as :func:`rslip.sweep.run`.
+
+    Returns:
+        Dataset with dims the axes' names in order: ``<c>_next`` for each section coordinate c
+        (NaN where the map failed), ``period`` (section to section, the time unit) and ``reason``.
+    """
+    state = dict(state or {})
+    coords = model.instances(section)[0].coordinates
+    ax, res = _run(model, params, section, energy, axes, state, _return_chunk, (bool(stride),), workers=workers,
+                   scheduler=scheduler, progress=progress, desc=f"{model.name} return map")
+    shape = tuple(a.values.size for a in ax)
+    dims = tuple(a.name for a in ax)
+    nxt = np.concatenate([r["next"] for r in res]).reshape(*shape, len(coords))
+    data = {f"{c}_next": (dims, nxt[..., j], {"units": model.state_units[model.state_names.index(c)],
+                                              "long_name": f"{c} at the next section crossing"})
+            for j, c in enumerate(coords)}
+    data["period"] = (dims, np.concatenate([r["period"] for r in res]).reshape(shape),
+                      {"units": "time", "long_name": "time from section to section"})
+    data["reason"] = (dims, np.concatenate([r["status"] for r in res]).reshape(shape), _reason_attrs())
+    return xr.Dataset(data, coords=_coords(ax),
+                      attrs={**_attrs(model, params, section, energy, state, f"return map of the {model.label} "
+                                      f"model on its {section} section"), "map": "stride" if stride else "step"})
+
+
+def return_map_crossings(ds: xr.Dataset) -> list[dict]:
+    """Where a one-axis return map along a section coordinate c crosses c_next = c: the fixed
+    point of that slice (on a slice through a gait, the gait), with the slope dc_next/dc there.
+    Each: ``{axis: value, "slope": ...}`` (by linear interpolation on the grid; the gait's
+    stability is every eigenvalue of the map, ``rslip fixed-points``, not this slope unless the
+    section has one coordinate); [] unless the dataset has one axis and it is a section coordinate."""
+    dims = list(ds.reason.dims)
+    if len(dims) != 1 or f"{dims[0]}_next" not in ds:
+        return []
+    c = dims[0]
+    return [{c: x.seed, "slope": x.slope}
+            for x in crossings(ds[c].values, ds[f"{c}_next"].values)]
+
+
+def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
+                  state: dict | None = None, cap: int = STEP_CAP, stride: bool = False, workers: int | None = None,
+                  scheduler=None, progress: bool = True, out=None, resume: bool = False,
+                  chunk: int = CHUNK) -> xr.Dataset:
+    """Steps-to-fall from every cell of a grid of section states and settings.
+
+    Each cell applies the section map from its section state until it fails (a fall: the body
+    on the ground or a failed leg event) or ``cap`` maps succeed (:func:`rslip.sections.steps_to_fall`).
+
+    Args:
+        model, params, section, energy, stride: as :func:`rslip.sections.section_map`.
+        axes: name → values (module docstring), e.g. ``{"z": ..., "beta": ...}`` (VLO height × angle of attack).
+        state: the section coordinates not on an axis.
+        cap: the most maps counted per cell.
+        workers, scheduler, progress: as :func:`rslip.sweep.run`; ``out``/``resume``: part files
+            beside ``out`` (:class:`rslip.sweep.PartStore`), reused with ``resume``.
+        chunk: cells per work unit.
+
+    Returns:
+        Dataset with dims the axes' names in order: ``steps`` (maps before the fall, ≤ cap) and
+        ``reason``; attributes as :func:`return_map`'s, with ``cap`` and ``maps_simulated``.
+    """
+    if int(cap) != cap or cap < 1:
+        raise ValueError(f"cap must be a positive whole number, got {cap!r}")
+    state = dict(state or {})
+    store = None
+    if out is not None:
+        from pathlib import Path
+        key = sweep.sweep_key({"kind": "section_steps_to_fall", "model": model.name, "params": params.values,
+                               "section": section, "energy": energy,
+                               "axes": {k: np.asarray(v, dtype=float).tolist() for k, v in axes.items()},
+                               "state": state, "cap": int(cap), "stride": bool(stride), "chunk": chunk,
+                               "version": __version__})
+        store = sweep.PartStore(Path(out), key)
+    ax, res = _run(model, params, section, energy, axes, state, _steps_chunk, (int(cap), bool(stride)),
+                   workers=workers, scheduler=scheduler, progress=progress, desc=f"{model.name} steps-to-fall",
+                   store=store, resume=resume, chunk=int(chunk))
+    shape = tuple(a.values.size for a in ax)
+    dims = tuple(a.name for a in ax)
+    ds = xr.Dataset(
+        {"steps": (dims, np.concatenate([r["steps"] for r in res]).reshape(shape),
+                   {"long_name": "steps-to-fall", "units": "section maps", "cap": int(cap)}),
+         "reason": (dims, np.concatenate([r["status"] for r in res]).reshape(shape), _reason_attrs())},
+        coords=_coords(ax),
+        attrs={**_attrs(model, params, section, energy, state, f"steps-to-fall of the {model.label} model from "
+                        f"its {section} section"), "cap": int(cap), "map": "stride" if stride else "step",
+               "maps_simulated": int(sum(int(r["maps"][0]) for r in res))})
+    if store is not None:
+        ds.attrs["parts"] = str(store.dir)
+    return ds
+
+
+def with_beta(model: LeggedModel, params: Params, beta_deg: float) -> Params:
+    """``params`` with every angle of attack at ``beta_deg`` degrees."""
+    return landing_angle_params(model, params, math.radians(beta_deg))
