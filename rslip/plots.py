@@ -204,3 +204,50 @@ def continuation_figure(points, parameter: str, path=(), folds=()):
     a2.set_xlabel({"beta": r"$\beta$ [deg]", "alpha": r"$\alpha$ [deg]", "v": "touchdown speed"}.get(parameter,
                                                                                                     parameter))
     return fig
+
+
+def section_grid_figure(ds, variables):
+    """A legged model's grid (:mod:`rslip.section_grids`): each variable of ``variables`` against
+    a one-axis grid (with the identity line for ``<c>_next`` on axis c), or as a coloured map over
+    the first two axes (the others at their first value)."""
+    dims = list(ds[variables[0]].dims)
+    fig, axes = plt.subplots(1, len(variables), figsize=(4.5 * len(variables), 3.8), constrained_layout=True,
+                             squeeze=False)
+    for ax, var in zip(axes[0], variables):
+        da = ds[var]
+        if len(dims) == 1:
+            x = ds[dims[0]].values
+            ax.plot(x, da.values, ".-", ms=3)
+            if var == f"{dims[0]}_next":
+                ax.plot(x, x, "k--", lw=0.8, label="identity")
+                ax.legend()
+            ax.set_xlabel(f"{dims[0]} [{ds[dims[0]].attrs.get('units', '')}]")
+        else:
+            da = da.isel({d: 0 for d in dims[2:]})
+            m = ax.pcolormesh(ds[dims[1]].values, ds[dims[0]].values, da.values, shading="nearest")
+            fig.colorbar(m, ax=ax, label=var)
+            ax.set_xlabel(f"{dims[1]} [{ds[dims[1]].attrs.get('units', '')}]")
+            ax.set_ylabel(f"{dims[0]} [{ds[dims[0]].attrs.get('units', '')}]")
+        ax.set_title(f"{ds.attrs.get('model', '')} {var}")
+    return fig
+
+
+def section_branch_figure(points, folds, changes, coordinates, parameter: str):
+    """A legged gait's branch (:mod:`rslip.section_branch`): its first section coordinate and the
+    largest multiplier's modulus against the parameter (dashed: 1), the folds as crosses and the
+    stability changes as circles."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 5), sharex=True, constrained_layout=True)
+    c = coordinates[0]
+    x = [p["value"] for p in points]
+    a1.plot(x, [p["section"]["state"][c] for p in points], ".-")
+    a2.plot(x, [p["multipliers"][0] for p in points], ".-")
+    for f in folds:
+        a1.plot(f["value"], f["state"][0], "x", ms=8, color="C3")
+    for ch in changes:
+        a1.plot(ch["value"], ch["state"][0], "o", mfc="none", ms=8, color="C2")
+        a2.plot(ch["value"], 1.0, "o", mfc="none", ms=8, color="C2")
+    a2.axhline(1, color="k", ls="--", lw=0.8)
+    a1.set_ylabel(c)
+    a2.set_ylabel("largest |multiplier|")
+    a2.set_xlabel(parameter + (" [deg]" if parameter == "beta" else ""))
+    return fig

@@ -128,8 +128,9 @@ def start_value(model: LeggedModel, params: Params, parameter: str, energy: floa
     if parameter in model.landing_angles:
         raise ValueError(f"parameter {parameter}: an angle of attack is continued as beta")
     if parameter not in model.param_names and parameter not in model.settable:
+        names = [n for n in (*model.param_names, *model.settable) if n not in model.landing_angles]
         raise ValueError(f"parameter {parameter!r}: model {model.name} has none; choose beta, energy or one of "
-                         f"{', '.join(n for n in (*model.param_names, *model.settable) if n not in model.landing_angles)}")
+                         f"{', '.join(names)}")
     return float(getattr(params, parameter))
 
 
@@ -230,7 +231,7 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
             continue
         taken += 1
         u_new, mu_new = yc[:n], float(yc[n])
-        if mu_new >= 1.0 and mu < 1.0:  # past `to`: the gait there exactly
+        if mu_new >= 1.0 - MIN_STEP * h_max and mu < 1.0:  # at or past `to`: the gait there exactly
             w = (1.0 - mu) / (mu_new - mu)
             try:
                 last = gait_at(1.0, (u + w * (u_new - u)) * scale)

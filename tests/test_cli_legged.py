@@ -124,3 +124,60 @@ def test_models_lists_the_legged_models_apart(capsys):
                               "description": q["sections"][0]["description"]}]
     code, out, _ = run(capsys, "models", "bipedal_slip", "--json")
     assert code == 0 and json.loads(out)["legged_models"][0]["sections"][0]["instances"] == ["vlo_left", "vlo_right"]
+
+
+# --- return-map, steps-to-fall and continue (issue 16, item 5) -------------------------------
+
+def test_return_map_of_the_bounding_quadruped_returns_its_gait_in_all_three_apex_coordinates(capsys):
+    """The bounding gait's apex (z, pitch, pitch rate) maps to itself: a return map in the
+    section's own state, of dimension 3, at the second apex (a whole stride)."""
+    gait = {"z": 0.9999916197302312, "pitch": 0.0, "pitch_dot": -0.4414971640010871}
+    code, out, _ = run(capsys, "return-map", "--model", "bounding_quadruped", "--k", "20", "--set", "d=0.85",
+                       "--set", "J_tilde=0.8", "--beta", "72.0546", "--energy", "2.2",
+                       "--grid", f"pitch_dot={gait['pitch_dot']!r}", "--state", f"z={gait['z']!r}", "--state",
+                       "pitch=0", "--workers", "1", "--no-progress", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["reason"] == ["ok"] and set(d["next"]) == {"z", "pitch", "pitch_dot"}
+    for c, v in gait.items():
+        assert d["next"][c][0] == pytest.approx(v, abs=1e-7)
+
+
+def test_steps_to_fall_grid_over_vlo_height_and_angle_of_attack(capsys):
+    code, out, _ = run(capsys, "steps-to-fall", *SETTING, "--energy", "820", "--grid", "z=0.9782346411,0.995",
+                       "--grid", "beta=69", "--state", "z_dot=0", "--cap", "4", "--workers", "1", "--no-progress",
+                       "--json")
+    d = json.loads(out)
+    assert code == 0 and d["axes"] == {"z": [0.9782346411, 0.995], "beta": [69.0]}
+    assert d["steps"][0] == [4] and d["reason"][0] == ["ok"]  # the gait walks the cap
+    assert d["steps"][1][0] < 4 and d["reason"][1][0] != "ok"  # 17 mm higher it falls
+    assert d["cells_at_cap"] == 1
+
+
+def test_continue_a_walking_gait_in_energy_reports_its_branch(capsys):
+    """From the stable walking gait at α0 = 72°, E = 830 J (largest modulus 0.8778) down in energy
+    the multipliers grow; every point is a walking gait with ż = 0 at VLO."""
+    code, out, _ = run(capsys, "continue", *SETTING, "--energy", "830", "--beta", "72", "--seed", "z=0.985",
+                       "--param", "energy", "--to", "828", "--steps", "2", "--json")
+    d = json.loads(out)
+    assert code == 0 and d["end"] == "reached" and d["parameter"] == "energy"
+    vals = [p["value"] for p in d["branch"]]
+    assert vals[0] == 830 and vals[-1] == 828 and all(a > b for a, b in zip(vals, vals[1:]))
+    assert d["branch"][0]["multipliers"][0] == pytest.approx(0.8778, abs=1e-4)
+    assert all(abs(p["section"]["state"]["z_dot"]) < 1e-9 and p["phases"] == ["left", "left_right", "right"]
+               for p in d["branch"])
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("return-map", *SETTING, "--energy", "820", "--beta", "69", "--state", "z_dot=0"), "--grid: give at least one"),
+    (("return-map", *SETTING, "--energy", "820", "--beta", "69", "--grid", "snail=1:2:3"), "--grid: axis snail"),
+    (("return-map", *SETTING, "--energy", "820", "--beta", "69", "--grid", "z=0.97:0.98:2"), "--state: .*give z_dot"),
+    (("steps-to-fall", "--model", "slip", "--k", "10", "--v", "2", "--energy", "2"), "--energy: only for a legged"),
+    (("steps-to-fall", *SETTING, "--energy", "820", "--grid", "z=0.97", "--state", "z_dot=0"), "--beta: the legged"),
+    (("continue", *SETTING, "--energy", "820", "--beta", "69", "--param", "alpha0", "--to", "1.2"),
+     "--param: .*continued as beta"),
+    (("continue", "--model", "slip", "--k", "10", "--v", "2", "--beta", "60", "--to", "62"), "--alpha: the guess"),
+])
+def test_grid_and_branch_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
+    import re
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and re.search(message, err), err

@@ -173,7 +173,8 @@ def add_model_args(ap, *, speed: bool = True) -> None:
     g = ap.add_argument_group("model and parameters (see `rslip models`)")
     g.add_argument("--model", default="rslip", metavar="NAME",
                    help=f"model: {', '.join(available())} (default rslip); legged models "
-                        f"({', '.join(available_legged())}) run `stride`, `steps`, `trajectory` and `fixed-points`")
+                        f"({', '.join(available_legged())}) run `stride`, `steps`, `trajectory`, `fixed-points`, "
+                        f"`return-map`, `steps-to-fall` and `continue`")
     g.add_argument("--k", type=positive_group, metavar="K",
                    help="dimensionless stiffness on the paper's figure axes, the model's declared figure "
                         "stiffness (R-SLIP: k̃10%% = k10%% l0/(m g), eq. 18-20; SLIP: k̃ = k l0/(m g))")
@@ -201,7 +202,8 @@ _SHORTHANDS = (("--kt-tilde", "kt_tilde"), ("--l-over-r", "l_over_r"))
 def model_of(args):
     if args.model in available_legged():
         raise CliError(f"--model: {args.model} is a legged model (several legs): `rslip stride`, `steps`, "
-                       "`trajectory` and `fixed-points` run it (with --energy and --beta); this command does not yet")
+                       "`trajectory`, `fixed-points`, `return-map`, `steps-to-fall` and `continue` run it (with "
+                       "--energy and --beta); this command does not yet")
     if args.model not in available():
         raise CliError(f"--model: unknown model {args.model!r}; available: {', '.join(available())}")
     return load(args.model)

@@ -87,6 +87,14 @@ def _parameter(args, s) -> str:
 
 def cmd_continue(args):
     from rslip import collocation
+    if legged_cli.is_legged(args):  # pseudo-arclength on the section map of a legged model
+        return legged_cli.cmd_continue(args)
+    for flag, dest in (("--energy", "energy"), ("--section", "section"), ("--seed", "seed"),
+                       ("--full-stride", "full_stride")):
+        if getattr(args, dest, None):
+            raise CliError(f"{flag}: only for a legged model ({', '.join(legged_cli.available())})")
+    if args.alpha is None:
+        raise CliError("--alpha: the guess of the start's touchdown angle is required, degrees")
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     s = resolve(args)
     param = _parameter(args, s)
@@ -177,13 +185,15 @@ def register(sub) -> None:
             "feasible region), or after --max-steps steps")
     p = sub.add_parser("continue", help=desc, description=desc)
     add_model_args(p)
-    p.add_argument("--alpha", type=angle, required=True, metavar="DEG", help="guess of the start's α, degrees")
+    p.add_argument("--alpha", type=angle, metavar="DEG",
+                   help="guess of the start's α, degrees (required; not for a legged model: --seed)")
     p.add_argument("--beta", type=angle, required=True, metavar="DEG", help="the start's landing angle β, degrees")
     p.add_argument("--param", default="beta", metavar="NAME",
                    help="the parameter to vary: beta or alpha (degrees), v (ṽ, or m/s with --robot), or any "
                         "parameter or settable group of the model in its declared units (see `rslip models`; k is "
                         "the figure stiffness unless the model has a parameter named k); only that parameter "
-                        "changes")
+                        "changes. A legged model: beta (every angle of attack, degrees), energy, or a parameter; its "
+                        "gait starts from --seed on --section at --beta and --energy")
     p.add_argument("--to", type=finite, required=True, help="final value of the parameter (angles in degrees)")
     p.add_argument("--steps", type=count(1000), default=20,
                    help="the reported values: --steps equal steps from the start to --to (also behind the start, "
@@ -192,5 +202,8 @@ def register(sub) -> None:
     p.add_argument("--max-steps", type=count(100000), default=None, metavar="N",
                    help="the cap on continuation steps (default 8 --steps + 40)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the branch (α and slope against the parameter)")
+    legged_cli.add_args(p, stride=False)
+    p.add_argument_group("legged models").add_argument(
+        "--full-stride", action="store_true", help="a legged model: the stride map (back at the same leg's section)")
     add_json(p)
     p.set_defaults(fn=cmd_continue)

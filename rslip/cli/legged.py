@@ -1,5 +1,5 @@
-"""``stride``, ``steps``, ``trajectory`` and ``fixed-points`` on a legged model (a body on several
-legs: ``--model bipedal_slip``).
+"""``stride``, ``steps``, ``trajectory``, ``fixed-points``, ``return-map``, ``steps-to-fall`` and
+``continue`` on a legged model (a body on several legs: ``--model bipedal_slip``).
 
 The model's setting is its parameters (``--set``, ``--k``), the landing angle ``--beta`` (every
 angle of attack the model declares) and the system energy ``--energy`` (the model's energy
@@ -51,7 +51,8 @@ def entry_text(e: dict) -> str:
     secs = "; ".join(f"{s['name']} ({', '.join(s['coordinates'])}; {s['energy_fixes']} from E)" for s in e["sections"])
     return (f"{e['name']} ({e['label']}, legged: legs {', '.join(leg['name'] for leg in e['legs'])}; "
             f"modes {', '.join(md['name'] for md in e['modes'])})\n  parameters: {params}\n  sections: {secs}\n"
-            f"  --beta sets {', '.join(e['landing_angles'])}; runs: stride, steps, trajectory, fixed-points")
+            f"  --beta sets {', '.join(e['landing_angles'])}; runs: stride, steps, trajectory, fixed-points, "
+            f"return-map, steps-to-fall, continue")
 
 
 def is_legged(args) -> bool:
@@ -270,3 +271,223 @@ def add_args(p, *, stride: bool, full_stride: bool = True) -> None:
         if full_stride:
             g.add_argument("--full-stride", action="store_true",
                            help="run to the same leg's section (two steps of a symmetric gait), not the next leg's")
+
+
+# --- grids and branches: return-map, steps-to-fall, continue ----------------------------------
+
+#: the most cells of one legged grid (each runs the accurate multi-phase stride)
+MAX_CELLS = 100_000
+
+
+def grid_axis(text: str) -> tuple[str, list[float]]:
+    """``NAME=LO:HI:N`` (N equal values from LO to HI) or ``NAME=V1,V2,...`` for ``--grid``."""
+    import argparse
+    name, sep, spec = text.partition("=")
+    if not sep or not name.strip().isidentifier():
+        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N or NAME=V1,V2,..., got {text!r}")
+    try:
+        if ":" in spec:
+            lo, hi, n = spec.split(":")
+            count_ = int(n)
+            if not 1 <= count_ <= 10_000:
+                raise argparse.ArgumentTypeError(f"{name}: N must lie in [1, 10000], got {n}")
+            vals = np.linspace(finite(lo), finite(hi), count_).tolist()
+        else:
+            vals = [finite(v) for v in spec.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N or NAME=V1,V2,..., got {text!r}") from None
+    return name.strip(), vals
+
+
+def add_grid_args(p, *, beta: bool) -> None:
+    """The legged models' options of ``return-map`` and ``steps-to-fall`` (``beta``: add ``--beta``)."""
+    g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
+    g.add_argument("--energy", type=finite, metavar="E",
+                   help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
+                        "dimensionless analysis)")
+    g.add_argument("--section", metavar="NAME", help="the Poincaré section the model declares (default the first)")
+    g.add_argument("--grid", type=grid_axis, action="append", default=[], metavar="NAME=LO:HI:N",
+                   help="an axis of the grid (repeatable): a section coordinate (bipedal_slip's VLO: z, z_dot), "
+                        "beta (every angle of attack, degrees), energy, or a parameter in its declared units; "
+                        "NAME=LO:HI:N for N equal values, or NAME=V1,V2,...")
+    g.add_argument("--state", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                   help="a section coordinate held fixed over the grid (repeatable; those not on an axis)")
+    g.add_argument("--full-stride", action="store_true",
+                   help="each map runs to the same leg's section (two steps of a symmetric gait)")
+    if beta:
+        g.add_argument("--beta", type=finite, metavar="DEG",
+                       help="the angle of attack, degrees (every leg's), unless beta is an axis")
+
+
+def _grid_setting(args, betas: list[float] | None):
+    """(setting, section, energy, model, axes, state) of a legged grid command; CliError naming the flag."""
+    import argparse
+    axes = {}
+    for name, vals in args.grid:
+        if name in axes:
+            raise CliError(f"--grid {name}: given twice")
+        axes[name] = vals
+    if betas and len(betas) > 1:
+        if "beta" in axes:
+            raise CliError("--beta/--grid beta: give the angles of attack once")
+        axes["beta"] = list(betas)
+    ns = argparse.Namespace(**vars(args))
+    ns.beta = axes["beta"][0] if "beta" in axes else (betas[0] if betas else None)
+    s, section, energy = resolve(ns)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    if not axes:
+        raise CliError(f"--grid: give at least one axis (NAME=LO:HI:N): a coordinate of section {section} "
+                       f"({', '.join(model.instances(section)[0].coordinates)}), beta, energy or a parameter")
+    cells = int(np.prod([len(v) for v in axes.values()]))
+    if cells > MAX_CELLS:
+        raise CliError(f"--grid: {cells} cells exceed the cap of {MAX_CELLS}")
+    state = dict(args.state)
+    if len(state) != len(args.state):
+        raise CliError("--state: each coordinate once")
+    return s, section, energy, model, axes, state
+
+
+def _grid_error(e: ValueError) -> CliError:
+    msg = str(e)
+    flag = "--state" if msg.startswith("state") else "--out" if "--out" in msg or "parts" in msg else "--grid"
+    return CliError(msg if msg.startswith("--") else f"{flag}: {msg}")
+
+
+def _sweep_kw(args) -> dict:
+    return {"workers": args.workers, "scheduler": args.scheduler, "progress": not args.no_progress}
+
+
+def cmd_return_map(args) -> None:
+    from rslip import section_grids
+    from rslip.cli.common import output_path
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    s, section, energy, model, axes, state = _grid_setting(args, args.beta)
+    try:
+        ds = section_grids.return_map(model, s.params, section, energy, axes=axes, state=state,
+                                      stride=args.full_stride, **_sweep_kw(args))
+    except ValueError as e:
+        raise _grid_error(e) from None
+    coords = model.instances(section)[0].coordinates
+    cross = section_grids.return_map_crossings(ds)
+    names = section_grids_reasons(ds)
+    d = {"model": model.name, "section": section, "energy": energy, "map": ds.attrs["map"],
+         "axes": {a: ds[a].values.tolist() for a in ds.reason.dims},
+         "state": state, "next": {c: ds[f"{c}_next"].values.tolist() for c in coords},
+         "period": ds.period.values.tolist(), "reason": names, "crossings": cross, "units": _units(s),
+         "params": params_summary(s)}
+    if plot is not None:
+        from rslip.plots import section_grid_figure
+        section_grid_figure(ds, [f"{c}_next" for c in coords]).savefig(plot, dpi=150)
+    ok = int((ds.reason.values == 0).sum())
+    text = f"{ds.reason.size} cells on {section}, {ok} maps succeed"
+    if cross:
+        c = ds.reason.dims[0]
+        text += "; " + ", ".join(f"{c}_next = {c} at {c} ≈ {x[c]:.6g} (slope {x['slope']:+.4f})" for x in cross)
+    emit(args, d, text)
+
+
+def section_grids_reasons(ds) -> list:
+    """The ``reason`` codes as strings (``unreachable`` for −1), nested like the grid."""
+    from rslip.status import Status
+    names = {-1: "unreachable", **{int(st): str(st) for st in Status}}
+    return np.vectorize(lambda c: names[int(c)], otypes=[object])(ds.reason.values).tolist()
+
+
+def cmd_steps_to_fall(args) -> None:
+    import time
+
+    from rslip import section_grids
+    from rslip.cli.common import output_path
+    if args.resume and not args.out:
+        raise CliError("--resume needs --out (the part files live beside it)")
+    out = output_path(args.out, "--out", suffixes=(".nc",)) if args.out else None
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    s, section, energy, model, axes, state = _grid_setting(args, None if args.beta is None else [args.beta])
+    t0 = time.perf_counter()
+    try:
+        ds = section_grids.steps_to_fall(model, s.params, section, energy, axes=axes, state=state, cap=args.strides,
+                                         stride=args.full_stride, out=out, resume=args.resume,
+                                         chunk=args.chunk or section_grids.CHUNK, **_sweep_kw(args))
+    except ValueError as e:
+        raise _grid_error(e) from None
+    elapsed = time.perf_counter() - t0
+    written = []
+    if out is not None:
+        from rslip import maps
+        maps.save(ds, out)
+        written.append(str(out))
+    if plot is not None:
+        from rslip.plots import section_grid_figure
+        section_grid_figure(ds, ["steps"]).savefig(plot, dpi=150)
+        written.append(str(plot))
+    steps = ds.steps.values
+    d = {"model": model.name, "section": section, "energy": energy, "map": ds.attrs["map"],
+         "axes": {a: ds[a].values.tolist() for a in ds.steps.dims}, "state": state, "steps": steps.tolist(),
+         "reason": section_grids_reasons(ds), "cap": args.strides, "cells_at_cap": int((steps >= args.strides).sum()),
+         "maps_simulated": ds.attrs["maps_simulated"], "elapsed_s": elapsed, "files": written,
+         "units": {**_units(s), "steps": "section maps", "elapsed": "s"}, "params": params_summary(s)}
+    emit(args, d, f"{steps.size} cells on {section}, {d['cells_at_cap']} reach {args.strides} steps; "
+                  f"{d['maps_simulated']} section maps in {elapsed:.1f} s"
+                  + (f"; wrote {', '.join(written)}" if written else ""))
+
+
+def cmd_continue(args) -> None:
+    from rslip import section_branch, sections
+    from rslip.cli.common import output_path
+    plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
+    if args.alpha is not None:
+        raise CliError("--alpha: a legged model's gait starts from --seed NAME=VALUE on its section (and --beta)")
+    s, section, energy = resolve(args)
+    model = s.model
+    assert isinstance(model, legged.LeggedModel)
+    param = args.param
+    if param == "k" and "k" not in model.param_names and model.figure_stiffness:
+        param = model.figure_stiffness
+    deg = param == "beta"
+    to = math.radians(args.to) if deg else float(args.to)
+    if deg and not 0 < args.to < 90:
+        raise CliError(f"--to: an angle of attack must lie in (0, 90) degrees, got {args.to:g}")
+    try:
+        section_branch.start_value(model, s.params, param, energy)
+    except ValueError as e:
+        raise CliError(f"--param: {e}") from None
+    try:
+        section_branch._setting(model, s.params, param, to, energy)
+    except ValueError as e:
+        raise CliError(f"--to: {e}") from None
+    coords = model.instances(section)[0].coordinates
+    given = dict(args.seed)
+    unknown = sorted(set(given) - set(coords))
+    if unknown:
+        raise CliError(f"--seed: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
+                       f"not {', '.join(unknown)}")
+    if given:
+        s0 = [given.get(c, 0.0) for c in coords]
+    else:  # the gait the default seeds find first (the lowest)
+        found = sections.fixed_points(model, s.params, section, energy)
+        if not found:
+            raise CliError(f"--seed: no gait on {section} at E = {energy:g} from the default seeds; give --seed")
+        s0 = found[0].state.tolist()
+    try:
+        br = section_branch.continuation(model, s.params, section, energy, s0, parameter=param, to=to,
+                                         steps=args.steps, max_steps=args.max_steps, stride=args.full_stride)
+    except sections.NoConvergence as e:
+        raise CliError(f"--seed: no gait near {dict(zip(coords, s0))}: {e}") from None
+    except ValueError as e:
+        raise CliError(f"--param/--to: {e}") from None
+    conv = math.degrees if deg else float
+    d = {"model": model.name, "section": section, "energy": energy, **br.to_dict(conv), "units": _units(s),
+         "params": params_summary(s)}
+    d["parameter"] = args.param
+    if plot is not None:
+        from rslip.plots import section_branch_figure
+        fig = section_branch_figure(d["branch"], d["folds"], d["stability_changes"], coords, args.param)
+        fig.savefig(plot, dpi=150)
+    lines = [f"{p['value']:10.6g}  " + ", ".join(f"{c} {p['section']['state'][c]:.6g}" for c in coords)
+             + "  |eigenvalues| " + ", ".join(f"{m:.4f}" for m in p["multipliers"])
+             + f" ({'stable' if p['stable'] else 'unstable'})" for p in d["branch"]]
+    lines.append(f"end: {br.end} after {br.steps} steps")
+    lines += [f"fold at {args.param} ≈ {f['value']:.6g}" for f in d["folds"]] or ["no fold on the branch followed"]
+    lines += [f"stability change at {args.param} ≈ {c['value']:.6g} ({c['kind']})" for c in d["stability_changes"]]
+    emit(args, d, "\n".join(lines))

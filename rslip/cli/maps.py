@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import time
 
+from rslip.cli import legged as legged_cli
 from rslip.cli.common import (
     CliError,
     add_json,
@@ -37,6 +38,18 @@ def check_scheduler(args) -> None:
         raise CliError(f"--scheduler: expected an address such as tcp://host:8786, got {addr!r}")
 
 
+def refuse_legged_options(args) -> None:
+    """A one-leg model's grid takes none of the legged models' options."""
+    for flag, dest in (("--energy", "energy"), ("--section", "section"), ("--grid", "grid"), ("--state", "state"),
+                       ("--full-stride", "full_stride")):
+        if getattr(args, dest, None):
+            raise CliError(f"{flag}: only for a legged model ({', '.join(legged_cli.available())}); "
+                           f"model {args.model} spans the (alpha, beta) grid")
+    if getattr(args, "beta", None) is not None and args.command == "steps-to-fall":
+        raise CliError(f"--beta: model {args.model}'s steps-to-fall spans the (alpha, beta) grid itself "
+                       "(--beta is for a legged model)")
+
+
 def run_sweep(args, fn, *a, **kw):
     """``fn(*a, **kw)``, with a cluster that cannot be reached named as ``--scheduler``."""
     try:
@@ -49,6 +62,9 @@ def run_sweep(args, fn, *a, **kw):
 
 def cmd_steps_to_fall(args):
     from rslip import maps
+    if legged_cli.is_legged(args):  # a grid over section states and settings
+        return legged_cli.cmd_steps_to_fall(args)
+    refuse_legged_options(args)
     if args.resume and not args.out:
         raise CliError("--resume needs --out (the part files live beside it)")
     out = output_path(args.out, "--out", suffixes=(".nc",)) if args.out else None
@@ -66,7 +82,7 @@ def cmd_steps_to_fall(args):
     try:
         ds = run_sweep(args, maps.steps_to_fall, s, alpha_deg=grid, beta_deg=grid, cap=args.strides, out=out,
                        resume=args.resume, workers=args.workers, scheduler=args.scheduler,
-                       progress=not args.no_progress, chunk=args.chunk)
+                       progress=not args.no_progress, chunk=args.chunk or maps.CHUNK)
     except ValueError as e:
         msg = str(e)
         raise CliError(msg if msg.startswith("--") else f"--out: {msg}") from None
@@ -93,6 +109,11 @@ def cmd_return_map(args):
     import numpy as np
 
     from rslip import maps
+    if legged_cli.is_legged(args):  # the section map on a grid of its coordinates
+        return legged_cli.cmd_return_map(args)
+    refuse_legged_options(args)
+    if args.beta is None:
+        raise CliError("--beta: give the landing angles, degrees")
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     try:
         alphas = maps.grid_deg(args.step)
@@ -146,7 +167,9 @@ def register(sub) -> None:
     p.add_argument("--out", metavar="FILE.nc", help="write the labelled result (NetCDF); part files go beside it")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same --out")
     p.add_argument("--plot", metavar="FILE.png", help="draw the panel")
-    p.add_argument("--chunk", type=count(10**6), default=2048, help="cells per work unit (default 2048)")
+    p.add_argument("--chunk", type=count(10**6), default=None,
+                   help="cells per work unit (default 2048; a legged model: 8)")
+    legged_cli.add_grid_args(p, beta=True)
     add_sweep_opts(p)
     add_json(p)
     p.set_defaults(fn=cmd_steps_to_fall)
@@ -155,10 +178,12 @@ def register(sub) -> None:
             "with their v' (crossings_at_this_speed: no gaits unless v' = v, see fixed-points)")
     p = sub.add_parser("return-map", help=desc, description=desc)
     add_model_args(p)
-    p.add_argument("--beta", type=angle, nargs="+", required=True, metavar="DEG", help="landing angles, degrees")
+    p.add_argument("--beta", type=angle, nargs="+", metavar="DEG",
+                   help="landing angles, degrees (required; a legged model: its angle of attack, several: a beta axis)")
     p.add_argument("--step", type=bounded(0.0, 90.0, unit="degrees"), default=0.5,
                    help="α step in degrees, dividing 90 (default 0.5)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the curves")
+    legged_cli.add_grid_args(p, beta=False)
     add_sweep_opts(p)
     add_json(p)
     p.set_defaults(fn=cmd_return_map)
