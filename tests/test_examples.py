@@ -30,6 +30,13 @@ EXPECTED = {
                   r"its stride: ok, α' = 10\.00000000\d°"],
     "walking_region": [r"81 cells \(alpha0 66-74 deg, k 14-30 kN/m, E = 820 J\): 65 walk, 6 of them stable",
                        r"k   20 kN/m  uuuuuuuu\."],
+    "walking_gait": [r"z = 0\.9782 m, x_dot = 1\.090 m/s; step 0\.561 m in 0\.475 s, double support 0\.120 s "
+                     r"\(25\.2% of the step\); \|multipliers\| 1\.160, 1\.160",
+                     r"right leg: contact 0\.595 s; vertical force humps 1\.116 and 1\.116 body weights, 0\.555 at",
+                     r"correlation -0\.979 \(out of phase\)"],
+    "biped_running": [r"120 apex heights, largest difference in alpha' \d\.\de-(09|1\d) deg",
+                      r"alpha\* = 5\.2789106 deg, multiplier -0\.0606; SLIP fixed point alpha\* = 5\.2789106 deg",
+                      r"alpha\* = 29\.4164601 deg, multiplier \+1\.5358; SLIP fixed point alpha\* = 29\.4164601 deg"],
 }
 SLOW = {"own_model", "walking_region"}  # derives a model with sympy first; 81 walking gaits (2 min)
 
