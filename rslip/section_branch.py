@@ -141,6 +141,22 @@ def _kind(eig: np.ndarray) -> str:
     return "+1" if lead.real > 0 else "-1"
 
 
+def _correct(F, A, t, yp, n):
+    """Chord-Newton on (F(y), t · (y − yp)) = 0 from yp with the matrix A: (converged, y)."""
+    yc = yp.copy()
+    for _ in range(MAX_CORRECTOR):
+        Fc = F(yc[:n], yc[n])
+        if Fc is None or not np.all(np.isfinite(yc)):
+            return False, yc
+        if np.max(np.abs(Fc)) < TOL:
+            return True, yc
+        try:
+            yc = yc - np.linalg.solve(A, np.append(Fc, t @ (yc - yp)))
+        except np.linalg.LinAlgError:
+            return False, yc
+    return False, yc
+
+
 def continuation(model: LeggedModel, params: Params, section: str, energy: float, s0, *, parameter: str,
                  to: float, steps: int = 20, max_steps: int | None = None, stride: bool = False) -> SectionBranch:
     """Follow the gait near s0 (at ``params``/``energy``) as ``parameter`` goes to ``to``.
@@ -211,18 +227,12 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
     while taken < max_steps:
         y = np.append(u, mu)
         yp = y + h * t
-        A = np.vstack([J, t])
-        yc = yp.copy()
-        ok = False
-        for _ in range(MAX_CORRECTOR):
-            Fc = F(yc[:n], yc[n])
-            if Fc is None:
-                break
-            r = np.append(Fc, t @ (yc - yp))
-            if np.max(np.abs(Fc)) < TOL:
-                ok = True
-                break
-            yc = yc - np.linalg.solve(A, r)
+        ok, yc = _correct(F, np.vstack([J, t]), t, yp, n)
+        if not ok:  # once more with the Jacobian at the predictor (Newton's, not the chord's)
+            try:
+                ok, yc = _correct(F, np.vstack([full_jacobian(yp[:n], float(yp[n])), t]), t, yp, n)
+            except ValueError:
+                ok = False
         if not ok:
             h /= 2
             if h < MIN_STEP * h_max:

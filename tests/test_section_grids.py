@@ -103,3 +103,28 @@ def test_continuation_refuses_an_angle_of_attack_by_its_name(biped):
     m, p = biped
     with pytest.raises(ValueError, match="continued as beta"):
         section_branch.continuation(m, p, "vlo", 820.0, [Z_WALK, 0.0], parameter="alpha0", to=1.2)
+
+
+def test_continuation_rounds_the_fold_where_the_running_gaits_meet():
+    """The biped's running gaits (apex section, k̃ = 25, α0 = 69°) come in a pair, the SLIP's two
+    fixed points: followed down in energy from the stable one (E = 2 m g l0), the branch turns at
+    a fold (E ≈ 1.8444) onto the unstable one, the multiplier passing +1 there (a saddle-node).
+    The one-leg SLIP agrees: two fixed points just above the fold's energy, none just below."""
+    from rslip import shooting
+    from rslip.model import load
+    m = legged.load("bipedal_slip")
+    beta = math.radians(69)
+    p = Params.dimensionless(m, k_tilde=25.0, alpha0=beta)
+    br = section_branch.continuation(m, p, "apex", 2.0, [0.95], parameter="energy", to=1.8, steps=2, max_steps=8)
+    (fold,) = br.folds
+    (ch,) = br.stability_changes
+    assert ch.kind == "+1" and abs(ch.value - fold.value) < 1e-3
+    assert 1.843 < fold.value < 1.846
+    turn = next(i for i, q in enumerate(br.points) if q.tangent_mu < 0)
+    assert all(q.stable for q in br.points[:turn - 1]) and not any(q.stable for q in br.points[turn:])
+    assert br.points[-1].value > fold.value and br.points[-1].gait.state[0] > fold.state[0]  # on the other gait
+    slip = load("slip")
+    ps = Params.dimensionless(slip, figure_k=25.0)
+    def n_fixed(e):
+        return len(shooting.fixed_points_given_beta(slip, ps, math.sqrt(2 * (e - math.sin(beta))), beta))
+    assert n_fixed(fold.value + 3e-3) == 2 and n_fixed(fold.value - 3e-3) == 0
