@@ -38,7 +38,8 @@ EXPECTED = {
                       r"alpha\* = 5\.2789106 deg, multiplier -0\.0606; SLIP fixed point alpha\* = 5\.2789106 deg",
                       r"alpha\* = 29\.4164601 deg, multiplier \+1\.5358; SLIP fixed point alpha\* = 29\.4164601 deg"],
 }
-SLOW = {"own_model", "walking_region"}  # derives a model with sympy first; 81 walking gaits (2 min)
+SLOW = {"own_model", "walking_region", "biped_running"}  # derives a model with sympy first; 81 walking gaits (2 min);
+# 120 apex maps (the running gaits = the SLIP's fixed points is also tests/test_sections.py's)
 
 
 def test_every_script_is_in_the_gallery_and_tested():
