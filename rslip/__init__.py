@@ -63,6 +63,9 @@ _EXPORTS = {
     "Target": ("rslip.control", "Target"),
     "Policy": ("rslip.control", "Policy"),
     "control_run": ("rslip.control", "run"),
+    "Strides": ("rslip.identify", "Strides"),
+    "identify_template": ("rslip.identify", "fit"),
+    "identify_robot": ("rslip.robot_map", "identify_robot"),
     # bodies on several legs: multi-phase strides and section maps
     "load_legged": ("rslip.legged", "load"),
     "LeggedModel": ("rslip.legged", "LeggedModel"),
@@ -76,8 +79,9 @@ _EXPORTS = {
 
 #: submodules reachable as attributes of the package without an import statement
 _SUBMODULES = ("accurate", "api", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
-               "flight", "gaitfile", "gaits", "hexapod", "kernel", "leg", "legged", "maps", "model", "multiphase",
-               "params", "phases", "plots", "robot", "sections", "shooting", "status", "sweep")
+               "flight", "gaitfile", "gaits", "hexapod", "identify", "kernel", "leg", "legged", "maps", "model",
+               "multiphase", "params", "phases", "plots", "robot", "robot_map", "section_branch", "section_grids",
+               "sections", "shooting", "status", "sweep")
 
 __all__ = sorted(_EXPORTS)
 

@@ -49,10 +49,12 @@ IPOPT: dict[str, Any] = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb"
 class Strides:
     """Measured strides, each a touchdown and the next touchdown it reached.
 
-    Attributes (arrays of shape (n,)):
-        v, alpha, beta: touchdown speed (the parameters' speed unit), touchdown angle α and
-            landing angle β (rad).
-        v_next, alpha_next: the next touchdown's speed and angle.
+    Attributes, arrays of shape (n,):
+        v: touchdown speed (the parameters' speed unit).
+        alpha: touchdown angle α (rad).
+        beta: landing angle β (rad).
+        v_next: the next touchdown's speed.
+        alpha_next: the next touchdown's angle (rad).
     """
 
     v: np.ndarray
