@@ -65,6 +65,19 @@ KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_
         "roll_std_deg", "wall_time", "real_time_factor")
 
 
+#: a re-planned swing may command at most this multiple of the export's peak hip rate (see
+#: :class:`TemplateController`)
+SWING_RATE_FACTOR = 1.5
+#: samples of a planned swing checked against the hip rate limit
+SWING_SAMPLES = 64
+
+
+def peak_hip_rate(gait: Gait) -> float:
+    """The export's fastest hip rate over one leg cycle, rad/s (its swing's peak)."""
+    t = np.linspace(0.0, 2 * gait.period, 2001)
+    return float(np.max(np.abs(gait.leg(t, acceleration=True)[1])))
+
+
 @dataclass
 class _Stance:
     """A planned stance: start time [s], duration [s], its hip angle as ``fn(t) -> (q, q̇, q̈)``
@@ -84,11 +97,17 @@ class TemplateController:
         policy: the landing-angle policy (:class:`rslip.control.Policy`).
         spec: the simulated hexapod's modelling choices (the estimate reads only the robot's geometry).
         terrain_map: the floor as the robot perceives it, or None (blind).
+        max_hip_rate: the fastest hip rate a re-planned swing may command, rad/s: a swing that
+            would exceed it falls back to the nominal stride (``swing_limited`` in the decision).
+            Default :data:`SWING_RATE_FACTOR` × the export's own peak hip rate; ``math.inf``: no
+            limit (the controller before issue 17 item 6, whose swings reached 110,000°/s).
     """
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
-                 terrain_map: HeightField | None = None):
+                 terrain_map: HeightField | None = None, max_hip_rate: float | None = None):
         self.gait, self.policy, self.spec, self.terrain_map = gait, policy, spec, terrain_map
+        self.max_hip_rate = (SWING_RATE_FACTOR * peak_hip_rate(gait) if max_hip_rate is None
+                             else float(max_hip_rate))
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
         self.p = self.prm.vector()
         self.target = C.target_from_fixed_point(self.model, self.prm, gait.speed, gait.alpha, gait.beta)
@@ -205,12 +224,19 @@ class TemplateController:
             rec["fallback"] = True
             stance = self._stance(self.gait.speed, self.gait.alpha, self.gait.beta, t_lo + self.gait.flight_time)
         assert stance is not None  # the gait's own touchdown has a stance
+        off = -2 * math.pi * (self.cycles[Y] + 1)
+        # Y's swing, re-planned from its current command to the new touchdown
+        swing, rate = self._swing(Y, t_lo, stance, off)
+        rec["swing_peak_rate_deg_s"] = math.degrees(rate)
+        rec["swing_limited"] = False
+        if rate > self.max_hip_rate and not rec["fallback"]:   # the hip cannot get there in time
+            rec.update(fallback=True, swing_limited=True)
+            stance = self._stance(self.gait.speed, self.gait.alpha, self.gait.beta, t_lo + self.gait.flight_time)
+            assert stance is not None
+            swing, rate = self._swing(Y, t_lo, stance, off)
+            rec["swing_peak_rate_deg_s"] = math.degrees(rate)
         self.decisions.append(rec)
         self.cycles[Y] += 1
-        off = -2 * math.pi * self.cycles[Y]
-        # Y's swing, re-planned from its current command to the new touchdown
-        q_td = tuple(float(a[0]) for a in stance.hip(np.array([stance.t0])))
-        swing = quintic(t_lo, stance.t0, self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:]))
         t_end = stance.t0 + stance.duration
 
         def stance_fn(t, st=stance, off=off):
@@ -232,6 +258,14 @@ class TemplateController:
         self.plan[Y] = [p for p in self.plan[Y] if p[0] < t_lo] + [(t_lo, swing), (stance.t0, stance_fn),
                                                                     (t_end, after), (t_next, hold)]
         self.next_event = (Y, t_end)
+
+    def _swing(self, Y: str, t_lo: float, stance: _Stance, off: float):
+        """Y's swing from its command at ``t_lo`` to the stance's first hip state (the quintic) and
+        its peak hip rate, rad/s."""
+        q_td = tuple(float(a[0]) for a in stance.hip(np.array([stance.t0])))
+        swing = quintic(t_lo, stance.t0, self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:]))
+        rate = float(np.max(np.abs(swing(np.linspace(t_lo, stance.t0, SWING_SAMPLES))[1])))
+        return swing, rate
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
         x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
@@ -270,10 +304,10 @@ def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
 
 def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
                          policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
-                         log_every: int = 3, perceive: bool = False) -> ControlRun:
+                         log_every: int = 3, perceive: bool = False, max_hip_rate: float | None = None) -> ControlRun:
     """Run the hexapod for ``duration`` s from the gait's initial state under the feedback command
-    (``perceive``: the controller knows the floor, see :class:`TemplateController`)."""
-    ctl = TemplateController(gait, policy, spec, floor if perceive else None)
+    (``perceive``: the controller knows the floor; ``max_hip_rate``: rad/s; see :class:`TemplateController`)."""
+    ctl = TemplateController(gait, policy, spec, floor if perceive else None, max_hip_rate=max_hip_rate)
     run = _simulate(gait, duration, spec=spec, floor=floor, command=ctl, log_every=log_every)
     return ControlRun(run, ctl.decisions)
 
@@ -295,29 +329,37 @@ class Pair:
     closed_loop: ControlRun
 
 
+def floor_for(terrain: float, seed: int, speed: float, duration: float) -> HeightField | None:
+    """The rough floor of a run at ``speed`` m/s for ``duration`` s: node heights uniform in
+    ±terrain m (None, the flat plane, for terrain = 0), 2.5 times the run's distance long and
+    :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more
+    (the field's size, and so its heights for a seed, depend on the distance)."""
+    distance = speed * duration
+    return (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
+            if terrain > 0 else None)
+
+
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
              seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-             perceive: bool = False) -> Pair:
+             perceive: bool = False, max_hip_rate: float | None = None) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
     :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
     :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more:
     the robot drifted sideways by up to 7 % of its distance on ±4 mm floors), ``duration`` s each."""
     gait = export_gait(model, robot, speed, alpha, cycles=2)
-    distance = speed * duration
-    floor = (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
-             if terrain > 0 else None)
+    floor = floor_for(terrain, seed, speed, duration)
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
-    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive)
+    cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive, max_hip_rate=max_hip_rate)
     return Pair(gait, floor, op, cl)
 
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-            perceive: bool = False) -> dict:
+            perceive: bool = False, max_hip_rate: float | None = None) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
     pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
-                    policy=policy, perceive=perceive)
+                    policy=policy, perceive=perceive, max_hip_rate=max_hip_rate)
     out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
@@ -332,6 +374,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     late = [d["observed_alpha_deg"] for d in cl.decisions
             if d["t"] >= cl.run.summary["duration"] / 2 and d["observed_alpha_deg"] is not None]
     out["closed_loop"].update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
+                              swing_limited=sum(d["swing_limited"] for d in cl.decisions),
+                              swing_peak_rate_deg_s=max((d["swing_peak_rate_deg_s"] for d in cl.decisions), default=None),
                               beta_deg_range=[min(betas), max(betas)] if betas else None,
                               observed_alpha_deg_second_half=({"mean": float(np.mean(late)), "std": float(np.std(late)),
                                                                "n": len(late)} if late else None))

@@ -1,0 +1,182 @@
+r"""Survival of the simulated hexapod against the rough floor's height, per controller (issue 17 item 6).
+
+For each controller, floor height h and seed, one run of ``duration`` s from the gait's initial
+state on the floor of :func:`rslip.feedback.floor_for` (node heights uniform in ±h m, h = 0 the
+flat plane). A run **survives** when it runs the whole duration without a fall and on the floor;
+a run that reaches the floor's edge is counted apart (``left_floor``), never as a fall.
+
+Controllers are entries of :data:`CONTROLLERS`, name → :class:`Controller`, whose ``run(gait,
+floor, duration)`` returns the run's summary (:data:`rslip.feedback.KEYS` and more). A new
+controller (the closed loop on an identified map, ``--map identified``) is one more entry. The
+runs are independent chunks of :func:`rslip.sweep.run` (processes over the cores, a progress
+bar). Units: SI (m, s, m/s); angles rad in the library, ``_deg`` keys in degrees.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from rslip import sweep
+
+#: per-run quantities kept by the sweep (all floats; booleans as 0/1)
+RUN_KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "flight_share",
+            "lateral_drift", "yaw_end_deg", "hip_torque_max", "decisions", "fallbacks", "swing_limited",
+            "swing_peak_rate_deg_s", "wall_time")
+
+
+@dataclass(frozen=True)
+class Controller:
+    """A controller of the sweep: ``run(gait, floor, duration) -> summary dict`` (keys of
+    :data:`RUN_KEYS` where it has them), and a one-line description."""
+
+    run: Callable[..., dict]
+    description: str
+
+
+def _export(gait, floor, duration) -> dict:
+    from rslip import feedback as FB
+    return dict(FB.simulate_open_loop(gait, duration, floor=floor).summary)
+
+
+def _closed(kind: str, max_hip_rate: float | None = None) -> Callable[..., dict]:
+    def run(gait, floor, duration) -> dict:
+        from rslip import control as C
+        from rslip import feedback as FB
+        cl = FB.simulate_closed_loop(gait, duration, floor=floor, policy=C.Policy(kind, accurate=False),
+                                     max_hip_rate=max_hip_rate)
+        s = dict(cl.run.summary)
+        s.update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
+                 swing_limited=sum(d.get("swing_limited", False) for d in cl.decisions),
+                 swing_peak_rate_deg_s=max((d.get("swing_peak_rate_deg_s", math.nan) for d in cl.decisions),
+                                           default=math.nan))
+        return s
+    return run
+
+
+#: the sweep's controllers, by name (``--controllers``); ``deadbeat-unlimited`` is the closed loop
+#: before issue 17 item 6 (its re-planned swings unlimited in hip rate)
+CONTROLLERS: dict[str, Controller] = {
+    "export": Controller(_export, "the open-loop export (β = β*, the fixed schedule)"),
+    "deadbeat": Controller(_closed("deadbeat"), "closed loop, deadbeat on the template's map, swings rate-limited"),
+    "deadbeat-unlimited": Controller(_closed("deadbeat", math.inf),
+                                     "closed loop, deadbeat on the template's map, swings not rate-limited"),
+    "linear": Controller(_closed("linear"), "closed loop, linear policy on the template's map, swings rate-limited"),
+}
+
+
+def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, controller: str,
+           h: float, seed: int) -> dict:
+    """One run (a picklable sweep chunk): the summary's :data:`RUN_KEYS` as 0-d float arrays."""
+    from rslip import feedback as FB
+    from rslip.export import export_gait
+    from rslip.model import load
+    from rslip.robot import robot
+    gait = export_gait(load(model_name), robot(robot_name), speed, alpha, cycles=2)
+    s = CONTROLLERS[controller].run(gait, FB.floor_for(h, seed, speed, duration), duration)
+    return {k: np.array(float(s[k]) if s.get(k) is not None else math.nan) for k in RUN_KEYS}
+
+
+@dataclass
+class Survival:
+    """A survival sweep's result.
+
+    Attributes:
+        heights: floor heights h, m, shape (H,). seeds: shape (S,). controllers: names (C).
+        runs: per controller, RUN_KEYS → array (H, S).
+        settings: the sweep's settings (model, robot, speed m/s, alpha_deg, duration s).
+    """
+
+    heights: np.ndarray
+    seeds: np.ndarray
+    controllers: tuple[str, ...]
+    runs: dict[str, dict[str, np.ndarray]]
+    settings: dict
+
+    def survived(self, controller: str) -> np.ndarray:
+        """Runs that ran the whole duration without a fall and on the floor, bool (H, S)."""
+        r = self.runs[controller]
+        return (r["fell"] == 0) & (r["left_floor"] == 0)
+
+    def fraction(self, controller: str) -> np.ndarray:
+        """Share of seeds surviving per height, shape (H,)."""
+        return self.survived(controller).mean(axis=1)
+
+    def half_height(self, controller: str = "export") -> float | None:
+        """h½, m: where the survival share first falls to 0.5 or below, linear between the heights
+        measured (None if it never does; the first height if it starts there)."""
+        return half_height(self.heights, self.fraction(controller))
+
+    def to_dict(self) -> dict:
+        """JSON-ready: settings, and per controller the survivors, fall times and drifts per height."""
+        out: dict[str, Any] = {**self.settings, "heights": [float(h) for h in self.heights],
+                               "seeds": [int(s) for s in self.seeds], "unit": "m", "controllers": {}}
+        for c in self.controllers:
+            r, ok = self.runs[c], self.survived(c)
+            rows = []
+            for i, h in enumerate(self.heights):
+                fell = r["fell"][i] > 0
+                rows.append({"h": float(h), "survived": int(ok[i].sum()), "n": int(ok[i].size),
+                             "fraction": float(ok[i].mean()), "fell": int(fell.sum()),
+                             "left_floor": int((r["left_floor"][i] > 0).sum()),
+                             "fall_times": [round(float(t), 3) for t in r["fall_time"][i][fell]],
+                             "fallen_seeds": [int(s) for s in self.seeds[fell]],
+                             "median_fall_time": float(np.median(r["fall_time"][i][fell])) if fell.any() else None,
+                             "mean_speed": float(np.nanmean(r["mean_speed"][i])),
+                             "max_abs_lateral_drift": float(np.nanmax(np.abs(r["lateral_drift"][i]))),
+                             "hip_torque_max": float(np.nanmax(r["hip_torque_max"][i])),
+                             "swing_limited": float(np.nansum(r["swing_limited"][i])),
+                             "wall_time": float(np.nansum(r["wall_time"][i]))})
+            out["controllers"][c] = {"description": CONTROLLERS[c].description, "rows": rows,
+                                     "half_height": self.half_height(c)}
+        return out
+
+
+def half_height(heights, fraction) -> float | None:
+    """Where ``fraction`` (per height, heights ascending) first reaches 0.5 or below, linear
+    between neighbours, m; None if it never does."""
+    h, f = np.asarray(heights, dtype=float), np.asarray(fraction, dtype=float)
+    below = np.flatnonzero(f <= 0.5)
+    if not below.size:
+        return None
+    i = int(below[0])
+    if i == 0 or f[i] == f[i - 1]:
+        return float(h[i])
+    return float(h[i - 1] + (f[i - 1] - 0.5) / (f[i - 1] - f[i]) * (h[i] - h[i - 1]))
+
+
+def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1.5, alpha: float = math.radians(10),
+             duration: float = 20.0, controllers: Sequence[str] = ("export", "deadbeat"), model: str = "rslip",
+             robot: str = "rhex2014", workers: int | None = None, progress: bool = True) -> Survival:
+    """Run every controller on every (height, seed): ``heights`` m (≥ 0), ``seeds`` of
+    :func:`rslip.hexapod.terrain.rough_floor`, the gait at ``speed`` m/s and ``alpha`` rad,
+    ``duration`` s per run; ``workers`` processes (default every core). ValueError names a bad
+    argument."""
+    hs = np.asarray([float(h) for h in heights])
+    if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs < 0):
+        raise ValueError(f"heights must be one or more non-negative numbers (m), got {list(heights)!r}")
+    sd = np.asarray([int(s) for s in seeds])
+    if sd.size == 0 or np.any(sd < 0):
+        raise ValueError(f"seeds must be one or more non-negative integers, got {list(seeds)!r}")
+    bad = [c for c in controllers if c not in CONTROLLERS]
+    if bad or not controllers:
+        raise ValueError(f"controllers must be among {', '.join(CONTROLLERS)}, got {list(controllers)!r}")
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be positive (s), got {duration!r}")
+    # the flat floor (h = 0) is the same for every seed: one run stands for all of them
+    jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
+    chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s))
+              for k, (c, h, s) in enumerate(jobs)]
+    res = sweep.run(chunks, workers=workers, progress=progress, desc="hexapod runs")
+    runs = {c: {k: np.full((hs.size, sd.size), np.nan) for k in RUN_KEYS} for c in controllers}
+    for (c, h, s), r in zip(jobs, res):
+        i = int(np.flatnonzero(hs == h)[0])
+        j = slice(None) if h == 0 else int(np.flatnonzero(sd == s)[0])
+        for k in RUN_KEYS:
+            runs[c][k][i, j] = float(r[k])
+    return Survival(hs, sd, tuple(controllers), runs,
+                    {"model": model, "robot": robot, "speed": float(speed), "alpha_deg": math.degrees(alpha),
+                     "duration": float(duration)})
