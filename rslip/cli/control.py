@@ -6,6 +6,7 @@ Angles are degrees here, heights in l0 (dimensionless) or metres (``--robot``). 
 """
 from __future__ import annotations
 
+import argparse
 import math
 from collections import Counter
 
@@ -161,6 +162,72 @@ def cmd_control_hexapod(args) -> None:
     emit(args, out, summary_text(out))
 
 
+def _float_list(flag: str, lo: float, hi: float, unit: str):
+    def parse(text: str) -> list[float]:
+        try:
+            xs = [float(x) for x in text.split(",") if x.strip()]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected comma-separated numbers ({unit}), got {text!r}") from None
+        if not xs or any(not (math.isfinite(x) and lo <= x <= hi) for x in xs):
+            raise argparse.ArgumentTypeError(f"each value must be in [{lo:g}, {hi:g}] {unit}, got {text!r}")
+        return sorted(set(xs))
+    return parse
+
+
+def _seed_list(text: str) -> list[int]:
+    """``0-19`` or ``0,3,5`` (or both: ``0-4,9``)."""
+    out: list[int] = []
+    try:
+        for part in (p.strip() for p in text.split(",") if p.strip()):
+            a, _, b = part.partition("-")
+            lo, hi = int(a), int(b) if b else int(a)
+            if lo < 0 or hi < lo or hi - lo > 10_000:
+                raise ValueError
+            out += range(lo, hi + 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected non-negative integers or ranges like 0-19, got {text!r}") from None
+    if not out:
+        raise argparse.ArgumentTypeError(f"expected at least one seed, got {text!r}")
+    return sorted(set(out))
+
+
+def cmd_survival_hexapod(args) -> None:
+    """``rslip survival-hexapod``: survival over the run against the floor's height, per controller."""
+    from rslip import survival as S
+    if not args.alpha < 90:
+        raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
+    ctl = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    if args.map == "identified":
+        raise CliError("--map identified: the identified template is not available in this build (issue 17 item 5)")
+    bad = [c for c in ctl if c not in S.CONTROLLERS]
+    if bad or not ctl:
+        raise CliError(f"--controllers: each must be one of {', '.join(S.CONTROLLERS)}, got {args.controllers!r}")
+    plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
+    res = S.survival(args.heights, args.seeds, speed=args.speed, alpha=math.radians(args.alpha),
+                     duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json)
+    out = res.to_dict()
+    lines = [f"hexapod at {args.speed:g} m/s, alpha {args.alpha:g}°, {args.duration:g} s, seeds "
+             f"{args.seeds[0]}–{args.seeds[-1]} ({len(args.seeds)}): runs surviving per floor height ±h"]
+    lines.append("  h [mm]  " + "  ".join(f"{c:>18}" for c in ctl))
+    for i, h in enumerate(res.heights):
+        lines.append(f"  {1000 * h:6.2f}  " + "  ".join(
+            f"{out['controllers'][c]['rows'][i]['survived']:>13d} / {len(res.seeds):<2d}" for c in ctl))
+    for c in ctl:
+        hh = out["controllers"][c]["half_height"]
+        lines.append(f"  {c}: h½ = " + ("not reached" if hh is None else f"{1000 * hh:.2f} mm"))
+    if plot is not None:
+        from rslip.paper import control as figs
+        fig = figs.survival_figure(1000 * res.heights, {c: res.fraction(c) for c in ctl},
+                                   title=f"hexapod {args.speed:g} m/s, α = {args.alpha:g}°, {args.duration:g} s, "
+                                         f"{len(res.seeds)} seeds",
+                                   xlabel="floor height h [mm] (height-field nodes uniform in ±h, 0.1 m grid)",
+                                   ylabel=f"share of runs surviving {args.duration:g} s")
+        fig.savefig(plot, dpi=150)
+        out["plot"] = str(plot)
+        lines.append(f"wrote {plot}")
+    emit(args, out, "\n".join(lines))
+
+
 def register(sub) -> None:
     """Add ``control`` and ``control-hexapod`` to an argparse subparsers object."""
     desc = ("landing-angle feedback of a periodic gait: deadbeat or linear policy against the open loop, "
@@ -215,3 +282,27 @@ def register(sub) -> None:
     p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
     add_json(p)
     p.set_defaults(fn=cmd_control_hexapod)
+
+    desc = ("survival of the simulated hexapod over a run against the rough floor's height, per controller "
+            "(the open-loop export and the closed loops), over seeded floors; runs in parallel")
+    p = sub.add_parser("survival-hexapod", help=desc, description=desc)
+    p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), default=1.5, metavar="M_PER_S",
+                   help="gait touchdown speed, m/s (default 1.5)")
+    p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), default=10.0, metavar="DEG",
+                   help="gait touchdown angle, degrees (default 10)")
+    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
+                   help=f"simulated time per run, s (default 20, at most {MAX_DURATION:g})")
+    p.add_argument("--heights", type=_float_list("--heights", 0.0, MAX_FLOOR, "m"), required=True, metavar="H,H,...",
+                   help=f"floor heights h, m, comma-separated (node heights uniform in ±h; 0 the flat floor; at most "
+                        f"{MAX_FLOOR:g})")
+    p.add_argument("--seeds", type=_seed_list, default=list(range(20)), metavar="A-B",
+                   help="floor seeds, e.g. 0-19 (default) or 0,3,5")
+    p.add_argument("--controllers", default="export,deadbeat", metavar="NAMES",
+                   help="comma-separated: export, deadbeat, deadbeat-unlimited (no swing rate limit), linear "
+                        "(default export,deadbeat)")
+    p.add_argument("--map", choices=("template", "identified"), default="template",
+                   help="the closed loop's return map (default template; identified: issue 17 item 5)")
+    p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the survival share against h, one line per controller")
+    add_json(p)
+    p.set_defaults(fn=cmd_survival_hexapod)

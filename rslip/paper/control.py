@@ -80,14 +80,16 @@ def _share_axes(fig, ax, xlabel: str, ylabel: str, title: str):
     return fig
 
 
-def survival_figure(heights_mm, curves: dict, *, title: str = ""):
+def survival_figure(heights_mm, curves: dict, *, title: str = "",
+                    xlabel: str = "terrain height h [mm] (ground under each touchdown uniform in ±h)",
+                    ylabel: str = "survival"):
     """Survival (share of trials completing every stride) against the terrain height h (mm);
     ``curves``: label → survival per height."""
     fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
-    for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-")):
+    for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-", "v-", "d-")):
         ax.plot(heights_mm, surv, style, label=label)
     ax.axhline(0.5, color="k", lw=0.6, ls=":")
-    return _share_axes(fig, ax, "terrain height h [mm] (ground under each touchdown uniform in ±h)", "survival", title)
+    return _share_axes(fig, ax, xlabel, ylabel, title)
 
 
 def transition_figure(run, targets, *, title: str = ""):

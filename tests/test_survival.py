@@ -1,0 +1,85 @@
+"""The hexapod's survival sweep (rslip.survival) and the closed loop's swing rate limit."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rslip import feedback as FB
+from rslip import survival as S
+from rslip.cli import main
+from rslip.export import export_gait
+from rslip.model import load
+from rslip.robot import robot
+
+
+def test_half_height_interpolates_the_first_crossing():
+    assert S.half_height([0, 0.01, 0.02], [1.0, 0.7, 0.3]) == pytest.approx(0.015)
+    assert S.half_height([0, 0.01], [1.0, 0.9]) is None
+    assert S.half_height([0, 0.01], [0.5, 0.0]) == 0.0
+
+
+def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
+    r = S.survival([0.0, 0.002], [0, 1], duration=0.8, controllers=("export", "deadbeat"), workers=1, progress=False)
+    assert r.heights.tolist() == [0.0, 0.002] and r.seeds.tolist() == [0, 1]
+    for c in ("export", "deadbeat"):
+        assert r.runs[c]["fell"].shape == (2, 2)
+        assert np.all(r.survived(c)[0]), c                         # nothing falls on the flat floor in 0.8 s
+        assert np.all(np.abs(r.runs[c]["mean_speed"][0] - 1.5) < 0.1)   # and it runs near the gait's speed
+    d = json.loads(json.dumps(r.to_dict()))
+    row = d["controllers"]["export"]["rows"][0]
+    assert row["survived"] == row["n"] == 2 and row["fraction"] == 1.0 and row["fall_times"] == []
+    assert d["controllers"]["export"]["half_height"] is None
+    with pytest.raises(ValueError, match="controllers"):
+        S.survival([0.0], [0], controllers=("nope",))
+    with pytest.raises(ValueError, match="heights"):
+        S.survival([-0.01], [0])
+
+
+def test_rate_limit_keeps_replanned_swings_within_reach():
+    """On this ±1 cm floor, the closed loop without the limit re-plans a swing at 20,000 deg/s
+    (ten times the export's peak) and its hips push hundreds of N m; with it, every swing it
+    plans stays under the limit and the hip torque stays that of a trot."""
+    gait = export_gait(load("rslip"), robot("rhex2014"), 1.5, math.radians(10), cycles=2)
+    floor = FB.floor_for(0.01, 0, 1.5, 2.0)
+    peak = FB.peak_hip_rate(gait)
+    free = FB.simulate_closed_loop(gait, 2.0, floor=floor, max_hip_rate=math.inf)
+    lim = FB.simulate_closed_loop(gait, 2.0, floor=floor)
+    assert max(d["swing_peak_rate_deg_s"] for d in free.decisions) > 5 * math.degrees(peak)
+    assert not any(d["swing_limited"] for d in free.decisions)
+    limit = math.degrees(FB.SWING_RATE_FACTOR * peak)
+    assert any(d["swing_limited"] for d in lim.decisions)
+    assert all(d["swing_peak_rate_deg_s"] <= limit for d in lim.decisions if not d["fallback"])
+    assert lim.run.summary["hip_torque_max"] < free.run.summary["hip_torque_max"] / 5
+
+
+def test_cli_survival_hexapod_json(capsys):
+    code = main(["survival-hexapod", "--heights", "0", "--seeds", "0-1", "--duration", "0.4",
+                 "--controllers", "export", "--workers", "1", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, None)
+    assert out["seeds"] == [0, 1] and out["controllers"]["export"]["rows"][0]["survived"] == 2
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (("--heights", "0,-1"), "--heights"),
+    (("--heights", "0", "--seeds", "3-1"), "--seeds"),
+    (("--heights", "0", "--controllers", "export,nope"), "--controllers"),
+    (("--heights", "0", "--map", "identified"), "--map"),
+])
+def test_cli_survival_hexapod_errors(capsys, argv, flag):
+    try:
+        code = main(["survival-hexapod", *argv])
+    except SystemExit as e:
+        code = e.code
+    _, err = capsys.readouterr()
+    assert code == 2 and flag in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_survival_sweep_full():
+    """The documented sweep (docs/control.md, "Survival against the floor's height"): the export
+    survives every seed at ±5 mm; the rate limit never makes the closed loop worse."""
+    r = S.survival([0.005, 0.01], range(20), controllers=("export", "deadbeat", "deadbeat-unlimited"))
+    assert r.fraction("export")[0] == 1.0
+    assert np.all(r.fraction("deadbeat") >= r.fraction("deadbeat-unlimited"))
