@@ -289,10 +289,11 @@ class TemplateController:
 
 @dataclass
 class ControlRun:
-    """A hexapod run under feedback: the simulation and the controller's decisions."""
+    """A hexapod run under feedback: the simulation, the controller's decisions and the gait."""
 
     run: HexapodRun
     decisions: list = field(default_factory=list)
+    gait: Gait | None = None
 
 
 def _simulate(gait: Gait, duration: float, **kw) -> HexapodRun:
@@ -309,7 +310,7 @@ def simulate_closed_loop(gait: Gait, duration: float, *, floor: HeightField | No
     (``perceive``: the controller knows the floor; ``max_hip_rate``: rad/s; see :class:`TemplateController`)."""
     ctl = TemplateController(gait, policy, spec, floor if perceive else None, max_hip_rate=max_hip_rate)
     run = _simulate(gait, duration, spec=spec, floor=floor, command=ctl, log_every=log_every)
-    return ControlRun(run, ctl.decisions)
+    return ControlRun(run, ctl.decisions, gait)
 
 
 def simulate_open_loop(gait: Gait, duration: float, *, floor: HeightField | None = None,
@@ -356,9 +357,10 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
 
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-            perceive: bool = False, max_hip_rate: float | None = None) -> dict:
-    """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s)."""
-    pair = run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
+            perceive: bool = False, max_hip_rate: float | None = None, pair: Pair | None = None) -> dict:
+    """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s); ``pair``: the
+    runs already made (the other arguments must be theirs)."""
+    pair = pair or run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
                     policy=policy, perceive=perceive, max_hip_rate=max_hip_rate)
     out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),

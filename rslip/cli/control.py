@@ -140,7 +140,8 @@ def cmd_control_hexapod(args) -> None:
     """``rslip control-hexapod``: the export and the feedback on the same floor."""
     from rslip import control as C
     from rslip.export import ExportError, check_hip_map
-    from rslip.feedback import compare, summary_text
+    from rslip.feedback import compare, run_pair, summary_text
+    plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
     if args.perceive and args.terrain == 0:
         raise CliError("--perceive needs --terrain (a flat floor has nothing to perceive)")
     if not args.alpha < 90:
@@ -155,11 +156,34 @@ def cmd_control_hexapod(args) -> None:
         raise CliError(f"--robot: {e}") from None
     try:
         policy = C.Policy(HEXAPOD_POLICIES[args.policy], accurate=False)   # the engine's deadbeat root (feedback)
-        out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
-                      seed=args.seed, open_loop=not args.closed_only, policy=policy, perceive=args.perceive)
+        rate = None if args.max_hip_rate is None else math.radians(args.max_hip_rate)
+        kw = dict(duration=args.duration, terrain=args.terrain, seed=args.seed, open_loop=not args.closed_only,
+                  policy=policy, perceive=args.perceive, max_hip_rate=rate)
+        pair = run_pair(model, rob, args.speed, math.radians(args.alpha), **kw)
+        out = compare(model, rob, args.speed, math.radians(args.alpha), pair=pair, **kw)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
-    emit(args, out, summary_text(out))
+    text = summary_text(out)
+    if plot is not None:
+        from rslip.paper import control as figs
+        fig = figs.trace_figure(pair.open_loop, pair.closed_loop,
+                                title=f"hexapod {args.speed:g} m/s, α = {args.alpha:g}°, floor ±{args.terrain:g} m, "
+                                      f"seed {args.seed}, {args.policy}")
+        fig.savefig(plot, dpi=130)
+        out["plot"] = str(plot)
+        text += f"\nwrote {plot}"
+    emit(args, out, text)
+
+
+def _rate(text: str) -> float:
+    """A positive hip rate, deg/s, or ``inf``."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v > 0:   # NaN fails too
+        raise argparse.ArgumentTypeError(f"must be above 0 deg/s (or inf), got {text!r}")
+    return v
 
 
 def _float_list(flag: str, lo: float, hi: float, unit: str):
@@ -280,6 +304,11 @@ def register(sub) -> None:
     p.add_argument("--perceive", action="store_true",
                    help="the controller knows the floor height under the next footholds (terrain map)")
     p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
+    p.add_argument("--max-hip-rate", type=_rate, metavar="DEG_PER_S",
+                   help="fastest hip rate a re-planned swing may command, deg/s; faster swings fall back to the "
+                        "nominal stride (default 1.5 x the export's peak; inf: no limit)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw both runs' body height, attitude, speed and the closed "
+                                                     "loop's decisions against time")
     add_json(p)
     p.set_defaults(fn=cmd_control_hexapod)
 

@@ -123,6 +123,49 @@ def hexapod_figure(runs: dict, *, title: str = ""):
     return fig
 
 
+def trace_figure(open_run, closed, *, title: str = ""):
+    """Raw trajectories of the export (``open_run``: a :class:`rslip.hexapod.simulate.HexapodRun`,
+    or None) and the closed loop (``closed``: a :class:`rslip.feedback.ControlRun`) on one floor:
+    body height, pitch and roll, forward speed against time, and the closed loop's decisions (β
+    chosen, the observed α, the re-planned swing's peak hip rate; open markers: fallbacks to the
+    nominal stride, crosses: the deadbeat could not reach α* and took the table's nearest β)."""
+    fig, axs = plt.subplots(5, 1, figsize=(8, 11), sharex=True, constrained_layout=True)
+    runs = ([("export", open_run, "tab:red")] if open_run is not None else []) + [("closed loop", closed.run,
+                                                                                  "tab:blue")]
+    for label, r, col in runs:
+        end = (f", fell at {r.summary['fall_time']:.2f} s" if r.summary.get("fell") else "")
+        axs[0].plot(r.t, r.pos[:, 2], lw=0.7, color=col, label=label + end)
+        axs[1].plot(r.t, np.degrees(r.pitch), lw=0.7, color=col, label=f"{label}: pitch")
+        axs[1].plot(r.t, np.degrees(r.roll), lw=0.7, color=col, ls=":", label=f"{label}: roll")
+        axs[2].plot(r.t, r.vel[:, 0], lw=0.5, color=col, label=label)
+    dec = closed.decisions
+    t = np.array([d["t"] for d in dec])
+    beta = np.array([np.nan if d["beta_deg"] is None else d["beta_deg"] for d in dec])
+    obs = np.array([np.nan if d["observed_alpha_deg"] is None else d["observed_alpha_deg"] for d in dec])
+    fb = np.array([d["fallback"] for d in dec], dtype=bool)
+    table = np.isclose(beta, np.round(beta), atol=1e-9)     # an integer β: the table's nearest (target unreached)
+    rate = np.array([d.get("swing_peak_rate_deg_s", np.nan) for d in dec])
+    axs[3].plot(t[~fb], beta[~fb], "o", ms=3, color="tab:blue", label="β chosen")
+    axs[3].plot(t[fb], beta[fb], "o", ms=5, mfc="none", color="k", label="fallback to the nominal stride")
+    axs[3].plot(t[table & ~fb], beta[table & ~fb], "x", ms=6, color="tab:orange", label="α* unreachable: table's β")
+    axs[3].plot(t, obs, ".", ms=4, color="tab:green", label="observed α")
+    axs[4].semilogy(t, rate, "o", ms=3, color="tab:blue", label="re-planned swing's peak hip rate")
+    axs[4].axhline(math.degrees(FB.peak_hip_rate(closed.gait)), color="tab:red", lw=0.8,
+                   label="the export's peak hip rate")
+    axs[0].set_ylabel("body height [m]")
+    axs[1].set_ylabel("attitude [deg]")
+    axs[2].set_ylabel("forward speed [m/s]")
+    axs[3].set_ylabel("angle [deg]")
+    axs[4].set_ylabel("hip rate [deg/s]")
+    axs[4].set_xlabel("t [s]")
+    for ax in axs:
+        ax.legend(fontsize=7, loc="best")
+    axs[0].set_title(title)
+    if closed.run.summary.get("fell") and closed.run.t.size:   # the closed loop's run, and a little after
+        axs[0].set_xlim(0, closed.run.t[-1] + 0.5)
+    return fig
+
+
 # --- the report section --------------------------------------------------------------------------
 
 def _half_survival(f, lo: float, hi: float, iterations: int) -> float:
