@@ -360,8 +360,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
             perceive: bool = False, max_hip_rate: float | None = None, pair: Pair | None = None) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s); ``pair``: the
     runs already made (the other arguments must be theirs)."""
-    pair = pair or run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed, open_loop=open_loop,
-                    policy=policy, perceive=perceive, max_hip_rate=max_hip_rate)
+    pair = pair or run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed,
+                            open_loop=open_loop, policy=policy, perceive=perceive, max_hip_rate=max_hip_rate)
     out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,
@@ -377,7 +377,8 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
             if d["t"] >= cl.run.summary["duration"] / 2 and d["observed_alpha_deg"] is not None]
     out["closed_loop"].update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
                               swing_limited=sum(d["swing_limited"] for d in cl.decisions),
-                              swing_peak_rate_deg_s=max((d["swing_peak_rate_deg_s"] for d in cl.decisions), default=None),
+                              swing_peak_rate_deg_s=max((d["swing_peak_rate_deg_s"] for d in cl.decisions),
+                                                        default=None),
                               beta_deg_range=[min(betas), max(betas)] if betas else None,
                               observed_alpha_deg_second_half=({"mean": float(np.mean(late)), "std": float(np.std(late)),
                                                                "n": len(late)} if late else None))

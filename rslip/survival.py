@@ -65,6 +65,8 @@ CONTROLLERS: dict[str, Controller] = {
     "deadbeat-unlimited": Controller(_closed("deadbeat", math.inf),
                                      "closed loop, deadbeat on the template's map, swings not rate-limited"),
     "linear": Controller(_closed("linear"), "closed loop, linear policy on the template's map, swings rate-limited"),
+    "fixed-beta": Controller(_closed("open"), "closed loop, β = β* (only the touchdown timing and the stance "
+                                              "re-planned), swings rate-limited"),
 }
 
 

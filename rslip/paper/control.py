@@ -37,6 +37,11 @@ TRANSITION: dict[str, Any] = {"k": 20.0, "v": 3.0, "running": 10.0, "hopping": 7
 #: the hexapod: gait (m/s, deg), rough floor ±h (m), seeds and durations (s), full and quick
 HEXAPOD: dict[str, Any] = {"speed": 1.5, "alpha": 10.0, "h": 0.004, "seeds": tuple(range(9)), "quick_seeds": (0,),
                            "duration": 20.0, "quick_duration": 3.0}
+#: the hexapod's survival against the floor's height (a reduced sweep; the full one, 20 seeds, is
+#: the command of docs/control.md): heights (m), seeds and durations (s), full and quick
+HEXAPOD_SURVIVAL: dict[str, Any] = {"heights": (0.0, 0.005, 0.01, 0.02), "seeds": tuple(range(4)),
+                                    "quick_heights": (0.01,), "quick_seeds": (0, 1), "duration": 20.0,
+                                    "quick_duration": 3.0, "controllers": ("export", "deadbeat", "deadbeat-unlimited")}
 
 
 # --- figures ---------------------------------------------------------------------------------------
@@ -303,6 +308,33 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
 
 
+def _survival_rows(sec: Section, out: Path, quick: bool) -> None:
+    from rslip import survival as S
+    d, g = HEXAPOD_SURVIVAL, HEXAPOD
+    hs, seeds = (d["quick_heights"], d["quick_seeds"]) if quick else (d["heights"], d["seeds"])
+    dur = d["quick_duration"] if quick else d["duration"]
+    res = S.survival(hs, seeds, speed=g["speed"], alpha=math.radians(g["alpha"]), duration=dur,
+                     controllers=d["controllers"], progress=False)
+    js = res.to_dict()["controllers"]
+    for i, h in enumerate(res.heights):
+        cells = {c: js[c]["rows"][i] for c in d["controllers"]}
+        ex, db = cells["export"], cells["deadbeat"]
+        sec.rows.append(Row(f"hexapod survival over {dur:g} s at ±{1000 * h:g} mm, seeds {seeds[0]}–{seeds[-1]}: "
+                            "closed loop (deadbeat, template map), export", "closed ≥ export (issue 17)",
+                            f"{db['survived']} of {db['n']}, {ex['survived']} of {ex['n']}", "",
+                            db["survived"] >= ex["survived"],
+                            "fall times, closed: " + (", ".join(f"{t:.2f}" for t in db["fall_times"]) or "—")
+                            + "; export: " + (", ".join(f"{t:.2f}" for t in ex["fall_times"]) or "—")
+                            + f"; without the swing rate limit: {cells['deadbeat-unlimited']['survived']} of "
+                              f"{cells['deadbeat-unlimited']['n']}"))
+    sec.figures += save(survival_figure(1000 * res.heights, {S.CONTROLLERS[c].description: res.fraction(c)
+                                                             for c in d["controllers"]},
+                                        title=f"hexapod {g['speed']:g} m/s, α = {g['alpha']:g}°, {dur:g} s, seeds "
+                                              f"{seeds[0]}–{seeds[-1]}",
+                                        xlabel="floor height h [mm] (height-field nodes uniform in ±h)",
+                                        ylabel=f"share of runs surviving {dur:g} s"), out / "control_hexapod_survival")
+
+
 def section_control(out: Path, quick: bool) -> Section:
     """Landing-angle control: deadbeat on an unstable gait, rough terrain, a gait transition, the hexapod."""
     sec = Section("Template-based closed-loop control (beyond the paper: its sections 6 and 8 propose it)",
@@ -315,6 +347,7 @@ def section_control(out: Path, quick: bool) -> Section:
     _terrain_rows(sec, out, model, rob, quick)
     _transition_rows(sec, out, model)
     _hexapod_rows(sec, out, model, quick)
+    _survival_rows(sec, out, quick)
     sec.text = ("The policy observes the touchdown state at the target's touchdown height h* above the ground; "
                 "the deadbeat β makes the next observed α equal α* on flat ground (engine table, regula falsi, "
                 "Newton on the accurate stride with the exact dα'/dβ of the stance's variational equations). On "
