@@ -152,11 +152,13 @@ def half_height(heights, fraction) -> float | None:
 
 def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1.5, alpha: float = math.radians(10),
              duration: float = 20.0, controllers: Sequence[str] = ("export", "deadbeat"), model: str = "rslip",
-             robot: str = "rhex2014", workers: int | None = None, progress: bool = True) -> Survival:
+             robot: str = "rhex2014", workers: int | None = None, progress: bool = True, parts=None,
+             resume: bool = False) -> Survival:
     """Run every controller on every (height, seed): ``heights`` m (≥ 0), ``seeds`` of
     :func:`rslip.hexapod.terrain.rough_floor`, the gait at ``speed`` m/s and ``alpha`` rad,
-    ``duration`` s per run; ``workers`` processes (default every core). ValueError names a bad
-    argument."""
+    ``duration`` s per run; ``workers`` processes (default every core). ``parts``: a path whose
+    ``<parts>.parts/`` folder keeps each finished run (:class:`rslip.sweep.PartStore`;
+    ``resume=True`` reuses them). ValueError names a bad argument."""
     hs = np.asarray([float(h) for h in heights])
     if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs < 0):
         raise ValueError(f"heights must be one or more non-negative numbers (m), got {list(heights)!r}")
@@ -172,7 +174,11 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1
     jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
     chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s))
               for k, (c, h, s) in enumerate(jobs)]
-    res = sweep.run(chunks, workers=workers, progress=progress, desc="hexapod runs")
+    store = None
+    if parts is not None:
+        store = sweep.PartStore(parts, sweep.sweep_key({"jobs": jobs, "model": model, "robot": robot, "speed": speed,
+                                                        "alpha": alpha, "duration": duration}))
+    res = sweep.run(chunks, store=store, resume=resume, workers=workers, progress=progress, desc="hexapod runs")
     runs = {c: {k: np.full((hs.size, sd.size), np.nan) for k in RUN_KEYS} for c in controllers}
     for (c, h, s), r in zip(jobs, res):
         i = int(np.flatnonzero(hs == h)[0])
