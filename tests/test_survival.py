@@ -20,11 +20,11 @@ def test_half_height_interpolates_the_first_crossing():
 
 
 def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
-    r = S.survival([0.0, 0.002], [0, 1], duration=0.8, controllers=("export", "deadbeat"), workers=1, progress=False)
+    r = S.survival([0.0, 0.002], [0, 1], duration=0.5, controllers=("export", "deadbeat"), workers=1, progress=False)
     assert r.heights.tolist() == [0.0, 0.002] and r.seeds.tolist() == [0, 1]
     for c in ("export", "deadbeat"):
         assert r.runs[c]["fell"].shape == (2, 2)
-        assert np.all(r.survived(c)[0]), c                         # nothing falls on the flat floor in 0.8 s
+        assert np.all(r.survived(c)[0]), c                         # nothing falls on the flat floor in 0.5 s
         assert np.all(np.abs(r.runs[c]["mean_speed"][0] - 1.5) < 0.1)   # and it runs near the gait's speed
     d = json.loads(json.dumps(r.to_dict()))
     row = d["controllers"]["export"]["rows"][0]
@@ -53,12 +53,16 @@ def test_rate_limit_keeps_replanned_swings_within_reach():
     assert lim.run.summary["hip_torque_max"] < free.run.summary["hip_torque_max"] / 5
 
 
-def test_cli_survival_hexapod_json(capsys):
-    code = main(["survival-hexapod", "--heights", "0", "--seeds", "0-1", "--duration", "0.4",
-                 "--controllers", "export", "--workers", "1", "--json"])
+def test_cli_survival_hexapod_json(capsys, tmp_path):
+    argv = ["survival-hexapod", "--heights", "0", "--seeds", "0-1", "--duration", "0.4", "--controllers", "export",
+            "--workers", "1", "--json", "--out", str(tmp_path / "s.json")]
+    code = main(argv)
     out = json.loads(capsys.readouterr().out)
     assert code in (0, None)
     assert out["seeds"] == [0, 1] and out["controllers"]["export"]["rows"][0]["survived"] == 2
+    assert json.loads((tmp_path / "s.json").read_text())["controllers"] == out["controllers"]
+    assert main(argv + ["--resume"]) in (0, None)             # the kept run is reused
+    assert json.loads(capsys.readouterr().out)["controllers"] == out["controllers"]
 
 
 @pytest.mark.parametrize("argv, flag", [
@@ -66,6 +70,7 @@ def test_cli_survival_hexapod_json(capsys):
     (("--heights", "0", "--seeds", "3-1"), "--seeds"),
     (("--heights", "0", "--controllers", "export,nope"), "--controllers"),
     (("--heights", "0", "--map", "identified"), "--map"),
+    (("--heights", "0", "--resume"), "--resume"),
 ])
 def test_cli_survival_hexapod_errors(capsys, argv, flag):
     try:

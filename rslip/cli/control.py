@@ -227,9 +227,20 @@ def cmd_survival_hexapod(args) -> None:
     if bad or not ctl:
         raise CliError(f"--controllers: each must be one of {', '.join(S.CONTROLLERS)}, got {args.controllers!r}")
     plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
-    res = S.survival(args.heights, args.seeds, speed=args.speed, alpha=math.radians(args.alpha),
-                     duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json)
+    target = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
+    if args.resume and target is None:
+        raise CliError("--resume needs --out (its FILE.json.parts folder holds the finished runs)")
+    try:
+        res = S.survival(args.heights, args.seeds, speed=args.speed, alpha=math.radians(args.alpha),
+                         duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json,
+                         parts=target, resume=args.resume)
+    except ValueError as e:   # a part folder of another sweep, or one without --resume
+        raise CliError(str(e)) from None
     out = res.to_dict()
+    if target is not None:
+        import json
+        target.write_text(json.dumps(out, indent=1))
+        out["out"] = str(target)
     lines = [f"hexapod at {args.speed:g} m/s, alpha {args.alpha:g}°, {args.duration:g} s, seeds "
              f"{args.seeds[0]}–{args.seeds[-1]} ({len(args.seeds)}): runs surviving per floor height ±h"]
     lines.append("  h [mm]  " + "  ".join(f"{c:>18}" for c in ctl))
@@ -333,5 +344,8 @@ def register(sub) -> None:
                    help="the closed loop's return map (default template; identified: issue 17 item 5)")
     p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the survival share against h, one line per controller")
+    p.add_argument("--out", metavar="FILE.json", help="write the result there; each finished run is kept in "
+                                                     "FILE.json.parts/ as it arrives")
+    p.add_argument("--resume", action="store_true", help="reuse the finished runs of an interrupted --out sweep")
     add_json(p)
     p.set_defaults(fn=cmd_survival_hexapod)
