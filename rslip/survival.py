@@ -42,12 +42,12 @@ def _export(gait, floor, duration) -> dict:
     return dict(FB.simulate_open_loop(gait, duration, floor=floor).summary)
 
 
-def _closed(kind: str, max_hip_rate: float | None = None) -> Callable[..., dict]:
+def _closed(kind: str, max_hip_rate: float | None = None, perceive: bool = False) -> Callable[..., dict]:
     def run(gait, floor, duration) -> dict:
         from rslip import control as C
         from rslip import feedback as FB
         cl = FB.simulate_closed_loop(gait, duration, floor=floor, policy=C.Policy(kind, accurate=False),
-                                     max_hip_rate=max_hip_rate)
+                                     max_hip_rate=max_hip_rate, perceive=perceive and floor is not None)
         s = dict(cl.run.summary)
         s.update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
                  swing_limited=sum(d.get("swing_limited", False) for d in cl.decisions),
@@ -64,6 +64,9 @@ CONTROLLERS: dict[str, Controller] = {
     "deadbeat": Controller(_closed("deadbeat"), "closed loop, deadbeat on the template's map, swings rate-limited"),
     "deadbeat-unlimited": Controller(_closed("deadbeat", math.inf),
                                      "closed loop, deadbeat on the template's map, swings not rate-limited"),
+    "deadbeat-perceive": Controller(_closed("deadbeat", perceive=True),
+                                    "closed loop, deadbeat on the template's map, the next footholds' heights "
+                                    "known (terrain map), swings rate-limited"),
     "linear": Controller(_closed("linear"), "closed loop, linear policy on the template's map, swings rate-limited"),
     "fixed-beta": Controller(_closed("open"), "closed loop, β = β* (only the touchdown timing and the stance "
                                               "re-planned), swings rate-limited"),

@@ -338,8 +338,8 @@ def register(sub) -> None:
     p.add_argument("--seeds", type=_seed_list, default=list(range(20)), metavar="A-B",
                    help="floor seeds, e.g. 0-19 (default) or 0,3,5")
     p.add_argument("--controllers", default="export,deadbeat", metavar="NAMES",
-                   help="comma-separated: export, deadbeat, deadbeat-unlimited (no swing rate limit), linear, "
-                        "fixed-beta (default export,deadbeat)")
+                   help="comma-separated: export, deadbeat, deadbeat-perceive (the next footholds known), "
+                        "deadbeat-unlimited (no swing rate limit), linear, fixed-beta (default export,deadbeat)")
     p.add_argument("--map", choices=("template", "identified"), default="template",
                    help="the closed loop's return map (default template; identified: issue 17 item 5)")
     p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
