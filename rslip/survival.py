@@ -7,7 +7,9 @@ a run that reaches the floor's edge is counted apart (``left_floor``), never as 
 
 Controllers are entries of :data:`CONTROLLERS`, name → :class:`Controller`, whose ``run(gait,
 floor, duration)`` returns the run's summary (:data:`rslip.feedback.KEYS` and more). A new
-controller (the closed loop on an identified map, ``--map identified``) is one more entry. The
+controller is one more entry: the closed loop on an identified map registers ``NAME-identified``
+(e.g. ``deadbeat-identified``), which ``rslip survival-hexapod --map identified`` selects for each
+closed-loop NAME. The
 runs are independent chunks of :func:`rslip.sweep.run` (processes over the cores, a progress
 bar). Units: SI (m, s, m/s); angles rad in the library, ``_deg`` keys in degrees.
 """

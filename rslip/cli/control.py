@@ -221,9 +221,13 @@ def cmd_survival_hexapod(args) -> None:
     if not args.alpha < 90:
         raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
     ctl = [c.strip() for c in args.controllers.split(",") if c.strip()]
-    if args.map == "identified":
-        raise CliError("--map identified: the identified template is not available in this build (issue 17 item 5)")
     bad = [c for c in ctl if c not in S.CONTROLLERS]
+    if args.map == "identified":   # each closed loop's entry on the identified map: NAME-identified
+        ctl = [c if c == "export" or c.endswith("-identified") else f"{c}-identified" for c in ctl]
+        missing = [c for c in ctl if c not in S.CONTROLLERS]
+        if missing:
+            raise CliError(f"--map identified: no controller {', '.join(missing)} in rslip.survival.CONTROLLERS "
+                           "(the identified template's entries, issue 17 item 5)")
     if bad or not ctl:
         raise CliError(f"--controllers: each must be one of {', '.join(S.CONTROLLERS)}, got {args.controllers!r}")
     plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
