@@ -330,14 +330,16 @@ class Pair:
     closed_loop: ControlRun
 
 
-def floor_for(terrain: float, seed: int, speed: float, duration: float) -> HeightField | None:
+def floor_for(terrain: float, seed: int, speed: float, duration: float,
+              width: float | None = None) -> HeightField | None:
     """The rough floor of a run at ``speed`` m/s for ``duration`` s: node heights uniform in
     ±terrain m (None, the flat plane, for terrain = 0), 2.5 times the run's distance long and
-    :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more
-    (the field's size, and so its heights for a seed, depend on the distance)."""
+    ``width`` m wide (default :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the
+    distance, whichever is more). The field's size, and so its heights for a seed, depend on the
+    distance and the width."""
     distance = speed * duration
-    return (rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=max(FLOOR_WIDTH, 0.2 * distance))
-            if terrain > 0 else None)
+    w = max(FLOOR_WIDTH, 0.2 * distance) if width is None else float(width)
+    return rough_floor(terrain, seed=seed, length=max(40.0, 2.5 * distance), width=w) if terrain > 0 else None
 
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,

@@ -76,14 +76,14 @@ CONTROLLERS: dict[str, Controller] = {
 
 
 def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, controller: str,
-           h: float, seed: int) -> dict:
+           h: float, seed: int, floor_width: float | None = None) -> dict:
     """One run (a picklable sweep chunk): the summary's :data:`RUN_KEYS` as 0-d float arrays."""
     from rslip import feedback as FB
     from rslip.export import export_gait
     from rslip.model import load
     from rslip.robot import robot
     gait = export_gait(load(model_name), robot(robot_name), speed, alpha, cycles=2)
-    s = CONTROLLERS[controller].run(gait, FB.floor_for(h, seed, speed, duration), duration)
+    s = CONTROLLERS[controller].run(gait, FB.floor_for(h, seed, speed, duration, floor_width), duration)
     return {k: np.array(float(s[k]) if s.get(k) is not None else math.nan) for k in RUN_KEYS}
 
 
@@ -158,12 +158,14 @@ def half_height(heights, fraction) -> float | None:
 def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1.5, alpha: float = math.radians(10),
              duration: float = 20.0, controllers: Sequence[str] = ("export", "deadbeat"), model: str = "rslip",
              robot: str = "rhex2014", workers: int | None = None, progress: bool = True, parts=None,
-             resume: bool = False) -> Survival:
+             resume: bool = False, floor_width: float | None = None) -> Survival:
     """Run every controller on every (height, seed): ``heights`` m (≥ 0), ``seeds`` of
     :func:`rslip.hexapod.terrain.rough_floor`, the gait at ``speed`` m/s and ``alpha`` rad,
     ``duration`` s per run; ``workers`` processes (default every core). ``parts``: a path whose
     ``<parts>.parts/`` folder keeps each finished run (:class:`rslip.sweep.PartStore`;
-    ``resume=True`` reuses them). ValueError names a bad argument."""
+    ``resume=True`` reuses them). ``floor_width``: the rough floor's width, m (default that of
+    :func:`rslip.feedback.floor_for`; another width is another floor for each seed). ValueError
+    names a bad argument."""
     hs = np.asarray([float(h) for h in heights])
     if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs < 0):
         raise ValueError(f"heights must be one or more non-negative numbers (m), got {list(heights)!r}")
@@ -177,12 +179,13 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1
         raise ValueError(f"duration must be positive (s), got {duration!r}")
     # the flat floor (h = 0) is the same for every seed: one run stands for all of them
     jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
-    chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s))
+    chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s, floor_width))
               for k, (c, h, s) in enumerate(jobs)]
     store = None
     if parts is not None:
         store = sweep.PartStore(parts, sweep.sweep_key({"jobs": jobs, "model": model, "robot": robot, "speed": speed,
-                                                        "alpha": alpha, "duration": duration}))
+                                                        "alpha": alpha, "duration": duration,
+                                                        "floor_width": floor_width}))
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, progress=progress, desc="hexapod runs")
     runs = {c: {k: np.full((hs.size, sd.size), np.nan) for k in RUN_KEYS} for c in controllers}
     for (c, h, s), r in zip(jobs, res):
@@ -192,4 +195,4 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1
             runs[c][k][i, j] = float(r[k])
     return Survival(hs, sd, tuple(controllers), runs,
                     {"model": model, "robot": robot, "speed": float(speed), "alpha_deg": math.degrees(alpha),
-                     "duration": float(duration)})
+                     "duration": float(duration), "floor_width": floor_width})
