@@ -155,11 +155,13 @@ def half_height(heights, fraction) -> float | None:
     return float(h[i - 1] + (f[i - 1] - 0.5) / (f[i - 1] - f[i]) * (h[i] - h[i - 1]))
 
 
-def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1.5, alpha: float = math.radians(10),
-             duration: float = 20.0, controllers: Sequence[str] = ("export", "deadbeat"), model: str = "rslip",
+def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, speed: float = 1.5,
+             alpha: float = math.radians(10), duration: float = 20.0,
+             controllers: Sequence[str] = ("export", "deadbeat"),
              robot: str = "rhex2014", workers: int | None = None, progress: bool = True, parts=None,
              resume: bool = False, floor_width: float | None = None) -> Survival:
-    """Run every controller on every (height, seed): ``heights`` m (≥ 0), ``seeds`` of
+    """Run every controller on every (height, seed) of the template ``model`` (a model name with a
+    hip map, e.g. the R-SLIP's): ``heights`` m (≥ 0), ``seeds`` of
     :func:`rslip.hexapod.terrain.rough_floor`, the gait at ``speed`` m/s and ``alpha`` rad,
     ``duration`` s per run; ``workers`` processes (default every core). ``parts``: a path whose
     ``<parts>.parts/`` folder keeps each finished run (:class:`rslip.sweep.PartStore`;
@@ -179,7 +181,8 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, speed: float = 1
         raise ValueError(f"duration must be positive (s), got {duration!r}")
     # the flat floor (h = 0) is the same for every seed: one run stands for all of them
     jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
-    chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s, floor_width))
+    chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s,
+                                      floor_width))
               for k, (c, h, s) in enumerate(jobs)]
     store = None
     if parts is not None:

@@ -20,7 +20,8 @@ def test_half_height_interpolates_the_first_crossing():
 
 
 def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
-    r = S.survival([0.0, 0.002], [0, 1], duration=0.5, controllers=("export", "deadbeat"), workers=1, progress=False)
+    r = S.survival([0.0, 0.002], [0, 1], model="rslip", duration=0.5, controllers=("export", "deadbeat"), workers=1,
+                   progress=False)
     assert r.heights.tolist() == [0.0, 0.002] and r.seeds.tolist() == [0, 1]
     for c in ("export", "deadbeat"):
         assert r.runs[c]["fell"].shape == (2, 2)
@@ -31,9 +32,9 @@ def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
     assert row["survived"] == row["n"] == 2 and row["fraction"] == 1.0 and row["fall_times"] == []
     assert d["controllers"]["export"]["half_height"] is None
     with pytest.raises(ValueError, match="controllers"):
-        S.survival([0.0], [0], controllers=("nope",))
+        S.survival([0.0], [0], model="rslip", controllers=("nope",))
     with pytest.raises(ValueError, match="heights"):
-        S.survival([-0.01], [0])
+        S.survival([-0.01], [0], model="rslip")
 
 
 def test_rate_limit_keeps_replanned_swings_within_reach():
@@ -85,6 +86,6 @@ def test_cli_survival_hexapod_errors(capsys, argv, flag):
 def test_survival_sweep_full():
     """The documented sweep (docs/control.md, "Survival against the floor's height"): the export
     survives every seed at ±5 mm; the rate limit never makes the closed loop worse."""
-    r = S.survival([0.005, 0.01], range(20), controllers=("export", "deadbeat", "deadbeat-unlimited"))
+    r = S.survival([0.005, 0.01], range(20), model="rslip", controllers=("export", "deadbeat", "deadbeat-unlimited"))
     assert r.fraction("export")[0] == 1.0
     assert np.all(r.fraction("deadbeat") >= r.fraction("deadbeat-unlimited"))

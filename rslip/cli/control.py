@@ -235,7 +235,7 @@ def cmd_survival_hexapod(args) -> None:
     if args.resume and target is None:
         raise CliError("--resume needs --out (its FILE.json.parts folder holds the finished runs)")
     try:
-        res = S.survival(args.heights, args.seeds, speed=args.speed, alpha=math.radians(args.alpha),
+        res = S.survival(args.heights, args.seeds, model=args.model, speed=args.speed, alpha=math.radians(args.alpha),
                          duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json,
                          parts=target, resume=args.resume)
     except ValueError as e:   # a part folder of another sweep, or one without --resume
@@ -330,6 +330,8 @@ def register(sub) -> None:
     desc = ("survival of the simulated hexapod over a run against the rough floor's height, per controller "
             "(the open-loop export and the closed loops), over seeded floors; runs in parallel")
     p = sub.add_parser("survival-hexapod", help=desc, description=desc)
+    p.add_argument("--model", "--template", dest="model", default="rslip", metavar="NAME",
+                   help="the template: a model with a hip map and a robot mapping (default rslip)")
     p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), default=1.5, metavar="M_PER_S",
                    help="gait touchdown speed, m/s (default 1.5)")
     p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), default=10.0, metavar="DEG",

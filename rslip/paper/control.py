@@ -313,7 +313,7 @@ def _survival_rows(sec: Section, out: Path, quick: bool) -> None:
     d, g = HEXAPOD_SURVIVAL, HEXAPOD
     hs, seeds = (d["quick_heights"], d["quick_seeds"]) if quick else (d["heights"], d["seeds"])
     dur = d["quick_duration"] if quick else d["duration"]
-    res = S.survival(hs, seeds, speed=g["speed"], alpha=math.radians(g["alpha"]), duration=dur,
+    res = S.survival(hs, seeds, model=RSLIP, speed=g["speed"], alpha=math.radians(g["alpha"]), duration=dur,
                      controllers=d["controllers"], progress=False)
     js = res.to_dict()["controllers"]
     for i, h in enumerate(res.heights):
