@@ -6,6 +6,7 @@ Angles are degrees here, heights in l0 (dimensionless) or metres (``--robot``). 
 """
 from __future__ import annotations
 
+import argparse
 import math
 from collections import Counter
 
@@ -139,7 +140,8 @@ def cmd_control_hexapod(args) -> None:
     """``rslip control-hexapod``: the export and the feedback on the same floor."""
     from rslip import control as C
     from rslip.export import ExportError, check_hip_map
-    from rslip.feedback import compare, summary_text
+    from rslip.feedback import compare, run_pair, summary_text
+    plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
     if args.perceive and args.terrain == 0:
         raise CliError("--perceive needs --terrain (a flat floor has nothing to perceive)")
     if not args.alpha < 90:
@@ -159,12 +161,115 @@ def cmd_control_hexapod(args) -> None:
         stride_map = _identified_map(args, model, rob)
     try:
         policy = C.Policy(HEXAPOD_POLICIES[args.policy], accurate=False)   # the engine's deadbeat root (feedback)
-        out = compare(model, rob, args.speed, math.radians(args.alpha), duration=args.duration, terrain=args.terrain,
-                      seed=args.seed, open_loop=not args.closed_only, policy=policy, perceive=args.perceive,
-                      map=stride_map)
+        rate = None if args.max_hip_rate is None else math.radians(args.max_hip_rate)
+        kw = dict(duration=args.duration, terrain=args.terrain, seed=args.seed, open_loop=not args.closed_only,
+                  policy=policy, perceive=args.perceive, max_hip_rate=rate, map=stride_map)
+        pair = run_pair(model, rob, args.speed, math.radians(args.alpha), **kw)
+        out = compare(model, rob, args.speed, math.radians(args.alpha), pair=pair, **kw)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
-    emit(args, out, summary_text(out))
+    text = summary_text(out)
+    if plot is not None:
+        from rslip.paper import control as figs
+        fig = figs.trace_figure(pair.open_loop, pair.closed_loop,
+                                title=f"hexapod {args.speed:g} m/s, α = {args.alpha:g}°, floor ±{args.terrain:g} m, "
+                                      f"seed {args.seed}, {args.policy}")
+        fig.savefig(plot, dpi=130)
+        out["plot"] = str(plot)
+        text += f"\nwrote {plot}"
+    emit(args, out, text)
+
+
+def _rate(text: str) -> float:
+    """A positive hip rate, deg/s, or ``inf``."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v > 0:   # NaN fails too
+        raise argparse.ArgumentTypeError(f"must be above 0 deg/s (or inf), got {text!r}")
+    return v
+
+
+def _float_list(flag: str, lo: float, hi: float, unit: str):
+    def parse(text: str) -> list[float]:
+        try:
+            xs = [float(x) for x in text.split(",") if x.strip()]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected comma-separated numbers ({unit}), got {text!r}") from None
+        if not xs or any(not (math.isfinite(x) and lo <= x <= hi) for x in xs):
+            raise argparse.ArgumentTypeError(f"each value must be in [{lo:g}, {hi:g}] {unit}, got {text!r}")
+        return sorted(set(xs))
+    return parse
+
+
+def _seed_list(text: str) -> list[int]:
+    """``0-19`` or ``0,3,5`` (or both: ``0-4,9``)."""
+    out: list[int] = []
+    try:
+        for part in (p.strip() for p in text.split(",") if p.strip()):
+            a, _, b = part.partition("-")
+            lo, hi = int(a), int(b) if b else int(a)
+            if lo < 0 or hi < lo or hi - lo > 10_000:
+                raise ValueError
+            out += range(lo, hi + 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected non-negative integers or ranges like 0-19, got {text!r}") from None
+    if not out:
+        raise argparse.ArgumentTypeError(f"expected at least one seed, got {text!r}")
+    return sorted(set(out))
+
+
+def cmd_survival_hexapod(args) -> None:
+    """``rslip survival-hexapod``: survival over the run against the floor's height, per controller."""
+    from rslip import survival as S
+    if not args.alpha < 90:
+        raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
+    ctl = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    bad = [c for c in ctl if c not in S.CONTROLLERS]
+    if args.map == "identified":   # each closed loop's entry on the identified map: NAME-identified
+        ctl = [c if c == "export" or c.endswith("-identified") else f"{c}-identified" for c in ctl]
+        missing = [c for c in ctl if c not in S.CONTROLLERS]
+        if missing:
+            raise CliError(f"--map identified: no controller {', '.join(missing)} in rslip.survival.CONTROLLERS "
+                           "(the identified template's entries, issue 17 item 5)")
+    if bad or not ctl:
+        raise CliError(f"--controllers: each must be one of {', '.join(S.CONTROLLERS)}, got {args.controllers!r}")
+    plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
+    target = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
+    if args.resume and target is None:
+        raise CliError("--resume needs --out (its FILE.json.parts folder holds the finished runs)")
+    try:
+        res = S.survival(args.heights, args.seeds, model=args.model, speed=args.speed, alpha=math.radians(args.alpha),
+                         duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json,
+                         parts=target, resume=args.resume)
+    except ValueError as e:   # a part folder of another sweep, or one without --resume
+        raise CliError(str(e)) from None
+    out = res.to_dict()
+    if target is not None:
+        import json
+        target.write_text(json.dumps(out, indent=1))
+        out["out"] = str(target)
+    lines = [f"hexapod at {args.speed:g} m/s, alpha {args.alpha:g}°, {args.duration:g} s, seeds "
+             f"{args.seeds[0]}–{args.seeds[-1]} ({len(args.seeds)}): runs surviving per floor height ±h"]
+    lines.append("  h [mm]  " + "  ".join(f"{c:>18}" for c in ctl))
+    for i, h in enumerate(res.heights):
+        lines.append(f"  {1000 * h:6.2f}  " + "  ".join(
+            f"{out['controllers'][c]['rows'][i]['survived']:>13d} / {len(res.seeds):<2d}" for c in ctl))
+    for c in ctl:
+        hh = out["controllers"][c]["half_height"]
+        lines.append(f"  {c}: h½ = " + ("not reached" if hh is None else f"{1000 * hh:.2f} mm"))
+    if plot is not None:
+        from rslip.paper import control as figs
+        fig = figs.survival_figure(1000 * res.heights, {c: res.fraction(c) for c in ctl},
+                                   title=f"hexapod {args.speed:g} m/s, α = {args.alpha:g}°, {args.duration:g} s, "
+                                         f"{len(res.seeds)} seeds",
+                                   xlabel="floor height h [mm] (height-field nodes uniform in ±h, 0.1 m grid)",
+                                   ylabel=f"share of runs surviving {args.duration:g} s")
+        fig.savefig(plot, dpi=150)
+        out["plot"] = str(plot)
+        lines.append(f"wrote {plot}")
+    emit(args, out, "\n".join(lines))
 
 
 def _identified_map(args, model, rob):
@@ -242,5 +347,39 @@ def register(sub) -> None:
                         "--identified gives its file); the stances are planned on the template either way")
     p.add_argument("--identified", metavar="FILE.json",
                    help="with --map identified: the identified template written by `rslip identify --out`")
+    p.add_argument("--max-hip-rate", type=_rate, metavar="DEG_PER_S",
+                   help="fastest hip rate a re-planned swing may command, deg/s; faster swings fall back to the "
+                        "nominal stride (default 1.5 x the export's peak; inf: no limit)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw both runs' body height, attitude, speed and the closed "
+                                                     "loop's decisions against time")
     add_json(p)
     p.set_defaults(fn=cmd_control_hexapod)
+
+    desc = ("survival of the simulated hexapod over a run against the rough floor's height, per controller "
+            "(the open-loop export and the closed loops), over seeded floors; runs in parallel")
+    p = sub.add_parser("survival-hexapod", help=desc, description=desc)
+    p.add_argument("--model", "--template", dest="model", default="rslip", metavar="NAME",
+                   help="the template: a model with a hip map and a robot mapping (default rslip)")
+    p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), default=1.5, metavar="M_PER_S",
+                   help="gait touchdown speed, m/s (default 1.5)")
+    p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), default=10.0, metavar="DEG",
+                   help="gait touchdown angle, degrees (default 10)")
+    p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=20.0, metavar="S",
+                   help=f"simulated time per run, s (default 20, at most {MAX_DURATION:g})")
+    p.add_argument("--heights", type=_float_list("--heights", 0.0, MAX_FLOOR, "m"), required=True, metavar="H,H,...",
+                   help=f"floor heights h, m, comma-separated (node heights uniform in ±h; 0 the flat floor; at most "
+                        f"{MAX_FLOOR:g})")
+    p.add_argument("--seeds", type=_seed_list, default=list(range(20)), metavar="A-B",
+                   help="floor seeds, e.g. 0-19 (default) or 0,3,5")
+    p.add_argument("--controllers", default="export,deadbeat", metavar="NAMES",
+                   help="comma-separated: export, deadbeat, deadbeat-perceive (the next footholds known), "
+                        "deadbeat-unlimited (no swing rate limit), linear, fixed-beta (default export,deadbeat)")
+    p.add_argument("--map", choices=("template", "identified"), default="template",
+                   help="the closed loop's return map (default template; identified: issue 17 item 5)")
+    p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the survival share against h, one line per controller")
+    p.add_argument("--out", metavar="FILE.json", help="write the result there; each finished run is kept in "
+                                                     "FILE.json.parts/ as it arrives")
+    p.add_argument("--resume", action="store_true", help="reuse the finished runs of an interrupted --out sweep")
+    add_json(p)
+    p.set_defaults(fn=cmd_survival_hexapod)

@@ -37,6 +37,11 @@ TRANSITION: dict[str, Any] = {"k": 20.0, "v": 3.0, "running": 10.0, "hopping": 7
 #: the hexapod: gait (m/s, deg), rough floor ±h (m), seeds and durations (s), full and quick
 HEXAPOD: dict[str, Any] = {"speed": 1.5, "alpha": 10.0, "h": 0.004, "seeds": tuple(range(9)), "quick_seeds": (0,),
                            "duration": 20.0, "quick_duration": 3.0}
+#: the hexapod's survival against the floor's height (a reduced sweep; the full one, 20 seeds, is
+#: the command of docs/control.md): heights (m), seeds and durations (s), full and quick
+HEXAPOD_SURVIVAL: dict[str, Any] = {"heights": (0.01, 0.015), "seeds": tuple(range(4)),
+                                    "quick_heights": (0.01,), "quick_seeds": (0, 1), "duration": 20.0,
+                                    "quick_duration": 3.0, "controllers": ("export", "deadbeat")}
 
 
 # --- figures ---------------------------------------------------------------------------------------
@@ -80,14 +85,16 @@ def _share_axes(fig, ax, xlabel: str, ylabel: str, title: str):
     return fig
 
 
-def survival_figure(heights_mm, curves: dict, *, title: str = ""):
+def survival_figure(heights_mm, curves: dict, *, title: str = "",
+                    xlabel: str = "terrain height h [mm] (ground under each touchdown uniform in ±h)",
+                    ylabel: str = "survival"):
     """Survival (share of trials completing every stride) against the terrain height h (mm);
     ``curves``: label → survival per height."""
     fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
-    for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-")):
+    for (label, surv), style in zip(curves.items(), ("o-", "s-", "^-", "v-", "d-")):
         ax.plot(heights_mm, surv, style, label=label)
     ax.axhline(0.5, color="k", lw=0.6, ls=":")
-    return _share_axes(fig, ax, "terrain height h [mm] (ground under each touchdown uniform in ±h)", "survival", title)
+    return _share_axes(fig, ax, xlabel, ylabel, title)
 
 
 def transition_figure(run, targets, *, title: str = ""):
@@ -118,6 +125,49 @@ def hexapod_figure(runs: dict, *, title: str = ""):
     ax1.set_title(title)
     ax2.set_ylabel("forward speed [m/s]")
     ax2.set_xlabel("t [s]")
+    return fig
+
+
+def trace_figure(open_run, closed, *, title: str = ""):
+    """Raw trajectories of the export (``open_run``: a :class:`rslip.hexapod.simulate.HexapodRun`,
+    or None) and the closed loop (``closed``: a :class:`rslip.feedback.ControlRun`) on one floor:
+    body height, pitch and roll, forward speed against time, and the closed loop's decisions (β
+    chosen, the observed α, the re-planned swing's peak hip rate; open markers: fallbacks to the
+    nominal stride, crosses: the deadbeat could not reach α* and took the table's nearest β)."""
+    fig, axs = plt.subplots(5, 1, figsize=(8, 11), sharex=True, constrained_layout=True)
+    runs = ([("export", open_run, "tab:red")] if open_run is not None else []) + [("closed loop", closed.run,
+                                                                                  "tab:blue")]
+    for label, r, col in runs:
+        end = (f", fell at {r.summary['fall_time']:.2f} s" if r.summary.get("fell") else "")
+        axs[0].plot(r.t, r.pos[:, 2], lw=0.7, color=col, label=label + end)
+        axs[1].plot(r.t, np.degrees(r.pitch), lw=0.7, color=col, label=f"{label}: pitch")
+        axs[1].plot(r.t, np.degrees(r.roll), lw=0.7, color=col, ls=":", label=f"{label}: roll")
+        axs[2].plot(r.t, r.vel[:, 0], lw=0.5, color=col, label=label)
+    dec = closed.decisions
+    t = np.array([d["t"] for d in dec])
+    beta = np.array([np.nan if d["beta_deg"] is None else d["beta_deg"] for d in dec])
+    obs = np.array([np.nan if d["observed_alpha_deg"] is None else d["observed_alpha_deg"] for d in dec])
+    fb = np.array([d["fallback"] for d in dec], dtype=bool)
+    table = np.isclose(beta, np.round(beta), atol=1e-9)     # an integer β: the table's nearest (target unreached)
+    rate = np.array([d.get("swing_peak_rate_deg_s", np.nan) for d in dec])
+    axs[3].plot(t[~fb], beta[~fb], "o", ms=3, color="tab:blue", label="β chosen")
+    axs[3].plot(t[fb], beta[fb], "o", ms=5, mfc="none", color="k", label="fallback to the nominal stride")
+    axs[3].plot(t[table & ~fb], beta[table & ~fb], "x", ms=6, color="tab:orange", label="α* unreachable: table's β")
+    axs[3].plot(t, obs, ".", ms=4, color="tab:green", label="observed α")
+    axs[4].semilogy(t, rate, "o", ms=3, color="tab:blue", label="re-planned swing's peak hip rate")
+    axs[4].axhline(math.degrees(FB.peak_hip_rate(closed.gait)), color="tab:red", lw=0.8,
+                   label="the export's peak hip rate")
+    axs[0].set_ylabel("body height [m]")
+    axs[1].set_ylabel("attitude [deg]")
+    axs[2].set_ylabel("forward speed [m/s]")
+    axs[3].set_ylabel("angle [deg]")
+    axs[4].set_ylabel("hip rate [deg/s]")
+    axs[4].set_xlabel("t [s]")
+    for ax in axs:
+        ax.legend(fontsize=7, loc="best")
+    axs[0].set_title(title)
+    if closed.run.summary.get("fell") and closed.run.t.size:   # the closed loop's run, and a little after
+        axs[0].set_xlim(0, closed.run.t[-1] + 0.5)
     return fig
 
 
@@ -258,18 +308,46 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
 
 
+def _survival_rows(sec: Section, out: Path, quick: bool) -> None:
+    from rslip import survival as S
+    d, g = HEXAPOD_SURVIVAL, HEXAPOD
+    hs, seeds = (d["quick_heights"], d["quick_seeds"]) if quick else (d["heights"], d["seeds"])
+    dur = d["quick_duration"] if quick else d["duration"]
+    res = S.survival(hs, seeds, model=RSLIP, speed=g["speed"], alpha=math.radians(g["alpha"]), duration=dur,
+                     controllers=d["controllers"], progress=False)
+    js = res.to_dict()["controllers"]
+    for i, h in enumerate(res.heights):
+        cells = {c: js[c]["rows"][i] for c in d["controllers"]}
+        ex, db = cells["export"], cells["deadbeat"]
+        sec.rows.append(Row(f"hexapod survival over {dur:g} s at ±{1000 * h:g} mm, seeds {seeds[0]}–{seeds[-1]}: "
+                            "closed loop (deadbeat, template map), export",
+                            "reported (issue 17 asks closed ≥ export of the identified map)",
+                            f"{db['survived']} of {db['n']}, {ex['survived']} of {ex['n']}", "", None,
+                            "fall times, closed: " + (", ".join(f"{t:.2f}" for t in db["fall_times"]) or "—")
+                            + "; export: " + (", ".join(f"{t:.2f}" for t in ex["fall_times"]) or "—")
+                            + f"; left the floor: {db['left_floor']}, {ex['left_floor']}; the 20-seed sweep: "
+                              "docs/control.md"))
+    sec.figures += save(survival_figure(1000 * res.heights, {S.CONTROLLERS[c].description: res.fraction(c)
+                                                             for c in d["controllers"]},
+                                        title=f"hexapod {g['speed']:g} m/s, α = {g['alpha']:g}°, {dur:g} s, seeds "
+                                              f"{seeds[0]}–{seeds[-1]}",
+                                        xlabel="floor height h [mm] (height-field nodes uniform in ±h)",
+                                        ylabel=f"share of runs surviving {dur:g} s"), out / "control_hexapod_survival")
+
+
 def section_control(out: Path, quick: bool) -> Section:
     """Landing-angle control: deadbeat on an unstable gait, rough terrain, a gait transition, the hexapod."""
     sec = Section("Template-based closed-loop control (beyond the paper: its sections 6 and 8 propose it)",
                   "rslip control --robot rhex2014 --speed 1 --target-alpha 20 --alpha0 25 --json; "
                   "rslip control --robot rhex2014 --speed 1.5 --target-alpha 10 --strides 100 --terrain 0.01 "
                   "--trials 50 --seed 1 --json; rslip control-hexapod --speed 1.5 --alpha 10 --terrain 0.004 "
-                  "--seed S --json")
+                  "--seed S --json; rslip survival-hexapod --heights 0.01,0.015 --seeds 0-3 --json")
     model, rob = load(RSLIP), Params.from_robot(load(RSLIP), robot(ROBOT))
     _deadbeat_rows(sec, out, model, rob)
     _terrain_rows(sec, out, model, rob, quick)
     _transition_rows(sec, out, model)
     _hexapod_rows(sec, out, model, quick)
+    _survival_rows(sec, out, quick)
     sec.text = ("The policy observes the touchdown state at the target's touchdown height h* above the ground; "
                 "the deadbeat β makes the next observed α equal α* on flat ground (engine table, regula falsi, "
                 "Newton on the accurate stride with the exact dα'/dβ of the stance's variational equations). On "
@@ -283,7 +361,11 @@ def section_control(out: Path, quick: bool) -> Section:
                 "nor the export falls at ±4 mm, so the rough-floor row's acceptance (the closed loop survives where "
                 "the export falls) cannot be shown there. The robot's own α at β* differs from the template's "
                 "(13.22° against 10° on a flat floor), so each one-stride correction acts on a mismatched map "
-                "(docs/control.md).")
+                "(docs/control.md). The survival rows run 4 seeds; the 20-seed sweep (docs/control.md, "
+                "\"Survival against the floor's height\") puts the export's h½ near 15.6 mm, where the deadbeat "
+                "on the template's map survives 1 of 20 against the export's 11; the closed loop's re-planned swing "
+                "is rate-limited (without the limit it whipped the legs at up to 110,000°/s and fell on every "
+                "±1 cm seed).")
     return sec
 
 
