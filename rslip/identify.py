@@ -113,8 +113,8 @@ class Identified:
         fit: the errors on the strides the fit used; held_out: on the strides it did not
             (None without any).
         status: IPOPT's return status of the last solve; iterations: summed over the solves.
-        excluded: strides dropped before the fit because the nominal template could not take
-            them (no first guess).
+        excluded: strides dropped because the template could not take them at a round's
+            starting parameters (no first guess): the nominal ones, then each round's fit.
     """
 
     params: Params
@@ -255,17 +255,15 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         guesses = []
         for i in np.flatnonzero(keep):
             acc = col._accurate(model, current, strides.v[i], strides.alpha[i], strides.beta[i], dense=True)
-            if not acc.result.ok:
-                if rnd == 0:
-                    keep[i] = False
-                    excluded += 1
-                    continue
-                raise RuntimeError(f"stride {i} fails at the parameters of round {rnd}")
+            if not acc.result.ok:   # the template cannot take this stride (at the start, or at a round's fit)
+                keep[i] = False
+                excluded += 1
+                continue
             mesh = col.mesh_from_stance(acc, *shape)
             guesses.append((col._guess(acc, mesh), mesh))
         used = strides.take(keep)
         if len(used) < len(free):
-            raise ValueError(f"strides: only {len(used)} strides can be taken by the nominal template")
+            raise ValueError(f"strides: only {len(used)} strides can be taken by the template")
         theta, st, it = _solve(model, p0, idx, scale, lb, theta, used, guesses, shape, sigma_alpha, sigma_v)
         status, iterations = st, iterations + it
         pv = p0.copy()

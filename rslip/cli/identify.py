@@ -91,7 +91,7 @@ def cmd_identify(args) -> None:
     lines.append(f"  yardstick, an affine map of (v, alpha, beta) on the same split: held-out next alpha rms "
                  f"{base.alpha_rms_deg:.3f} deg, next speed rms {100 * base.v_rms_rel:.2f} %")
     if fit.excluded:
-        lines.append(f"  {fit.excluded} fit strides left out: the nominal template cannot take them")
+        lines.append(f"  {fit.excluded} fit strides left out: the template could not take them")
     emit(args, data, "\n".join(lines))
 
 
