@@ -436,7 +436,9 @@ def target_at_speed(model: Model, params: Params, v: float, alpha: float, beta_g
         raise ValueError(f"no landing angle within {math.degrees(span):g} deg of {math.degrees(beta_guess):.4g} deg "
                          f"returns alpha = {math.degrees(alpha):g} deg at v = {v:g}")
     lo, hi = min(brackets, key=lambda ab: abs(0.5 * (ab[0] + ab[1]) - beta_guess))
-    beta = float(so.brentq(resid, lo, hi, xtol=1e-13, rtol=1e-13)) if resid(lo) * resid(hi) < 0 else float(lo)
+    f_lo, f_hi = resid(lo), resid(hi)
+    beta = (float(so.brentq(resid, lo, hi, xtol=1e-13, rtol=1e-13)) if f_lo * f_hi < 0
+            else float(lo) if f_lo == 0 else float(hi))
     return target_from_fixed_point(model, params, v, alpha, beta)
 
 

@@ -102,6 +102,19 @@ class StrideMap:
     speed: float
 
 
+def check_map(gait: Gait, model: Model, params: Params) -> None:
+    """ValueError unless ``model``'s landing angle is the gait's: the same touchdown height at
+    the gait's β (1e-9 relative). A map's β is commanded to the robot as the gait model's β, so a
+    template with another landing-angle convention or geometry (a SLIP against the R-SLIP's
+    rim) would be silently misused."""
+    h_map = float(C.touchdown_heights(model, params, gait.beta)[0])
+    h_gait = float(C.touchdown_heights(gait.model, gait.params, gait.beta)[0])
+    if not abs(h_map - h_gait) <= 1e-9 * abs(h_gait):
+        raise ValueError(f"model {model.name}: its touchdown height at beta = {math.degrees(gait.beta):.4g} deg is "
+                         f"{h_map:.6g}, the gait model {gait.model.name}'s is {h_gait:.6g}: its landing angle is not "
+                         "the gait's")
+
+
 class TemplateController:
     """The feedback command of :func:`rslip.hexapod.simulate.simulate` (``command(t, model, data)``).
 
@@ -133,6 +146,7 @@ class TemplateController:
             self.map_model, self.map_prm = self.model, self.prm
             self.map_target, self.map_engine = self.target, self.engine
         else:
+            check_map(gait, map.model, map.params)
             self.map_model, self.map_prm = map.model, map.params
             self.map_target = C.target_at_speed(map.model, map.params, map.speed, gait.alpha, gait.beta)
             self.map_engine = C.BatchEngine(map.model, map.params)

@@ -35,6 +35,7 @@ from rslip import collocation as col
 from rslip.accurate import stride
 from rslip.params import Params
 from rslip.results import jsonable
+from rslip.rules import TENSION_EPS
 
 #: default misfit scales: 0.1 degree of touchdown angle, 1 % of speed
 SIGMA_ALPHA = math.radians(0.1)
@@ -115,6 +116,7 @@ class Identified:
         status: IPOPT's return status of the last solve; iterations: summed over the solves.
         excluded: strides dropped because the template could not take them at a round's
             starting parameters (no first guess): the nominal ones, then each round's fit.
+        nominal_fit: the nominal parameters' errors on the strides the fit used.
     """
 
     params: Params
@@ -126,6 +128,7 @@ class Identified:
     iterations: int
     excluded: int = 0
     history: tuple = field(default=())
+    nominal_fit: Errors | None = None
 
     @property
     def success(self) -> bool:
@@ -141,6 +144,7 @@ class Identified:
             "fitted": {n: {"value": fit[n], "nominal": nom[n], "unit": units[n]} for n in self.free},
             "params": fit, "fit_errors": self.fit.to_dict(),
             "held_out_errors": None if self.held_out is None else self.held_out.to_dict(),
+            "nominal_fit_errors": None if self.nominal_fit is None else self.nominal_fit.to_dict(),
             "status": self.status, "iterations": self.iterations, "excluded": self.excluded})
 
 
@@ -270,20 +274,23 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         pv[idx] = theta * scale
         current = Params(model, tuple(pv))
         history.append({"round": rnd, "status": st, "iterations": it, **dict(zip(free, theta * scale))})
-    return Identified(current, nominal, free, errors(current, strides.take(keep)),
+    used = strides.take(keep)
+    return Identified(current, nominal, free, errors(current, used),
                       None if held_out is None else errors(current, held_out), status, iterations, excluded,
-                      tuple(history))
+                      tuple(history), errors(nominal, used))
 
 
 def _touchdown_rule(model, W, p, n: int):
-    """Inequalities (≥ 0) that every stride's touchdown may start its stance, as the accurate stride
-    asks (:func:`rslip.rules.touchdown_status`): each component of the lift-off guard non-positive
-    and not rising (a torque whose reaction would lift the foot at touchdown fails the stride there,
-    which the collocation of the stance alone does not see)."""
+    """Inequalities (≥ 0) that every stride's touchdown may start its stance: each component of the
+    lift-off guard non-positive there (a torque whose reaction would lift the foot at touchdown
+    fails the stride, which the collocation of the stance alone does not see). The accurate
+    stride (:func:`rslip.rules.touchdown_status`) also refuses a component at zero that rises;
+    that case is not constrained here (it is an equality's edge, rare on measured strides), and
+    every fitted stride is re-simulated by the accurate stride, whose failures are counted."""
     fn = model.fn.liftoff_guards if "liftoff_guards" in model.fn else model.fn.liftoff_guard
     X0 = W[:model.nx, :]
-    g, r = (ca.densify(a) for a in fn.map(n)(X0, ca.repmat(p, 1, n)))
-    return ca.vec(ca.vertcat(-g, -r))
+    g = ca.densify(fn.map(n)(X0, ca.repmat(p, 1, n))[0])
+    return ca.vec(TENSION_EPS - g)   # round-off is not tension (a component at rest is exactly zero)
 
 
 def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v):

@@ -130,6 +130,7 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
         fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
         say(f"probe run {i + 1}/{runs} (seed {r.seed}): {n} strides, {fell}")
 
+    F.check_map(export_gait(model, robot, speed, alpha, cycles=2), template, nominal)
     gait, probes = measure(model, robot, speed, alpha, template=(template, nominal), runs=runs, duration=duration,
                            amplitude=amplitude, seed=seed, progress=each)
     parts = [r.strides for r in probes if r.strides is not None]

@@ -87,6 +87,9 @@ def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
     d = json.loads(out)
     assert code == 0 and d["probe"]["strides"] >= 10 and d["probe"]["falls"] == 0
     assert d["fitted"]["k_t"]["nominal"] == pytest.approx(22.8)
+    assert d["status"] in ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+    # the fitted template predicts the strides it was fitted on better than the nominal one
+    assert d["fit_errors"]["alpha_rms_deg"] < d["nominal_fit_errors"]["alpha_rms_deg"]
     saved = json.loads((tmp_path / "id.json").read_text())
     assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "damped_rslip"
 
@@ -144,3 +147,20 @@ def test_the_affine_yardstick_is_exact_on_an_affine_map():
     assert e.alpha_max_deg < 1e-9 and e.v_max_rel < 1e-12
     bent = idf.Strides(v, a, b, s.v_next, s.alpha_next + 0.05 * np.sin(40 * v))
     assert idf.affine_errors(bent.take(slice(0, 12)), bent.take(slice(12, 20))).alpha_max_deg > 0.1
+
+
+def test_a_map_with_another_landing_angle_is_refused(capsys, tmp_path):
+    import json
+
+    from rslip.cli import main
+    from rslip.robot import robot
+    p = Params.from_robot(load("clock_slip"), robot("rhex2014"))
+    f = tmp_path / "slip.json"
+    f.write_text(json.dumps({"template": "clock_slip", "robot": "rhex2014", "params": p.as_dict(),
+                             "touchdown_speed": 1.57}))
+    code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--map", "identified", "--identified", str(f)])
+    err = capsys.readouterr().err
+    assert code == 2 and "--identified" in err and "its landing angle is not the gait's" in err, err
+    code = main(["identify", "--speed", "1.5", "--alpha", "10", "--template", "clock_slip", "--free", "k"])
+    err = capsys.readouterr().err
+    assert code == 2 and "--template: model clock_slip" in err and len(err.strip().splitlines()) == 1, err

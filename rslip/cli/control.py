@@ -282,7 +282,17 @@ def _identified_map(args, model, rob):
     from rslip.model import load
     from rslip.robot_map import identify_robot
     if args.identified is not None:
-        return read_identified(args.identified, rob.name)
+        from rslip import control as C
+        from rslip.export import export_gait
+        from rslip.feedback import check_map
+        smap = read_identified(args.identified, rob.name)
+        gait = export_gait(model, rob, args.speed, math.radians(args.alpha), cycles=2)
+        try:   # the file's map must fit this gait before any run
+            check_map(gait, smap.model, smap.params)
+            C.target_at_speed(smap.model, smap.params, smap.speed, gait.alpha, gait.beta)
+        except ValueError as e:
+            raise CliError(f"--identified: {args.identified}: {e}") from None
+        return smap
     template = load("damped_rslip")
     rf = identify_robot(model, rob, args.speed, math.radians(args.alpha), template, tuple(DEFAULT_FREE.split(",")),
                         progress=lambda msg: print(msg, file=sys.stderr, flush=True))

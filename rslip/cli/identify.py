@@ -64,6 +64,10 @@ def cmd_identify(args) -> None:
                                progress=say)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
+    except ValueError as e:
+        if "its landing angle is not the gait's" in str(e):
+            raise CliError(f"--template: {e}") from None
+        raise
     fit, gait, runs, strides = rf.fit, rf.gait, rf.runs, rf.strides
     held = np.arange(len(strides)) % 3 == 2
     data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
