@@ -84,19 +84,17 @@ def probe(gait: Gait, *, duration: float, amplitude: float = AMPLITUDE, seed: in
     return ProbeRun(seed, bool(s["fell"]), float(s["fall_time"]), strides_of(ctl.decisions, model, params))
 
 
-def measure(model: Model, robot: Robot, speed: float, alpha: float, *, template: tuple[Model, Params],
-            runs: int = 3, duration: float = 20.0, amplitude: float = AMPLITUDE, seed: int = 0,
-            progress=None) -> tuple[Gait, list[ProbeRun]]:
-    """Probing runs of the gait at (speed m/s, alpha rad) of ``model`` on ``robot``, seeds
-    ``seed`` … ``seed + runs − 1``. ``progress(i, run)`` is called after each run."""
-    gait = export_gait(model, robot, speed, alpha, cycles=2)
+def measure(gait: Gait, *, template: tuple[Model, Params], runs: int = 3, duration: float = 20.0,
+            amplitude: float = AMPLITUDE, seed: int = 0, progress=None) -> list[ProbeRun]:
+    """Probing runs of ``gait`` (an exported gait), seeds ``seed`` … ``seed + runs − 1``.
+    ``progress(i, run)`` is called after each run."""
     out = []
     for i in range(runs):
         r = probe(gait, duration=duration, amplitude=amplitude, seed=seed + i, template=template)
         out.append(r)
         if progress is not None:
             progress(i, r)
-    return gait, out
+    return out
 
 
 def concatenate(parts: list[Strides]) -> Strides:
@@ -107,13 +105,14 @@ def concatenate(parts: list[Strides]) -> Strides:
 
 @dataclass(frozen=True)
 class RobotFit:
-    """A template identified from the hexapod: the fit, the gait the robot ran, the probing runs and
-    all their strides (every third one held out of the fit)."""
+    """A template identified from the hexapod: the fit, the gait the robot ran, the probing runs,
+    all their strides and which of them were held out of the fit (every third one)."""
 
     fit: Identified
     gait: Gait
     runs: list[ProbeRun]
     strides: Strides
+    held: np.ndarray
 
 
 def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
@@ -130,9 +129,10 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
         fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
         say(f"probe run {i + 1}/{runs} (seed {r.seed}): {n} strides, {fell}")
 
-    F.check_map(export_gait(model, robot, speed, alpha, cycles=2), template, nominal)
-    gait, probes = measure(model, robot, speed, alpha, template=(template, nominal), runs=runs, duration=duration,
-                           amplitude=amplitude, seed=seed, progress=each)
+    gait = export_gait(model, robot, speed, alpha, cycles=2)
+    F.check_map(gait, template, nominal)
+    probes = measure(gait, template=(template, nominal), runs=runs, duration=duration, amplitude=amplitude,
+                     seed=seed, progress=each)
     parts = [r.strides for r in probes if r.strides is not None]
     if not parts:
         raise ValueError("the probing runs gave no strides")
@@ -140,4 +140,4 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
     held = np.arange(len(strides)) % 3 == 2
     say(f"fitting {', '.join(free)} of {template.name} on {int((~held).sum())} strides ({int(held.sum())} held out)")
     fit = identify.fit(nominal, strides.take(~held), free, held_out=strides.take(held))
-    return RobotFit(fit, gait, probes, strides)
+    return RobotFit(fit, gait, probes, strides, held)

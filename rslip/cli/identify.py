@@ -68,14 +68,14 @@ def cmd_identify(args) -> None:
         if "its landing angle is not the gait's" in str(e):
             raise CliError(f"--template: {e}") from None
         raise
-    fit, gait, runs, strides = rf.fit, rf.gait, rf.runs, rf.strides
-    held = np.arange(len(strides)) % 3 == 2
+    fit, gait, runs, strides, held = rf.fit, rf.gait, rf.runs, rf.strides, rf.held
+    base = idf.affine_errors(strides.take(~held), strides.take(held))
     data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
             "beta_star_deg": math.degrees(gait.beta), "probe": {
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
                 "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum())},
             "touchdown_speed": float(np.median(strides.v)), **fit.to_dict(),
-            "affine_held_out_errors": idf.affine_errors(strides.take(~held), strides.take(held)).to_dict(),
+            "affine_held_out_errors": base.to_dict(),
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
@@ -91,7 +91,6 @@ def cmd_identify(args) -> None:
         lines.append(f"  {name}: next alpha rms {err.alpha_rms_deg:.3f} deg (max {err.alpha_max_deg:.3f}), "
                      f"next speed rms {100 * err.v_rms_rel:.2f} % (max {100 * err.v_max_rel:.2f} %), "
                      f"{err.failed} of {err.n} strides failed")
-    base = idf.affine_errors(strides.take(~held), strides.take(held))
     lines.append(f"  yardstick, an affine map of (v, alpha, beta) on the same split: held-out next alpha rms "
                  f"{base.alpha_rms_deg:.3f} deg, next speed rms {100 * base.v_rms_rel:.2f} %")
     if fit.excluded:
