@@ -36,11 +36,17 @@ from scipy.optimize import brentq
 from rslip.legged import LeggedModel, Mode, SectionSpec
 from rslip.params import Params
 from rslip.results import jsonable
-from rslip.rules import LEG_GUARD_EPS, MAX_STANCE_TIME, MIN_STEP, TENSION_EPS
+from rslip.rules import (
+    AT_ZERO,
+    EVENT_PRIORITY,
+    LEG_GUARD_EPS,
+    MAX_EVENTS,
+    MAX_STANCE_TIME,
+    MIN_STEP,
+    lands_in_tension,
+    turned_back,
+)
 from rslip.status import Status
-
-#: the most events (touchdowns, lift-offs) one run handles before it stops
-MAX_EVENTS = 64
 
 
 @dataclass(frozen=True)
@@ -133,26 +139,34 @@ class _Guard:
     name: str
     fn: Any  # x -> float, rises through zero at the event
     kind: str  # "touchdown", "liftoff", "section", "fall"
-    index: int  # leg index (touchdown, lift-off) or section index
+    index: int  # leg index (touchdown, lift-off) or section index in ``stop``
+
+
+def guard_plan(model: LeggedModel, mode: Mode, stop: Sequence[SectionSpec]) -> list[tuple[str, str, int]]:
+    """The guards watched in ``mode``, in their order (ties at one instant and equal priority go to
+    the earlier): each leg's lift-off (a stance leg) or touchdown (a swing leg) in foot order, the
+    sections of ``stop`` crossed in this mode, and the fall. Each is (name, kind, index): the leg's
+    index, the section's index in ``stop``, or -1 (the fall). The legged kernel
+    (:mod:`rslip.legged_kernel`) builds its guard tables from this plan."""
+    out = []
+    for i, leg in enumerate(model.legs):
+        kind = "liftoff" if i in mode.legs else "touchdown"
+        out.append((f"{kind}_{leg.name}", kind, i))
+    out += [(f"section_{s.name}", "section", j) for j, s in enumerate(stop) if s.mode == mode]
+    out.append(("fall", "fall", -1))
+    return out
 
 
 def _guards(model: LeggedModel, p, mode: Mode, stop: Sequence[SectionSpec]) -> list[_Guard]:
-    """The guards watched in ``mode``: each stance leg's lift-off, each swing leg's touchdown, the
-    sections of ``stop`` crossed in this mode, and the fall."""
+    """The guards of :func:`guard_plan` with their functions x -> float (the fall's is
+    LEG_GUARD_EPS minus the body's height in length scales: it rises through zero at the fall)."""
     out = []
-    for i, leg in enumerate(model.legs):
-        if i in mode.legs:
-            f = model.native(f"liftoff_{leg.name}")
-            out.append(_Guard(f"liftoff_{leg.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "liftoff", i))
+    for name, kind, index in guard_plan(model, mode, stop):
+        f = model.native(name)
+        if kind == "fall":
+            out.append(_Guard(name, lambda x, f=f: LEG_GUARD_EPS - float(f(x, p)[0][0, 0]), kind, index))
         else:
-            f = model.native(f"touchdown_{leg.name}")
-            out.append(_Guard(f"touchdown_{leg.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "touchdown", i))
-    for j, s in enumerate(stop):
-        if s.mode == mode:
-            f = model.native(f"section_{s.name}")
-            out.append(_Guard(f"section_{s.name}", lambda x, f=f: float(f(x, p)[0][0, 0]), "section", j))
-    fall = model.native("fall")
-    out.append(_Guard("fall", lambda x: LEG_GUARD_EPS - float(fall(x, p)[0][0, 0]), "fall", -1))
+            out.append(_Guard(name, lambda x, f=f: float(f(x, p)[0][0, 0]), kind, index))
     return out
 
 
@@ -186,9 +200,9 @@ def _integrate(model: LeggedModel, p, mode: Mode, t0: float, x0: np.ndarray, gua
                 roots = [(brentq(lambda t, g=guards[i], f=interp: g.fn(f(t)), solver.t_old, solver.t, xtol=1e-15,
                                  rtol=4 * np.finfo(float).eps), i) for i in crossed]
                 t_first = min(t for t, _ in roots)
-                # events at one instant: the fall first, then lift-offs, then touchdowns (of the leg
-                # longest in swing first: identical legs alternate), then sections
-                tied = [(_PRIORITY[guards[i].kind], swing_since.get(guards[i].index, -np.inf), i, t)
+                # events at one instant in the order of rslip.rules.EVENT_PRIORITY (touchdowns: the
+                # leg longest in swing first), then in the guards' order
+                tied = [(EVENT_PRIORITY[guards[i].kind], _since(guards[i], swing_since), i, t)
                         for t, i in roots if t - t_first <= tie]
                 *_, i, t_ev = min(tied)
                 return guards[i], t_ev, interp(t_ev), guards[i].kind, _solution(ts, pieces, dense)
@@ -198,10 +212,9 @@ def _integrate(model: LeggedModel, p, mode: Mode, t0: float, x0: np.ndarray, gua
     return None, solver.t, solver.y, "time", _solution(ts, pieces, dense)
 
 
-_PRIORITY = {"fall": 0, "liftoff": 1, "touchdown": 2, "section": 3}
-#: a guard within this of zero where a phase starts is at its event already: it must leave zero
-#: before it counts (the other leg's identical touchdown guard at a touchdown, a start on a section)
-AT_ZERO = 1e-12
+def _since(g: _Guard, swing_since: dict[int, float]) -> float:
+    """A touchdown guard's leg's lift-off time (-inf: in swing from the start); -inf for the others."""
+    return swing_since.get(g.index, -np.inf) if g.kind == "touchdown" else -np.inf
 
 
 def _solution(ts, pieces, dense):
@@ -285,7 +298,7 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             spec = stop[g.index]
             # the section's states have the energy-fixed rate positive (moving forward): a crossing
             # moving backward is not on it, and the body has turned back
-            if x[model.state_names.index(spec.energy_fixes)] <= 0:
+            if turned_back(float(x[model.state_names.index(spec.energy_fixes)])):
                 status = Status.BACKWARD_LIFTOFF
                 break
             n_crossed += 1
@@ -300,7 +313,7 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             x[model.feet.start + g.index] = foot
             mode = model.mode(mode.legs + (g.index,))
             rate = _scalar(model.native(f"liftoff_{leg.name}")(x, p)[1])
-            if rate * tu > TENSION_EPS * max(1.0, float(np.abs(x[model.rates]).max()) * tu / length):
+            if lands_in_tension(rate, float(np.abs(x[model.rates]).max()), tu, length):
                 status = Status.SPRING_TENSION
                 break
             zero = {f"liftoff_{leg.name}"}

@@ -101,6 +101,31 @@ def touchdown_status(model: Model, p, x_td: np.ndarray, time_unit: float = 1.0) 
     return Status.OK
 
 
+#: a guard of a legged model within this of zero where a phase starts is at its event already: it
+#: must leave zero before it counts (the other leg's identical touchdown guard at a touchdown, a
+#: start on a section) -- rslip.phases and the legged kernel (rslip/legged_kernel.c.in)
+AT_ZERO = 1e-12
+#: a legged model's events at one instant (within AT_ZERO time units) are taken in this order: the
+#: fall first, then lift-offs, then touchdowns (of the leg longest in swing first: identical legs
+#: alternate), then sections
+EVENT_PRIORITY = {"fall": 0, "liftoff": 1, "touchdown": 2, "section": 3}
+#: the most events (touchdowns, lift-offs) one run of a legged model handles before it stops
+MAX_EVENTS = 64
+
+
+def lands_in_tension(rate: float, max_rate: float, time_unit: float, length: float) -> bool:
+    """Whether a leg of a legged model that has just landed starts in tension: its lift-off guard's
+    rate (per time unit) above TENSION_EPS relative to max(1, the largest generalized rate in
+    length scales per time unit) -- the spring-tension failure (below it: round-off)."""
+    return rate * time_unit > TENSION_EPS * max(1.0, max_rate * time_unit / length)
+
+
+def turned_back(fixed_rate: float) -> bool:
+    """Whether a section crossing of a legged model is moving backward: the rate the energy fixes on
+    the section (ẋ) not positive -- the backward-lift-off failure (the body has turned back)."""
+    return fixed_rate <= 0
+
+
 #: the kernel's status codes (the ``ST_*`` fields of the C driver) by their C names
 KERNEL_CODES = {"ST_OK": Status.OK, "ST_TENSION": Status.SPRING_TENSION, "ST_SINGULAR": Status.SINGULAR_LEG,
                 "ST_NO_LIFTOFF": Status.NO_LIFTOFF, "ST_BACKWARD": Status.BACKWARD_LIFTOFF,
