@@ -15,9 +15,13 @@ dimension); :func:`steps_to_fall` counts section-to-section maps to a fall (the 
 ground, or a failed leg event), capped. Both return labelled xarray datasets like the one-leg
 grids (:mod:`rslip.maps`): the axes as coordinates with units, a ``reason`` per cell
 (:class:`rslip.status.Status` codes, and ``-1`` where the energy cannot reach the cell's
-section state), the model, parameters, energy, section and rslip version in the attributes.
-Cells run in chunks on every core or a Dask cluster (:mod:`rslip.sweep`, processes: the
-accurate stride is Python-level).
+section state), the model, parameters, energy, section, rslip version and ``engine``
+(``batched`` or ``accurate``) in the attributes.
+Cells run in chunks on every core or a Dask cluster (:mod:`rslip.sweep`): on the batched legged
+engine (:mod:`rslip.legged_engine`, compiled C, chunks on threads) where it runs the model, else
+(no C compiler, a model the engine refuses, or ``accurate=True``) on the accurate stride cell by
+cell (processes: it is Python-level). Both give the same steps and reasons on the test grids
+(tests/test_legged_engine.py: the engine follows the accurate stride's steps to ~1e-13).
 """
 from __future__ import annotations
 
@@ -28,16 +32,26 @@ import numpy as np
 import xarray as xr
 
 from rslip import __version__, sweep
+from rslip import legged_kernel as lk
 from rslip.crossings import crossings
 from rslip.legged import LeggedModel
+from rslip.legged_engine import LeggedEngine
 from rslip.params import Params
 from rslip.sections import STEP_CAP, landing_angle_params, section_map
 from rslip.status import Status
 
 #: the reason code of a cell whose section state the energy cannot reach (below the potential energy)
-UNREACHABLE = -1
-#: cells per chunk of work
+UNREACHABLE = lk.UNREACHABLE
+#: cells per chunk of work on the accurate stride
 CHUNK = 8
+#: cells per chunk of work on the batched engine
+ENGINE_CHUNK = 256
+
+
+def uses_engine(model: LeggedModel, accurate: bool = False) -> bool:
+    """Whether grids of ``model`` run on the batched engine: a C compiler, a model the kernel runs
+    (:func:`rslip.legged_kernel.unsupported`), and not ``accurate``."""
+    return not accurate and lk.unsupported(model) is None and lk.load(model) is not None
 
 
 @dataclass(frozen=True)
@@ -131,6 +145,52 @@ def _steps_chunk(model, params, section, cells, cap, stride):
     return {"steps": steps, "status": reason, "maps": np.array([maps])}
 
 
+def _engine_cells(params, cells):
+    """(index, Params, energy, s) of the cells whose parameters are valid (the others are unreachable)."""
+    ok = []
+    for i, (changes, e, s) in enumerate(cells):
+        try:
+            ok.append((i, _params(params, changes), e, s))
+        except ValueError:
+            continue
+    return ok
+
+
+def _steps_chunk_engine(model, params, section, cells, cap, stride):
+    """The chunk of :func:`_steps_chunk` on the batched engine (one thread: the sweep's pool runs chunks
+    on every core); a cell unreachable at any step reports 0 steps, as the accurate stride's."""
+    steps = np.zeros(len(cells), dtype=np.int16)
+    reason = np.full(len(cells), UNREACHABLE, dtype=np.int8)
+    ok = _engine_cells(params, cells)
+    maps = 0
+    if ok:
+        idx = np.array([c[0] for c in ok])
+        r = LeggedEngine(model, threads=1).steps_to_fall([c[1] for c in ok], section, np.array([c[3] for c in ok]),
+                                                         np.array([c[2] for c in ok]), cap=cap, stride=stride)
+        reason[idx] = r.status
+        steps[idx] = np.where(r.status == UNREACHABLE, 0, r.steps)
+        maps = int(r.maps.sum())
+    return {"steps": steps, "status": reason, "maps": np.array([maps])}
+
+
+def _return_chunk_engine(model, params, section, cells, stride):
+    """The chunk of :func:`_return_chunk` on the batched engine."""
+    n = len(model.instances(section)[0].coordinates)
+    nxt = np.full((len(cells), n), np.nan)
+    period = np.full(len(cells), np.nan)
+    reason = np.full(len(cells), UNREACHABLE, dtype=np.int8)
+    ok = _engine_cells(params, cells)
+    if ok:
+        idx = np.array([c[0] for c in ok])
+        r = LeggedEngine(model, threads=1).section_maps([c[1] for c in ok], section, np.array([c[3] for c in ok]),
+                                                        np.array([c[2] for c in ok]), stride=stride)
+        reason[idx] = r.first_status
+        good = r.first_status == int(Status.OK)
+        nxt[idx[good]] = r.s_next[good]
+        period[idx[good]] = r.period[good]
+    return {"next": nxt, "period": period, "status": reason}
+
+
 def _return_chunk(model, params, section, cells, stride):
     n = len(model.instances(section)[0].coordinates)
     nxt = np.full((len(cells), n), np.nan)
@@ -176,7 +236,7 @@ def _coords(axes: list[Axis]) -> dict:
 
 
 def _run(model, params, section, energy, axes, state, fn, extra, *, workers, scheduler, progress, desc,
-         store=None, resume=False, chunk=CHUNK):
+         store=None, resume=False, chunk=CHUNK, threads=False):
     ax = axes_of(model, params, section, axes)
     if not ax:
         raise ValueError("axes: give at least one axis")
@@ -184,13 +244,13 @@ def _run(model, params, section, energy, axes, state, fn, extra, *, workers, sch
     chunks = [sweep.Chunk(i, fn, (model, params, section, cells[c:c + chunk], *extra))
               for i, c in enumerate(range(0, len(cells), chunk))]
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
-                    desc=desc)
+                    desc=desc, threads=threads)
     return ax, res
 
 
 def return_map(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
                state: dict | None = None, stride: bool = False, workers: int | None = None, scheduler=None,
-               progress: bool = True) -> xr.Dataset:
+               progress: bool = True, accurate: bool = False) -> xr.Dataset:
     """The section map P(s) on a grid: per cell, every next section coordinate.
 
     Args:
@@ -198,6 +258,7 @@ def return_map(model: LeggedModel, params: Params, section: str, energy: float, 
         axes: name → values (module docstring), e.g. ``{"z": np.linspace(0.96, 0.99, 31)}``.
         state: the section coordinates not on an axis (name → value).
         workers, scheduler, progress: as :func:`rslip.sweep.run`.
+        accurate: run every cell on the accurate stride, not the batched engine (module docstring).
 
     Returns:
         Dataset with dims the axes' names in order: ``<c>_next`` for each section coordinate c
@@ -205,8 +266,10 @@ def return_map(model: LeggedModel, params: Params, section: str, energy: float, 
     """
     state = dict(state or {})
     coords = model.instances(section)[0].coordinates
-    ax, res = _run(model, params, section, energy, axes, state, _return_chunk, (bool(stride),), workers=workers,
-                   scheduler=scheduler, progress=progress, desc=f"{model.name} return map")
+    engine = uses_engine(model, accurate)
+    ax, res = _run(model, params, section, energy, axes, state, _return_chunk_engine if engine else _return_chunk,
+                   (bool(stride),), workers=workers, scheduler=scheduler, progress=progress,
+                   desc=f"{model.name} return map", chunk=ENGINE_CHUNK if engine else CHUNK, threads=engine)
     shape = tuple(a.values.size for a in ax)
     dims = tuple(a.name for a in ax)
     nxt = np.concatenate([r["next"] for r in res]).reshape(*shape, len(coords))
@@ -218,7 +281,8 @@ def return_map(model: LeggedModel, params: Params, section: str, energy: float, 
     data["reason"] = (dims, np.concatenate([r["status"] for r in res]).reshape(shape), _reason_attrs())
     return xr.Dataset(data, coords=_coords(ax),
                       attrs={**_attrs(model, params, section, energy, state, f"return map of the {model.label} "
-                                      f"model on its {section} section"), "map": "stride" if stride else "step"})
+                                      f"model on its {section} section"), "map": "stride" if stride else "step",
+                             "engine": "batched" if engine else "accurate"})
 
 
 def return_map_crossings(ds: xr.Dataset) -> list[dict]:
@@ -238,7 +302,7 @@ def return_map_crossings(ds: xr.Dataset) -> list[dict]:
 def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
                   state: dict | None = None, cap: int = STEP_CAP, stride: bool = False, workers: int | None = None,
                   scheduler=None, progress: bool = True, out=None, resume: bool = False,
-                  chunk: int = CHUNK) -> xr.Dataset:
+                  chunk: int | None = None, accurate: bool = False) -> xr.Dataset:
     """Steps-to-fall from every cell of a grid of section states and settings.
 
     Each cell applies the section map from its section state until it fails (a fall: the body
@@ -251,7 +315,9 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
         cap: the most maps counted per cell.
         workers, scheduler, progress: as :func:`rslip.sweep.run`; ``out``/``resume``: part files
             beside ``out`` (:class:`rslip.sweep.PartStore`), reused with ``resume``.
-        chunk: cells per work unit.
+        chunk: cells per work unit (default :data:`ENGINE_CHUNK` on the engine, :data:`CHUNK` on the
+            accurate stride).
+        accurate: run every cell on the accurate stride, not the batched engine (module docstring).
 
     Returns:
         Dataset with dims the axes' names in order: ``steps`` (maps before the fall, ≤ cap) and
@@ -260,6 +326,8 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
     if int(cap) != cap or cap < 1:
         raise ValueError(f"cap must be a positive whole number, got {cap!r}")
     state = dict(state or {})
+    engine = uses_engine(model, accurate)
+    chunk = int(chunk) if chunk is not None else ENGINE_CHUNK if engine else CHUNK
     store = None
     if out is not None:
         from pathlib import Path
@@ -267,11 +335,11 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
                                "section": section, "energy": energy,
                                "axes": {k: np.asarray(v, dtype=float).tolist() for k, v in axes.items()},
                                "state": state, "cap": int(cap), "stride": bool(stride), "chunk": chunk,
-                               "version": __version__})
+                               "engine": engine, "version": __version__})
         store = sweep.PartStore(Path(out), key)
-    ax, res = _run(model, params, section, energy, axes, state, _steps_chunk, (int(cap), bool(stride)),
-                   workers=workers, scheduler=scheduler, progress=progress, desc=f"{model.name} steps-to-fall",
-                   store=store, resume=resume, chunk=int(chunk))
+    ax, res = _run(model, params, section, energy, axes, state, _steps_chunk_engine if engine else _steps_chunk,
+                   (int(cap), bool(stride)), workers=workers, scheduler=scheduler, progress=progress,
+                   desc=f"{model.name} steps-to-fall", store=store, resume=resume, chunk=chunk, threads=engine)
     shape = tuple(a.values.size for a in ax)
     dims = tuple(a.name for a in ax)
     ds = xr.Dataset(
@@ -281,7 +349,8 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
         coords=_coords(ax),
         attrs={**_attrs(model, params, section, energy, state, f"steps-to-fall of the {model.label} model from "
                         f"its {section} section"), "cap": int(cap), "map": "stride" if stride else "step",
-               "maps_simulated": int(sum(int(r["maps"][0]) for r in res))})
+               "maps_simulated": int(sum(int(r["maps"][0]) for r in res)),
+               "engine": "batched" if engine else "accurate"})
     if store is not None:
         ds.attrs["parts"] = str(store.dir)
     return ds

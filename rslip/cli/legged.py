@@ -408,7 +408,7 @@ def cmd_steps_to_fall(args) -> None:
     try:
         ds = section_grids.steps_to_fall(model, s.params, section, energy, axes=axes, state=state, cap=args.strides,
                                          stride=args.full_stride, out=out, resume=args.resume,
-                                         chunk=args.chunk or section_grids.CHUNK, **_sweep_kw(args))
+                                         chunk=args.chunk, **_sweep_kw(args))
     except ValueError as e:
         raise _grid_error(e) from None
     elapsed = time.perf_counter() - t0

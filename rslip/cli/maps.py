@@ -168,7 +168,8 @@ def register(sub) -> None:
     p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same --out")
     p.add_argument("--plot", metavar="FILE.png", help="draw the panel")
     p.add_argument("--chunk", type=count(10**6), default=None,
-                   help="cells per work unit (default 2048; a legged model: 8)")
+                   help="cells per work unit (default 2048; a legged model: 256 on the batched engine, 8 on the "
+                        "accurate stride)")
     legged_cli.add_grid_args(p, beta=True)
     add_sweep_opts(p)
     add_json(p)
