@@ -117,6 +117,8 @@ class LeggedEngine:
         self.rtol = MAP_TOL if rtol is None else float(rtol)
         self.atol = MAP_TOL if atol is None else float(atol)
         self.threads = threads
+        if compiled and (why := lk.unsupported(model)) is not None:
+            raise Unsupported(why)
         self.kernel = lk.load(model) if compiled else None
 
     @property

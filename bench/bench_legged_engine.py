@@ -1,0 +1,93 @@
+"""Benchmark: a legged model's steps-to-fall grid on the batched legged engine against the accurate
+multi-phase stride, in one run.
+
+The grid: the bipedal SLIP walking (k = 20 kN/m, m = 80 kg, l0 = 1 m, E = 820 J; issue 16's
+example) over VLO height z × angle of attack α0 at ż = 0, cap 24 steps -- and the bounding
+quadruped's apex (k̃ = 20, d = 0.85, J̃ = 0.8, E = 2.2) over pitch rate × angle of attack. Both
+through :func:`rslip.section_grids.steps_to_fall` on one worker: the engine (``workers=1``, its
+chunks on one thread) on the whole grid, the accurate stride (``accurate=True``) on every
+``--every``-th cell of it (the same cells). The script checks that the steps and reasons agree on
+the common cells and prints each path's CPU time per cell and their ratio (cells per second,
+engine / accurate), best of ``--rounds`` for the engine.
+
+    python bench/bench_legged_engine.py [--every 5] [--rounds 3] [--json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+
+import numpy as np
+
+from rslip import legged, section_grids
+from rslip.params import Params
+
+
+def settings():
+    b = legged.load("bipedal_slip")
+    q = legged.load("bounding_quadruped")
+    return {
+        "bipedal_slip walking (vlo: z x beta)": (
+            b, Params.of(b, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69)), "vlo", 820.0,
+            {"z": np.linspace(0.95, 1.0, 26), "beta": np.linspace(66.0, 72.0, 7)}, {"z_dot": 0.0}),
+        "bounding_quadruped (apex: pitch_dot x beta)": (
+            q, Params.dimensionless(q, k_tilde=20.0, d=0.85, J_tilde=0.8, alpha_hind=math.radians(72.0546),
+                                    alpha_front=math.radians(72.0546)), "apex", 2.2,
+            {"pitch_dot": np.linspace(-0.8, 0.0, 26), "beta": np.linspace(70.0, 74.0, 5)}, {"z": 1.0, "pitch": 0.0}),
+    }
+
+
+def cpu(fn):
+    t0 = time.process_time()
+    out = fn()
+    return time.process_time() - t0, out
+
+
+def bench(name, model, params, section, energy, axes, state, every: int, rounds: int) -> dict:
+    kw = dict(state=state, cap=24, workers=1, progress=False)
+    times = []
+    for _ in range(rounds):
+        t, fast = cpu(lambda: section_grids.steps_to_fall(model, params, section, energy, axes=axes, **kw))
+        times.append(t)
+    t_fast = min(times)
+    n_fast = fast.steps.size
+    # the accurate stride on every `every`-th cell along the first axis, all of the second
+    first, second = list(axes)
+    sub = {first: axes[first][::every], second: axes[second]}
+    t_acc, ref = cpu(lambda: section_grids.steps_to_fall(model, params, section, energy, axes=sub, accurate=True,
+                                                         **kw))
+    n_acc = ref.steps.size
+    common = fast.isel({first: slice(None, None, every)})
+    same_steps = int((common.steps.values == ref.steps.values).sum())
+    same_reason = int((common.reason.values == ref.reason.values).sum())
+    per_fast, per_acc = t_fast / n_fast, t_acc / n_acc
+    return {"grid": name, "cells_engine": n_fast, "cells_accurate": n_acc, "engine_cpu_s": t_fast,
+            "accurate_cpu_s": t_acc, "engine_ms_per_cell": 1e3 * per_fast, "accurate_ms_per_cell": 1e3 * per_acc,
+            "ratio_cells_per_s": per_acc / per_fast, "same_steps": same_steps, "same_reason": same_reason,
+            "maps_engine": int(fast.attrs["maps_simulated"]),
+            "mean_steps_engine": float(fast.steps.values.mean())}
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--every", type=int, default=5, help="the accurate stride runs every N-th cell of the first "
+                                                         "axis (default 5)")
+    ap.add_argument("--rounds", type=int, default=3, help="engine runs, best taken (default 3)")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args(argv)
+    rows = [bench(name, *s, every=args.every, rounds=args.rounds) for name, s in settings().items()]
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return
+    for r in rows:
+        print(f"{r['grid']}: engine {r['cells_engine']} cells in {r['engine_cpu_s']:.3f} s CPU "
+              f"({r['engine_ms_per_cell']:.2f} ms/cell), accurate {r['cells_accurate']} cells in "
+              f"{r['accurate_cpu_s']:.1f} s ({r['accurate_ms_per_cell']:.0f} ms/cell): "
+              f"ratio {r['ratio_cells_per_s']:.0f}x cells/s; same steps {r['same_steps']}/{r['cells_accurate']}, "
+              f"same reason {r['same_reason']}/{r['cells_accurate']}")
+
+
+if __name__ == "__main__":
+    main()
