@@ -10,7 +10,13 @@ chunks on one thread) on the whole grid, the accurate stride (``accurate=True``)
 the common cells and prints each path's CPU time per cell and their ratio (cells per second,
 engine / accurate), best of ``--rounds`` for the engine.
 
-    python bench/bench_legged_engine.py [--every 5] [--rounds 3] [--json]
+Then the accuracy of single section maps: ``--cells`` random section states per setting (the
+walking biped's VLO, the running biped's apex at k̃ = 25, E = 2 m g l0, the quadruped's apex; the
+ranges of tests/test_legged_engine.py), each on the engine and on the accurate stride: the share
+with the same status and the same phase ends, and the largest difference of the next section
+state (in length scales, speed scales and rad) and of the period (relative).
+
+    python bench/bench_legged_engine.py [--every 5] [--rounds 3] [--cells 60] [--json]
 """
 from __future__ import annotations
 
@@ -21,7 +27,8 @@ import time
 
 import numpy as np
 
-from rslip import legged, section_grids
+from rslip import legged, section_grids, sections
+from rslip.legged_engine import LeggedEngine
 from rslip.params import Params
 
 
@@ -70,16 +77,50 @@ def bench(name, model, params, section, energy, axes, state, every: int, rounds:
             "mean_steps_engine": float(fast.steps.values.mean())}
 
 
+def random_settings():
+    b = legged.load("bipedal_slip")
+    q = legged.load("bounding_quadruped")
+    a = math.radians(72.0546)
+    return {
+        "walking biped (vlo)": (b, Params.of(b, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69)), "vlo", 820.0,
+                                lambda rng, n: np.c_[rng.uniform(0.95, 1.0, n), rng.uniform(-0.3, 0.3, n)]),
+        "running biped (apex)": (b, Params.dimensionless(b, k_tilde=25.0, alpha0=math.radians(69)), "apex", 2.0,
+                                 lambda rng, n: np.c_[rng.uniform(0.9, 1.4, n)]),
+        "bounding quadruped (apex)": (
+            q, Params.dimensionless(q, k_tilde=20.0, d=0.85, J_tilde=0.8, alpha_hind=a, alpha_front=a), "apex", 2.2,
+            lambda rng, n: np.c_[rng.uniform(0.95, 1.1, n), rng.uniform(-0.1, 0.1, n), rng.uniform(-0.8, 0.0, n)]),
+    }
+
+
+def accuracy(name, model, params, section, energy, cells, n: int) -> dict:
+    S = cells(np.random.default_rng(16), n)
+    r = LeggedEngine(model).section_maps(params, section, S, energy)
+    acc = [sections.section_map(model, params, section, s, energy) for s in S]
+    coords = model.instances(section)[0].coordinates
+    scale = np.array([params.length_scale if c == "z" else params.speed_scale if c.endswith("_dot") else 1.0
+                      for c in coords])
+    ds = [float(np.max(np.abs(r.s_next[i] - a.s_next) / scale)) for i, a in enumerate(acc) if a.ok]
+    dt = [abs(r.period[i] - a.period) / a.period for i, a in enumerate(acc) if a.ok]
+    return {"setting": name, "cells": n, "ok": len(ds),
+            "same_status": sum(int(a.status) == r.first_status[i] for i, a in enumerate(acc)),
+            "same_phases": sum(tuple(ph.ended_by for ph in a.run.phases) == r.ended_by[i] for i, a in enumerate(acc)),
+            "max_state_error": max(ds, default=0.0), "max_period_rel_error": max(dt, default=0.0),
+            "max_energy_rel_error": float(np.nanmax(np.where(r.first_status == 0, r.energy_rel_error, np.nan)))}
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--every", type=int, default=5, help="the accurate stride runs every N-th cell of the first "
                                                          "axis (default 5)")
     ap.add_argument("--rounds", type=int, default=3, help="engine runs, best taken (default 3)")
+    ap.add_argument("--cells", type=int, default=60, help="random section states per setting for the accuracy "
+                                                          "(default 60; 0 skips it)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     rows = [bench(name, *s, every=args.every, rounds=args.rounds) for name, s in settings().items()]
+    acc = [accuracy(name, *s, n=args.cells) for name, s in random_settings().items()] if args.cells > 0 else []
     if args.json:
-        print(json.dumps(rows, indent=2))
+        print(json.dumps({"grids": rows, "accuracy": acc}, indent=2))
         return
     for r in rows:
         print(f"{r['grid']}: engine {r['cells_engine']} cells in {r['engine_cpu_s']:.3f} s CPU "
@@ -87,6 +128,11 @@ def main(argv=None) -> None:
               f"{r['accurate_cpu_s']:.1f} s ({r['accurate_ms_per_cell']:.0f} ms/cell): "
               f"ratio {r['ratio_cells_per_s']:.0f}x cells/s; same steps {r['same_steps']}/{r['cells_accurate']}, "
               f"same reason {r['same_reason']}/{r['cells_accurate']}")
+    for a in acc:
+        print(f"{a['setting']}: {a['cells']} random section states ({a['ok']} maps succeed): same status "
+              f"{a['same_status']}, same phase ends {a['same_phases']}; next section state within "
+              f"{a['max_state_error']:.1e}, period within {a['max_period_rel_error']:.1e} (relative); energy error "
+              f"at most {a['max_energy_rel_error']:.1e} m g l")
 
 
 if __name__ == "__main__":

@@ -75,11 +75,13 @@ _EXPORTS = {
     "section_gait": ("rslip.sections", "fixed_point"),
     "SectionGait": ("rslip.sections", "SectionGait"),
     "collocate_gait": ("rslip.multiphase", "solve"),
+    "LeggedEngine": ("rslip.legged_engine", "LeggedEngine"),
 }
 
 #: submodules reachable as attributes of the package without an import statement
 _SUBMODULES = ("accurate", "api", "collocation", "compiled", "control", "crossings", "engine", "export", "feedback",
-               "flight", "gaitfile", "gaits", "hexapod", "identify", "kernel", "leg", "legged", "maps", "model",
+               "flight", "gaitfile", "gaits", "hexapod", "identify", "kernel", "leg", "legged", "legged_engine",
+               "legged_kernel", "maps", "model",
                "multiphase", "params", "phases", "plots", "robot", "robot_map", "section_branch", "section_grids",
                "sections", "shooting", "status", "sweep")
 
