@@ -11,7 +11,7 @@ that share one queue of cells and release the GIL.
 
 Agreement with the accurate stride, measured in tests/test_legged_engine.py over random section
 states of the bipedal SLIP (walking and running) and the bounding quadruped: the same status
-and phase sequence, and the next section state within ~1e-12 at the same tolerance
+and phase sequence, and the next section state within 4e-14 at the same tolerance
 (:data:`MAP_TOL`, the accurate stride's 1e-12: the two follow one step sequence up to round-off).
 
 Without a C compiler (or with ``compiled=False``) each cell runs on the accurate stride

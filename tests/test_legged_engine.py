@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from rslip import legged, legged_kernel, section_grids, sections
+from rslip.compiled import compiler
 from rslip.legged_engine import UNREACHABLE, LeggedEngine, Unsupported
 from rslip.params import Params
 from rslip.status import Status
@@ -171,8 +172,31 @@ def test_a_model_beyond_the_kernels_contract_is_refused_by_name():
     other = dataclasses.replace(m, functions={**m.functions, "ode_left": timed})
     assert legged_kernel.unsupported(other) == ("model bipedal_slip: ode_left takes x[6], t[1], p[5]; the legged "
                                                 "kernel calls it with x[6], p[5]")
-    assert not section_grids.uses_engine(other) and section_grids.uses_engine(m)
+    assert not section_grids.uses_engine(other) and section_grids.uses_engine(m) == (compiler() is not None)
     assert legged_kernel.unsupported(m) is None
+
+
+def test_grids_run_on_the_accurate_stride_without_a_compiler(tmp_path):
+    """RSLIP_NO_COMPILE=1: no kernel is built, the engine is the accurate stride per cell, and a grid
+    says it ran on the accurate stride -- with the outcome the kernel gives."""
+    import json
+    import os
+    import subprocess
+    import sys
+    code = ("import json, math; from rslip import legged, section_grids; from rslip.legged_engine import LeggedEngine; "
+            "from rslip.params import Params; m = legged.load('bipedal_slip'); "
+            "p = Params.of(m, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69)); "
+            "ds = section_grids.steps_to_fall(m, p, 'vlo', 820.0, axes={'z': [0.96, 0.9782346411]}, "
+            "state={'z_dot': 0.0}, cap=3, workers=1, progress=False); "
+            "print(json.dumps([LeggedEngine(m).kernel is None, ds.attrs['engine'], ds.steps.values.tolist(), "
+            "ds.reason.values.tolist()]))")
+    env = {**os.environ, "RSLIP_NO_COMPILE": "1", "RSLIP_CACHE": str(tmp_path)}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300, check=True)
+    no_kernel, engine, steps, reason = json.loads(out.stdout.strip().splitlines()[-1])
+    assert no_kernel and engine == "accurate" and not list(tmp_path.glob("*.so"))
+    m, p, *_ = _walk()
+    r = LeggedEngine(m).steps_to_fall(p, "vlo", [[0.96, 0.0], [0.9782346411, 0.0]], 820.0, cap=3)
+    assert steps == r.steps.tolist() and reason == r.status.tolist() and steps[1] == 3
 
 
 @pytest.mark.slow
