@@ -9,6 +9,11 @@ Every stride of rslip is judged here:
   runs the same checks in the same order, with its thresholds and status codes taken from this
   module (:func:`kernel_settings`, :func:`kernel_codes`) and its flight rule the C twin of
   :func:`rslip.flight.flight`; tests/test_engine.py holds the kernel to the accurate stride.
+* a legged model's multi-phase stride (:func:`rslip.phases.simulate`) and its C twin, the legged
+  kernel (``rslip/legged_kernel.c.in``, filled by :func:`rslip.legged_kernel.source`), take their
+  event rules from here: AT_ZERO, EVENT_PRIORITY, MAX_EVENTS, :func:`lands_in_tension`,
+  :func:`turned_back`, with LEG_GUARD_EPS, MIN_STEP, MAX_STANCE_TIME and the status codes;
+  tests/test_legged_engine.py holds the kernel to the accurate multi-phase stride.
 
 The order (docs/numerics.md, "The stride's rules"):
 
