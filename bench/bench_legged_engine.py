@@ -14,9 +14,12 @@ Then the accuracy of single section maps: ``--cells`` random section states per 
 walking biped's VLO, the running biped's apex at k̃ = 25, E = 2 m g l0, the quadruped's apex; the
 ranges of tests/test_legged_engine.py), each on the engine and on the accurate stride: the share
 with the same status and the same phase ends, and the largest difference of the next section
-state (in length scales, speed scales and rad) and of the period (relative).
+state (in length scales, speed scales and rad) and of the period (relative); the engine at
+``--tol`` (default its own, rtol = atol = 1e-12). With ``--steps-cells N``, also steps-to-fall
+(cap 24) from the first N of those states on both: the shares with the same steps and reason.
 
-    python bench/bench_legged_engine.py [--every 5] [--rounds 3] [--cells 60] [--json]
+    python bench/bench_legged_engine.py [--every 5] [--rounds 3] [--cells 60] [--tol 1e-12]
+                                        [--steps-cells 0] [--json]
 """
 from __future__ import annotations
 
@@ -92,16 +95,24 @@ def random_settings():
     }
 
 
-def accuracy(name, model, params, section, energy, cells, n: int) -> dict:
+def accuracy(name, model, params, section, energy, cells, n: int, tol: float | None, steps_cells: int) -> dict:
     S = cells(np.random.default_rng(16), n)
-    r = LeggedEngine(model).section_maps(params, section, S, energy)
+    engine = LeggedEngine(model, rtol=tol, atol=tol)
+    r = engine.section_maps(params, section, S, energy)
     acc = [sections.section_map(model, params, section, s, energy) for s in S]
     coords = model.instances(section)[0].coordinates
     scale = np.array([params.length_scale if c == "z" else params.speed_scale if c.endswith("_dot") else 1.0
                       for c in coords])
     ds = [float(np.max(np.abs(r.s_next[i] - a.s_next) / scale)) for i, a in enumerate(acc) if a.ok]
     dt = [abs(r.period[i] - a.period) / a.period for i, a in enumerate(acc) if a.ok]
-    return {"setting": name, "cells": n, "ok": len(ds),
+    out = {}
+    if steps_cells > 0:
+        T = S[:steps_cells]
+        st = engine.steps_to_fall(params, section, T, energy, cap=24)
+        ref = [sections.steps_to_fall(model, params, section, s, energy, cap=24) for s in T]
+        out = {"steps_cells": len(T), "same_steps": sum(a.steps == st.steps[i] for i, a in enumerate(ref)),
+               "same_steps_reason": sum(int(a.reason or 0) == st.status[i] for i, a in enumerate(ref))}
+    return {"setting": name, "cells": n, "ok": len(ds), "tol": engine.rtol, **out,
             "same_status": sum(int(a.status) == r.first_status[i] for i, a in enumerate(acc)),
             "same_phases": sum(tuple(ph.ended_by for ph in a.run.phases) == r.ended_by[i] for i, a in enumerate(acc)),
             "max_state_error": max(ds, default=0.0), "max_period_rel_error": max(dt, default=0.0),
@@ -115,10 +126,15 @@ def main(argv=None) -> None:
     ap.add_argument("--rounds", type=int, default=3, help="engine runs, best taken (default 3)")
     ap.add_argument("--cells", type=int, default=60, help="random section states per setting for the accuracy "
                                                           "(default 60; 0 skips it)")
+    ap.add_argument("--tol", type=float, default=None, help="the engine's rtol = atol for the accuracy "
+                                                               "(default its own, 1e-12)")
+    ap.add_argument("--steps-cells", type=int, default=0, help="steps-to-fall (cap 24) from this many of the random "
+                                                               "states on both (default 0: skip)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     rows = [bench(name, *s, every=args.every, rounds=args.rounds) for name, s in settings().items()]
-    acc = [accuracy(name, *s, n=args.cells) for name, s in random_settings().items()] if args.cells > 0 else []
+    acc = ([accuracy(name, *s, n=args.cells, tol=args.tol, steps_cells=args.steps_cells)
+            for name, s in random_settings().items()] if args.cells > 0 else [])
     if args.json:
         print(json.dumps({"grids": rows, "accuracy": acc}, indent=2))
         return
@@ -132,7 +148,10 @@ def main(argv=None) -> None:
         print(f"{a['setting']}: {a['cells']} random section states ({a['ok']} maps succeed): same status "
               f"{a['same_status']}, same phase ends {a['same_phases']}; next section state within "
               f"{a['max_state_error']:.1e}, period within {a['max_period_rel_error']:.1e} (relative); energy error "
-              f"at most {a['max_energy_rel_error']:.1e} m g l")
+              f"at most {a['max_energy_rel_error']:.1e} m g l (engine tolerance {a['tol']:g})")
+        if "steps_cells" in a:
+            print(f"  steps-to-fall (cap 24) from {a['steps_cells']} of them: same steps {a['same_steps']}, same "
+                  f"reason {a['same_steps_reason']}")
 
 
 if __name__ == "__main__":
