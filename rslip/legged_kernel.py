@@ -103,7 +103,13 @@ def _signature(m: LeggedModel) -> dict[str, tuple[tuple[tuple[str, int], ...], t
 
 
 def unsupported(m: LeggedModel) -> str | None:
-    """Why the kernel cannot run the legged model ``m`` (one line), or None when it can."""
+    """Why the kernel cannot run the legged model ``m`` (one line), or None when it can (under
+    :data:`rslip.compiled.BUILD_LOCK`: it reads the CasADi functions, which threads may be building)."""
+    with compiled.BUILD_LOCK:
+        return _unsupported(m)
+
+
+def _unsupported(m: LeggedModel) -> str | None:
     if not isinstance(m, LeggedModel):
         return f"model {m.name} is not a legged model"
     if not m.conservative:
