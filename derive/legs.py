@@ -4,12 +4,21 @@ A :class:`LeggedModel` declares a planar **body** — a point mass (x, z) or a r
 pitch) with its pitch inertia — and its **legs**, each a massless leg with a point foot that
 stays put on the ground during its stance (:class:`SpringLeg`). Each leg declares
 
-* its force law: the axial force F(L, p) as a function of its length L, positive while it
-  pushes the body away from the foot (a linear spring k (l0 − L));
+* its force law: the axial spring force F(L, p) as a function of its length L, positive while
+  it pushes the body away from the foot (a linear spring k (l0 − L)); and, optionally, the
+  forces beyond the spring, named as a one-leg model's (:class:`derive.model.Model`): a Rayleigh
+  dissipation D(L̇, p) of the leg's length rate (a damper c: ½ c L̇², axial force −∂D/∂L̇) and
+  generalized forces (Q_L, Q_ψ) on the leg's own polar coordinates (L, ψ), ψ the leg's angle
+  from the ground behind the foot (the SLIP's ψ): an axial actuator force Q_L and a hip torque
+  Q_ψ between the body and the leg (positive turning the leg forward; the body takes the
+  reaction), each a function of L, L̇, ψ, ψ̇ and the parameters;
 * its touchdown rule: the leg is held at its angle of attack α (from the ground, the foot in
   front of the hip; in the world frame, or in the body frame, where the body's pitch turns it)
   and lands when that foot reaches the ground;
-* its lift-off: the leg's force back at zero.
+* its lift-off: the leg's force back at zero; for a leg with forces beyond its spring, the first
+  zero of its axial force (spring, damper and actuator together) or of its vertical ground
+  force (a hip torque's reaction can make the ground pull before the axial force vanishes), as
+  the one-leg rule of derive/mechanics.py.
 
 The **contact modes** are the subsets of legs in stance (flight, single support, double
 support, front stance, …); the phases of a stride follow from the events. For each mode the
@@ -20,7 +29,11 @@ the apex (ż = 0 descending, in flight); each names its free coordinates and the
 energy fixes.
 
 The hybrid state is x = (q, q̇, foot_1 … foot_n): the body's coordinates and rates, then the
-ground x of each leg's foot (its value matters only while the leg is in stance; foot' = 0).
+ground x of each leg's foot (its value matters only while the leg is in stance; foot' = 0). A
+model with forces beyond its springs (non-conservative) adds the work W of those forces since
+the start (W' = P, the power of every stance leg's damper, actuator and hip torque), so a run
+balances E(t) − E(0) = W(t); its sections fix no rate by the energy: the section state is free
+(the rate the energy fixes in a conservative model becomes one of its coordinates).
 
 :func:`derive_legged` returns :class:`derive.mechanics.Function` records; :func:`module_source`
 prints them with :mod:`derive.codegen` as ``generated/<name>.py``. Every event function is a
@@ -39,6 +52,8 @@ from derive.mechanics import Function
 from derive.model import Group, Quantity, Relation
 
 FRAMES = ("world", "body")
+#: the state entry of a non-conservative model: the work of the legs' forces beyond their springs
+WORK = sp.Symbol("W")
 SECTION_KINDS = ("vlo", "apex")
 
 
@@ -96,9 +111,9 @@ class SpringLeg:
         name: identifier (``"left"``), used in function, phase and state names.
         description: one line.
         length: the symbol L of the leg's length (foot to hip) used in ``force``.
-        force: the axial force F(L, p) [mass length/time²], positive while the leg pushes the
-            hip away from the foot; zero at lift-off. A function of L and the parameters only
-            (damping and actuation are not declared yet).
+        force: the axial spring force F(L, p) [mass length/time²], positive while the leg pushes
+            the hip away from the foot; zero at the rest length. A function of L and the
+            parameters only (the spring: its potential is −∫ F dL).
         rest_length: the leg's length when it lands (the force is zero there) [length].
         angle_of_attack: α, the leg's angle from the ground at touchdown, foot in front of the
             hip (an expression of the parameters) [rad].
@@ -106,6 +121,18 @@ class SpringLeg:
             the world angle is α − pitch.
         hip_offset: the hip's distance from the center of mass along the body's axis, forward
             positive [length] (0 for a point mass).
+        rate, angle, angle_rate: the symbols of L̇ [length/time], ψ [rad] (the leg's angle from
+            the ground behind the foot: hip − foot = L (−cos ψ, sin ψ); ψ grows over a forward
+            stance) and ψ̇ [rad/time] that ``dissipation`` and ``forces`` use (None: unused).
+        dissipation: a Rayleigh dissipation D(L̇, p) ≥ 0 [mass length²/time³]: the axial force
+            −∂D/∂L̇ (a damper c beside the spring: ½ c L̇²); default 0.
+        forces: (Q_L, Q_ψ) or (): the axial actuator force [mass length/time²] (positive
+            pushing) and the hip torque [mass length²/time²] (positive turning the leg forward,
+            ψ growing, against the body: its power is Q_ψ (ψ̇ + pitch rate)), functions of L,
+            L̇, ψ, ψ̇ and the parameters.
+
+    A leg with a dissipation or generalized forces does work on the body (module docstring);
+    it lands at rest length (its spring unloaded) and lifts off where the ground stops pushing.
     """
 
     name: str
@@ -116,6 +143,22 @@ class SpringLeg:
     angle_of_attack: sp.Expr
     frame: str = "world"
     hip_offset: sp.Expr = sp.Integer(0)
+    rate: sp.Symbol | None = None
+    angle: sp.Symbol | None = None
+    angle_rate: sp.Symbol | None = None
+    dissipation: sp.Expr = sp.Integer(0)
+    forces: tuple[sp.Expr, ...] = ()
+
+    @property
+    def conservative(self) -> bool:
+        """No dissipation and no generalized force: the leg is a spring only."""
+        return sp.sympify(self.dissipation) == 0 and all(sp.sympify(f) == 0 for f in self.forces)
+
+    @property
+    def leg_symbols(self) -> dict[str, sp.Symbol]:
+        """The declared symbols of the leg's polar state, by role (``L``, ``L_dot``, ``psi``, ``psi_dot``)."""
+        out = {"L": self.length, "L_dot": self.rate, "psi": self.angle, "psi_dot": self.angle_rate}
+        return {k: v for k, v in out.items() if v is not None}
 
 
 @dataclass(frozen=True)
@@ -199,8 +242,11 @@ class LeggedModel:
         if len(set(names)) != len(names):
             raise ValueError(f"model {self.name}: duplicate symbol names {names}")
         psyms = set(self.p)
+        state_syms = set(b.q) | set(b.qd) | set(self.feet)
         for q in self.params:
             q.effective_bound  # noqa: B018 - validates the bound
+        if WORK.name in names:
+            raise ValueError(f"model {self.name}: the symbol name {WORK.name} is the work of a non-conservative model")
         for leg in self.legs:
             if leg.frame not in FRAMES:
                 raise ValueError(f"model {self.name}: leg {leg.name}: frame must be one of {FRAMES}, got {leg.frame!r}")
@@ -211,6 +257,17 @@ class LeggedModel:
                 if not sp.sympify(getattr(leg, what)).free_symbols <= psyms:
                     raise ValueError(f"model {self.name}: leg {leg.name}: {what} must be an expression of the "
                                      "parameters")
+            own = set(leg.leg_symbols.values())
+            if len(own) != len(leg.leg_symbols) or own & (psyms | state_syms):
+                raise ValueError(f"model {self.name}: leg {leg.name}: its length, rate and angle symbols must be "
+                                 "distinct and differ from the body's and the parameters'")
+            if leg.forces and len(leg.forces) != 2:
+                raise ValueError(f"model {self.name}: leg {leg.name}: forces is (axial force, hip torque), got "
+                                 f"{len(leg.forces)} entries")
+            for what, e in (("dissipation", leg.dissipation), *(("forces", f) for f in leg.forces)):
+                if not sp.sympify(e).free_symbols <= psyms | own:
+                    raise ValueError(f"model {self.name}: leg {leg.name}: {what} may use the leg's declared length, "
+                                     "rate, angle and angle rate and the parameters only")
             if sp.simplify(sp.sympify(leg.force).subs(leg.length, leg.rest_length)) != 0:
                 raise ValueError(f"model {self.name}: leg {leg.name}: the force must vanish at the rest length "
                                  "(the leg lands unloaded)")
@@ -243,6 +300,11 @@ class LeggedModel:
         return sp.Matrix([c.symbol for c in self.params])
 
     @property
+    def conservative(self) -> bool:
+        """Every leg a spring only: the energy is conserved (else the state carries the work W)."""
+        return all(leg.conservative for leg in self.legs)
+
+    @property
     def feet(self) -> tuple[sp.Symbol, ...]:
         return tuple(sp.Symbol(f"foot_{leg.name}") for leg in self.legs)
 
@@ -250,9 +312,13 @@ class LeggedModel:
     def states(self) -> tuple[Quantity, ...]:
         """The hybrid state's entries: (q, q̇, foot_1 … foot_n)."""
         b = self.body
-        return b.coordinates + b.rates + tuple(
+        out = b.coordinates + b.rates + tuple(
             Quantity(f, f"ground x of the {leg.name} foot (in its stance)", "length")
             for f, leg in zip(self.feet, self.legs))
+        if not self.conservative:
+            out += (Quantity(WORK, "work of the legs' dampers, actuators and hip torques since the start",
+                             "mass length^2/time^2"),)
+        return out
 
     @property
     def mass(self) -> sp.Expr:
@@ -282,6 +348,14 @@ def _section_fixed(body: Body, section: Section) -> dict:
     return fixed
 
 
+def section_coordinates(model: LeggedModel, section: Section) -> tuple[sp.Symbol, ...]:
+    """The free coordinates of a section's state: the declared ones and, for a non-conservative
+    model (the energy changes from step to step), the rate the energy fixes in a conservative one."""
+    if model.conservative:
+        return tuple(section.coordinates)
+    return tuple(section.coordinates) + (section.energy_fixes,)
+
+
 def section_instances(model: LeggedModel) -> tuple[tuple[Section, SpringLeg | None], ...]:
     """(section, leg) per generated section: one per leg for a VLO, one (leg None) for an apex."""
     out: list[tuple[Section, SpringLeg | None]] = []
@@ -299,7 +373,12 @@ def instance_name(section: Section, leg: SpringLeg | None) -> str:
 
 @dataclass(frozen=True)
 class LegKinematics:
-    """One leg's derived quantities (sympy) in the hybrid state."""
+    """One leg's derived quantities (sympy) in the hybrid state.
+
+    ``force`` is the spring's axial force; ``nc_force`` the axial force beyond it (damper and
+    actuator) and ``torque`` the hip torque, both 0 for a spring leg; ``total`` = force +
+    nc_force; ``grf`` the ground force on the foot, total along the leg plus torque/L across it;
+    ``power`` the power of the forces beyond the spring while the leg is in stance."""
 
     hip: sp.Matrix
     length: sp.Expr
@@ -309,13 +388,21 @@ class LegKinematics:
     world_angle: sp.Expr
     foot_height: sp.Expr
     foot_landing: sp.Expr
+    angle: sp.Expr = sp.Integer(0)
+    nc_force: sp.Expr = sp.Integer(0)
+    torque: sp.Expr = sp.Integer(0)
+    power: sp.Expr = sp.Integer(0)
+
+    @property
+    def total(self) -> sp.Expr:
+        return self.force + self.nc_force
 
 
 def leg_kinematics(model: LeggedModel, leg: SpringLeg, foot: sp.Symbol) -> LegKinematics:
-    """Hip position, length, force, potential and ground force of ``leg`` with its foot at
+    """Hip position, length, forces, potential and ground force of ``leg`` with its foot at
     (foot, 0); the foot height and ground x when held at its angle of attack."""
     b = model.body
-    q = b.q
+    q, qd = b.q, b.qd
     th = b.pitch
     d = sp.sympify(leg.hip_offset)
     hip = sp.Matrix([q[0] + d * sp.cos(th), q[1] + d * sp.sin(th)])
@@ -326,10 +413,45 @@ def leg_kinematics(model: LeggedModel, leg: SpringLeg, foot: sp.Symbol) -> LegKi
     potential = -sp.integrate(F_of.subs(leg.length, s), (s, leg.rest_length, leg.length))
     potential = sp.factor(sp.expand(potential)).subs(leg.length, L)
     F = F_of.subs(leg.length, L)
-    grf = F * rel / L
     a = leg.angle_of_attack - th if leg.frame == "body" else sp.sympify(leg.angle_of_attack)
     l0 = leg.rest_length
-    return LegKinematics(hip, L, F, potential, grf, a, hip[1] - l0 * sp.sin(a), hip[0] + l0 * sp.cos(a))
+    if leg.conservative:
+        grf = F * rel / L
+        return LegKinematics(hip, L, F, potential, grf, a, hip[1] - l0 * sp.sin(a), hip[0] + l0 * sp.cos(a))
+    # the leg's polar state (L, ψ) and its rates in the body's: hip − foot = L (−cos ψ, sin ψ)
+    psi = sp.atan2(rel[1], -rel[0])
+    L_dot, psi_dot = _rate(L, q, qd), _rate(psi, q, qd)
+    polar = {leg.length: L, leg.rate: L_dot, leg.angle: psi, leg.angle_rate: psi_dot}
+    polar = {k: v for k, v in polar.items() if k is not None}
+    Q = [sp.sympify(f) for f in leg.forces] if leg.forces else [sp.Integer(0), sp.Integer(0)]
+    D = sp.sympify(leg.dissipation)
+    damper = -sp.diff(D, leg.rate) if leg.rate is not None else sp.Integer(0)
+    nc = (damper + Q[0]).subs(polar, simultaneous=True)
+    tau = Q[1].subs(polar, simultaneous=True)
+    # ground force on the foot: the axial force along foot → hip, the torque's over L across it
+    # (along ∂(hip − foot)/∂ψ / L = (sin ψ, cos ψ): forward and, ahead of the foot, up)
+    e_psi = sp.Matrix([rel[1], -rel[0]]) / L
+    grf = (F + nc) * rel / L + tau / L * e_psi
+    power = nc * L_dot + tau * (psi_dot + _rate(th, q, qd))
+    return LegKinematics(hip, L, F, potential, grf, a, hip[1] - l0 * sp.sin(a), hip[0] + l0 * sp.cos(a),
+                         psi, nc, tau, power)
+
+
+def _liftoff_components(k: LegKinematics, mg: sp.Expr) -> list[sp.Expr]:
+    """A non-conservative leg's lift-off guard components: −F/(m g) (its axial force) and
+    −f_z/(m g) (its vertical ground force), each negative while the ground pushes."""
+    return [-k.total / mg, -k.grf[1] / mg]
+
+
+def _liftoff_rates(model: LeggedModel, legs, kin, q, qd, qdd, name: str, X) -> Function:
+    """The rates in a mode of its stance legs' lift-off guard components (they depend on q̇
+    through a damper, so their rates on the mode's q̇)."""
+    mg = model.body.mass * model.body.gravity
+    comps = [c for leg in legs for c in _liftoff_components(kin[leg.name], mg)]
+    rates = [(sp.Matrix([c]).jacobian(q) * qd + sp.Matrix([c]).jacobian(qd) * qdd)[0, 0] for c in comps]
+    return Function(f"liftoff_rates_{name}", f"the lift-off guard components of the stance legs in {name} "
+                    "(per leg in foot order: the axial force's, the vertical ground force's) and their rates in "
+                    "this mode", X, (("guards", _col(comps)), ("rates", _col(rates))))
 
 
 def _col(exprs) -> sp.Matrix:
@@ -375,23 +497,43 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
         Q = -sp.Matrix([sp.diff(Vg, s) for s in q])
         for leg in legs:
             Q += kin[leg.name].force * sp.Matrix([kin[leg.name].length]).jacobian(q).T
+            if not leg.conservative:  # the damper and actuator along the leg, the hip torque on ψ + pitch
+                k = kin[leg.name]
+                Q += k.nc_force * sp.Matrix([k.length]).jacobian(q).T
+                Q += k.torque * sp.Matrix([k.angle + b.pitch]).jacobian(q).T
         qdd = M.LUsolve(Q)
         xdot = sp.Matrix.vstack(qd, qdd, sp.zeros(len(feet), 1))
         stance = ", ".join(leg.name for leg in legs) or "no leg"
-        out.append(f(f"ode_{name}", f"x' = f(x, p) with {stance} in stance (the feet do not move)", X,
-                     (("xdot", xdot),)))
+        power = sum((kin[leg.name].power for leg in legs), sp.Integer(0))
+        if not model.conservative:
+            xdot = sp.Matrix.vstack(xdot, sp.Matrix([power]))
+        out.append(f(f"ode_{name}", f"x' = f(x, p) with {stance} in stance (the feet do not move"
+                     + ("; the work W' = P)" if not model.conservative else ")"), X, (("xdot", xdot),)))
         out.append(f(f"energy_{name}", f"energy E = T + V with {stance} in stance (gravity and leg springs)", X,
                      (("E", sp.Matrix([T + V])), ("T", sp.Matrix([T])), ("V", sp.Matrix([V])))))
+        if not model.conservative:
+            out.append(f(f"power_{name}", f"power P of the forces beyond the springs with {stance} in stance "
+                         "(dampers, actuators, hip torques): dE/dt = P", X, (("P", sp.Matrix([power])),)))
+            if legs:
+                out.append(_liftoff_rates(model, legs, kin, q, qd, qdd, name, X))
     for leg in model.legs:
         k = kin[leg.name]
         out.append(f(f"leg_{leg.name}", f"the {leg.name} leg in stance: its length, axial force (positive "
                      "pushing), the ground force on it (fx, fz) and its hip's position (x, z)", X,
-                     (("length", sp.Matrix([k.length])), ("force", sp.Matrix([k.force])), ("grf", k.grf),
+                     (("length", sp.Matrix([k.length])), ("force", sp.Matrix([k.total])), ("grf", k.grf),
                       ("hip", k.hip))))
-        g_lo = -k.force / mg
-        out.append(f(f"liftoff_{leg.name}", f"lift-off guard of the {leg.name} leg, -F/(m g): negative while it "
-                     "pushes, zero at lift-off; and its rate", X,
-                     (("guard", sp.Matrix([g_lo])), ("rate", sp.Matrix([_rate(g_lo, q, qd)])))))
+        if model.conservative:
+            g_lo = -k.force / mg
+            out.append(f(f"liftoff_{leg.name}", f"lift-off guard of the {leg.name} leg, -F/(m g): negative while "
+                         "it pushes, zero at lift-off; and its rate", X,
+                         (("guard", sp.Matrix([g_lo])), ("rate", sp.Matrix([_rate(g_lo, q, qd)])))))
+        else:  # the first zero of the axial force or of the vertical ground force (derive/mechanics.py's rule)
+            comps = _liftoff_components(k, mg)
+            out.append(f(f"liftoff_{leg.name}", f"lift-off guard of the {leg.name} leg: the larger of -F/(m g) (F its "
+                         "axial force: spring, damper and actuator) and -f_z/(m g) (its vertical ground force); "
+                         "negative while the ground pushes, zero at lift-off; and the two components (their rates "
+                         "depend on the mode: liftoff_rates_<mode>)", X,
+                         (("guard", sp.Matrix([sp.Max(*comps, evaluate=False)])), ("guards", sp.Matrix(comps)))))
         g_td = -k.foot_height / ell
         out.append(f(f"touchdown_{leg.name}", f"touchdown guard of the {leg.name} leg held at its angle of attack: "
                      "minus its foot height over the length scale (zero at touchdown, rising); its rate; and "
@@ -414,19 +556,23 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
         fixed = _section_fixed(b, section)
         if sleg is not None:
             fixed[feet[model.legs.index(sleg)]] = sp.Integer(0)
-        s_syms = tuple(sp.Symbol(f"s_{c.name}") for c in section.coordinates)
+        coords = section_coordinates(model, section)
+        s_syms = tuple(sp.Symbol(f"s_{c.name}") for c in coords)
         E = sp.Symbol("E")
-        sub = {**fixed, **dict(zip(section.coordinates, s_syms))}
-        V = (Vg + sum((kin[lg.name].potential for lg in legs_in), sp.Integer(0))).subs(sub)
-        r = energy_fixed_rate(T.subs(sub), section.energy_fixes, E - V)
-        sub[section.energy_fixes] = r
+        sub = {**fixed, **dict(zip(coords, s_syms))}
+        if model.conservative:
+            V = (Vg + sum((kin[lg.name].potential for lg in legs_in), sp.Integer(0))).subs(sub)
+            r = energy_fixed_rate(T.subs(sub), section.energy_fixes, E - V)
+            sub[section.energy_fixes] = r
+            how = f"and the energy E ({section.energy_fixes.name} > 0 from E; the other feet 0)"
+        else:
+            how = "(the state is free: E is not used; the other feet and the work 0)"
         x_s = _col([sub.get(s, sp.Integer(0)) for s in xs])
         out.append(f(f"section_{iname}_state", f"the hybrid state on {iname} from its coordinates s "
-                     f"({', '.join(c.name for c in section.coordinates)}) and the energy E "
-                     f"({section.energy_fixes.name} > 0 from E; the other feet 0)",
+                     f"({', '.join(c.name for c in coords)}) {how}",
                      (("s", s_syms), ("E", (E,)), ("p", ps)), (("x", x_s),)))
         out.append(f(f"section_{iname}_coords", f"the coordinates s of {iname} of a hybrid state", X,
-                     (("s", _col(section.coordinates)),)))
+                     (("s", _col(coords)),)))
     out += _metadata_functions(model)
     return tuple(out)
 
@@ -461,7 +607,8 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
     modes = tuple((mode_name(legs), tuple(leg.name for leg in legs)) for legs in model.modes())
     legs = tuple((leg.name, leg.description, leg.frame) for leg in model.legs)
     sections = tuple((instance_name(s, leg), s.name, s.kind, () if leg is None else (leg.name,),
-                      tuple(c.name for c in s.coordinates), s.energy_fixes.name, s.symmetric, s.description,
+                      tuple(c.name for c in section_coordinates(model, s)), s.energy_fixes.name, s.symmetric,
+                      s.description,
                       int(s.crossings))
                      for s, leg in section_instances(model))
     doc = (
@@ -498,6 +645,10 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
         f"FUNCTIONS = {tuple(fn.name for fn in functions)!r}",
         *metadata_lines(model),
     ]
+    if not model.conservative:  # (a conservative model's file has no such line: CONSERVATIVE defaults to True)
+        head[head.index("KIND = 'legged'") + 1:head.index("KIND = 'legged'") + 1] = [
+            "#: forces beyond the springs: the state ends with their work W, E(t) - E(0) = W(t); sections are free",
+            "CONSERVATIVE = False"]
     return _module(head, functions)
 
 

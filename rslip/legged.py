@@ -4,7 +4,9 @@
 generated CasADi functions, so :class:`rslip.params.Params` builds and validates its
 parameters) with what a hybrid multi-phase stride needs: the legs in foot order, the contact
 modes (the legs in stance; ``ode_<mode>``, ``energy_<mode>``) and the Poincaré sections the
-model declares. Its hybrid state is x = (q, q̇, one foot x per leg) (``state_names``).
+model declares. Its hybrid state is x = (q, q̇, one foot x per leg) (``state_names``); a
+non-conservative model (legs with dampers, actuators or hip torques) adds the work W of those
+forces (``work``), and its sections are free (:attr:`SectionSpec.free`).
 
 Load one with :func:`load`; :func:`available` names them. The modules come through
 :func:`rslip.model.generated_module`, the one door to generated/.
@@ -54,7 +56,8 @@ class SectionSpec:
         kind: ``vlo`` or ``apex``.
         mode: the contact mode in which it is crossed (the VLO's single support; flight).
         coordinates: the names of the free section coordinates s, in order.
-        energy_fixes: the name of the rate the energy fixes.
+        energy_fixes: the name of the rate the energy fixes (the forward rate: positive on the
+            section); in a free section (non-conservative model) it is the last coordinate.
         symmetric: the section's legs are identical: its map may return at any of its instances.
         description: one line.
         crossings: its map returns at this crossing (2 for a bounding stride's two apexes).
@@ -69,6 +72,12 @@ class SectionSpec:
     symmetric: bool
     description: str
     crossings: int = 1
+
+    @property
+    def free(self) -> bool:
+        """The energy fixes no coordinate (a non-conservative model: the energy changes from step
+        to step, so the rate it would fix is a coordinate of the section state)."""
+        return self.energy_fixes in self.coordinates
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,6 +100,11 @@ class LeggedModel(Model):
     def feet(self) -> slice:
         """The slice of the hybrid state that holds the feet's ground x."""
         return slice(2 * self.nq, 2 * self.nq + len(self.legs))
+
+    @property
+    def work(self) -> int | None:
+        """The index of the work W in the hybrid state (a non-conservative model), else None."""
+        return None if self.conservative else self.state_names.index("W")
 
     def mode(self, legs) -> Mode:
         """The contact mode with the legs ``legs`` (indices, any order) in stance."""
@@ -146,5 +160,6 @@ def _load(name: str, folder: str | None) -> LeggedModel:
         length_unit=mod.LENGTH_UNIT, hip_map=None, robot_fields=(), leg_guards=(),
         functions={f: getattr(mod, f) for f in mod.FUNCTIONS}, doc=mod.__doc__ or "",
         source=hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest(), folder=folder,
-        n_coordinates=int(mod.NQ), conservative=True, legs=legs, modes=modes, sections=sections,
+        n_coordinates=int(mod.NQ), conservative=bool(getattr(mod, "CONSERVATIVE", True)), legs=legs, modes=modes,
+        sections=sections,
         landing_angles=tuple(mod.LANDING_ANGLES))

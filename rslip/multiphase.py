@@ -17,7 +17,9 @@ energy E and fixed parameters:
 
 The system is square (f = 0; the durations are kept positive). Energy fixes one rate on the
 section, so the periodicity of the section coordinates closes the orbit (matching the fixed
-rate too would over-determine it). The section map's Jacobian DP = ∂s'/∂s comes from the
+rate too would over-determine it). A non-conservative model's section is free (its forward
+rate is a coordinate, the energy E unused): the periodicity then matches every rate, and the
+work W rides along in the state (no equation uses it). The section map's Jacobian DP = ∂s'/∂s comes from the
 implicit-function theorem on the discretised step (the event equations pin the durations, so
 the saltation at each event is included), and its eigenvalues are the gait's multipliers.
 Every solution is re-simulated with the accurate section map (``resimulation_residual``).
@@ -167,7 +169,7 @@ class CollocatedGait:
         status: IPOPT's return status.
         state: the section coordinates s*, shape (n,).
         coordinates: their names.
-        energy: the system energy E.
+        energy: the system energy E (at the start, for a free section).
         eigenvalues: every eigenvalue of the discretised section map DP(s*), largest modulus first.
         durations: each phase's duration, in the plan's order (a phase split by a section
             crossing on the way counts twice).
@@ -210,7 +212,7 @@ class CollocatedGait:
                          "mesh": {"intervals": self.mesh[0], "degree": self.mesh[1]}, "iterations": self.iterations})
 
 
-def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *, intervals: int = INTERVALS,
+def solve(model: LeggedModel, params: Params, section: str, s0, energy: float | None, *, intervals: int = INTERVALS,
           degree: int = DEGREE, stride: bool = False, crossings: int | None = None) -> CollocatedGait:
     """The gait near the section state s0 at energy E by multi-phase collocation.
 
@@ -218,7 +220,9 @@ def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *
     (:func:`rslip.sections.section_map`); ``intervals`` × ``degree`` is each phase's mesh.
     ``stride``: collocate the full stride (back at the same leg's section), else a step;
     ``crossings``: the map returns at this crossing of the section, default its declared one
-    (the earlier ones split a phase, their guard zero there).
+    (the earlier ones split a phase, their guard zero there). ``energy`` is None for a free
+    section (a non-conservative model): its section state, the forward rate included, is free,
+    and the gait's energy is that of its start.
     """
     first = sections.section_map(model, params, section, s0, energy, stride=stride, crossings=crossings,
                                  dense=True)
@@ -231,14 +235,15 @@ def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *
     for k in range(len(plan.modes)):
         lbx[prob.index[k][2]] = 0.0  # durations stay positive
     pv = params.vector()
+    e_nlp = 0.0 if energy is None else float(energy)  # a free section's state does not use it
     with _IPOPT_LOCK:
         t0 = time.perf_counter()
-        sol = solver(x0=x0, p=np.append(pv, energy), lbg=np.zeros(ng), ubg=np.zeros(ng), lbx=lbx, ubx=ubx)
+        sol = solver(x0=x0, p=np.append(pv, e_nlp), lbg=np.zeros(ng), ubg=np.zeros(ng), lbx=lbx, ubx=ubx)
         seconds = time.perf_counter() - t0
         stats = solver.stats()
     xs = np.asarray(sol["x"]).ravel()
     w, s = xs[:prob.nw], xs[prob.nw:]
-    Gw, Gs, Ow = prob.jac(w, s, pv, energy)
+    Gw, Gs, Ow = prob.jac(w, s, pv, e_nlp)
     dw_ds = -np.asarray(spla.splu(Gw.sparse().tocsc()).solve(np.asarray(Gs)))
     J = np.asarray(Ow @ dw_ds)
     eig = np.linalg.eigvals(J)
@@ -255,7 +260,8 @@ def solve(model: LeggedModel, params: Params, section: str, s0, energy: float, *
         resim = float(np.max(np.abs(re.s_next - s) / scale)) if re.ok and re.s_next is not None else math.inf
     except ValueError:
         resim = math.inf
-    return CollocatedGait(bool(stats["success"]), str(stats["return_status"]), s, start.coordinates, float(energy),
+    e_gait = sections.state_energy(model, params, start, x_start) if energy is None else float(energy)
+    return CollocatedGait(bool(stats["success"]), str(stats["return_status"]), s, start.coordinates, e_gait,
                           eig, durations, first.run.sequence, float(sum(durations)),
                           float(x_end[0] - x_start[0]),
                           float(sum(T for T, m in zip(durations, plan.modes) if len(m.legs) == 2)), resim,

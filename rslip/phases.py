@@ -6,10 +6,14 @@ q̇, feet) and a mode, :func:`simulate` integrates with DOP853 (scipy's, the acc
 integrator, rtol = atol = 1e-12 by default) and watches, after each step, every guard of the
 mode; each guard rises through zero at its event:
 
-* ``liftoff_<leg>`` of each stance leg: its force back at zero — the leg leaves the mode;
+* ``liftoff_<leg>`` of each stance leg: its force back at zero — the leg leaves the mode (a
+  damped leg leaves before its spring is at rest: the energy its spring holds then is lost, as
+  the massless leg's damper relaxes it, and the work W of a non-conservative model counts it);
 * ``touchdown_<leg>`` of each swing leg: its foot, held at the angle of attack, reaches the
   ground — the foot is placed where the generated function puts it and the leg joins the
-  mode (a leg that would land in tension, its force falling at once, is ``spring_tension``);
+  mode (a leg that would land in tension, its force rising at once, is ``spring_tension``; a
+  leg with forces beyond its spring is checked as a one-leg model's touchdown, rslip/rules.py:
+  its axial force, then its vertical ground force, ``ground_pull``);
 * ``section_<name>`` of each section to stop at that is crossed in this mode (VLO, apex); a
   crossing with the section's energy-fixed rate not positive (moving backward) is
   ``backward_liftoff``;
@@ -80,7 +84,8 @@ class HybridRun:
     Attributes:
         status: ``Status.OK`` (a section reached), ``SINGULAR_LEG`` (a fall or a stall),
             ``SPRING_TENSION`` (a leg that would land in tension, or a stance leg of x0 that
-            pulls: no phase is run), ``BACKWARD_LIFTOFF`` (the
+            pulls: no phase is run), ``GROUND_PULL`` (a leg whose vertical ground force would
+            pull at its touchdown), ``BACKWARD_LIFTOFF`` (the
             section crossed moving backward: the body turned back) or ``NO_LIFTOFF`` (no section
             within ``t_max`` or ``max_events``).
         phases: the phases in order.
@@ -88,7 +93,9 @@ class HybridRun:
         x_end: the state where the run ended (at the located event), shape (nx,).
         mode_end: the contact mode there.
         section: the section instance reached (``Status.OK``), else None.
-        energy_rel_error: the largest |E − E(x0)| / (m g ℓ) at the run's events and end.
+        energy_rel_error: the largest |E − E(x0) − (W − W(x0))| / (m g ℓ) at the run's events and
+            end: the energy balance (W, the work of the legs' forces beyond their springs, is 0 for
+            a conservative model: the energy's conservation).
         solutions: with ``dense``, each phase's dense solution x(t) (scipy OdeSolution), else ().
     """
 
@@ -208,6 +215,28 @@ def _solution(ts, pieces, dense):
     return OdeSolution(ts, pieces) if dense and pieces else None
 
 
+def _work(model: LeggedModel, x: np.ndarray) -> float:
+    return 0.0 if model.work is None else float(x[model.work])
+
+
+def _landing(model: LeggedModel, p, x: np.ndarray, mode: Mode, leg: int, eps: float) -> Status | None:
+    """The touchdown check of leg ``leg`` just placed (x in ``mode``, which has it in stance):
+    None when it may land, else ``SPRING_TENSION`` (its force rising above zero: a spring at
+    rest about to stretch; for a damped leg, a force that pulls) or ``GROUND_PULL`` (its vertical
+    ground force below, or at zero and falling: a hip torque's reaction would pull the foot).
+    ``eps``: the rate below which a rise is round-off (per time unit). A spring leg's guard is
+    zero at touchdown, so only its rate counts (the guard against round-off alone)."""
+    name = model.legs[leg].name
+    if model.conservative:
+        return Status.SPRING_TENSION if _scalar(model.native(f"liftoff_{name}")(x, p)[1]) > eps else None
+    g, r = (np.asarray(a, dtype=float).ravel() for a in model.native(f"liftoff_rates_{mode.name}")(x, p))
+    j = 2 * mode.legs.index(leg)
+    for guard, rate, status in zip(g[j:j + 2], r[j:j + 2], (Status.SPRING_TENSION, Status.GROUND_PULL)):
+        if guard > AT_ZERO or (guard >= -AT_ZERO and rate > eps):
+            return status
+    return None
+
+
 def energy(model: LeggedModel, params: Params, x: np.ndarray, mode: Mode) -> float:
     """The total energy of the hybrid state x in contact mode ``mode`` (parameters' unit)."""
     return _scalar(model.native(f"energy_{mode.name}")(np.asarray(x, dtype=float), params.vector())[0])
@@ -246,7 +275,7 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
     if x.shape != (model.nx,):
         raise ValueError(f"model {model.name}: the hybrid state has {model.nx} entries "
                          f"({', '.join(model.state_names)}), got shape {x.shape}")
-    e0 = energy(model, params, x, mode)
+    e0, w0 = energy(model, params, x, mode), _work(model, x)
     e_scale = params.mass * params.gravity * length
     for i in mode.legs:  # a stance leg must push (or be unloaded): one that pulls has lifted off already
         if _scalar(model.native(f"liftoff_{model.legs[i].name}")(x, p)[0]) > AT_ZERO:
@@ -273,8 +302,8 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
         phases.append(Phase(mode.name, legs, phases[-1].t_end if phases else 0.0, t,
                             g.name if g is not None else reason, x.copy()))
         sols.append(sol)
-        if np.all(np.isfinite(x)):
-            err = max(err, abs(energy(model, params, x, mode) - e0) / e_scale)
+        if np.all(np.isfinite(x)):  # E(t) − E(0) = W(t) − W(0); W = 0 for a conservative model
+            err = max(err, abs(energy(model, params, x, mode) - e0 - _work(model, x) + w0) / e_scale)
         if g is None:
             status = Status.SINGULAR_LEG if reason == "stall" else Status.NO_LIFTOFF
             break
@@ -299,14 +328,19 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
             foot = _scalar(model.native(f"touchdown_{leg.name}")(x, p)[2])
             x[model.feet.start + g.index] = foot
             mode = model.mode(mode.legs + (g.index,))
-            rate = _scalar(model.native(f"liftoff_{leg.name}")(x, p)[1])
-            if rate * tu > TENSION_EPS * max(1.0, float(np.abs(x[model.rates]).max()) * tu / length):
-                status = Status.SPRING_TENSION
+            bad = _landing(model, p, x, mode, g.index, TENSION_EPS * max(1.0, float(np.abs(x[model.rates]).max())
+                                                                            * tu / length) / tu)
+            if bad is not None:
+                status = bad
                 break
             zero = {f"liftoff_{leg.name}"}
             swing_since.pop(g.index, None)
         else:  # lift-off
-            mode = model.mode(tuple(i for i in mode.legs if i != g.index))
+            left = model.mode(tuple(i for i in mode.legs if i != g.index))
+            if model.work is not None:  # a damped leg leaves with its spring not at rest: the massless leg's
+                # damper takes what the spring holds as it relaxes to its rest length (a loss in W)
+                x[model.work] -= energy(model, params, x, mode) - energy(model, params, x, left)
+            mode = left
             zero = {f"touchdown_{leg.name}"}
             swing_since[g.index] = t
     return HybridRun(status, tuple(phases), np.array(x0, dtype=float), x, mode, section, err,

@@ -17,6 +17,20 @@ DP from central differences of the accurate map; its stability is every eigenval
 (the energy is fixed, so its multiplier 1 is not among them): stable when all lie inside the
 unit circle.
 
+**The setting: energy or speed.** A conservative model's gaits are sought at a given system
+energy E (``energy``) or at a given forward speed on the section (``speed``: the rate the
+energy fixes, ẋ at the VLO and the apex). At a given speed v, the energy of a section state s
+is that of its state with ẋ = v (:func:`energy_at_speed`), and the gait is the fixed point of
+s ↦ P(s; E(s, v)): on it the map returns ẋ' = v (the energy is conserved and s' = s), so it is
+the gait of the fixed-energy map at E* = E(s*, v), and its eigenvalues are that map's at E*
+(the stability of the orbit does not depend on how the setting is named).
+
+A **non-conservative** model (legs with dampers, actuators or hip torques) has free sections
+(:attr:`rslip.legged.SectionSpec.free`): the energy changes from step to step, so the rate it
+would fix is a coordinate (the VLO's s = (z, ż, ẋ)), and there is no setting: ``energy`` and
+``speed`` are None (:func:`fixed_points` takes ``speed`` as the first guess of the forward
+rate). Its runs balance the energy with the work of those forces (``energy_rel_error``).
+
 Units are the parameters' (dimensionless, or SI); times in the parameters' time unit.
 """
 from __future__ import annotations
@@ -52,7 +66,7 @@ class SectionStep:
     Attributes:
         start: the section instance the map starts on.
         s: the start's section coordinates, shape (n,).
-        energy: the system energy E (parameters' unit).
+        energy: the system energy E at the start (parameters' unit).
         run: the hybrid run (:class:`rslip.phases.HybridRun`), its phases and states.
         end: the section instance it reached, or None (the run failed: ``run.status``).
         s_next: the section coordinates there, shape (n,), or None.
@@ -97,19 +111,64 @@ def _first(model: LeggedModel, section: str) -> SectionSpec:
     return model.instances(section)[0]
 
 
-def section_state(model: LeggedModel, params: Params, instance: SectionSpec, s, energy: float) -> np.ndarray:
+def section_state(model: LeggedModel, params: Params, instance: SectionSpec, s, energy: float | None) -> np.ndarray:
     """The hybrid state on the section instance from its coordinates s and the energy E, shape
-    (nx,). ValueError when E cannot reach s (the fixed rate would be imaginary)."""
+    (nx,). ValueError when E cannot reach s (the fixed rate would be imaginary). A free section
+    (non-conservative model) takes no energy (None)."""
     s = np.asarray(s, dtype=float).ravel()
     if s.shape != (len(instance.coordinates),):
         raise ValueError(f"section {instance.section}: give its coordinates ({', '.join(instance.coordinates)}), "
                          f"got {s.size} values")
-    x = np.asarray(model.native(f"section_{instance.name}_state")(s, float(energy), params.vector())[0],
-                   dtype=float).ravel()
+    if instance.free and energy is not None:
+        raise ValueError(f"section {instance.section}: the model is non-conservative, its section state is free "
+                         f"({', '.join(instance.coordinates)}): no energy or speed sets it")
+    if not instance.free and (energy is None or not math.isfinite(energy)):
+        raise ValueError(f"section {instance.section}: give the energy or the speed")
+    x = np.asarray(model.native(f"section_{instance.name}_state")(s, 0.0 if energy is None else float(energy),
+                                                                  params.vector())[0], dtype=float).ravel()
     if not np.all(np.isfinite(x)):
         raise ValueError(f"section {instance.section}: the energy E = {energy:.10g} is below the potential energy at "
                          f"{dict(zip(instance.coordinates, s.tolist()))} (no real {instance.energy_fixes})")
     return x
+
+
+def state_energy(model: LeggedModel, params: Params, instance: SectionSpec, x) -> float:
+    """The system energy of a hybrid state x on the section instance (in its mode)."""
+    return float(np.asarray(model.native(f"energy_{instance.mode.name}")(np.asarray(x, dtype=float),
+                                                                         params.vector())[0]).ravel()[0])
+
+
+def energy_at_speed(model: LeggedModel, params: Params, instance: SectionSpec, s, speed: float) -> float:
+    """The system energy of the state on a conservative model's section instance with
+    coordinates s and its forward rate (the rate the energy fixes, ẋ) at ``speed`` (parameters'
+    unit, > 0)."""
+    if instance.free:
+        raise ValueError(f"section {instance.section}: the model is non-conservative; {instance.energy_fixes} is a "
+                         "coordinate of its free section state, not a setting")
+    if not (math.isfinite(speed) and speed > 0):
+        raise ValueError(f"speed: the forward speed {instance.energy_fixes} on the section must be positive, got "
+                         f"{speed!r}")
+    s = np.asarray(s, dtype=float).ravel()
+    if s.shape != (len(instance.coordinates),):
+        raise ValueError(f"section {instance.section}: give its coordinates ({', '.join(instance.coordinates)}), "
+                         f"got {s.size} values")
+    # the section's kind and coordinates fix every entry but the forward rate; any energy above the
+    # potential gives them (the forward rate is then replaced by the speed)
+    x = np.asarray(model.native(f"section_{instance.name}_state")(s, 1e300, params.vector())[0],
+                   dtype=float).ravel()
+    x[model.state_names.index(instance.energy_fixes)] = float(speed)
+    return state_energy(model, params, instance, x)
+
+
+def _setting_energy(model: LeggedModel, params: Params, start: SectionSpec, s, energy: float | None,
+                    speed: float | None) -> float | None:
+    """The energy of a map from s: ``energy``, or that of s at ``speed`` (one of them; neither
+    for a free section)."""
+    if speed is None:
+        return energy
+    if energy is not None:
+        raise ValueError("give the energy or the speed, not both")
+    return energy_at_speed(model, params, start, s, speed)
 
 
 def section_coords(model: LeggedModel, params: Params, instance: SectionSpec, x) -> np.ndarray:
@@ -118,16 +177,20 @@ def section_coords(model: LeggedModel, params: Params, instance: SectionSpec, x)
                                                                        params.vector())[0], dtype=float).ravel()
 
 
-def section_map(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-                crossings: int | None = None, dense: bool = False, rtol: float = 1e-12,
-                atol: float = 1e-12) -> SectionStep:
+def section_map(model: LeggedModel, params: Params, section: str, s, energy: float | None, *,
+                speed: float | None = None, stride: bool = False, crossings: int | None = None,
+                dense: bool = False, rtol: float = 1e-12, atol: float = 1e-12) -> SectionStep:
     """P(s): from the section's first instance at coordinates s and energy E to its next crossing.
 
     Args:
         model, params: the legged model and its parameters.
         section: the declared section's name (``vlo``, ``apex``).
         s: the section coordinates (:attr:`rslip.legged.SectionSpec.coordinates`), shape (n,).
-        energy: the system energy E (parameters' unit).
+        energy: the system energy E (parameters' unit); None with ``speed``, or for a free
+            section (a non-conservative model).
+        speed: instead of ``energy``, the forward speed on the section (the rate the energy
+            fixes, parameters' unit): the energy is that of s at this speed
+            (:func:`energy_at_speed`).
         stride: return at the same instance (a full stride), also for a symmetric section.
         crossings: return at this crossing; default the section's declared one (2 for a bounding
             stride from apex to apex: it has two flights, each with its apex).
@@ -136,26 +199,30 @@ def section_map(model: LeggedModel, params: Params, section: str, s, energy: flo
     start = _first(model, section)
     crossings = start.crossings if crossings is None else crossings
     stops = model.instances(section) if start.symmetric and not stride else (start,)
+    energy = _setting_energy(model, params, start, s, energy, speed)
     x0 = section_state(model, params, start, s, energy)
     run = simulate(model, params, x0, start.mode, stop=stops, dense=dense, rtol=rtol, atol=atol,
                    started_on=(f"section_{start.name}",), crossings=crossings)
     end = run.section
     s_next = section_coords(model, params, end, run.x_end) if end is not None else None
-    return SectionStep(start, np.asarray(s, dtype=float).ravel(), float(energy), run, end, s_next)
+    e0 = state_energy(model, params, start, x0) if energy is None else float(energy)
+    return SectionStep(start, np.asarray(s, dtype=float).ravel(), e0, run, end, s_next)
 
 
-def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float, *, stride: bool = False,
-             crossings: int | None = None, step: float = FD_STEP) -> np.ndarray:
+def jacobian(model: LeggedModel, params: Params, section: str, s, energy: float | None, *,
+             speed: float | None = None, stride: bool = False, crossings: int | None = None,
+             step: float = FD_STEP) -> np.ndarray:
     """DP(s), shape (n, n), by central differences of the accurate section map (steps ``step``
-    times each coordinate's scale). ValueError when a perturbed map fails."""
+    times each coordinate's scale), at fixed ``energy`` or, with ``speed``, of s ↦ P(s; E(s, v)).
+    ValueError when a perturbed map fails."""
     s = np.asarray(s, dtype=float).ravel()
     h = step * _scales(model, params, _first(model, section).coordinates)
     J = np.empty((s.size, s.size))
     for j in range(s.size):
         e = np.zeros(s.size)
         e[j] = h[j]
-        plus, minus = (section_map(model, params, section, s + d, energy, stride=stride, crossings=crossings)
-                       for d in (e, -e))
+        plus, minus = (section_map(model, params, section, s + d, energy, speed=speed, stride=stride,
+                                   crossings=crossings) for d in (e, -e))
         if not (plus.ok and minus.ok):
             bad = plus if not plus.ok else minus
             raise ValueError(f"the section map fails next to s = {s.tolist()} ({bad.status})")
@@ -173,8 +240,10 @@ class SectionGait:
         section: the declared section (``vlo``).
         coordinates: the section coordinates' names.
         state: s*, shape (n,).
-        energy: the system energy E.
-        fixed_rate: (name, value) of the rate the energy fixes on the section (ẋ at VLO).
+        energy: the system energy E (at the section: a non-conservative gait's energy is that of
+            its section state).
+        fixed_rate: (name, value) of the rate the energy fixes on the section (ẋ at VLO: the
+            gait's forward speed, :attr:`speed`; a coordinate of a free section).
         eigenvalues: every eigenvalue of DP(s*), complex, shape (n,), largest modulus first.
         phases: the phase sequence from section to section (mode names).
         period: the time from section to section.
@@ -182,8 +251,10 @@ class SectionGait:
         double_support: the time with two legs in stance.
         residual: |P(s*) − s*| relative to the scales.
         stride: whether the map is the full stride (else a step of a symmetric section).
-        energy_rel_error: the run's largest |ΔE| / (m g ℓ).
+        energy_rel_error: the run's largest |ΔE − W| / (m g ℓ) (W = 0 for a conservative model).
         crossings: the map returns at this crossing of the section.
+        setting: how the gait was sought: ``energy`` (at a given energy), ``speed`` (at a given
+            forward speed) or ``free`` (a non-conservative model: no setting).
     """
 
     model: str
@@ -201,6 +272,12 @@ class SectionGait:
     stride: bool
     energy_rel_error: float
     crossings: int = 1
+    setting: str = "energy"
+
+    @property
+    def speed(self) -> float:
+        """The forward speed on the section (the rate the energy fixes: ẋ)."""
+        return self.fixed_rate[1]
 
     @property
     def stable(self) -> bool:
@@ -215,7 +292,8 @@ class SectionGait:
     def to_dict(self) -> dict:
         """JSON-ready: ``section`` (its name and state {name: value} with the energy-fixed rate),
         ``eigenvalues`` as [re, im] pairs, ``stable``, ``phases``, ``period``, ``step_length``,
-        ``double_support_time``, ``energy``, ``residual``, ``map`` (``step`` or ``stride``)."""
+        ``double_support_time``, ``energy`` and ``speed`` (the forward rate on the section),
+        ``setting``, ``residual``, ``map`` (``step`` or ``stride``)."""
         state = dict(zip(self.coordinates, self.state.tolist()))
         state[self.fixed_rate[0]] = self.fixed_rate[1]
         return jsonable({"model": self.model, "section": {"name": self.section, "state": state},
@@ -223,7 +301,8 @@ class SectionGait:
                          "multipliers": self.multipliers, "stable": self.stable, "phases": list(self.phases),
                          "period": self.period, "step_length": self.step_length,
                          "double_support_time": self.double_support, "energy": self.energy,
-                         "residual": self.residual, "map": "stride" if self.stride else "step",
+                         "speed": self.speed, "setting": self.setting, "residual": self.residual,
+                         "map": "stride" if self.stride else "step",
                          "crossings": self.crossings,
                          "energy_rel_error": self.energy_rel_error})
 
@@ -232,13 +311,16 @@ class NoConvergence(ValueError):
     """Newton's method on the section map did not converge (the message says why)."""
 
 
-def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float, *, stride: bool = False,
-                crossings: int | None = None, tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
-    """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy, each step
-    halved (at most :data:`rslip.sections.MAX_HALVINGS` times) until the map succeeds and |P(s) − s| decreases.
+def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: float | None, *,
+                speed: float | None = None, stride: bool = False, crossings: int | None = None,
+                tol: float = NEWTON_TOL, max_iter: int = 30) -> SectionGait:
+    """The gait s* = P(s*) near s0 by Newton's method on P(s) − s at fixed energy (or speed), each
+    step halved (at most :data:`rslip.sections.MAX_HALVINGS` times) until the map succeeds and
+    |P(s) − s| decreases. With ``speed``, the map is s ↦ P(s; E(s, v)) (module docstring) and the
+    gait's eigenvalues are the fixed-energy map's at its energy.
 
     Args:
-        model, params, section, energy, stride, crossings: as :func:`rslip.sections.section_map`.
+        model, params, section, energy, speed, stride, crossings: as :func:`rslip.sections.section_map`.
         s0: the first guess of the section coordinates, shape (n,).
         tol: convergence on |P(s) − s| relative to the coordinates' scales.
         max_iter: the most Newton steps.
@@ -253,7 +335,7 @@ def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: fl
     def residual(s):
         """(step, F) of the map at s, or (None, None) where it fails."""
         try:
-            st = section_map(model, params, section, s, energy, stride=stride, crossings=crossings)
+            st = section_map(model, params, section, s, energy, speed=speed, stride=stride, crossings=crossings)
         except ValueError:
             return None, None
         if not st.ok or st.s_next is None:
@@ -268,9 +350,11 @@ def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: fl
         assert step is not None
         size = float(np.max(np.abs(F) / scale))
         if size < tol:
-            return _gait(model, params, section, s, energy, step, stride, crossings, size)
+            setting = "free" if start.free else "speed" if speed is not None else "energy"
+            return _gait(model, params, section, s, None if start.free else step.energy, step, stride, crossings,
+                         size, setting)
         try:
-            J = jacobian(model, params, section, s, energy, stride=stride, crossings=crossings)
+            J = jacobian(model, params, section, s, energy, speed=speed, stride=stride, crossings=crossings)
             ds = np.linalg.solve(J - np.eye(s.size), -F)
         except (ValueError, np.linalg.LinAlgError) as e:
             raise NoConvergence(str(e)) from None
@@ -287,17 +371,18 @@ def fixed_point(model: LeggedModel, params: Params, section: str, s0, energy: fl
                         f"{np.asarray(s0).tolist()}")
 
 
-def _gait(model, params, section, s, energy, step: SectionStep, stride, crossings, residual) -> SectionGait:
+def _gait(model, params, section, s, energy, step: SectionStep, stride, crossings, residual,
+          setting: str = "energy") -> SectionGait:
     start = step.start
     J = jacobian(model, params, section, s, energy, stride=stride, crossings=crossings)
     eig = np.linalg.eigvals(J)
     eig = eig[np.argsort(-np.abs(eig), kind="stable")]
     x0 = step.run.x0
     fixed = start.energy_fixes
-    return SectionGait(model.name, start.section, start.coordinates, s.copy(), float(energy),
+    return SectionGait(model.name, start.section, start.coordinates, s.copy(), float(step.energy),
                        (fixed, float(x0[model.state_names.index(fixed)])), eig, step.run.sequence,
                        step.period, step.step_length, step.run.time_in(2), residual, bool(stride),
-                       step.run.energy_rel_error, int(start.crossings if crossings is None else crossings))
+                       step.run.energy_rel_error, int(start.crossings if crossings is None else crossings), setting)
 
 
 #: the range of the length coordinates of :func:`default_seeds`, in length scales, per section kind:
@@ -305,29 +390,41 @@ def _gait(model, params, section, s, energy, step: SectionStep, stride, crossing
 SEED_RANGE = {"vlo": (0.85, 0.99), "apex": (0.9, 1.3)}
 
 
-def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7) -> list[np.ndarray]:
+def default_seeds(model: LeggedModel, params: Params, section: str, n: int = 7, *,
+                  speed: float | None = None) -> list[np.ndarray]:
     """First guesses for :func:`fixed_points`: each length coordinate over its kind's
     :data:`SEED_RANGE` in ``n`` values, each rate 0 (the symmetric gaits have none at the VLO and
-    the apex)."""
+    the apex), but the forward rate of a free section: ``speed`` (required there)."""
     start = _first(model, section)
+    if start.free and speed is None:
+        raise ValueError(f"section {section}: the model is non-conservative; give a first guess of its forward speed "
+                         f"{start.energy_fixes} (speed) or the seeds")
     lo, hi = SEED_RANGE[start.kind]
     axes = []
     for name in start.coordinates:
         unit = model.state_units[model.state_names.index(name)]
+        if start.free and name == start.energy_fixes:
+            axes.append(np.array([float(speed)]))  # type: ignore[arg-type]
+            continue
         axes.append(np.linspace(lo, hi, n) * params.length_scale if unit == "length" else np.zeros(1))
     return [np.array(c) for c in np.array(np.meshgrid(*axes, indexing="ij")).reshape(len(axes), -1).T]
 
 
-def fixed_points(model: LeggedModel, params: Params, section: str, energy: float, *, seeds=None,
-                 stride: bool = False, crossings: int | None = None) -> list[SectionGait]:
+def fixed_points(model: LeggedModel, params: Params, section: str, energy: float | None, *, seeds=None,
+                 speed: float | None = None, stride: bool = False,
+                 crossings: int | None = None) -> list[SectionGait]:
     """Every gait Newton finds from ``seeds`` (default :func:`default_seeds`), one per fixed
-    point, ordered by their first coordinate."""
+    point, ordered by their first coordinate; at ``energy`` or ``speed`` (for a free section,
+    ``speed`` is only the first guess of the forward rate)."""
     start = _first(model, section)
     scale = _scales(model, params, start.coordinates)
     found: list[SectionGait] = []
-    for s0 in default_seeds(model, params, section) if seeds is None else seeds:
+    if seeds is None:
+        seeds = default_seeds(model, params, section, speed=speed if start.free else None)
+    for s0 in seeds:
         try:
-            gait = fixed_point(model, params, section, s0, energy, stride=stride, crossings=crossings)
+            gait = fixed_point(model, params, section, s0, energy, speed=None if start.free else speed,
+                               stride=stride, crossings=crossings)
         except NoConvergence:
             continue
         if all(np.max(np.abs(gait.state - f.state) / scale) > SAME_GAIT for f in found):
@@ -370,12 +467,14 @@ class SectionSteps:
         return jsonable({"steps": self.steps, "reason": self.reason, "states": self.states, "cap": self.cap})
 
 
-def steps_to_fall(model: LeggedModel, params: Params, section: str, s, energy: float, *, cap: int = STEP_CAP,
-                  stride: bool = False, crossings: int | None = None) -> SectionSteps:
+def steps_to_fall(model: LeggedModel, params: Params, section: str, s, energy: float | None, *, cap: int = STEP_CAP,
+                  speed: float | None = None, stride: bool = False, crossings: int | None = None) -> SectionSteps:
     """Apply the section map from s at energy E until it fails (a fall: the body on the ground or
-    a failed leg event) or ``cap`` maps succeed; arguments as :func:`section_map`."""
+    a failed leg event) or ``cap`` maps succeed; arguments as :func:`section_map` (with ``speed``,
+    the energy is that of the start at that speed, and it is conserved)."""
     if int(cap) != cap or cap < 1:
         raise ValueError(f"cap must be a positive whole number, got {cap!r}")
+    energy = _setting_energy(model, params, _first(model, section), s, energy, speed)
     states = [np.asarray(s, dtype=float).ravel()]
     for _ in range(int(cap)):
         step = section_map(model, params, section, states[-1], energy, stride=stride, crossings=crossings)
@@ -385,14 +484,16 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, s, energy: f
     return SectionSteps(len(states) - 1, None, np.array(states), int(cap))
 
 
-def trajectory(model: LeggedModel, params: Params, section: str, s, energy: float, *, steps: int = 1,
-               samples: int = 100, stride: bool = False, crossings: int | None = None):
+def trajectory(model: LeggedModel, params: Params, section: str, s, energy: float | None, *, steps: int = 1,
+               samples: int = 100, speed: float | None = None, stride: bool = False,
+               crossings: int | None = None):
     """Up to ``steps`` consecutive section maps from s, sampled (:func:`rslip.phases.sample`):
     ``(samples, runs)``, the :class:`rslip.phases.HybridRun` of each (the last may have failed).
 
     Each map after the first goes on from the last one's end state (its legs as they are: the
     next step of a symmetric gait starts on the other leg), so the legs keep their names."""
-    first = section_map(model, params, section, s, energy, stride=stride, crossings=crossings, dense=True)
+    first = section_map(model, params, section, s, energy, speed=speed, stride=stride, crossings=crossings,
+                        dense=True)
     start = first.start
     crossings = start.crossings if crossings is None else crossings
     stops = model.instances(section) if start.symmetric and not stride else (start,)

@@ -115,7 +115,9 @@ def test_models_lists_the_legged_models_apart(capsys):
     d = json.loads(out)
     assert code == 0 and {m["name"] for m in d["models"]} == set(available())
     legged = {m["name"]: m for m in d["legged_models"]}
-    assert set(legged) == {"bipedal_slip", "bounding_quadruped"}
+    assert set(legged) == {"bipedal_slip", "bounding_quadruped", "damped_bipedal_slip"}
+    assert legged["bipedal_slip"]["conservative"] and not legged["damped_bipedal_slip"]["conservative"]
+    assert legged["damped_bipedal_slip"]["sections"][0]["coordinates"] == ["z", "z_dot", "x_dot"]
     q = legged["bounding_quadruped"]
     assert [leg["name"] for leg in q["legs"]] == ["hind", "front"] and q["landing_angles"] == ["alpha_hind",
                                                                                                 "alpha_front"]

@@ -42,13 +42,15 @@ def model_entry(name: str) -> dict:
                           "energy_fixes": m.instances(sec)[0].energy_fixes,
                           "crossings": m.instances(sec)[0].crossings,
                           "description": m.instances(sec)[0].description} for sec in m.section_names()],
-            "landing_angles": list(m.landing_angles), "conservative": True}
+            "landing_angles": list(m.landing_angles), "conservative": m.conservative}
 
 
 def entry_text(e: dict) -> str:
     params = ", ".join(f"{p['name']} [{p['unit']}]" + (f" = {p['default']:g}" if p["default"] is not None else "")
                        for p in e["parameters"])
-    secs = "; ".join(f"{s['name']} ({', '.join(s['coordinates'])}; {s['energy_fixes']} from E)" for s in e["sections"])
+    secs = "; ".join(f"{s['name']} ({', '.join(s['coordinates'])}; "
+                     + (f"{s['energy_fixes']} from E)" if e["conservative"] else "free: non-conservative)")
+                     for s in e["sections"])
     return (f"{e['name']} ({e['label']}, legged: legs {', '.join(leg['name'] for leg in e['legs'])}; "
             f"modes {', '.join(md['name'] for md in e['modes'])})\n  parameters: {params}\n  sections: {secs}\n"
             f"  --beta sets {', '.join(e['landing_angles'])}; runs: stride, steps, trajectory, fixed-points, "
