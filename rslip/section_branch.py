@@ -108,18 +108,21 @@ class SectionBranch:
                          "stability_changes": [cross(c) for c in self.stability_changes]})
 
 
-def _setting(model: LeggedModel, params: Params, parameter: str, value: float, energy: float):
-    """(params, energy) with the continued setting at ``value``."""
+def _setting(model: LeggedModel, params: Params, parameter: str, value: float, energy: float | None):
+    """(params, energy) with the continued setting at ``value`` (energy None: at a given speed,
+    or a free section)."""
     if parameter == "energy":
         return params, float(value)
     if parameter == "beta":
-        return landing_angle_params(model, params, float(value)), float(energy)
-    return params.replace(**{parameter: float(value)}), float(energy)
+        return landing_angle_params(model, params, float(value)), energy
+    return params.replace(**{parameter: float(value)}), energy
 
 
-def start_value(model: LeggedModel, params: Params, parameter: str, energy: float) -> float:
+def start_value(model: LeggedModel, params: Params, parameter: str, energy: float | None) -> float:
     """The continued setting's value in ``params``/``energy`` (library units)."""
     if parameter == "energy":
+        if energy is None:
+            raise ValueError("parameter energy: the setting is not the energy (a given speed, or a free section)")
         return float(energy)
     if parameter == "beta":
         if not model.landing_angles:
@@ -157,12 +160,14 @@ def _correct(F, A, t, yp, n):
     return False, yc
 
 
-def continuation(model: LeggedModel, params: Params, section: str, energy: float, s0, *, parameter: str,
-                 to: float, steps: int = 20, max_steps: int | None = None, stride: bool = False) -> SectionBranch:
-    """Follow the gait near s0 (at ``params``/``energy``) as ``parameter`` goes to ``to``.
+def continuation(model: LeggedModel, params: Params, section: str, energy: float | None, s0, *, parameter: str,
+                 to: float, steps: int = 20, max_steps: int | None = None, stride: bool = False,
+                 speed: float | None = None) -> SectionBranch:
+    """Follow the gait near s0 (at ``params``/``energy``, or at ``speed``) as ``parameter`` goes to ``to``.
 
     Args:
-        model, params, section, energy, stride: as :func:`rslip.sections.section_map`.
+        model, params, section, energy, speed, stride: as :func:`rslip.sections.section_map`
+            (with ``speed`` the branch is at that forward speed: each gait's energy follows).
         s0: a first guess of the start gait's section coordinates, shape (n,).
         parameter: ``beta`` (every angle of attack, radians), ``energy``, or a parameter or
             settable group (its declared units).
@@ -191,7 +196,7 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
         """(P(s) − s)/scale at (u, μ), or None where the map fails."""
         try:
             p, e = _setting(model, params, parameter, lam(mu), energy)
-            st = section_map(model, p, section, u * scale, e, stride=stride)
+            st = section_map(model, p, section, u * scale, e, speed=speed, stride=stride)
         except ValueError:
             return None
         if not st.ok or st.s_next is None:
@@ -202,7 +207,8 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
         """[DP − I, ∂F/∂μ] in the scaled variables, shape (n, n + 1); ValueError where a map fails."""
         p, e = _setting(model, params, parameter, lam(mu), energy)
         J = np.empty((n, n + 1))
-        J[:, :n] = jacobian(model, p, section, u * scale, e, stride=stride) * scale[None, :] / scale[:, None] \
+        J[:, :n] = jacobian(model, p, section, u * scale, e, speed=speed, stride=stride) * scale[None, :] \
+            / scale[:, None] \
             - np.eye(n)
         d = FD_STEP
         fp, fm = F(u, mu + d), F(u, mu - d)
@@ -213,7 +219,7 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
 
     def gait_at(mu, s_guess) -> SectionGait:
         p, e = _setting(model, params, parameter, lam(mu), energy)
-        return fixed_point(model, p, section, s_guess, e, stride=stride)
+        return fixed_point(model, p, section, s_guess, e, speed=speed, stride=stride)
 
     g = gait_at(0.0, s0)
     u, mu = g.state / scale, 0.0
@@ -254,7 +260,7 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
         try:
             J_new = full_jacobian(u_new, mu_new)
             p, e = _setting(model, params, parameter, lam(mu_new), energy)
-            g_new = fixed_point(model, p, section, u_new * scale, e, stride=stride)
+            g_new = fixed_point(model, p, section, u_new * scale, e, speed=speed, stride=stride)
         except (ValueError, NoConvergence):
             h /= 2
             if h < MIN_STEP * h_max:

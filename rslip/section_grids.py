@@ -31,7 +31,7 @@ from rslip import __version__, sweep
 from rslip.crossings import crossings
 from rslip.legged import LeggedModel
 from rslip.params import Params
-from rslip.sections import STEP_CAP, landing_angle_params, section_map
+from rslip.sections import STEP_CAP, energy_at_speed, landing_angle_params, section_map
 from rslip.status import Status
 
 #: the reason code of a cell whose section state the energy cannot reach (below the potential energy)
@@ -85,9 +85,15 @@ def axes_of(model: LeggedModel, params: Params, section: str, axes: dict) -> lis
     return out
 
 
-def _cells(model, params, section, energy, axes: list[Axis], state: dict):
-    """Each cell's (parameter changes, energy, s), C order over the axes."""
-    coords = model.instances(section)[0].coordinates
+def _cells(model, params, section, energy, axes: list[Axis], state: dict, speed: float | None = None):
+    """Each cell's (parameter changes, energy, s), C order over the axes; at a given ``speed``,
+    each cell's energy is that of its section state at that forward speed (None for a free
+    section: a non-conservative model's)."""
+    start = model.instances(section)[0]
+    coords = start.coordinates
+    if any(a.kind == "energy" for a in axes) and (speed is not None or start.free):
+        raise ValueError("axis energy: " + ("the setting is the speed" if speed is not None else
+                                            "the model is non-conservative: its section state is free"))
     on_axis = {a.name for a in axes if a.kind == "coordinate"}
     missing = [c for c in coords if c not in on_axis and c not in state]
     extra = sorted(set(state) - set(coords))
@@ -104,8 +110,11 @@ def _cells(model, params, section, energy, axes: list[Axis], state: dict):
         changes = {a.name: vals[a.name] for a in axes if a.kind == "parameter"}
         if "beta" in vals:
             changes.update({n: math.radians(vals["beta"]) for n in model.landing_angles})
-        e = vals.get("energy", float(energy))
         s = [vals[c] if c in on_axis else float(state[c]) for c in coords]
+        if speed is not None:
+            e: float | None = energy_at_speed(model, _params(params, changes), start, s, float(speed))
+        else:
+            e = vals.get("energy", None if energy is None else float(energy))
         out.append((changes, e, s))
     return out
 
@@ -156,8 +165,10 @@ def _reason_attrs() -> dict:
             "flag_meanings": " ".join(["unreachable", *Status.reasons()])}
 
 
-def _attrs(model: LeggedModel, params: Params, section: str, energy: float, state: dict, title: str) -> dict:
-    a = {"model": model.name, "section": section, "energy": float(energy), "rslip_version": __version__,
+def _attrs(model: LeggedModel, params: Params, section: str, energy: float | None, state: dict, title: str,
+           speed: float | None = None) -> dict:
+    a = {"model": model.name, "section": section, "energy": math.nan if energy is None else float(energy),
+         "speed": math.nan if speed is None else float(speed), "rslip_version": __version__,
          "title": title, "beta_deg": math.degrees(float(getattr(params, model.landing_angles[0])))
          if model.landing_angles else math.nan}
     for name in model.param_names:
@@ -176,11 +187,11 @@ def _coords(axes: list[Axis]) -> dict:
 
 
 def _run(model, params, section, energy, axes, state, fn, extra, *, workers, scheduler, progress, desc,
-         store=None, resume=False, chunk=CHUNK):
+         store=None, resume=False, chunk=CHUNK, speed=None):
     ax = axes_of(model, params, section, axes)
     if not ax:
         raise ValueError("axes: give at least one axis")
-    cells = _cells(model, params, section, energy, ax, dict(state))
+    cells = _cells(model, params, section, energy, ax, dict(state), speed)
     chunks = [sweep.Chunk(i, fn, (model, params, section, cells[c:c + chunk], *extra))
               for i, c in enumerate(range(0, len(cells), chunk))]
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, scheduler=scheduler, progress=progress,
@@ -188,13 +199,14 @@ def _run(model, params, section, energy, axes, state, fn, extra, *, workers, sch
     return ax, res
 
 
-def return_map(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
-               state: dict | None = None, stride: bool = False, workers: int | None = None, scheduler=None,
-               progress: bool = True) -> xr.Dataset:
+def return_map(model: LeggedModel, params: Params, section: str, energy: float | None, *, axes: dict,
+               state: dict | None = None, speed: float | None = None, stride: bool = False,
+               workers: int | None = None, scheduler=None, progress: bool = True) -> xr.Dataset:
     """The section map P(s) on a grid: per cell, every next section coordinate.
 
     Args:
-        model, params, section, energy, stride: as :func:`rslip.sections.section_map`.
+        model, params, section, energy, speed, stride: as :func:`rslip.sections.section_map`
+            (with ``speed``, each cell's energy is that of its section state at that speed).
         axes: name → values (module docstring), e.g. ``{"z": np.linspace(0.96, 0.99, 31)}``.
         state: the section coordinates not on an axis (name → value).
         workers, scheduler, progress: as :func:`rslip.sweep.run`.
@@ -206,7 +218,7 @@ def return_map(model: LeggedModel, params: Params, section: str, energy: float, 
     state = dict(state or {})
     coords = model.instances(section)[0].coordinates
     ax, res = _run(model, params, section, energy, axes, state, _return_chunk, (bool(stride),), workers=workers,
-                   scheduler=scheduler, progress=progress, desc=f"{model.name} return map")
+                   scheduler=scheduler, progress=progress, desc=f"{model.name} return map", speed=speed)
     shape = tuple(a.values.size for a in ax)
     dims = tuple(a.name for a in ax)
     nxt = np.concatenate([r["next"] for r in res]).reshape(*shape, len(coords))
@@ -218,7 +230,7 @@ def return_map(model: LeggedModel, params: Params, section: str, energy: float, 
     data["reason"] = (dims, np.concatenate([r["status"] for r in res]).reshape(shape), _reason_attrs())
     return xr.Dataset(data, coords=_coords(ax),
                       attrs={**_attrs(model, params, section, energy, state, f"return map of the {model.label} "
-                                      f"model on its {section} section"), "map": "stride" if stride else "step"})
+                                      f"model on its {section} section", speed), "map": "stride" if stride else "step"})
 
 
 def return_map_crossings(ds: xr.Dataset) -> list[dict]:
@@ -235,9 +247,9 @@ def return_map_crossings(ds: xr.Dataset) -> list[dict]:
             for x in crossings(ds[c].values, ds[f"{c}_next"].values)]
 
 
-def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: float, *, axes: dict,
-                  state: dict | None = None, cap: int = STEP_CAP, stride: bool = False, workers: int | None = None,
-                  scheduler=None, progress: bool = True, out=None, resume: bool = False,
+def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: float | None, *, axes: dict,
+                  state: dict | None = None, cap: int = STEP_CAP, speed: float | None = None, stride: bool = False,
+                  workers: int | None = None, scheduler=None, progress: bool = True, out=None, resume: bool = False,
                   chunk: int = CHUNK) -> xr.Dataset:
     """Steps-to-fall from every cell of a grid of section states and settings.
 
@@ -245,7 +257,7 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
     on the ground or a failed leg event) or ``cap`` maps succeed (:func:`rslip.sections.steps_to_fall`).
 
     Args:
-        model, params, section, energy, stride: as :func:`rslip.sections.section_map`.
+        model, params, section, energy, speed, stride: as :func:`return_map`.
         axes: name → values (module docstring), e.g. ``{"z": ..., "beta": ...}`` (VLO height × angle of attack).
         state: the section coordinates not on an axis.
         cap: the most maps counted per cell.
@@ -264,14 +276,14 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
     if out is not None:
         from pathlib import Path
         key = sweep.sweep_key({"kind": "section_steps_to_fall", "model": model.name, "params": params.values,
-                               "section": section, "energy": energy,
+                               "section": section, "energy": energy, **({"speed": speed} if speed is not None else {}),
                                "axes": {k: np.asarray(v, dtype=float).tolist() for k, v in axes.items()},
                                "state": state, "cap": int(cap), "stride": bool(stride), "chunk": chunk,
                                "version": __version__})
         store = sweep.PartStore(Path(out), key)
     ax, res = _run(model, params, section, energy, axes, state, _steps_chunk, (int(cap), bool(stride)),
                    workers=workers, scheduler=scheduler, progress=progress, desc=f"{model.name} steps-to-fall",
-                   store=store, resume=resume, chunk=int(chunk))
+                   store=store, resume=resume, chunk=int(chunk), speed=speed)
     shape = tuple(a.values.size for a in ax)
     dims = tuple(a.name for a in ax)
     ds = xr.Dataset(
@@ -280,7 +292,7 @@ def steps_to_fall(model: LeggedModel, params: Params, section: str, energy: floa
          "reason": (dims, np.concatenate([r["status"] for r in res]).reshape(shape), _reason_attrs())},
         coords=_coords(ax),
         attrs={**_attrs(model, params, section, energy, state, f"steps-to-fall of the {model.label} model from "
-                        f"its {section} section"), "cap": int(cap), "map": "stride" if stride else "step",
+                        f"its {section} section", speed), "cap": int(cap), "map": "stride" if stride else "step",
                "maps_simulated": int(sum(int(r["maps"][0]) for r in res))})
     if store is not None:
         ds.attrs["parts"] = str(store.dir)

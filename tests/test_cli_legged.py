@@ -60,11 +60,22 @@ def test_steps_counts_section_to_section_steps_to_a_fall(capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"), "--energy: the legged model"),
+    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
+     "--energy/--speed: the legged model bipedal_slip needs the system energy (--energy"),
+    (("fixed-points", *SETTING, "--beta", "69", "--energy", "820", "--speed", "1.09"),
+     "--energy/--speed: give one setting"),
+    (("steps-to-fall", *SETTING, "--beta", "69", "--speed", "1.09", "--grid", "energy=800,820", "--state", "z=0.97",
+      "--state", "z_dot=0"), "--grid energy/--speed: the setting is the speed"),
+    (("fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69", "--energy", "820"),
+     "--energy: the legged model damped_bipedal_slip is non-conservative: its section state is free"),
+    (("fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69"),
+     "--speed/--seed: the non-conservative model damped_bipedal_slip needs a first guess"),
+    (("stride", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69", "--state", "z=0.97",
+      "--state", "z_dot=0"), "--state: section vlo of damped_bipedal_slip takes z, z_dot, x_dot"),
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.97"), "--state: section vlo of "
                                                                                    "bipedal_slip takes z, z_dot"),
     (("stride", *SETTING, "--energy", "100", "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
-     "--state/--energy: section vlo: the energy E = 100 is below"),
+     "--state/--energy/--speed: section vlo: the energy E = 100 is below"),
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--alpha", "20", "--state", "z=0.97"), "--alpha: "),
     (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--section", "hop"), "--section: model "
                                                                                          "bipedal_slip has no section"),

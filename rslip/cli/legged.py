@@ -62,13 +62,18 @@ def is_legged(args) -> bool:
     return args.model in legged.available()
 
 
-def resolve(args) -> tuple[Setting, str, float]:
-    """(setting, section name, energy) of a legged model's options; CliError naming the flag."""
+def resolve(args, *, speed_seed: bool = False) -> tuple[Setting, str, float | None, float | None]:
+    """(setting, section name, energy, speed) of a legged model's options; CliError naming the flag.
+
+    A conservative model takes one setting, ``--energy`` (the system energy) or ``--speed`` (the
+    forward speed on the section: the energy then follows from each section state, see
+    :mod:`rslip.sections`); the other is None. A non-conservative model's section state is free:
+    it takes neither (``speed_seed``: ``--speed`` is the first guess of the forward rate)."""
     model = legged.load(args.model)
-    for flag, dest in (("--v", "v"), ("--speed", "speed"), ("--robot", "robot"), ("--kt-tilde", "kt_tilde"),
-                       ("--l-over-r", "l_over_r")):
+    setting_flags = "--energy" if model.conservative else "--state/--seed (its section state is free)"
+    for flag, dest in (("--v", "v"), ("--robot", "robot"), ("--kt-tilde", "kt_tilde"), ("--l-over-r", "l_over_r")):
         if getattr(args, dest, None) is not None:
-            raise CliError(f"{flag}: the legged model {model.name} takes --energy (and --set), not {flag}")
+            raise CliError(f"{flag}: the legged model {model.name} takes {setting_flags} (and --set), not {flag}")
     given: dict[str, float] = {}
     for name, value in args.set:
         if name in given:
@@ -85,14 +90,37 @@ def resolve(args) -> tuple[Setting, str, float]:
         raise CliError(f"--set: {e}") from None
     except ValueError as e:
         raise CliError(f"--set/--k: {e}") from None
-    energy = getattr(args, "energy", None)
-    if energy is None:
-        raise CliError(f"--energy: the legged model {model.name} needs the system energy (its energy unit)")
+    energy, speed = getattr(args, "energy", None), getattr(args, "speed", None)
+    if energy is not None and speed is not None:
+        raise CliError("--energy/--speed: give one setting, the system energy or the section's forward speed, not both")
     section = args.section or model.section_names()[0]
     if section not in model.section_names():
         raise CliError(f"--section: model {model.name} has no section {section!r}; it has "
                        f"{', '.join(model.section_names())}")
-    return Setting(params, math.nan), section, float(energy)
+    fixes = model.instances(section)[0].energy_fixes
+    if not model.conservative:
+        if energy is not None or (speed is not None and not speed_seed):
+            flag = "--energy" if energy is not None else "--speed"
+            raise CliError(f"{flag}: the legged model {model.name} is non-conservative: its section state is free "
+                           f"(give {fixes} with the other coordinates: --state or --seed NAME=VALUE)")
+        return Setting(params, math.nan), section, None, None if speed is None else float(speed)
+    if energy is None and speed is None:
+        raise CliError(f"--energy/--speed: the legged model {model.name} needs the system energy (--energy, its energy "
+                       f"unit) or the forward speed {fixes} on its section (--speed, its speed unit)")
+    return (Setting(params, math.nan), section, None if energy is None else float(energy),
+            None if speed is None else float(speed))
+
+
+def _setting_text(energy: float | None, speed: float | None, e: str = "E = ") -> str:
+    """The setting in a message: ``{e}{energy}``, ``speed {speed}`` or ``its free section``."""
+    return (f"{e}{energy:g}" if energy is not None else f"speed {speed:g}" if speed is not None
+            else "its free section")
+
+
+def _setting_json(energy: float | None, speed: float | None) -> dict:
+    """The setting in a command's JSON: the ``energy`` (None at a given speed or for a
+    non-conservative model) and the ``speed`` (None at a given energy)."""
+    return {"energy": energy, "speed": speed}
 
 
 def _units(setting: Setting) -> dict:
@@ -104,25 +132,35 @@ def cmd_fixed_points(args) -> None:
     if args.alpha is not None:
         raise CliError("--alpha: a legged model's gaits are found at a given --beta and --energy")
     from rslip import sections  # scipy: loaded by the command, not by `rslip --help`
-    s, section, energy = resolve(args)
+    s, section, energy, speed = resolve(args, speed_seed=True)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
     method = args.method or "shooting"
     seeds = None
-    if args.seed:  # one first guess: the given coordinates, the others 0
-        coords = model.instances(section)[0].coordinates
+    start = model.instances(section)[0]
+    if args.seed:  # one first guess: the given coordinates, the others 0 (a free forward rate: --speed)
+        coords = start.coordinates
         given = dict(args.seed)
         unknown = sorted(set(given) - set(coords))
         if unknown:
             raise CliError(f"--seed: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
                            f"not {', '.join(unknown)}")
+        if start.free and start.energy_fixes not in given:
+            if speed is None:
+                raise CliError(f"--seed/--speed: the non-conservative model {model.name} needs a first guess of its "
+                               f"forward speed ({start.energy_fixes}=... in --seed, or --speed)")
+            given[start.energy_fixes] = speed
         seeds = [[given.get(c, 0.0) for c in coords]]
-    found = sections.fixed_points(model, s.params, section, energy, seeds=seeds)
+    elif start.free and speed is None:
+        raise CliError(f"--speed/--seed: the non-conservative model {model.name} needs a first guess of its forward "
+                       f"speed {start.energy_fixes} (--speed, or --seed {start.energy_fixes}=...)")
+    found = sections.fixed_points(model, s.params, section, energy, seeds=seeds, speed=speed)
     fps = [{**g.to_dict(), "method": "shooting"} for g in found]
     if method == "collocation":  # each gait again as one multi-phase NLP over its phase sequence
         from rslip import multiphase
         for fp, g in zip(fps, found):
-            col = multiphase.solve(model, s.params, section, g.state, energy)
+            # at the gait's energy (at a given speed too: the gait of speed v is the one of energy E(s*, v))
+            col = multiphase.solve(model, s.params, section, g.state, None if start.free else g.energy)
             if not col.success:
                 fp["collocation_failure"] = col.status
                 continue
@@ -135,25 +173,26 @@ def cmd_fixed_points(args) -> None:
                        "double_support_time": col.double_support,
                        "resimulation_residual": col.resimulation_residual,
                        "mesh": {"intervals": col.mesh[0], "degree": col.mesh[1]},
-                       "shooting_difference": float(max(abs(col.state - g.state)))})
+                       "energy": col.energy, "shooting_difference": float(max(abs(col.state - g.state)))})
     lines = []
     for d in fps:
-        text = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items())
+        text = ", ".join(f"{k} {v:.6g}" for k, v in d["section"]["state"].items()) + f", energy {d['energy']:.6g}"
         lines.append(f"{section}: {text}; |eigenvalues| " + ", ".join(f"{m:.5f}" for m in d["multipliers"])
                      + f" ({'stable' if d['stable'] else 'unstable'}); phases {' > '.join(d['phases'])}; "
                        f"period {d['period']:.6g} {s.time_unit}, step length {d['step_length']:.6g} "
                        f"{s.length_unit}; {d['method']}"
                      + (f" (collocation failed: {d['collocation_failure']})" if "collocation_failure" in d else ""))
-    emit(args, {"model": model.name, "method": method, "section": section, "energy": energy,
+    emit(args, {"model": model.name, "method": method, "section": section,
+                **_setting_json(energy, None if start.free else speed),
                 "beta_deg": args.beta, "fixed_points": fps, "units": _units(s), "params": params_summary(s)},
-         "\n".join(lines) if lines else f"no fixed point found on {section} at E = {energy:g}")
+         "\n".join(lines) if lines else f"no fixed point found on {section} at {_setting_text(energy, speed)}")
 
 
 def _start(args, command: str):
-    """(setting, section, energy, model, start instance, start coordinates) of ``stride``/``steps``."""
+    """(setting, section, energy, speed, model, start instance, start coordinates) of ``stride``/``steps``."""
     if args.alpha is not None:
         raise CliError(f"--alpha: a legged model's {command} starts from a section state (--state NAME=VALUE)")
-    s, section, energy = resolve(args)
+    s, section, energy, speed = resolve(args)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
     start = model.instances(section)[0]
@@ -164,17 +203,18 @@ def _start(args, command: str):
         raise CliError(f"--state: section {section} of {model.name} takes {', '.join(start.coordinates)} "
                        f"(NAME=VALUE each); " + (f"unknown {', '.join(unknown)}" if unknown else
                                                  f"missing {', '.join(missing)}"))
-    return s, section, energy, model, start, [given[c] for c in start.coordinates]
+    return s, section, energy, speed, model, start, [given[c] for c in start.coordinates]
 
 
 def cmd_steps(args) -> None:
     from rslip import sections
-    s, section, energy, model, start, s0 = _start(args, "steps")
+    s, section, energy, speed, model, start, s0 = _start(args, "steps")
     try:
-        r = sections.steps_to_fall(model, s.params, section, s0, energy, cap=args.strides)
+        r = sections.steps_to_fall(model, s.params, section, s0, energy, speed=speed, cap=args.strides)
     except ValueError as e:
-        raise CliError(f"--state/--energy: {e}") from None
-    d = {"model": model.name, "section": section, "energy": energy, "beta_deg": args.beta, "steps": r.steps,
+        raise CliError(f"--state/--energy/--speed: {e}") from None
+    d = {"model": model.name, "section": section, **_setting_json(energy, speed), "beta_deg": args.beta,
+         "steps": r.steps,
          "cap": r.cap, "reason": None if r.reason is None else str(r.reason),
          "states": [dict(zip(start.coordinates, row)) for row in r.states.tolist()], "units": _units(s),
          "params": params_summary(s)}
@@ -189,12 +229,12 @@ def cmd_trajectory(args) -> None:
     from rslip.cli.common import output_path
     out = output_path(args.out, "--out", suffixes=(".csv",))
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
-    s, section, energy, model, start, s0 = _start(args, "trajectory")
+    s, section, energy, speed, model, start, s0 = _start(args, "trajectory")
     try:
-        smp, runs = sections.trajectory(model, s.params, section, s0, energy, steps=args.strides,
+        smp, runs = sections.trajectory(model, s.params, section, s0, energy, speed=speed, steps=args.strides,
                                         samples=args.samples)
     except ValueError as e:
-        raise CliError(f"--state/--energy: {e}") from None
+        raise CliError(f"--state/--energy/--speed: {e}") from None
     legs = tuple(leg.name for leg in model.legs)
     u = _units(s)
     cols = ["t", "step", "mode", *model.state_names, *(f"{c}_{leg}" for leg in legs
@@ -202,7 +242,8 @@ def cmd_trajectory(args) -> None:
     with open(out, "w", newline="") as fh:
         fh.write(f"# rslip {__version__} trajectory: model {model.name}, section {section}, start "
                  + ", ".join(f"{c} = {v:g}" for c, v in zip(start.coordinates, s0))
-                 + f", energy {energy:g}, beta {args.beta:g} deg; time [{u['time']}], length [{u['length']}], "
+                 + f", {_setting_text(energy, speed, 'energy ')}, beta {args.beta:g} deg; time [{u['time']}], "
+                 f"length [{u['length']}], "
                  f"force [{u['force']}]; mode: "
                  + ", ".join(f"{i} {m.name}" for i, m in enumerate(model.modes)) + "; contact_x NaN out of stance\n")
         w = csv.writer(fh)
@@ -216,7 +257,8 @@ def cmd_trajectory(args) -> None:
     written = [str(out)]
     if plot is not None:
         from rslip.plots import legged_figure
-        fig = legged_figure(smp, legs, title=f"{model.label}, E {energy:g}, beta {args.beta:g}°",
+        title = f"{model.label}, {_setting_text(energy, speed, 'E ')}, beta {args.beta:g}°"
+        fig = legged_figure(smp, legs, title=title,
                             length_unit=u["length"], time_unit=u["time"], force_unit=u["force"])
         fig.savefig(plot, dpi=150)
         written.append(str(plot))
@@ -228,13 +270,14 @@ def cmd_trajectory(args) -> None:
 
 def cmd_stride(args) -> None:
     from rslip import sections
-    s, section, energy, model, start, s0 = _start(args, "stride")
+    s, section, energy, speed, model, start, s0 = _start(args, "stride")
     try:
-        step = sections.section_map(model, s.params, section, s0, energy, stride=args.full_stride)
+        step = sections.section_map(model, s.params, section, s0, energy, speed=speed, stride=args.full_stride)
     except ValueError as e:
-        raise CliError(f"--state/--energy: {e}") from None
+        raise CliError(f"--state/--energy/--speed: {e}") from None
     run = step.run
-    d = {"model": model.name, "status": str(run.status), "ok": step.ok, "section": section, "energy": energy,
+    d = {"model": model.name, "status": str(run.status), "ok": step.ok, "section": section, "energy": step.energy,
+         "speed": speed,
          "beta_deg": args.beta, "start": {"instance": start.name, "state": dict(zip(start.coordinates, s0))},
          "end": None if step.end is None else {
              "instance": step.end.name,
@@ -259,7 +302,9 @@ def add_args(p, *, stride: bool, full_stride: bool = True) -> None:
     g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
     g.add_argument("--energy", type=finite, metavar="E",
                    help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
-                        "dimensionless analysis); the angle of attack is --beta (degrees)")
+                        "dimensionless analysis), or --speed: the forward speed on the section (the energy then "
+                        "follows from the section state); the angle of attack is --beta (degrees). A "
+                        "non-conservative model takes neither: its section state is free")
     g.add_argument("--section", metavar="NAME",
                    help="the Poincaré section the model declares (bipedal_slip: vlo, apex; default the first)")
     if not stride:
@@ -306,7 +351,8 @@ def add_grid_args(p, *, beta: bool) -> None:
     g = p.add_argument_group("legged models (--model " + (", ".join(legged.available()) or "none") + ")")
     g.add_argument("--energy", type=finite, metavar="E",
                    help="the system energy E in the parameters' energy unit (J with SI parameters; m g l0 in the "
-                        "dimensionless analysis)")
+                        "dimensionless analysis), or --speed: the forward speed on the section, each cell's energy "
+                        "that of its section state at that speed")
     g.add_argument("--section", metavar="NAME", help="the Poincaré section the model declares (default the first)")
     g.add_argument("--grid", type=grid_axis, action="append", default=[], metavar="NAME=LO:HI:N",
                    help="an axis of the grid (repeatable): a section coordinate (bipedal_slip's VLO: z, z_dot), "
@@ -322,7 +368,7 @@ def add_grid_args(p, *, beta: bool) -> None:
 
 
 def _grid_setting(args, betas: list[float] | None):
-    """(setting, section, energy, model, axes, state) of a legged grid command; CliError naming the flag."""
+    """(setting, section, energy, speed, model, axes, state) of a legged grid command; CliError naming the flag."""
     import argparse
     axes = {}
     for name, vals in args.grid:
@@ -335,9 +381,11 @@ def _grid_setting(args, betas: list[float] | None):
         axes["beta"] = list(betas)
     ns = argparse.Namespace(**vars(args))
     ns.beta = axes["beta"][0] if "beta" in axes else (betas[0] if betas else None)
-    s, section, energy = resolve(ns)
+    s, section, energy, speed = resolve(ns)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
+    if speed is not None and "energy" in axes:
+        raise CliError("--grid energy/--speed: the setting is the speed; an energy axis needs --energy's setting")
     if not axes:
         raise CliError(f"--grid: give at least one axis (NAME=LO:HI:N): a coordinate of section {section} "
                        f"({', '.join(model.instances(section)[0].coordinates)}), beta, energy or a parameter")
@@ -347,7 +395,7 @@ def _grid_setting(args, betas: list[float] | None):
     state = dict(args.state)
     if len(state) != len(args.state):
         raise CliError("--state: each coordinate once")
-    return s, section, energy, model, axes, state
+    return s, section, energy, speed, model, axes, state
 
 
 def _grid_error(e: ValueError) -> CliError:
@@ -364,16 +412,16 @@ def cmd_return_map(args) -> None:
     from rslip import section_grids
     from rslip.cli.common import output_path
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
-    s, section, energy, model, axes, state = _grid_setting(args, args.beta)
+    s, section, energy, speed, model, axes, state = _grid_setting(args, args.beta)
     try:
-        ds = section_grids.return_map(model, s.params, section, energy, axes=axes, state=state,
+        ds = section_grids.return_map(model, s.params, section, energy, axes=axes, state=state, speed=speed,
                                       stride=args.full_stride, **_sweep_kw(args))
     except ValueError as e:
         raise _grid_error(e) from None
     coords = model.instances(section)[0].coordinates
     cross = section_grids.return_map_crossings(ds)
     names = section_grids_reasons(ds)
-    d = {"model": model.name, "section": section, "energy": energy, "map": ds.attrs["map"],
+    d = {"model": model.name, "section": section, **_setting_json(energy, speed), "map": ds.attrs["map"],
          "axes": {a: ds[a].values.tolist() for a in ds.reason.dims},
          "state": state, "next": {c: ds[f"{c}_next"].values.tolist() for c in coords},
          "period": ds.period.values.tolist(), "reason": names, "crossings": cross, "units": _units(s),
@@ -405,10 +453,11 @@ def cmd_steps_to_fall(args) -> None:
         raise CliError("--resume needs --out (the part files live beside it)")
     out = output_path(args.out, "--out", suffixes=(".nc",)) if args.out else None
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
-    s, section, energy, model, axes, state = _grid_setting(args, None if args.beta is None else [args.beta])
+    s, section, energy, speed, model, axes, state = _grid_setting(args, None if args.beta is None else [args.beta])
     t0 = time.perf_counter()
     try:
         ds = section_grids.steps_to_fall(model, s.params, section, energy, axes=axes, state=state, cap=args.strides,
+                                         speed=speed,
                                          stride=args.full_stride, out=out, resume=args.resume,
                                          chunk=args.chunk or section_grids.CHUNK, **_sweep_kw(args))
     except ValueError as e:
@@ -424,7 +473,7 @@ def cmd_steps_to_fall(args) -> None:
         section_grid_figure(ds, ["steps"]).savefig(plot, dpi=150)
         written.append(str(plot))
     steps = ds.steps.values
-    d = {"model": model.name, "section": section, "energy": energy, "map": ds.attrs["map"],
+    d = {"model": model.name, "section": section, **_setting_json(energy, speed), "map": ds.attrs["map"],
          "axes": {a: ds[a].values.tolist() for a in ds.steps.dims}, "state": state, "steps": steps.tolist(),
          "reason": section_grids_reasons(ds), "cap": args.strides, "cells_at_cap": int((steps >= args.strides).sum()),
          "maps_simulated": ds.attrs["maps_simulated"], "elapsed_s": elapsed, "files": written,
@@ -440,10 +489,17 @@ def cmd_continue(args) -> None:
     plot = output_path(args.plot, "--plot", suffixes=(".png", ".pdf", ".svg")) if args.plot else None
     if args.alpha is not None:
         raise CliError("--alpha: a legged model's gait starts from --seed NAME=VALUE on its section (and --beta)")
-    s, section, energy = resolve(args)
+    s, section, energy, speed = resolve(args, speed_seed=True)
     model = s.model
     assert isinstance(model, legged.LeggedModel)
+    start = model.instances(section)[0]
+    seed_speed = speed if start.free else None  # a free section: --speed guesses its forward rate
+    if start.free:
+        speed = None
     param = args.param
+    if param == "energy" and (speed is not None or start.free):
+        raise CliError("--param energy: the setting is " + ("the speed (--speed)" if speed is not None else
+                                                             "none: the model's section state is free"))
     if param == "k" and "k" not in model.param_names and model.figure_stiffness:
         param = model.figure_stiffness
     deg = param == "beta"
@@ -455,7 +511,7 @@ def cmd_continue(args) -> None:
     except ValueError as e:
         raise CliError(f"--param: {e}") from None
     try:
-        section_branch._setting(model, s.params, param, to, energy)
+        section_branch._setting(model, s.params, param, to, energy)  # type: ignore[arg-type]
     except ValueError as e:
         raise CliError(f"--to: {e}") from None
     coords = model.instances(section)[0].coordinates
@@ -464,22 +520,30 @@ def cmd_continue(args) -> None:
     if unknown:
         raise CliError(f"--seed: section {section} of {model.name} has the coordinates {', '.join(coords)}; "
                        f"not {', '.join(unknown)}")
+    if start.free and start.energy_fixes not in given and seed_speed is None:
+        raise CliError(f"--seed/--speed: the non-conservative model {model.name} needs a first guess of its forward "
+                       f"speed ({start.energy_fixes}=... in --seed, or --speed)")
     if given:
+        if start.free and start.energy_fixes not in given:
+            given[start.energy_fixes] = seed_speed
         s0 = [given.get(c, 0.0) for c in coords]
     else:  # the gait the default seeds find first (the lowest)
-        found = sections.fixed_points(model, s.params, section, energy)
+        found = sections.fixed_points(model, s.params, section, energy, speed=seed_speed if start.free else speed)
         if not found:
-            raise CliError(f"--seed: no gait on {section} at E = {energy:g} from the default seeds; give --seed")
+            raise CliError(f"--seed: no gait on {section} at {_setting_text(energy, speed)} from the default seeds; "
+                           "give --seed")
         s0 = found[0].state.tolist()
     try:
         br = section_branch.continuation(model, s.params, section, energy, s0, parameter=param, to=to,
-                                         steps=args.steps, max_steps=args.max_steps, stride=args.full_stride)
+                                         steps=args.steps, max_steps=args.max_steps, stride=args.full_stride,
+                                         speed=speed)
     except sections.NoConvergence as e:
         raise CliError(f"--seed: no gait near {dict(zip(coords, s0))}: {e}") from None
     except ValueError as e:
         raise CliError(f"--param/--to: {e}") from None
     conv = math.degrees if deg else float
-    d = {"model": model.name, "section": section, "energy": energy, **br.to_dict(conv), "units": _units(s),
+    d = {"model": model.name, "section": section, **_setting_json(energy, speed), **br.to_dict(conv),
+         "units": _units(s),
          "params": params_summary(s)}
     d["parameter"] = args.param
     if plot is not None:
