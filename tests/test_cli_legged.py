@@ -2,6 +2,7 @@
 acceptance command, its JSON, and one-line errors."""
 import json
 
+import numpy as np
 import pytest
 
 from rslip.cli import main
@@ -194,3 +195,45 @@ def test_grid_and_branch_bad_input_is_one_line_naming_the_flag(capsys, argv, mes
     import re
     code, _, err = run(capsys, *argv)
     assert code == 2 and len(err.strip().splitlines()) == 1 and re.search(message, err), err
+
+
+def test_the_speed_is_a_setting_like_the_energy(capsys):
+    """The walking gait found at E = 820 J is, at --speed equal to its forward speed at VLO, the same
+    gait (to 1e-9), with the same energy and eigenvalues, by shooting and by collocation."""
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--json")
+    (at_e,) = json.loads(out)["fixed_points"]
+    speed = at_e["speed"]
+    assert code == 0 and at_e["setting"] == "energy" and speed == at_e["section"]["state"]["x_dot"]
+    for method in ("shooting", "collocation"):
+        code, out, _ = run(capsys, "fixed-points", *SETTING, "--speed", repr(speed), "--beta", "69", "--method",
+                           method, "--json")
+        d = json.loads(out)
+        (at_v,) = d["fixed_points"]
+        assert code == 0 and d["energy"] is None and d["speed"] == speed
+        for c in ("z", "z_dot", "x_dot"):
+            assert at_v["section"]["state"][c] == pytest.approx(at_e["section"]["state"][c], abs=1e-9)
+        assert at_v["energy"] == pytest.approx(820.0, abs=1e-8)
+        assert at_v["phases"] == at_e["phases"] and at_v["period"] == pytest.approx(at_e["period"], abs=1e-9)
+        assert np.allclose(at_v["eigenvalues"], at_e["eigenvalues"], atol=1e-6)
+
+
+def test_a_step_at_a_given_speed_is_the_step_at_that_states_energy(capsys):
+    code, out, _ = run(capsys, "stride", *SETTING, "--speed", "1.05", "--beta", "69", "--state", "z=0.975",
+                       "--state", "z_dot=0.01", "--json")
+    d = json.loads(out)
+    e = 0.5 * 80 * (1.05**2 + 0.01**2) + 80 * 9.81 * 0.975 + 0.5 * 2e4 * 0.025**2  # T + V at the VLO
+    assert code == 0 and d["speed"] == 1.05 and d["energy"] == pytest.approx(e, rel=1e-13)
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", repr(d["energy"]), "--beta", "69", "--state",
+                       "z=0.975", "--state", "z_dot=0.01", "--json")
+    same = json.loads(out)
+    assert same["end"]["state"] == pytest.approx(d["end"]["state"], abs=1e-12)
+
+
+def test_the_damped_biped_walks_from_the_cli(capsys):
+    code, out, _ = run(capsys, "fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--set", "c=50",
+                       "--set", "tau_h=4", "--beta", "69", "--speed", "1.09", "--json")
+    d = json.loads(out)
+    (fp,) = d["fixed_points"]
+    assert code == 0 and d["energy"] is None and d["speed"] is None and fp["setting"] == "free"
+    assert set(fp["section"]["state"]) == {"z", "z_dot", "x_dot"} and len(fp["eigenvalues"]) == 3 and fp["stable"]
+    assert fp["section"]["state"]["x_dot"] == pytest.approx(1.1095154, abs=1e-6)

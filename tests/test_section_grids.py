@@ -128,3 +128,16 @@ def test_continuation_rounds_the_fold_where_the_running_gaits_meet():
     def n_fixed(e):
         return len(shooting.fixed_points_given_beta(slip, ps, math.sqrt(2 * (e - math.sin(beta))), beta))
     assert n_fixed(fold.value + 3e-3) == 2 and n_fixed(fold.value - 3e-3) == 0
+
+
+def test_a_return_map_at_a_given_speed_is_each_cells_map_at_its_energy():
+    m = legged.load("bipedal_slip")
+    p = Params.of(m, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69))
+    ds = section_grids.return_map(m, p, "vlo", None, axes={"z": [0.975, 0.978]}, state={"z_dot": 0.0}, speed=1.09,
+                                  workers=1, progress=False)
+    assert ds.attrs["speed"] == 1.09 and math.isnan(ds.attrs["energy"])
+    for i, z in enumerate((0.975, 0.978)):
+        e = sections.energy_at_speed(m, p, m.instances("vlo")[0], [z, 0.0], 1.09)
+        one = sections.section_map(m, p, "vlo", [z, 0.0], e)
+        assert one.s_next is not None
+        assert float(ds.z_next[i]) == one.s_next[0] and float(ds.z_dot_next[i]) == one.s_next[1]

@@ -105,3 +105,26 @@ def test_steps_to_fall_from_the_unstable_and_a_stable_walking_gait(biped, walk):
     # (0.878^24 = 0.04): after 24 steps it is below a tenth of its size over the first steps
     dev = np.abs(on.states - stable.state).max(axis=1)
     assert dev[-1] < 0.1 * dev[:4].max()
+
+
+def test_at_a_given_speed_the_gait_is_the_fixed_energy_gait_of_its_energy(biped, walk):
+    """--speed as the setting: Newton on s ↦ P(s; E(s, v)) at v = the gait's ẋ finds the same gait
+    (to 1e-9) with E = 820 J, and the fixed-energy map's eigenvalues; a branch in β at that speed
+    keeps ẋ = v at every point while its energy changes."""
+    from rslip import section_branch
+    m, p = biped
+    at_v = sections.fixed_point(m, p, "vlo", [0.975, 0.02], None, speed=walk.speed)
+    assert at_v.setting == "speed" and walk.setting == "energy"
+    np.testing.assert_allclose(at_v.state, walk.state, atol=1e-9)
+    assert at_v.energy == pytest.approx(820.0, abs=1e-8) and at_v.speed == walk.speed
+    np.testing.assert_allclose(at_v.eigenvalues, walk.eigenvalues, atol=1e-6)
+    e = sections.energy_at_speed(m, p, m.instances("vlo")[0], [0.975, 0.01], 1.05)
+    assert e == pytest.approx(0.5 * 80 * (1.05**2 + 0.01**2) + 80 * 9.81 * 0.975 + 0.5 * 2e4 * 0.025**2, rel=1e-14)
+    with pytest.raises(ValueError, match="give the energy or the speed, not both"):
+        sections.section_map(m, p, "vlo", [0.975, 0.0], 820.0, speed=1.0)
+    br = section_branch.continuation(m, p, "vlo", None, walk.state, parameter="beta", to=math.radians(69.4),
+                                     steps=2, speed=1.09)
+    assert br.end == "reached" and len(br.points) >= 3
+    assert all(pt.gait.speed == 1.09 and pt.gait.residual < 1e-10 for pt in br.points)
+    energies = [pt.gait.energy for pt in br.points]
+    assert np.all(np.diff(energies) < 0)  # at a fixed speed, a steeper leg walks on less energy here
