@@ -165,7 +165,8 @@ def cmd_fixed_points(args) -> None:
                 fp["collocation_failure"] = col.status
                 continue
             state = dict(zip(col.coordinates, col.state.tolist()))
-            state[g.fixed_rate[0]] = fp["section"]["state"][g.fixed_rate[0]]
+            if not start.free:  # the rate the energy fixes (a free section's is the collocation's own)
+                state[g.fixed_rate[0]] = fp["section"]["state"][g.fixed_rate[0]]
             fp.update({"method": "collocation", "section": {"name": section, "state": state},
                        "eigenvalues": [[float(e.real), float(e.imag)] for e in col.eigenvalues],
                        "multipliers": [abs(e) for e in col.eigenvalues], "stable": col.stable,
