@@ -15,6 +15,8 @@ u = s / scale (the coordinates' length or speed scales) and μ = (λ − λ0) / 
   of the feasible region, or a fall of the map); an easy one grows h up to one step.
 
 Each point carries every eigenvalue of DP(s*) (the gait's multipliers; the energy is fixed).
+With ``speed`` the branch stays at that forward speed on the section (each gait's energy
+follows: :mod:`rslip.sections`, "The setting").
 A **fold** lies where the tangent's μ component changes sign; a **stability change** where the
 largest multiplier's modulus crosses 1, with how it crosses: a real multiplier through +1, one
 through −1 (period doubling), or a complex pair (Neimark–Sacker). Both are located by linear

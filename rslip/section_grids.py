@@ -2,7 +2,9 @@
 
 A legged model's section map (:mod:`rslip.sections`) acts on the section's coordinates s (the
 bipedal SLIP's VLO: s = (z, ż); the bounding quadruped's apex: (z, pitch, pitch rate)) at a
-fixed system energy E. A grid here has one axis per varied quantity, each one of:
+fixed system energy E, or at a fixed forward speed (``speed``: each cell's energy is that of its
+section state at that speed); a non-conservative model's free section (the damped bipedal
+SLIP's VLO: (z, ż, ẋ)) takes neither. A grid here has one axis per varied quantity, each one of:
 
 * a section coordinate (its name, in the parameters' units);
 * ``beta``: every angle of attack of the model (degrees, as the one-leg maps' β axis);

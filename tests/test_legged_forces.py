@@ -184,3 +184,58 @@ def test_a_legged_declaration_refuses_bad_forces():
     with pytest.raises(ValueError, match="leg left: its length, rate and angle symbols must be distinct"):
         dataclasses.replace(decl, legs=(dataclasses.replace(leg, rate=d.k), decl.legs[1]))
     assert not decl.conservative and d.base.MODEL.conservative
+
+
+def test_a_rigid_body_takes_the_hip_torques_reaction(rng):
+    """The bounding quadruped's legs given a damper and a hip torque (declared in the test): in every
+    mode, Newton–Euler holds for the rigid body, m (ẍ, z̈ + g) = Σ f and J θ̈ = Σ (hip − com) × f
+    + Σ τ_h (each stance leg's torque reacts on the body), f each leg's ground force; and the
+    power of the forces beyond the springs is Σ (f · v_hip + τ_h θ̇) − Σ F_spring L̇."""
+    sp = pytest.importorskip("sympy")
+    import dataclasses
+
+    from derive.legs import derive_legged
+    from derive.model import Quantity
+    from derive.models import bounding_quadruped as q
+    c, tau = sp.symbols("c tau_h", nonnegative=True)
+    legs = []
+    for leg in q.MODEL.legs:
+        L_dot = sp.Symbol(f"L_dot_{leg.name}")
+        legs.append(dataclasses.replace(leg, rate=L_dot, dissipation=c * L_dot**2 / 2, forces=(0, tau)))
+    decl = dataclasses.replace(q.MODEL, name="damped_bound", legs=tuple(legs), params=q.MODEL.params + (
+        Quantity(c, "leg damping", "mass/time"), Quantity(tau, "hip torque", "mass length^2/time^2")))
+    fns = {f.name: f for f in derive_legged(decl)}
+    lam: dict = {}
+
+    def call(name, *vals):
+        if name not in lam:
+            fn = fns[name]
+            syms = [s for _, group in fn.inputs for s in group]
+            lam[name] = [sp.lambdify(syms, mat, "numpy") for _, mat in fn.outputs]
+        flat = [v for group in vals for v in group]
+        return [np.asarray(f(*flat), dtype=float).ravel() for f in lam[name]]
+
+    mass, g, l0, k, J, d, cv, tv = 1.0, 1.0, 1.0, 20.0, 0.58, 0.85, 0.3, 0.07
+    p = [mass, g, l0, k, J, d, 1.2, 1.25, cv, tv]
+    for _ in range(3):
+        x = np.array([rng.uniform(-0.1, 0.1), rng.uniform(0.85, 0.95), rng.uniform(-0.1, 0.1), rng.uniform(0.8, 1.2),
+                      rng.uniform(-0.2, 0.2), rng.uniform(-0.4, 0.4), 0.0, 0.0, 0.0])
+        x[6], x[7] = x[0] - d * math.cos(x[2]) + 0.3, x[0] + d * math.cos(x[2]) + 0.3  # feet ahead of the hips
+        for mode in ("hind", "front", "hind_front"):
+            (xdot,) = call(f"ode_{mode}", x, p)
+            (P,) = call(f"power_{mode}", x, p)
+            force, moment, power = np.array([0.0, -mass * g]), 0.0, 0.0
+            for i, leg in enumerate(("hind", "front")):
+                if leg not in mode.split("_"):
+                    continue
+                length, f, grf, hip = call(f"leg_{leg}", x, p)
+                r = hip - x[:2]
+                v_hip = x[3:5] + x[5] * np.array([-r[1], r[0]])
+                rel = hip - np.array([x[6 + i], 0.0])
+                L_dot = rel @ v_hip / length[0]
+                force += grf
+                moment += r[0] * grf[1] - r[1] * grf[0] + tv
+                power += grf @ v_hip + tv * x[5] - k * (l0 - length[0]) * L_dot
+            np.testing.assert_allclose(mass * (xdot[3:5] + [0, 0]), force, rtol=1e-11, atol=1e-12)
+            assert J * xdot[5] == pytest.approx(moment, rel=1e-11, abs=1e-12)
+            assert P[0] == pytest.approx(power, rel=1e-11, abs=1e-12) and xdot[-1] == pytest.approx(P[0], abs=1e-12)
