@@ -11,7 +11,7 @@ mode; each guard rises through zero at its event:
   the massless leg's damper relaxes it, and the work W of a non-conservative model counts it);
 * ``touchdown_<leg>`` of each swing leg: its foot, held at the angle of attack, reaches the
   ground — the foot is placed where the generated function puts it and the leg joins the
-  mode (a leg that would land in tension, its force rising at once, is ``spring_tension``; a
+  mode (a leg that would land in tension, its force falling at once, is ``spring_tension``; a
   leg with forces beyond its spring is checked as a one-leg model's touchdown, rslip/rules.py:
   its axial force, then its vertical ground force, ``ground_pull``);
 * ``section_<name>`` of each section to stop at that is crossed in this mode (VLO, apex); a
@@ -221,7 +221,7 @@ def _work(model: LeggedModel, x: np.ndarray) -> float:
 
 def _landing(model: LeggedModel, p, x: np.ndarray, mode: Mode, leg: int, eps: float) -> Status | None:
     """The touchdown check of leg ``leg`` just placed (x in ``mode``, which has it in stance):
-    None when it may land, else ``SPRING_TENSION`` (its force rising above zero: a spring at
+    None when it may land, else ``SPRING_TENSION`` (its guard rising above zero: a spring at
     rest about to stretch; for a damped leg, a force that pulls) or ``GROUND_PULL`` (its vertical
     ground force below, or at zero and falling: a hip torque's reaction would pull the foot).
     ``eps``: the rate below which a rise is round-off (per time unit). A spring leg's guard is

@@ -193,7 +193,9 @@ def add_model_args(ap, *, speed: bool = True) -> None:
                             "unit, l0 for the R-SLIP and the SLIP; see `rslip models`), else in the parameters' "
                             "own units; where a non-conservative model's gait is sought, its first guess")
         g.add_argument("--speed", type=bounded(0.0, 1e3, unit="m/s"), metavar="M_PER_S",
-                       help="touchdown speed in m/s (with --robot)")
+                       help="touchdown speed in m/s (with --robot); a legged model: the forward speed on its "
+                            "section in the parameters' unit (m/s with SI parameters), the setting instead of "
+                            "--energy (a non-conservative one: the first guess of its free forward rate)")
 
 
 _SHORTHANDS = (("--kt-tilde", "kt_tilde"), ("--l-over-r", "l_over_r"))
