@@ -11,7 +11,8 @@ stays put on the ground during its stance (:class:`SpringLeg`). Each leg declare
   generalized forces (Q_L, Q_ψ) on the leg's own polar coordinates (L, ψ), ψ the leg's angle
   from the ground behind the foot (the SLIP's ψ): an axial actuator force Q_L and a hip torque
   Q_ψ between the body and the leg (positive turning the leg forward; the body takes the
-  reaction), each a function of L, L̇, ψ, ψ̇ and the parameters;
+  reaction), each a function of L, L̇, ψ, ψ̇, the parameters and, for a clock-driven law, the
+  time since the leg's touchdown (``time``: the state then carries that leg's clock t_<leg>);
 * its touchdown rule: the leg is held at its angle of attack α (from the ground, the foot in
   front of the hip; in the world frame, or in the body frame, where the body's pitch turns it)
   and lands when that foot reaches the ground;
@@ -129,7 +130,11 @@ class SpringLeg:
         forces: (Q_L, Q_ψ) or (): the axial actuator force [mass length/time²] (positive
             pushing) and the hip torque [mass length²/time²] (positive turning the leg forward,
             ψ growing, against the body: its power is Q_ψ (ψ̇ + pitch rate)), functions of L,
-            L̇, ψ, ψ̇ and the parameters.
+            L̇, ψ, ψ̇, the parameters and ``time``.
+        time: the symbol of the time since this leg's touchdown that ``forces`` may use (a
+            clock-driven torque or thrust), or None. The hybrid state then has the leg's clock
+            t_<leg> (rate 1, reset to 0 at its touchdown), and its VLO section has it as a
+            coordinate.
 
     A leg with a dissipation or generalized forces does work on the body (module docstring);
     it lands at rest length (its spring unloaded) and lifts off where the ground stops pushing.
@@ -148,6 +153,12 @@ class SpringLeg:
     angle_rate: sp.Symbol | None = None
     dissipation: sp.Expr = sp.Integer(0)
     forces: tuple[sp.Expr, ...] = ()
+    time: sp.Symbol | None = None
+
+    @property
+    def clock(self) -> sp.Symbol | None:
+        """The state symbol t_<leg> of the leg's clock (None without ``time``)."""
+        return None if self.time is None else sp.Symbol(f"t_{self.name}")
 
     @property
     def conservative(self) -> bool:
@@ -157,7 +168,7 @@ class SpringLeg:
     @property
     def leg_symbols(self) -> dict[str, sp.Symbol]:
         """The declared symbols of the leg's polar state, by role (``L``, ``L_dot``, ``psi``, ``psi_dot``)."""
-        out = {"L": self.length, "L_dot": self.rate, "psi": self.angle, "psi_dot": self.angle_rate}
+        out = {"L": self.length, "L_dot": self.rate, "psi": self.angle, "psi_dot": self.angle_rate, "t": self.time}
         return {k: v for k, v in out.items() if v is not None}
 
 
@@ -238,7 +249,8 @@ class LeggedModel:
         lnames = [leg.name for leg in self.legs]
         if len(set(lnames)) != len(lnames) or not all(n.isidentifier() for n in lnames):
             raise ValueError(f"model {self.name}: leg names must be unique identifiers, got {lnames}")
-        names = [q.name for q in b.coordinates + b.rates + self.params] + [f"foot_{leg.name}" for leg in self.legs]
+        names = [q.name for q in b.coordinates + b.rates + self.params] + [f"foot_{leg.name}" for leg in self.legs] \
+            + [leg.clock.name for leg in self.legs if leg.clock is not None]
         if len(set(names)) != len(names):
             raise ValueError(f"model {self.name}: duplicate symbol names {names}")
         psyms = set(self.p)
@@ -264,7 +276,11 @@ class LeggedModel:
             if leg.forces and len(leg.forces) != 2:
                 raise ValueError(f"model {self.name}: leg {leg.name}: forces is (axial force, hip torque), got "
                                  f"{len(leg.forces)} entries")
+            if leg.time is not None and leg.conservative:
+                raise ValueError(f"model {self.name}: leg {leg.name}: a clock (time) drives its forces; declare them")
             for what, e in (("dissipation", leg.dissipation), *(("forces", f) for f in leg.forces)):
+                if what == "dissipation" and leg.time is not None and leg.time in sp.sympify(e).free_symbols:
+                    raise ValueError(f"model {self.name}: leg {leg.name}: the dissipation may not use the time")
                 if not sp.sympify(e).free_symbols <= psyms | own:
                     raise ValueError(f"model {self.name}: leg {leg.name}: {what} may use the leg's declared length, "
                                      "rate, angle and angle rate and the parameters only")
@@ -310,11 +326,14 @@ class LeggedModel:
 
     @property
     def states(self) -> tuple[Quantity, ...]:
-        """The hybrid state's entries: (q, q̇, foot_1 … foot_n)."""
+        """The hybrid state's entries: (q, q̇, foot_1 … foot_n, the clocks of the clock-driven legs, W
+        of a non-conservative model)."""
         b = self.body
         out = b.coordinates + b.rates + tuple(
             Quantity(f, f"ground x of the {leg.name} foot (in its stance)", "length")
             for f, leg in zip(self.feet, self.legs))
+        out += tuple(Quantity(leg.clock, f"time since the {leg.name} leg's touchdown (its clock)", "time")
+                     for leg in self.legs if leg.clock is not None)
         if not self.conservative:
             out += (Quantity(WORK, "work of the legs' dampers, actuators and hip torques since the start",
                              "mass length^2/time^2"),)
@@ -348,12 +367,14 @@ def _section_fixed(body: Body, section: Section) -> dict:
     return fixed
 
 
-def section_coordinates(model: LeggedModel, section: Section) -> tuple[sp.Symbol, ...]:
-    """The free coordinates of a section's state: the declared ones and, for a non-conservative
-    model (the energy changes from step to step), the rate the energy fixes in a conservative one."""
+def section_coordinates(model: LeggedModel, section: Section, leg: SpringLeg | None = None) -> tuple[sp.Symbol, ...]:
+    """The free coordinates of a section's state (of its instance at ``leg``'s VLO): the declared
+    ones; for a non-conservative model (the energy changes from step to step) the rate the energy
+    fixes in a conservative one; at the VLO of a clock-driven leg, its clock."""
     if model.conservative:
         return tuple(section.coordinates)
-    return tuple(section.coordinates) + (section.energy_fixes,)
+    clock = (leg.clock,) if leg is not None and leg.clock is not None else ()
+    return tuple(section.coordinates) + (section.energy_fixes,) + clock
 
 
 def section_instances(model: LeggedModel) -> tuple[tuple[Section, SpringLeg | None], ...]:
@@ -421,7 +442,7 @@ def leg_kinematics(model: LeggedModel, leg: SpringLeg, foot: sp.Symbol) -> LegKi
     # the leg's polar state (L, ψ) and its rates in the body's: hip − foot = L (−cos ψ, sin ψ)
     psi = sp.atan2(rel[1], -rel[0])
     L_dot, psi_dot = _rate(L, q, qd), _rate(psi, q, qd)
-    polar = {leg.length: L, leg.rate: L_dot, leg.angle: psi, leg.angle_rate: psi_dot}
+    polar = {leg.length: L, leg.rate: L_dot, leg.angle: psi, leg.angle_rate: psi_dot, leg.time: leg.clock}
     polar = {k: v for k, v in polar.items() if k is not None}
     Q = [sp.sympify(f) for f in leg.forces] if leg.forces else [sp.Integer(0), sp.Integer(0)]
     D = sp.sympify(leg.dissipation)
@@ -449,6 +470,8 @@ def _liftoff_rates(model: LeggedModel, legs, kin, q, qd, qdd, name: str, X) -> F
     mg = model.body.mass * model.body.gravity
     comps = [c for leg in legs for c in _liftoff_components(kin[leg.name], mg)]
     rates = [(sp.Matrix([c]).jacobian(q) * qd + sp.Matrix([c]).jacobian(qd) * qdd)[0, 0] for c in comps]
+    clocks = [leg.clock for leg in model.legs if leg.clock is not None]
+    rates = [r + sum((sp.diff(c, t) for t in clocks), sp.Integer(0)) for r, c in zip(rates, comps)]  # t' = 1
     return Function(f"liftoff_rates_{name}", f"the lift-off guard components of the stance legs in {name} "
                     "(per leg in foot order: the axial force's, the vertical ground force's) and their rates in "
                     "this mode", X, (("guards", _col(comps)), ("rates", _col(rates))))
@@ -503,6 +526,9 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
                 Q += k.torque * sp.Matrix([k.angle + b.pitch]).jacobian(q).T
         qdd = M.LUsolve(Q)
         xdot = sp.Matrix.vstack(qd, qdd, sp.zeros(len(feet), 1))
+        n_clocks = sum(leg.clock is not None for leg in model.legs)
+        if n_clocks:  # every clock runs (a swing leg's is reset at its touchdown)
+            xdot = sp.Matrix.vstack(xdot, sp.ones(n_clocks, 1))
         stance = ", ".join(leg.name for leg in legs) or "no leg"
         power = sum((kin[leg.name].power for leg in legs), sp.Integer(0))
         if not model.conservative:
@@ -556,7 +582,7 @@ def derive_legged(model: LeggedModel) -> tuple[Function, ...]:
         fixed = _section_fixed(b, section)
         if sleg is not None:
             fixed[feet[model.legs.index(sleg)]] = sp.Integer(0)
-        coords = section_coordinates(model, section)
+        coords = section_coordinates(model, section, sleg)
         s_syms = tuple(sp.Symbol(f"s_{c.name}") for c in coords)
         E = sp.Symbol("E")
         sub = {**fixed, **dict(zip(coords, s_syms))}
@@ -607,7 +633,7 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
     modes = tuple((mode_name(legs), tuple(leg.name for leg in legs)) for legs in model.modes())
     legs = tuple((leg.name, leg.description, leg.frame) for leg in model.legs)
     sections = tuple((instance_name(s, leg), s.name, s.kind, () if leg is None else (leg.name,),
-                      tuple(c.name for c in section_coordinates(model, s)), s.energy_fixes.name, s.symmetric,
+                      tuple(c.name for c in section_coordinates(model, s, leg)), s.energy_fixes.name, s.symmetric,
                       s.description,
                       int(s.crossings))
                      for s, leg in section_instances(model))
@@ -649,6 +675,12 @@ def module_source(model: LeggedModel, source: Path, root: Path) -> str:
         head[head.index("KIND = 'legged'") + 1:head.index("KIND = 'legged'") + 1] = [
             "#: forces beyond the springs: the state ends with their work W, E(t) - E(0) = W(t); sections are free",
             "CONSERVATIVE = False"]
+    clocks = tuple((leg.name, [q.name for q in states].index(leg.clock.name)) for leg in model.legs
+                   if leg.clock is not None)
+    if clocks:
+        head[head.index("CONSERVATIVE = False") + 1:head.index("CONSERVATIVE = False") + 1] = [
+            "#: (leg, state index) of each clock-driven leg's clock: the time since its touchdown (reset there)",
+            f"CLOCKS = {clocks!r}"]
     return _module(head, functions)
 
 

@@ -6,7 +6,8 @@ parameters) with what a hybrid multi-phase stride needs: the legs in foot order,
 modes (the legs in stance; ``ode_<mode>``, ``energy_<mode>``) and the Poincaré sections the
 model declares. Its hybrid state is x = (q, q̇, one foot x per leg) (``state_names``); a
 non-conservative model (legs with dampers, actuators or hip torques) adds the work W of those
-forces (``work``), and its sections are free (:attr:`SectionSpec.free`).
+forces (``work``), and its sections are free (:attr:`SectionSpec.free`); a leg whose forces
+are clock-driven has its clock, the time since its touchdown, in the state (``clocks``).
 
 Load one with :func:`load`; :func:`available` names them. The modules come through
 :func:`rslip.model.generated_module`, the one door to generated/.
@@ -89,12 +90,19 @@ class LeggedModel(Model):
         modes: every contact mode, flight first.
         sections: the generated section instances.
         landing_angles: the parameters that are angles of attack (set from a landing angle β).
+        clocks: (leg index, state index) of each clock-driven leg's clock.
     """
 
     legs: tuple[Leg, ...] = ()
     modes: tuple[Mode, ...] = ()
     sections: tuple[SectionSpec, ...] = ()
     landing_angles: tuple[str, ...] = ()
+    clocks: tuple[tuple[int, int], ...] = ()
+
+    def clock(self, leg: int) -> int | None:
+        """The state index of leg ``leg``'s clock (the time since its touchdown, reset to 0 there),
+        or None: its forces are not clock-driven."""
+        return next((i for j, i in self.clocks if j == leg), None)
 
     @property
     def feet(self) -> slice:
@@ -162,4 +170,5 @@ def _load(name: str, folder: str | None) -> LeggedModel:
         source=hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest(), folder=folder,
         n_coordinates=int(mod.NQ), conservative=bool(getattr(mod, "CONSERVATIVE", True)), legs=legs, modes=modes,
         sections=sections,
-        landing_angles=tuple(mod.LANDING_ANGLES))
+        landing_angles=tuple(mod.LANDING_ANGLES),
+        clocks=tuple((index[leg], int(i)) for leg, i in getattr(mod, "CLOCKS", ())))

@@ -115,6 +115,11 @@ def _problem(model: LeggedModel, plan: Plan, N: int, d: int) -> _Problem:
             e = np.zeros(nx)
             e[i_foot] = 1.0
             nxt = end + ca.DM(e) * (foot - end[i_foot])
+            clock = model.clock([leg.name for leg in model.legs].index(name))
+            if clock is not None:  # a clock-driven leg's time since touchdown restarts
+                e = np.zeros(nx)
+                e[clock] = 1.0
+                nxt = nxt - ca.DM(e) * end[clock]
         elif kind == "liftoff":
             res.append(fn[f"liftoff_{name}"](end, p)[0])
             nxt = end

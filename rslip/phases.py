@@ -10,7 +10,8 @@ mode; each guard rises through zero at its event:
   damped leg leaves before its spring is at rest: the energy its spring holds then is lost, as
   the massless leg's damper relaxes it, and the work W of a non-conservative model counts it);
 * ``touchdown_<leg>`` of each swing leg: its foot, held at the angle of attack, reaches the
-  ground — the foot is placed where the generated function puts it and the leg joins the
+  ground — the foot is placed where the generated function puts it (a clock-driven leg's clock
+  restarts at 0) and the leg joins the
   mode (a leg that would land in tension, its force falling at once, is ``spring_tension``; a
   leg with forces beyond its spring is checked as a one-leg model's touchdown, rslip/rules.py:
   its axial force, then its vertical ground force, ``ground_pull``);
@@ -327,6 +328,8 @@ def simulate(model: LeggedModel, params: Params, x0, mode: Mode, *, stop: Sequen
         if g.kind == "touchdown":
             foot = _scalar(model.native(f"touchdown_{leg.name}")(x, p)[2])
             x[model.feet.start + g.index] = foot
+            if (clock := model.clock(g.index)) is not None:  # a clock-driven leg's time since touchdown
+                x[clock] = 0.0
             mode = model.mode(mode.legs + (g.index,))
             bad = _landing(model, p, x, mode, g.index, TENSION_EPS * max(1.0, float(np.abs(x[model.rates]).max())
                                                                             * tu / length) / tu)

@@ -99,11 +99,13 @@ class SectionStep:
 
 
 def _scales(model: LeggedModel, params: Params, names) -> np.ndarray:
-    """The scale of each named state entry: ℓ for a length or angle, sqrt(g ℓ) for a rate."""
+    """The scale of each named state entry: ℓ for a length or angle, sqrt(g ℓ) for a rate,
+    sqrt(ℓ/g) for a time (a clock-driven leg's clock)."""
     out = []
     for n in names:
         unit = model.state_units[model.state_names.index(n)]
-        out.append(params.speed_scale if "/time" in unit else params.length_scale if unit == "length" else 1.0)
+        out.append(params.speed_scale if "/time" in unit else params.length_scale if unit == "length"
+                   else params.time_scale if unit == "time" else 1.0)
     return np.array(out)
 
 
