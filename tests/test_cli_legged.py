@@ -2,6 +2,7 @@
 acceptance command, its JSON, and one-line errors."""
 import json
 
+import numpy as np
 import pytest
 
 from rslip.cli import main
@@ -60,11 +61,22 @@ def test_steps_counts_section_to_section_steps_to_a_fall(capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"), "--energy: the legged model"),
+    (("stride", *SETTING, "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
+     "--energy/--speed: the legged model bipedal_slip needs the system energy (--energy"),
+    (("fixed-points", *SETTING, "--beta", "69", "--energy", "820", "--speed", "1.09"),
+     "--energy/--speed: give one setting"),
+    (("steps-to-fall", *SETTING, "--beta", "69", "--speed", "1.09", "--grid", "energy=800,820", "--state", "z=0.97",
+      "--state", "z_dot=0"), "--grid energy/--speed: the setting is the speed"),
+    (("fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69", "--energy", "820"),
+     "--energy: the legged model damped_bipedal_slip is non-conservative: its section state is free"),
+    (("fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69"),
+     "--speed/--seed: the non-conservative model damped_bipedal_slip needs a first guess"),
+    (("stride", "--model", "damped_bipedal_slip", *SETTING[2:], "--beta", "69", "--state", "z=0.97",
+      "--state", "z_dot=0"), "--state: section vlo of damped_bipedal_slip takes z, z_dot, x_dot"),
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0.97"), "--state: section vlo of "
                                                                                    "bipedal_slip takes z, z_dot"),
     (("stride", *SETTING, "--energy", "100", "--beta", "69", "--state", "z=0.97", "--state", "z_dot=0"),
-     "--state/--energy: section vlo: the energy E = 100 is below"),
+     "--state/--energy/--speed: section vlo: the energy E = 100 is below"),
     (("stride", *SETTING, "--energy", "820", "--beta", "69", "--alpha", "20", "--state", "z=0.97"), "--alpha: "),
     (("fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--section", "hop"), "--section: model "
                                                                                          "bipedal_slip has no section"),
@@ -115,7 +127,9 @@ def test_models_lists_the_legged_models_apart(capsys):
     d = json.loads(out)
     assert code == 0 and {m["name"] for m in d["models"]} == set(available())
     legged = {m["name"]: m for m in d["legged_models"]}
-    assert set(legged) == {"bipedal_slip", "bounding_quadruped"}
+    assert set(legged) == {"bipedal_slip", "bounding_quadruped", "damped_bipedal_slip"}
+    assert legged["bipedal_slip"]["conservative"] and not legged["damped_bipedal_slip"]["conservative"]
+    assert legged["damped_bipedal_slip"]["sections"][0]["coordinates"] == ["z", "z_dot", "x_dot"]
     q = legged["bounding_quadruped"]
     assert [leg["name"] for leg in q["legs"]] == ["hind", "front"] and q["landing_angles"] == ["alpha_hind",
                                                                                                 "alpha_front"]
@@ -181,3 +195,45 @@ def test_grid_and_branch_bad_input_is_one_line_naming_the_flag(capsys, argv, mes
     import re
     code, _, err = run(capsys, *argv)
     assert code == 2 and len(err.strip().splitlines()) == 1 and re.search(message, err), err
+
+
+def test_the_speed_is_a_setting_like_the_energy(capsys):
+    """The walking gait found at E = 820 J is, at --speed equal to its forward speed at VLO, the same
+    gait (to 1e-9), with the same energy and eigenvalues, by shooting and by collocation."""
+    code, out, _ = run(capsys, "fixed-points", *SETTING, "--energy", "820", "--beta", "69", "--json")
+    (at_e,) = json.loads(out)["fixed_points"]
+    speed = at_e["speed"]
+    assert code == 0 and at_e["setting"] == "energy" and speed == at_e["section"]["state"]["x_dot"]
+    for method in ("shooting", "collocation"):
+        code, out, _ = run(capsys, "fixed-points", *SETTING, "--speed", repr(speed), "--beta", "69", "--method",
+                           method, "--json")
+        d = json.loads(out)
+        (at_v,) = d["fixed_points"]
+        assert code == 0 and d["energy"] is None and d["speed"] == speed
+        for c in ("z", "z_dot", "x_dot"):
+            assert at_v["section"]["state"][c] == pytest.approx(at_e["section"]["state"][c], abs=1e-9)
+        assert at_v["energy"] == pytest.approx(820.0, abs=1e-8)
+        assert at_v["phases"] == at_e["phases"] and at_v["period"] == pytest.approx(at_e["period"], abs=1e-9)
+        assert np.allclose(at_v["eigenvalues"], at_e["eigenvalues"], atol=1e-6)
+
+
+def test_a_step_at_a_given_speed_is_the_step_at_that_states_energy(capsys):
+    code, out, _ = run(capsys, "stride", *SETTING, "--speed", "1.05", "--beta", "69", "--state", "z=0.975",
+                       "--state", "z_dot=0.01", "--json")
+    d = json.loads(out)
+    e = 0.5 * 80 * (1.05**2 + 0.01**2) + 80 * 9.81 * 0.975 + 0.5 * 2e4 * 0.025**2  # T + V at the VLO
+    assert code == 0 and d["speed"] == 1.05 and d["energy"] == pytest.approx(e, rel=1e-13)
+    code, out, _ = run(capsys, "stride", *SETTING, "--energy", repr(d["energy"]), "--beta", "69", "--state",
+                       "z=0.975", "--state", "z_dot=0.01", "--json")
+    same = json.loads(out)
+    assert same["end"]["state"] == pytest.approx(d["end"]["state"], abs=1e-12)
+
+
+def test_the_damped_biped_walks_from_the_cli(capsys):
+    code, out, _ = run(capsys, "fixed-points", "--model", "damped_bipedal_slip", *SETTING[2:], "--set", "c=50",
+                       "--set", "tau_h=4", "--beta", "69", "--speed", "1.09", "--json")
+    d = json.loads(out)
+    (fp,) = d["fixed_points"]
+    assert code == 0 and d["energy"] is None and d["speed"] is None and fp["setting"] == "free"
+    assert set(fp["section"]["state"]) == {"z", "z_dot", "x_dot"} and len(fp["eigenvalues"]) == 3 and fp["stable"]
+    assert fp["section"]["state"]["x_dot"] == pytest.approx(1.1095154, abs=1e-6)
