@@ -34,12 +34,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import casadi as ca
 import numpy as np
 
 from rslip import control as C
 from rslip import flight as fl
 from rslip.accurate import MAX_STANCE_TIME, integrate_stance
-from rslip.export import Gait, export_gait, hip_angles, quintic, write_gait
+from rslip.compiled import built_once, native
+from rslip.export import Gait, export_gait, hip_angles, quintic, robot_vector, write_gait
 from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
@@ -48,6 +50,7 @@ from rslip.hexapod.terrain import FLOOR_WIDTH, HeightField, floor_height, rough_
 from rslip.model import Model
 from rslip.params import Params
 from rslip.robot import Robot
+from rslip.rules import LEG_GUARD_EPS, MAX_RATE
 from rslip.status import Status
 
 TRIPOD_INDEX = {name: [JOINTS.index(j) for j in js] for name, js in TRIPODS.items()}
@@ -60,6 +63,16 @@ ROBOT_POLICY = C.Policy("deadbeat", accurate=False)
 STANCE_TOL = 1e-10
 #: sample spacing of a planned stance's hip angle, s
 STANCE_SAMPLE = 2.5e-4
+#: the robot's deadbeat evaluates its β table within this of the target's β first, rad
+DEADBEAT_WINDOW = math.radians(6.0)
+#: points inside the table's bracket at which the robot's deadbeat evaluates its map (one engine call)
+DEADBEAT_FINE = 15
+#: offsets (fractions of the bracket) of the robot's deadbeat's refinement points about its estimate
+_OFFSETS = np.array([-1e-2, -1e-4, -1e-6, -1e-8, 0.0, 1e-8, 1e-6, 1e-4, 1e-2])
+#: the robot's deadbeat returns the secant root of a bracket this narrow, rad (its error ~1e-18 rad)
+DEADBEAT_BRACKET = 1e-9
+#: fixed RK4 steps (of STANCE_SAMPLE each) per call of the compiled stance planner
+PLAN_CHUNK = 256
 #: keys of a run's summary reported by :func:`compare`
 KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "model_speed", "speed_ratio",
         "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift", "yaw_end_deg", "pitch_std_deg",
@@ -90,6 +103,144 @@ class _Stance:
     x_lo: np.ndarray
 
 
+@built_once
+def _planner(model: Model):
+    """The compiled stance planner of ``model``: ``chunk(x0, p, h, beta, robot)`` takes PLAN_CHUNK
+    classical RK4 steps of h (time unit of p) of the generated ``stance_ode`` from x0 and returns
+    the states after each step (nx, PLAN_CHUNK), their lift-off guard (1, PLAN_CHUNK), leg guards
+    (nl, PLAN_CHUNK) and anchor hip angle, rate and acceleration (the generated ``hip`` map; 1,
+    PLAN_CHUNK each); ``step(x, p, h)`` is one step (its state and lift-off guard) and
+    ``point(x, p, beta, robot)`` the guards and hip map at a state."""
+    f, fn = model.fn.stance_ode, model.fn
+    x, p = ca.SX.sym("x", model.nx), ca.SX.sym("p", fn.stance_ode.size1_in(1))
+    h, beta, rob = ca.SX.sym("h"), ca.SX.sym("beta"), ca.SX.sym("robot", fn.hip.size1_in(3))
+    k1 = f(x, p)
+    k2 = f(x + h / 2 * k1, p)
+    k3 = f(x + h / 2 * k2, p)
+    k4 = f(x + h * k3, p)
+    x1 = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    guard = fn.liftoff_guard(x1, p)[0]
+    q, qd, qdd = fn.hip(x1, f(x1, p), beta, rob)
+    one = ca.Function(f"{model.name}_plan_step", [x, p, h, beta, rob], [x1, guard, fn.leg_guard(x1, p), q, qd, qdd])
+    acc = one.mapaccum(f"{model.name}_plan_acc", PLAN_CHUNK)
+    X0, P, H, B, R = (ca.MX.sym(n, *a.shape)
+                      for n, a in (("x0", x), ("p", p), ("h", h), ("beta", beta), ("robot", rob)))
+    outs = acc(X0, ca.repmat(P, 1, PLAN_CHUNK), ca.repmat(H, 1, PLAN_CHUNK), ca.repmat(B, 1, PLAN_CHUNK),
+               ca.repmat(R, 1, PLAN_CHUNK))
+    chunk = ca.Function(f"{model.name}_plan_chunk", [X0, P, H, B, R], list(outs))
+    step = ca.Function(f"{model.name}_plan_one", [x, p, h], [x1, *fn.liftoff_guard(x1, p)])
+    xq = ca.SX.sym("xq", model.nx)
+    point = ca.Function(f"{model.name}_plan_point", [xq, p, beta, rob],
+                        [fn.liftoff_guard(xq, p)[0], fn.leg_guard(xq, p), *fn.hip(xq, f(xq, p), beta, rob)])
+    return native(chunk), native(step), native(point)
+
+
+def plan_stance(model: Model, params: Params, robot: Robot, x_td: np.ndarray, beta: float, *,
+                h: float = STANCE_SAMPLE, t_max: float | None = None):
+    """The stance from touchdown state x_td (shape (nx,)) at landing angle β [rad] on a fixed grid:
+    classical RK4 with step h [s] (compiled, :func:`_planner`; its state agrees with the accurate
+    stride's DOP853 at 1e-10 to ~1e-9, docs/control.md), the lift-off located by Newton on the
+    length of the last step (:func:`_liftoff_in_step`). The hip command is sampled at the steps.
+
+    Returns (times [s] from touchdown, shape (n,); hip angle, rate, acceleration at them, rad,
+    rad/s, rad/s², shape (n,) each; the lift-off state, shape (nx,)), or None where the fixed grid
+    is not to be trusted (a non-finite state, a leg guard at or below LEG_GUARD_EPS, a rate above
+    MAX_RATE, no lift-off by ``t_max`` (default MAX_STANCE_TIME time units)): the caller then
+    integrates the stance accurately (:func:`rslip.accurate.integrate_stance`).
+    """
+    chunk, step, point = _planner(model)
+    p, r = params.vector(), robot_vector(model, robot)
+    tu = params.time_scale
+    t_max = MAX_STANCE_TIME * tu if t_max is None else t_max
+    x0 = np.asarray(x_td, dtype=float).ravel()
+    g0, lg0, q0, qd0, qdd0 = (float(np.ravel(a)[0]) if np.size(a) == 1 else a for a in point(x0, p, beta, r))
+    rate_max = MAX_RATE / tu
+
+    def fine(x, lg) -> bool:   # the accurate stance's singular-leg test, on the grid's states
+        return bool(np.all(np.isfinite(x)) and np.min(lg) > LEG_GUARD_EPS and np.abs(x[model.rates]).max() <= rate_max)
+
+    if not fine(x0, lg0):
+        return None
+    xs, qs, g_prev, x_prev, k0 = [x0[:, None]], [np.array([[q0], [qd0], [qdd0]])], g0, x0, 0
+    while k0 * h < t_max:
+        X, G, LG, Q, QD, QDD = chunk(x_prev, p, h, beta, r)
+        G = G.ravel()
+        ok = (np.isfinite(X).all(axis=0) & (LG.min(axis=0) > LEG_GUARD_EPS)
+              & (np.abs(X[model.rates]).max(axis=0) <= rate_max))
+        gp = np.concatenate([[g_prev], G[:-1]])
+        cross = np.flatnonzero((gp < 0) & (G >= 0))
+        bad = np.flatnonzero(~ok)
+        k = int(cross[0]) if cross.size else PLAN_CHUNK
+        if bad.size and bad[0] < k:  # a failure before the lift-off, or at its step: not on this grid
+            return None
+        if not cross.size:
+            xs.append(X)
+            qs.append(np.vstack([Q, QD, QDD]))
+            g_prev, x_prev, k0 = float(G[-1]), X[:, -1], k0 + PLAN_CHUNK
+            continue
+        xa = X[:, k - 1] if k > 0 else x_prev
+        d, x_lo = _liftoff_in_step(step, xa, p, h, float(gp[k]), float(G[k]))
+        _, lg, ql, qdl, qddl = point(x_lo, p, beta, r)
+        if not fine(x_lo, lg):
+            return None
+        xs.append(X[:, :k])
+        qs.append(np.vstack([Q[:, :k], QD[:, :k], QDD[:, :k]]))
+        n = sum(a.shape[1] for a in xs)
+        t = np.append(np.arange(n) * h, (n - 1) * h + d)
+        hq = np.hstack(qs + [np.array([[float(ql[0, 0])], [float(qdl[0, 0])], [float(qddl[0, 0])]])])
+        if d < 1e-3 * h and n > 1:  # a sliver of a last interval: drop the knot before it
+            t, hq = np.delete(t, n - 1), np.delete(hq, n - 1, axis=1)
+        return t, hq[0], hq[1], hq[2], x_lo
+    return None
+
+
+@built_once(maxsize=64)
+def _gait_target(model: Model, params: Params, v: float, alpha: float, beta: float) -> C.Target:
+    """:func:`rslip.control.target_from_fixed_point`, computed once per gait in a process (a
+    frozen result of frozen inputs; ~0.1 s each, a twentieth of a 20 s closed-loop run)."""
+    return C.target_from_fixed_point(model, params, v, alpha, beta)
+
+
+def _inverse_cubic(x: np.ndarray, f: np.ndarray) -> float | None:
+    """The root of f by Lagrange interpolation of x as a function of f through four points
+    (shape (4,)), or None unless f is finite and strictly monotonic there."""
+    if x.size != 4 or not np.all(np.isfinite(f)):
+        return None
+    df = np.diff(f)
+    if not (np.all(df > 0) or np.all(df < 0)):
+        return None
+    root = 0.0
+    for i in range(4):
+        w = 1.0
+        for k in range(4):
+            if k != i:
+                w *= (0.0 - f[k]) / (f[i] - f[k])
+        root += w * x[i]
+    return float(root)
+
+
+def _liftoff_in_step(step, xa: np.ndarray, p: np.ndarray, h: float, ga: float, gb: float) -> tuple[float, np.ndarray]:
+    """The length d ∈ [0, h] of the RK4 step from xa whose end is on the lift-off guard (ga < 0 ≤ gb
+    at its two ends), and that end state: Newton on d with the guard's rate (``step`` returns the
+    state, the guard and its time rate), kept inside the shrinking bracket (a secant step where
+    Newton leaves it); converged when |guard| ≤ 1e-15 or the bracket is below 1e-15 h."""
+    lo, hi, g_lo, g_hi = 0.0, h, ga, gb
+    d = h * ga / (ga - gb)
+    x = xa
+    for _ in range(30):
+        x, g, rate = step(xa, p, d)
+        g, rate = float(g[0, 0]), float(rate[0, 0])
+        if g < 0:
+            lo, g_lo = d, g
+        else:
+            hi, g_hi = d, g
+        if abs(g) <= 1e-15 or hi - lo <= 1e-15 * h:
+            break
+        nd = d - g / rate if rate != 0 else math.nan
+        d = nd if lo < nd < hi else lo - g_lo * (hi - lo) / (g_hi - g_lo)
+    return d, np.asarray(x, dtype=float).ravel()
+
+
 @dataclass(frozen=True)
 class StrideMap:
     """A stride map for the policy: a template's (model, parameters) and the touchdown speed
@@ -118,6 +269,10 @@ def check_map(gait: Gait, model: Model, params: Params) -> None:
 class TemplateController:
     """The feedback command of :func:`rslip.hexapod.simulate.simulate` (``command(t, model, data)``).
 
+    Each stance is planned on the fixed RK4 grid of :func:`plan_stance` (``fast_plan``, the
+    default), or where that grid is not to be trusted, and with ``fast_plan = False``, by the
+    accurate stride's DOP853 at :data:`STANCE_TOL` (the planner before issue 17's speed-up).
+
     Args:
         gait: the exported nominal gait (its template, parameters and robot).
         policy: the landing-angle policy (:class:`rslip.control.Policy`).
@@ -132,6 +287,8 @@ class TemplateController:
             The stances are still planned on the gait's template.
     """
 
+    fast_plan: bool = True
+
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                  terrain_map: HeightField | None = None, max_hip_rate: float | None = None,
                  map: StrideMap | None = None):
@@ -140,7 +297,7 @@ class TemplateController:
                              else float(max_hip_rate))
         self.model, self.prm, self.robot = gait.model, gait.params, gait.robot
         self.p = self.prm.vector()
-        self.target = C.target_from_fixed_point(self.model, self.prm, gait.speed, gait.alpha, gait.beta)
+        self.target = _gait_target(self.model, self.prm, gait.speed, gait.alpha, gait.beta)
         self.engine = C.BatchEngine(self.model, self.prm)
         if map is None:
             self.map_model, self.map_prm = self.model, self.prm
@@ -150,6 +307,9 @@ class TemplateController:
             self.map_model, self.map_prm = map.model, map.params
             self.map_target = C.target_at_speed(map.model, map.params, map.speed, gait.alpha, gait.beta)
             self.map_engine = C.BatchEngine(map.model, map.params)
+        # the nominal touchdown's hip angle, rate and acceleration (the placeholder swings' end)
+        self._nominal = tuple(float(a[0]) for a in hip_angles(self.model, self.prm, self.robot, gait.beta,
+                                                               gait.touchdown_state))
         T, Ts = gait.period, gait.stance_time
         # per tripod: list of (start time, fn(t) -> (q, qd, qdd)); the last one started applies
         self.plan = {"A": [(-math.inf, lambda t: gait.leg(t, acceleration=True))],
@@ -157,6 +317,7 @@ class TemplateController:
         self.cycles = {"A": 0, "B": -1}   # completed touchdowns − 1 (B's first touchdown is at T)
         self.next_event = ("A", Ts)        # (stance tripod, its planned lift-off time)
         self.decisions: list[dict] = []
+        self._window: tuple | None = None   # (the policy's table, its window's touchdown heights)
         self._ids: dict[str, tuple[int, int]] = {}
         cx, cz = rim_center(self.robot)
         self._center_local = np.array([cx, 0.0, cz])
@@ -232,9 +393,101 @@ class TemplateController:
 
     # -- the decision at a lift-off ---------------------------------------------------------------
     def _choose(self, flight) -> float:
+        if self.policy.kind == "deadbeat" and not self.policy.accurate:
+            beta = self._deadbeat(flight)
+            if beta is not None:
+                return beta
         ch = C.choose(self.map_model, self.map_prm, self.map_target, self.policy, np.array([[*flight, 0.0]]),
                       engine=self.map_engine)
         return float(ch.beta[0])
+
+    def _next_alpha(self, flight, beta: np.ndarray, heights: np.ndarray | None = None) -> np.ndarray:
+        """The map's next observed α [rad] of one flight (z, xd, zd) at each landing angle β (rad,
+        shape (m,); ``heights``: their touchdown heights, if known), on its engine (NaN where the
+        stride fails)."""
+        m, t = beta.size, self.map_target
+        z, xd, zd = (np.full(m, float(a)) for a in flight)
+        if heights is None:
+            h_of, p = self.map_model.native("touchdown_height"), self.map_prm.vector()
+            heights = np.array([float(h_of(b, p)[0][0, 0]) for b in beta])
+        hb = heights
+        return C._next_alpha_engine(self.map_engine, self.map_prm.gravity, z, xd, zd, np.zeros(m), beta, hb, t.height)
+
+    def _deadbeat(self, flight) -> float | None:
+        """The engine's deadbeat β (:func:`rslip.control.deadbeat` with ``accurate=False``: the root
+        of the map's next α = the target's in the table's sign change nearest the target's β) of one
+        flight in two batched engine calls, or None where only the full search decides (the caller
+        then runs it).
+
+        The policy's table is evaluated within :data:`DEADBEAT_WINDOW` of the target's β; its
+        sign change nearest the target is the full table's when it lies nearer than any the
+        window leaves out (otherwise None). The bracket is then evaluated at
+        :data:`DEADBEAT_FINE` equally spaced points inside it (1/16° apart with the 1° table),
+        and the root estimated by inverse cubic interpolation through the four points about its
+        sign change (the secant where they are not monotonic). Then each call evaluates the
+        estimate and points at 1e-2, 1e-4, 1e-6 and 1e-8 of the bracket either side of it and
+        keeps the tightest sign change, until a point's residual is at most
+        :data:`rslip.control.DEADBEAT_TOL` (the full search's test) or the bracket is below
+        :data:`DEADBEAT_BRACKET` (its secant root). Measured within ~1e-12 rad of the full
+        search's Illinois root on the engine (docs/control.md). A failing stride inside the
+        bracket, or more than one sign change in it: None."""
+        t, table = self.map_target, np.asarray(self.policy.table, dtype=float)
+        guess = t.beta
+        near = np.flatnonzero(np.abs(table - guess) <= DEADBEAT_WINDOW)
+        if near.size < 2 or np.any(np.diff(near) != 1):
+            return None
+        i0, i1 = int(near[0]), int(near[-1])
+        win = table[i0:i1 + 1]
+        if self._window is None or self._window[0] is not self.policy.table:
+            self._window = (self.policy.table, C.touchdown_heights(self.map_model, self.map_prm, win))
+        r = self._next_alpha(flight, win, self._window[1]) - t.alpha
+        fin = np.isfinite(r)
+        br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
+        if not br.size:
+            return None
+        mid = 0.5 * (win[br] + win[br + 1])
+        j = int(br[np.argmin(np.abs(mid - guess))])
+        d = abs(0.5 * (win[j] + win[j + 1]) - guess)
+        outside = [abs(0.5 * (table[i0 - 1] + table[i0]) - guess)] if i0 > 0 else []
+        outside += [abs(0.5 * (table[i1] + table[i1 + 1]) - guess)] if i1 + 1 < table.size else []
+        if outside and not d < min(outside):
+            return None
+        a, b, fa, fb = float(win[j]), float(win[j + 1]), float(r[j]), float(r[j + 1])
+        for x, fx in ((a, fa), (b, fb)):
+            if abs(fx) <= C.DEADBEAT_TOL:
+                return x
+        xx = np.linspace(a, b, DEADBEAT_FINE + 2)
+        fp = self._next_alpha(flight, xx[1:-1]) - t.alpha
+        if not np.all(np.isfinite(fp)):
+            return None
+        ff = np.concatenate([[fa], fp, [fb]])
+        k = np.flatnonzero(ff[:-1] * ff[1:] <= 0)
+        if k.size != 1:   # a fold inside the bracket: the full search decides
+            return None
+        k0 = int(k[0])
+        xs = _inverse_cubic(xx[k0 - 1:k0 + 3], ff[k0 - 1:k0 + 3]) if 1 <= k0 <= xx.size - 3 else None
+        a, b, fa, fb = float(xx[k0]), float(xx[k0 + 1]), float(ff[k0]), float(ff[k0 + 1])
+        for _ in range(8):   # the multi-point secant about the estimate
+            if xs is None or not a < xs < b:
+                xs = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
+            if b - a <= DEADBEAT_BRACKET:
+                return xs
+            pts = np.unique(np.clip(xs + (b - a) * _OFFSETS, a, b))
+            pts = pts[(pts > a) & (pts < b)]
+            fp = self._next_alpha(flight, pts) - t.alpha
+            if not np.all(np.isfinite(fp)):
+                return None
+            xx, ff = np.concatenate([[a], pts, [b]]), np.concatenate([[fa], fp, [fb]])
+            ok = np.flatnonzero(np.abs(ff) <= C.DEADBEAT_TOL)
+            if ok.size:
+                return float(xx[ok[np.argmin(np.abs(ff[ok]))]])
+            k = np.flatnonzero(ff[:-1] * ff[1:] < 0)
+            if not k.size:
+                return None
+            k0 = int(k[np.argmin(xx[k + 1] - xx[k])])
+            a, b, fa, fb = float(xx[k0]), float(xx[k0 + 1]), float(ff[k0]), float(ff[k0 + 1])
+            xs = None
+        return None
 
     def _decide(self, X: str, t_lo: float, model, data):
         Y = "B" if X == "A" else "A"
@@ -252,7 +505,7 @@ class TemplateController:
                "beta_deg": math.degrees(beta) if math.isfinite(beta) else None, "fallback": False}
         stance = None
         if math.isfinite(beta):
-            hb = float(C.touchdown_heights(self.model, self.prm, beta)[0])
+            hb = float(self.model.native("touchdown_height")(beta, self.p)[0][0, 0])
             ok, v, a = C.descending_crossing(g, z, xd, zd, 0.0, hb)
             if ok and 0 < a < math.pi / 2:
                 t_f = float(fl.descent(z, zd, g, hb)[1])
@@ -284,11 +537,11 @@ class TemplateController:
 
         # after the stance: a placeholder swing to the nominal next touchdown (re-planned later)
         q_lo = tuple(float(a[0]) for a in stance.hip(np.array([t_end])))
-        nominal = hip_angles(self.model, self.prm, self.robot, self.gait.beta, self.gait.touchdown_state)
+        nominal = self._nominal
         t_next = t_end + self.gait.stance_time + 2 * self.gait.flight_time
-        q_next = float(nominal[0][0]) + off - 2 * math.pi
-        after = quintic(t_end, t_next, (q_lo[0] + off, *q_lo[1:]), (q_next, float(nominal[1][0]), float(nominal[2][0])))
-        hold_rate = float(nominal[1][0])
+        q_next = nominal[0] + off - 2 * math.pi
+        after = quintic(t_end, t_next, (q_lo[0] + off, *q_lo[1:]), (q_next, nominal[1], nominal[2]))
+        hold_rate = nominal[1]
 
         def hold(t):
             t = np.asarray(t, dtype=float)
@@ -307,15 +560,20 @@ class TemplateController:
         return swing, rate
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
-        x_td = np.asarray(self.model.fn.touchdown(v, alpha, beta, self.p), dtype=float).ravel()
-        tu = self.prm.time_scale
-        status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
-                                                   time_unit=tu, dense=True, rtol=STANCE_TOL, atol=STANCE_TOL)
-        if status != Status.OK:
-            return None
-        n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
-        u = np.linspace(0.0, float(t_lo), n)
-        q, qd, qdd = hip_angles(self.model, self.prm, self.robot, beta, sol(u))
+        x_td = self.model.native("touchdown")(v, alpha, beta, self.p)[0].ravel()
+        plan = plan_stance(self.model, self.prm, self.robot, x_td, beta) if self.fast_plan else None
+        if plan is not None:
+            u, q, qd, qdd, x_lo = plan
+            t_lo = float(u[-1])
+        else:  # the accurate stance (DOP853 at STANCE_TOL), sampled every STANCE_SAMPLE s
+            tu = self.prm.time_scale
+            status, t_lo, x_lo, sol = integrate_stance(self.model, self.p, x_td, t_max=MAX_STANCE_TIME * tu,
+                                                       time_unit=tu, dense=True, rtol=STANCE_TOL, atol=STANCE_TOL)
+            if status != Status.OK:
+                return None
+            n = max(2, int(math.ceil(t_lo / STANCE_SAMPLE)) + 1)
+            u = np.linspace(0.0, float(t_lo), n)
+            q, qd, qdd = hip_angles(self.model, self.prm, self.robot, beta, sol(u))
         tk = t0 + u
 
         def hip(t):

@@ -158,34 +158,55 @@ class _Log:
         self.ids = ids
         self.t = np.zeros(n)
         self.qpos, self.qvel = np.zeros((n, model.nq)), np.zeros((n, 3))
-        self.force = np.zeros((n, 7, 3))          # arcs in JOINTS order, then the torso
+        # the arcs (JOINTS order) and the torso, read in ascending body id (a strided view when the
+        # ids are evenly spaced, as the builder makes them: one plain copy instead of a gather)
+        bodies = np.append(ids.arc_body, ids.torso_body)
+        order = np.argsort(bodies)
+        self._bodies, self._arcs = _rows(bodies[order]), _rows(np.sort(ids.arc_body))
+        self._force_order = np.argsort(order)              # raw position of arcs..., torso
+        self._down_order = np.argsort(np.argsort(ids.arc_body))
+        self._force = np.zeros((n, 7, 3))
         self.target = np.zeros((n, 6))
         self.tau = np.zeros((n, model.nu))
-        self.down = np.zeros((n, 6, 3))           # world +z in each arc body's frame (its rotation's row 3)
-        self.bodies = np.append(ids.arc_body, ids.torso_body)
+        self._down = np.zeros((n, 6, 3))
+        self._views: tuple | None = None
         self.n = 0
+
+    @property
+    def force(self) -> np.ndarray:
+        """Net contact force on each arc (JOINTS order) and the torso, N, shape (n, 7, 3)."""
+        return self._force[:self.n][:, self._force_order]
+
+    @property
+    def down(self) -> np.ndarray:
+        """World +z in each arc body's frame (its rotation's row 3), shape (n, 6, 3), JOINTS order."""
+        return self._down[:self.n][:, self._down_order]
 
     def record(self, data, q_cmd: np.ndarray) -> None:
         """Log the state now (``mj_rnePostConstraint`` must have run); ``q_cmd``: the command."""
+        if self._views is None:  # MjData's arrays are fixed buffers: their views stay valid
+            self._views = (data.qpos, data.qvel[:3], data.cfrc_ext[self._bodies, 3:] if isinstance(self._bodies, slice)
+                           else None, data.actuator_force,
+                           data.xmat[self._arcs, 6:] if isinstance(self._arcs, slice) else None)
+        qpos, qvel, force, tau, down = self._views
         k = self.n
         self.t[k] = data.time
-        self.qpos[k] = data.qpos
-        self.qvel[k] = data.qvel[:3]
-        self.force[k] = data.cfrc_ext[self.bodies, 3:]
+        self.qpos[k] = qpos
+        self.qvel[k] = qvel
+        self._force[k] = force if force is not None else data.cfrc_ext[self._bodies, 3:]
         self.target[k] = q_cmd
-        self.tau[k] = data.actuator_force
-        self.down[k] = data.xmat[self.ids.arc_body, 6:]
+        self.tau[k] = tau
+        self._down[k] = down if down is not None else data.xmat[self._arcs, 6:]
         self.n += 1
 
     def arc_contacts(self, rim_angle: float, arc_deg) -> tuple[float, float, int]:
         """The arc angles (deg past P_T) of the contacts, lowest and highest, and how many lie
         outside ``arc_deg``: the rim point under its centre (exact on a flat floor; on a rough
         one within the floor's local slope), ``rim_angle`` = π − φ0."""
-        n = self.n
-        on = np.any(self.force[:n, :6] != 0, axis=2)
+        on = np.any(self.force[:, :6] != 0, axis=2)
         if not on.any():
             return math.inf, -math.inf, 0
-        d = -self.down[:n][on]                    # the arc frame's view of world −z
+        d = -self.down[on]                        # the arc frame's view of world −z
         a = np.degrees((np.arctan2(d[:, 2], d[:, 0]) - rim_angle) % (2 * math.pi))
         off = int(np.sum((a < arc_deg[0] - 1e-6) | (a > arc_deg[1] + 1e-6)))
         return float(a.min()), float(a.max()), off
@@ -194,7 +215,7 @@ class _Log:
         n, ids = self.n, self.ids
         qpos = self.qpos[:n]
         pitch, roll, yaw = stats.euler(qpos[:, 3:7])
-        legs = self.force[:n, :6]
+        legs = self.force[:, :6]
         contact = np.any(legs != 0, axis=2)
         tau = self.tau[:n]
         run = HexapodRun(t=self.t[:n], pos=qpos[:, :3].copy(), vel=self.qvel[:n], pitch=pitch, roll=roll, yaw=yaw,
@@ -209,15 +230,11 @@ class _Log:
 _COS_FALL = math.cos(math.radians(FALL_TILT_DEG))
 
 
-def _fallen(data, ids: _Ids) -> bool:
-    """The body touches the floor (a contact force on it; ``mj_rnePostConstraint`` must have
-    run) or tilts past :data:`FALL_TILT_DEG`."""
-    w, x, y, z = data.qpos[3:7]
-    up_z = 1 - 2 * (x * x + y * y)  # body z axis · world z
-    if up_z < _COS_FALL:
-        return True
-    f = data.cfrc_ext[ids.torso_body]
-    return bool(f[3] != 0 or f[4] != 0 or f[5] != 0)
+def _rows(ids: np.ndarray):
+    """Ascending row indices as a slice when evenly spaced (a view, no gather), else the array."""
+    if len(ids) > 1 and np.all(np.diff(ids) == ids[1] - ids[0]) and ids[1] > ids[0]:
+        return slice(int(ids[0]), int(ids[-1]) + 1, int(ids[1] - ids[0]))
+    return ids
 
 
 def _check_options(duration, settle_periods, log_every, min_flight, max_duration) -> float:
@@ -240,6 +257,38 @@ def _off_floor(data, ids: _Ids, floor: HeightField | None, corners: np.ndarray) 
     R = data.xmat[ids.torso_body].reshape(3, 3)
     xy = data.xpos[ids.torso_body][:2] + corners @ R[:2, :2].T
     return not bool(np.all(floor.contains(xy[:, 0], xy[:, 1])))
+
+
+class _Ends:
+    """The per-control-period checks of :func:`_steps` on plain floats (a few µs per period; the
+    numpy version :func:`_off_floor` costs ~40 µs): a fall (the body tilted past
+    :data:`FALL_TILT_DEG`, from its quaternion, or touching the floor, a contact force on it),
+    and the footprint against the floor's edge, tested only when the body's origin is within the
+    footprint's circumradius of the edge (every corner lies within that radius of the origin, so
+    the answer is :func:`_off_floor`'s)."""
+
+    def __init__(self, data, ids: _Ids, floor: HeightField | None, corners: np.ndarray):
+        self.data, self.ids, self.floor, self.corners = data, ids, floor, corners
+        self.qpos, self.cfrc = data.qpos, data.cfrc_ext[ids.torso_body]
+        self.xpos = data.xpos[ids.torso_body]
+        if floor is not None:
+            rad = float(np.max(np.hypot(corners[:, 0], corners[:, 1]))) if len(corners) else 0.0
+            x0, x1, y0, y1 = floor.bounds
+            self.inner = (x0 + rad, x1 - rad, y0 + rad, y1 - rad)
+
+    def __call__(self) -> str | None:
+        """``"fell"``, ``"left_floor"`` or None (``mj_rnePostConstraint`` must have run)."""
+        q, f = self.qpos, self.cfrc
+        x, y = float(q[4]), float(q[5])
+        if 1 - 2 * (x * x + y * y) < _COS_FALL or f[3] != 0 or f[4] != 0 or f[5] != 0:
+            return "fell"
+        if self.floor is None:
+            return None
+        px, py = float(self.xpos[0]), float(self.xpos[1])
+        a, b, c, d = self.inner
+        if a < px < b and c < py < d:
+            return None
+        return "left_floor" if _off_floor(self.data, self.ids, self.floor, self.corners) else None
 
 
 def _commands(command, gait: gaitfile.GaitFile, times: np.ndarray, model, data) -> np.ndarray:
@@ -277,6 +326,9 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
     n_periods = n_steps // control_steps
     q_prev = np.asarray(q0 if q0 is not None else data.qpos[ids.hip_q], dtype=float).copy()
     block, b0 = np.zeros((0, 6)), 0
+    ends = _Ends(data, ids, floor, corners)
+    act, ctrl, messages, n_log = data.act, data.ctrl, watch.messages, len(log.t)
+    step, post = mujoco.mj_step, mujoco.mj_rnePostConstraint
     acts, ctrls = np.zeros((0, model.na)), np.zeros((0, model.nu))
     for c in range(n_periods):
         if c - b0 >= len(block):  # the next commands: a chunk of the file, or until the next decision
@@ -290,16 +342,15 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
             ctrls[:, ids.vel_act] = rate
             q_prev = block[-1]
         qc = block[c - b0]
-        data.act[:] = acts[c - b0]
-        data.ctrl[:] = ctrls[c - b0]
-        mujoco.mj_step(model, data, nstep=control_steps)
-        if watch.messages:
+        act[:] = acts[c - b0]
+        ctrl[:] = ctrls[c - b0]
+        step(model, data, nstep=control_steps)
+        if messages:
             watch.check(f"t = {data.time:.4f} s")
-        if (c + 1) % log_every == 0 and log.n < len(log.t):
-            mujoco.mj_rnePostConstraint(model, data)   # the contact forces on the bodies (cfrc_ext)
+        if (c + 1) % log_every == 0 and log.n < n_log:
+            post(model, data)   # the contact forces on the bodies (cfrc_ext)
             log.record(data, qc)
-            end = ("fell" if _fallen(data, ids) else
-                   "left_floor" if floor is not None and _off_floor(data, ids, floor, corners) else None)
+            end = ends()
             if end is not None:
                 return end, float(data.time), time.perf_counter() - wall0 - render_time, render_time
         if recorder is not None and (c + 1) % frame_every == 0:
