@@ -3,7 +3,8 @@
 The run of issue 17: the rslip gait at 1.5 m/s, α = 10° (``export_gait(..., cycles=2)``), 20 s
 of simulated time, open loop (``rslip.feedback.simulate_open_loop``, as ``rslip control-hexapod``
 runs it), on the flat floor and (``--terrain H --seed S``) on a rough floor; with ``--closed``
-also the closed loop (deadbeat). Each code runs in its own worker process (PYTHONPATH = its
+also the closed loop (deadbeat); ``--all`` runs every row (open and closed loop, flat and ±4 mm).
+Each code runs in its own worker process (PYTHONPATH = its
 checkout), the two interleaved round by round (best of ``--rounds``: on a loaded machine the
 best is the run least disturbed). The time is the worker's CPU time of the simulation alone
 (one core: the simulator is single-threaded), so the real-time factor is simulated time / CPU
@@ -18,7 +19,7 @@ Tolerance (stated in docs/control.md): the summary is unchanged when the fall ve
 same, the mean speed is within 1 % and the flight share within 0.02 (absolute; table 4's
 robots: 0.242 ± 0.073).
 
-    python bench/bench_hexapod.py [--duration 20] [--rounds 1] [--terrain 0.004 --seed 0] [--closed]
+    python bench/bench_hexapod.py [--duration 20] [--rounds 1] [--terrain 0.004 --seed 0] [--closed | --all]
                                   [--baseline DIR | --baseline-ref REF] [--json]
 """
 from __future__ import annotations
@@ -35,6 +36,10 @@ ROOT = Path(__file__).resolve().parents[1]
 BASELINE_REF = "c1b9476"
 #: the stated tolerance: speed (relative), flight share (absolute)
 SPEED_TOL, SHARE_TOL = 0.01, 0.02
+#: the acceptance (issue 17): at least this many times real time on one core, every row
+REAL_TIME_GOAL = 10.0
+#: the rough floor of ``--all``, m
+ALL_TERRAIN = 0.004
 KEYS = ("fell", "fall_time", "mean_speed", "flight_share", "lateral_drift", "pitch_std_deg")
 
 WORKER = r"""
@@ -70,9 +75,9 @@ def _baseline(args) -> tuple[Path, tempfile.TemporaryDirectory | None]:
     return Path(tmp.name), tmp
 
 
-def _work(checkout: Path, args, loop: str) -> dict:
+def _work(checkout: Path, args, loop: str, terrain: float) -> dict:
     env = {**os.environ, "PYTHONPATH": str(checkout), "OMP_NUM_THREADS": "1"}
-    r = subprocess.run([sys.executable, "-c", WORKER, str(args.duration), str(args.terrain), str(args.seed), loop],
+    r = subprocess.run([sys.executable, "-c", WORKER, str(args.duration), str(terrain), str(args.seed), loop],
                        env=env, capture_output=True, text=True, cwd=tempfile.gettempdir())
     if r.returncode:
         raise SystemExit(f"worker ({checkout}) failed:\n{r.stderr[-2000:]}")
@@ -88,6 +93,22 @@ def _same(old: dict, new: dict) -> bool:
             and abs(new["flight_share"] - old["flight_share"]) <= SHARE_TOL)
 
 
+def _row(args, base: Path, terrain: float, loop: str) -> dict:
+    """One row: the baseline and today's code interleaved round by round, the best CPU time of each."""
+    best: dict = {}
+    for _ in range(args.rounds):
+        for name, checkout in (("baseline", base), ("new", ROOT)):
+            r = _work(checkout, args, loop, terrain)
+            if name not in best or r["cpu"] < best[name]["cpu"]:
+                best[name] = r
+    for r in best.values():
+        r["real_time_factor"] = r["duration"] / r["cpu"]
+    best["speedup"] = best["baseline"]["cpu"] / best["new"]["cpu"]
+    best["within_tolerance"] = _same(best["baseline"], best["new"])
+    best["real_time_goal"] = best["new"]["real_time_factor"] >= REAL_TIME_GOAL
+    return best
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=20.0, help="simulated time, s (default 20)")
@@ -95,38 +116,35 @@ def main(argv=None) -> int:
     ap.add_argument("--terrain", type=float, default=0.0, help="rough floor ±H m (default 0: flat)")
     ap.add_argument("--seed", type=int, default=0, help="floor seed")
     ap.add_argument("--closed", action="store_true", help="also the closed loop (deadbeat)")
+    ap.add_argument("--all", action="store_true",
+                    help=f"every row: open and closed loop, flat and rough (±{ALL_TERRAIN:g} m unless --terrain)")
     ap.add_argument("--baseline", metavar="DIR", help="a checkout of the baseline")
     ap.add_argument("--baseline-ref", default=BASELINE_REF, help=f"git ref of the baseline (default {BASELINE_REF})")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
+    if args.all:
+        rough = args.terrain or ALL_TERRAIN
+        rows = [(h, loop) for h in (0.0, rough) for loop in ("open", "closed")]
+    else:
+        rows = [(args.terrain, loop) for loop in (("open", "closed") if args.closed else ("open",))]
     base, tmp = _baseline(args)
-    results: dict = {}
+    results: list = []
     try:
-        for loop in ("open", "closed") if args.closed else ("open",):
-            best: dict = {}
-            for _ in range(args.rounds):
-                for name, checkout in (("baseline", base), ("new", ROOT)):
-                    r = _work(checkout, args, loop)
-                    if name not in best or r["cpu"] < best[name]["cpu"]:
-                        best[name] = r
-            for r in best.values():
-                r["real_time_factor"] = r["duration"] / r["cpu"]
-            best["speedup"] = best["baseline"]["cpu"] / best["new"]["cpu"]
-            best["within_tolerance"] = _same(best["baseline"], best["new"])
-            results[loop] = best
+        for terrain, loop in rows:
+            results.append({"terrain": terrain, "loop": loop, **_row(args, base, terrain, loop)})
     finally:
         if tmp is not None:
             tmp.cleanup()
-    out = {"duration": args.duration, "terrain": args.terrain, "seed": args.seed, "baseline_ref": args.baseline_ref,
-           "tolerance": {"speed_rel": SPEED_TOL, "flight_share_abs": SHARE_TOL}, "load": os.getloadavg(),
-           "results": results}
+    out = {"duration": args.duration, "seed": args.seed, "baseline_ref": args.baseline_ref,
+           "tolerance": {"speed_rel": SPEED_TOL, "flight_share_abs": SHARE_TOL}, "real_time_goal": REAL_TIME_GOAL,
+           "load": os.getloadavg(), "results": results}
     if args.json:
         print(json.dumps(out, indent=1))
         return 0
-    print(f"hexapod, rslip gait 1.5 m/s, alpha 10°, {args.duration:g} s, floor "
-          f"{'flat' if not args.terrain else f'±{args.terrain:g} m, seed {args.seed}'}; load {os.getloadavg()[0]:.2f}")
-    for loop, best in results.items():
-        print(f"{loop} loop:")
+    print(f"hexapod, rslip gait 1.5 m/s, alpha 10°, {args.duration:g} s; load {os.getloadavg()[0]:.2f}")
+    for best in results:
+        floor = "flat" if not best["terrain"] else f"±{best['terrain']:g} m, seed {args.seed}"
+        print(f"{best['loop']} loop, floor {floor}:")
         print(f"  {'':10s} {'cpu s':>7s} {'wall s':>7s} {'x real':>7s} " + " ".join(f"{k:>14s}" for k in KEYS))
         for name in ("baseline", "new"):
             r = best[name]
@@ -134,7 +152,8 @@ def main(argv=None) -> int:
                             for k in KEYS)
             print(f"  {name:10s} {r['cpu']:7.2f} {r['wall']:7.2f} {r['real_time_factor']:7.1f} {vals}")
         print(f"  speed-up {best['speedup']:.1f}x; summary within tolerance (fall same, speed ±{100 * SPEED_TOL:g} %, "
-              f"flight share ±{SHARE_TOL:g}): {'yes' if best['within_tolerance'] else 'NO'}")
+              f"flight share ±{SHARE_TOL:g}): {'yes' if best['within_tolerance'] else 'NO'}; "
+              f"≥ {REAL_TIME_GOAL:g}x real time: {'yes' if best['real_time_goal'] else 'NO'}")
     return 0
 
 

@@ -69,10 +69,13 @@ DEADBEAT_WINDOW = math.radians(6.0)
 DEADBEAT_FINE = 15
 #: offsets (fractions of the bracket) of the robot's deadbeat's refinement points about its estimate
 _OFFSETS = np.array([-1e-2, -1e-4, -1e-6, -1e-8, 0.0, 1e-8, 1e-6, 1e-4, 1e-2])
-#: the robot's deadbeat returns the secant root of a bracket this narrow, rad (its error ~1e-18 rad)
-DEADBEAT_BRACKET = 1e-9
+#: the robot's deadbeat returns the secant root of a bracket this narrow, rad (measured within ~1e-12 rad
+#: of the root, docs/control.md)
+DEADBEAT_BRACKET = 1e-6
+#: lanes of the compiled touchdown heights of the robot's deadbeat
+HEIGHTS_LANES = 16
 #: fixed RK4 steps (of STANCE_SAMPLE each) per call of the compiled stance planner
-PLAN_CHUNK = 256
+PLAN_CHUNK = 200
 #: keys of a run's summary reported by :func:`compare`
 KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "model_speed", "speed_ratio",
         "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift", "yaw_end_deg", "pitch_std_deg",
@@ -114,21 +117,28 @@ def _planner(model: Model):
     f, fn = model.fn.stance_ode, model.fn
     x, p = ca.SX.sym("x", model.nx), ca.SX.sym("p", fn.stance_ode.size1_in(1))
     h, beta, rob = ca.SX.sym("h"), ca.SX.sym("beta"), ca.SX.sym("robot", fn.hip.size1_in(3))
-    k1 = f(x, p)
-    k2 = f(x + h / 2 * k1, p)
-    k3 = f(x + h / 2 * k2, p)
-    k4 = f(x + h * k3, p)
-    x1 = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    guard = fn.liftoff_guard(x1, p)[0]
-    q, qd, qdd = fn.hip(x1, f(x1, p), beta, rob)
-    one = ca.Function(f"{model.name}_plan_step", [x, p, h, beta, rob], [x1, guard, fn.leg_guard(x1, p), q, qd, qdd])
+    def rk4(x, k1):
+        k2 = f(x + h / 2 * k1, p)
+        k3 = f(x + h / 2 * k2, p)
+        k4 = f(x + h * k3, p)
+        return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+    # the accumulated state carries x and x' = f(x): a step's k1 is the previous step's end rate,
+    # which the hip map needs there anyway (four right-hand sides per step)
+    nx = model.nx
+    z = ca.SX.sym("z", 2 * nx)
+    x1 = rk4(z[:nx], z[nx:])
+    d1 = f(x1, p)
+    one = ca.Function(f"{model.name}_plan_step", [z, p, h, beta, rob],
+                      [ca.vertcat(x1, d1), fn.liftoff_guard(x1, p)[0], fn.leg_guard(x1, p), *fn.hip(x1, d1, beta, rob)])
     acc = one.mapaccum(f"{model.name}_plan_acc", PLAN_CHUNK)
     X0, P, H, B, R = (ca.MX.sym(n, *a.shape)
                       for n, a in (("x0", x), ("p", p), ("h", h), ("beta", beta), ("robot", rob)))
-    outs = acc(X0, ca.repmat(P, 1, PLAN_CHUNK), ca.repmat(H, 1, PLAN_CHUNK), ca.repmat(B, 1, PLAN_CHUNK),
-               ca.repmat(R, 1, PLAN_CHUNK))
-    chunk = ca.Function(f"{model.name}_plan_chunk", [X0, P, H, B, R], list(outs))
-    step = ca.Function(f"{model.name}_plan_one", [x, p, h], [x1, *fn.liftoff_guard(x1, p)])
+    Z, *rest = acc(ca.vertcat(X0, f(X0, P)), ca.repmat(P, 1, PLAN_CHUNK), ca.repmat(H, 1, PLAN_CHUNK),
+                   ca.repmat(B, 1, PLAN_CHUNK), ca.repmat(R, 1, PLAN_CHUNK))
+    chunk = ca.Function(f"{model.name}_plan_chunk", [X0, P, H, B, R], [Z[:nx, :], *rest])
+    xs = rk4(x, f(x, p))
+    step = ca.Function(f"{model.name}_plan_one", [x, p, h], [xs, *fn.liftoff_guard(xs, p)])
     xq = ca.SX.sym("xq", model.nx)
     point = ca.Function(f"{model.name}_plan_point", [xq, p, beta, rob],
                         [fn.liftoff_guard(xq, p)[0], fn.leg_guard(xq, p), *fn.hip(xq, f(xq, p), beta, rob)])
@@ -192,6 +202,27 @@ def plan_stance(model: Model, params: Params, robot: Robot, x_td: np.ndarray, be
             t, hq = np.delete(t, n - 1), np.delete(hq, n - 1, axis=1)
         return t, hq[0], hq[1], hq[2], x_lo
     return None
+
+
+@built_once
+def _heights_fn(model: Model):
+    """``touchdown_height`` compiled on :data:`HEIGHTS_LANES` landing angles at once."""
+    f = model.fn.touchdown_height
+    B, P = ca.MX.sym("beta", 1, HEIGHTS_LANES), ca.MX.sym("p", f.size1_in(1))
+    return native(ca.Function(f"{model.name}_heights{HEIGHTS_LANES}", [B, P],
+                              [f.map(HEIGHTS_LANES)(B, ca.repmat(P, 1, HEIGHTS_LANES))]))
+
+
+def _heights(model: Model, params: Params, beta: np.ndarray) -> np.ndarray:
+    """touchdown_height(β) of the landing angles β (rad, shape (m,)), shape (m,): as
+    :func:`rslip.control.touchdown_heights`, in compiled calls of :data:`HEIGHTS_LANES` lanes."""
+    f, p, m = _heights_fn(model), params.vector(), beta.size
+    out = np.empty(m)
+    for i in range(0, m, HEIGHTS_LANES):
+        b = np.full(HEIGHTS_LANES, beta[i])
+        b[:min(HEIGHTS_LANES, m - i)] = beta[i:i + HEIGHTS_LANES]
+        out[i:i + HEIGHTS_LANES] = f(b, p)[0].ravel()[:min(HEIGHTS_LANES, m - i)]
+    return out
 
 
 @built_once(maxsize=64)
@@ -407,10 +438,7 @@ class TemplateController:
         stride fails)."""
         m, t = beta.size, self.map_target
         z, xd, zd = (np.full(m, float(a)) for a in flight)
-        if heights is None:
-            h_of, p = self.map_model.native("touchdown_height"), self.map_prm.vector()
-            heights = np.array([float(h_of(b, p)[0][0, 0]) for b in beta])
-        hb = heights
+        hb = _heights(self.map_model, self.map_prm, beta) if heights is None else heights
         return C._next_alpha_engine(self.map_engine, self.map_prm.gravity, z, xd, zd, np.zeros(m), beta, hb, t.height)
 
     def _deadbeat(self, flight) -> float | None:

@@ -15,3 +15,6 @@ def test_reproduce_writes_report_with_table3_and_stride_figure(tmp_path):
     rows = [r for s in data["sections"] for r in s["rows"]]
     assert rows and all(r["holds"] for r in rows)
     assert summary["all_hold"]
+    # the total wall time, in the summary and the report: at least the sections' own times
+    assert data["seconds"] == summary["seconds"] >= sum(s["seconds"] for s in data["sections"]) > 0
+    assert f"Total: {summary['seconds']:.1f} s" in report

@@ -43,7 +43,8 @@ def cmd_reproduce(args):
             print(f"  {title} ({seconds:.1f} s)", file=sys.stderr, flush=True)
 
     report = reproduce(out, quick=args.quick, progress=progress)
-    emit(args, report, f"wrote {report['report']}")
+    emit(args, report, f"wrote {report['report']} in {report['seconds']:.1f} s "
+                       f"({int(report['seconds'] // 60)} min {report['seconds'] % 60:.0f} s)")
 
 
 def register(sub) -> None:

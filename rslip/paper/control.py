@@ -11,12 +11,14 @@ from __future__ import annotations
 import math
 from collections import Counter
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 
 from rslip import control as C
 from rslip import feedback as FB
+from rslip import sweep
 from rslip.model import load
 from rslip.paper.constants import PAPER_FLIGHT_SHARE, ROBOT, RSLIP
 from rslip.paper.report import Row, Section
@@ -115,7 +117,8 @@ def transition_figure(run, targets, *, title: str = ""):
 
 def hexapod_figure(runs: dict, *, title: str = ""):
     """Hexapod runs: body height and forward speed against time, one line per run
-    (``runs``: label → :class:`rslip.hexapod.simulate.HexapodRun`)."""
+    (``runs``: label → a :class:`rslip.hexapod.simulate.HexapodRun`, or anything with its ``t``,
+    ``pos`` and ``vel``)."""
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True)
     for label, r in runs.items():
         ax1.plot(r.t, r.pos[:, 2], lw=0.8, label=label)
@@ -262,14 +265,44 @@ def _transition_rows(sec: Section, out: Path, model) -> None:
                                           f"{d['running']:g}°"), out / "control_transition")
 
 
+#: summary keys of a hexapod run carried back from a worker (:func:`_hexapod_chunk`)
+_RUN_KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "mean_speed", "model_speed", "speed_ratio",
+             "flight_share", "model_flight_share", "pitch_std_deg", "roll_std_deg")
+
+
+def _hexapod_chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, terrain: float,
+                   seed: int, trace: bool) -> dict:
+    """One :func:`rslip.feedback.run_pair` (open loop and closed loop on one floor) as a sweep chunk:
+    each run's summary numbers (``open_<key>``, ``closed_<key>``, 0-d arrays) and with ``trace``
+    its time, body position and velocity (``<loop>_t``, ``_pos``, ``_vel``; s, m, m/s)."""
+    pair = FB.run_pair(load(model_name), robot(robot_name), speed, alpha, duration=duration, terrain=terrain,
+                       seed=seed)
+    assert pair.open_loop is not None  # run_pair runs the open loop by default
+    out = {}
+    for k, run in (("open", pair.open_loop), ("closed", pair.closed_loop.run)):
+        out.update({f"{k}_{key}": np.asarray(float(run.summary[key])) for key in _RUN_KEYS})
+        if trace:
+            out.update({f"{k}_t": run.t, f"{k}_pos": run.pos, f"{k}_vel": run.vel})
+    return out
+
+
+def _summary_of(res: dict, loop: str) -> dict:
+    s: dict[str, Any] = {key: float(res[f"{loop}_{key}"]) for key in _RUN_KEYS}
+    s["fell"], s["left_floor"] = bool(s["fell"]), bool(s["left_floor"])
+    return s
+
+
 def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
     d = HEXAPOD
-    rob = robot(ROBOT)
     dur = d["quick_duration"] if quick else d["duration"]
     gait = (d["speed"], math.radians(d["alpha"]))
-    flat = FB.run_pair(model, rob, *gait, duration=dur)
-    assert flat.open_loop is not None  # run_pair runs the open loop by default
-    c, o = flat.closed_loop.run.summary, flat.open_loop.summary
+    seeds = d["quick_seeds"] if quick else d["seeds"]
+    # the flat pair and one pair per seed, independent: in worker processes on every core
+    chunks = [sweep.Chunk(0, _hexapod_chunk, (model.name, ROBOT, *gait, dur, 0.0, 0, False))]
+    chunks += [sweep.Chunk(1 + i, _hexapod_chunk, (model.name, ROBOT, *gait, dur, d["h"], sd, i == 0))
+               for i, sd in enumerate(seeds)]
+    res = sweep.run(chunks, progress=False, desc="hexapod runs")
+    c, o = _summary_of(res[0], "closed"), _summary_of(res[0], "open")
     share, share_std = PAPER_FLIGHT_SHARE["robot"]
     sec.rows.append(Row(f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, flat floor, {dur:g} s: closed loop "
                         "runs without a fall", "yes", "no" if c["fell"] else "yes", "", not c["fell"],
@@ -281,17 +314,16 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"{c['mean_speed']:.3f} m/s (model {c['model_speed']:.3f}), model share "
                         f"{c['model_flight_share']:.3f}; open loop {o['mean_speed']:.3f} m/s, {o['flight_share']:.3f}; "
                         f"pitch/roll std {c['pitch_std_deg']:.2f}°/{c['roll_std_deg']:.2f}°"))
-    seeds = d["quick_seeds"] if quick else d["seeds"]
     ends: dict[str, list[str | None]] = {"open": [], "closed": []}   # None: ran the whole run on the floor
-    shown = None
-    for sd in seeds:
-        pair = FB.run_pair(model, rob, *gait, duration=dur, terrain=d["h"], seed=sd)
-        assert pair.open_loop is not None  # run_pair runs the open loop by default
-        for k, s in (("open", pair.open_loop.summary), ("closed", pair.closed_loop.run.summary)):
+    for r in res[1:]:
+        for k in ("open", "closed"):
+            s = _summary_of(r, k)
             ends[k].append(f"{s['fall_time']:.1f} s" if s["fell"] else
                            f"left the floor at {s['left_floor_time']:.1f} s" if s["left_floor"] else None)
-        if shown is None:
-            shown = {f"open loop, seed {sd}": pair.open_loop, f"closed loop, seed {sd}": pair.closed_loop.run}
+    first = res[1]
+    shown = {f"{label}, seed {seeds[0]}": SimpleNamespace(t=first[f"{k}_t"], pos=first[f"{k}_pos"],
+                                                          vel=first[f"{k}_vel"])
+             for k, label in (("open", "open loop"), ("closed", "closed loop"))}
     fmt = lambda xs: ", ".join("—" if x is None else x for x in xs)  # noqa: E731
     n_o, n_c = (sum(x is None for x in ends[k]) for k in ("open", "closed"))
     only_closed = [sd for sd, a, b in zip(seeds, ends["open"], ends["closed"]) if a is not None and b is None]
@@ -303,7 +335,6 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"falls per seed, closed: {fmt(ends['closed'])}; open: {fmt(ends['open'])} (— no fall); "
                         f"the closed loop survives where the export falls on seeds {only_closed or 'none'}; "
                         f"runs that left the floor: {left}"))
-    assert shown is not None  # at least one seed
     sec.figures += save(hexapod_figure(shown, title=f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, floor "
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
 
