@@ -208,32 +208,58 @@ def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
                                                             "open loop vs deadbeat"), out / "control_convergence")
 
 
+def _terrain_chunk(model_name: str, robot_name: str, speed: float, alpha: float, trials: int, strides: int,
+                   h: float, seed: int, policy: str, terrain: str) -> dict:
+    """One survival run of :func:`_terrain_rows` as a sweep chunk: the template on the batched
+    engine's plant over ``C.rough_ground(trials, strides, h, seed=seed)`` under the open loop
+    (``policy="open"``) or the engine's deadbeat (``"deadbeat"``); its survival and each trial's
+    status code."""
+    model = load(model_name)
+    rob = Params.from_robot(model, robot(robot_name))
+    t = C.target_gait(model, rob, speed, alpha)
+    pol = C.Policy("open") if policy == "open" else C.Policy("deadbeat", accurate=False)
+    G = C.rough_ground(trials, strides, h, seed=seed)
+    r = C.run(model, rob, t, pol, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+    return {"survival": np.asarray(r.survival), "status": np.array([int(x) for x in r.status])}
+
+
 def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
     d = TERRAIN
     t = C.target_gait(model, rob, d["speed"], math.radians(d["alpha"]))
     trials, strides = d["quick"] if quick else d["full"]
-    fast = C.Policy("deadbeat", accurate=False)
+    runs = [("open", "seen"), ("deadbeat", "seen"), ("deadbeat", "blind")]
+    hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
+    jobs = list(dict.fromkeys([(d["h"], *r) for r in runs] + [(h, *r) for h in hs for r in runs]))
+    # the independent runs in worker processes on every core (the bisection below is sequential)
+    res = sweep.run([sweep.Chunk(i, _terrain_chunk, (model.name, ROBOT, d["speed"], math.radians(d["alpha"]),
+                                                      trials, strides, h, d["seed"], pol, terrain))
+                     for i, (h, pol, terrain) in enumerate(jobs)], progress=False, desc="terrain runs")
+    by = {job: r for job, r in zip(jobs, res)}
 
     def survival(h, policy, terrain="seen"):
-        G = C.rough_ground(trials, strides, h, seed=d["seed"])
-        return C.run(model, rob, t, policy, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+        return float(by[(h, policy, terrain)]["survival"])
 
-    op, seen, blind = survival(d["h"], C.Policy("open")), survival(d["h"], fast), survival(d["h"], fast, "blind")
+    op_status = [str(Status(int(c))) for c in by[(d["h"], "open", "seen")]["status"]]
+    seen, blind, op = survival(d["h"], "deadbeat"), survival(d["h"], "deadbeat", "blind"), survival(d["h"], "open")
     sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}°, h = {100 * d['h']:g} cm, {trials} trials of "
                         f"{strides} strides: closed-loop survival (next foothold perceived)",
-                        f"≥ {d['survival']:g} (issue 11)", f"{seen.survival:.2f}", "",
-                        seen.survival >= d["survival"] and seen.survival > op.survival,
-                        f"open loop {op.survival:.2f} ({dict(Counter(str(s) for s in op.status))}); blind closed loop "
-                        f"{blind.survival:.2f}"))
-    h_half = _half_survival(lambda h: survival(h, C.Policy("open")).survival, 0.0, d["h"], 6 if quick else 9)
+                        f"≥ {d['survival']:g} (issue 11)", f"{seen:.2f}", "",
+                        seen >= d["survival"] and seen > op,
+                        f"open loop {op:.2f} ({dict(Counter(op_status))}); blind closed loop {blind:.2f}"))
+
+    def open_survival(h):
+        G = C.rough_ground(trials, strides, h, seed=d["seed"])
+        return C.run(model, rob, t, C.Policy("open"), strides=strides, trials=trials, ground=G,
+                     plant="engine").survival
+
+    h_half = _half_survival(open_survival, 0.0, d["h"], 6 if quick else 9)
     apex = (t.v * math.sin(t.alpha)) ** 2 / (2 * rob.gravity)
     sec.rows.append(Row("terrain height where the open loop survives half the trials", "", f"{1000 * h_half:.2f}",
                         "mm", None, f"bisection, seed {d['seed']}; the gait's flight apex is {1000 * apex:.1f} mm "
                                     "above its touchdown height"))
-    hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
-    curves = {"open loop (β = β*)": [survival(h, C.Policy("open")).survival for h in hs],
-              "closed loop, foothold perceived": [survival(h, fast).survival for h in hs],
-              "closed loop, blind": [survival(h, fast, "blind").survival for h in hs]}
+    curves = {"open loop (β = β*)": [survival(h, "open") for h in hs],
+              "closed loop, foothold perceived": [survival(h, "deadbeat") for h in hs],
+              "closed loop, blind": [survival(h, "deadbeat", "blind") for h in hs]}
     sec.figures += save(survival_figure([1000 * h for h in hs], curves, title=f"{d['speed']:g} m/s, α* = "
                                         f"{d['alpha']:g}°: {trials} trials of {strides} strides"),
                         out / "control_survival")
