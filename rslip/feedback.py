@@ -303,6 +303,9 @@ class TemplateController:
     Each stance is planned on the fixed RK4 grid of :func:`plan_stance` (``fast_plan``, the
     default), or where that grid is not to be trusted, and with ``fast_plan = False``, by the
     accurate stride's DOP853 at :data:`STANCE_TOL` (the planner before issue 17's speed-up).
+    The engine's deadbeat (the default policy) is found in a few batched engine calls about the
+    target (``fast_deadbeat``, :meth:`_deadbeat`), or with ``fast_deadbeat = False`` by
+    :func:`rslip.control.choose` over the whole table.
 
     Args:
         gait: the exported nominal gait (its template, parameters and robot).
@@ -319,6 +322,7 @@ class TemplateController:
     """
 
     fast_plan: bool = True
+    fast_deadbeat: bool = True
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                  terrain_map: HeightField | None = None, max_hip_rate: float | None = None,
@@ -424,7 +428,7 @@ class TemplateController:
 
     # -- the decision at a lift-off ---------------------------------------------------------------
     def _choose(self, flight) -> float:
-        if self.policy.kind == "deadbeat" and not self.policy.accurate:
+        if self.fast_deadbeat and self.policy.kind == "deadbeat" and not self.policy.accurate:
             beta = self._deadbeat(flight)
             if beta is not None:
                 return beta
