@@ -75,6 +75,49 @@ def test_feedback_command_runs_and_decides_each_stride():
     assert s["hip_tracking_error_max_deg"] < 10                   # the hips follow the re-planned command
 
 
+def test_fast_stance_plan_matches_the_accurate_one():
+    """The compiled fixed-step RK4 planner against DOP853 at 1e-10 (the planner before the
+    speed-up) on disturbed touchdowns: the hip command to 1e-8 rad, the lift-off state to 1e-8
+    and the stance time to 1e-9 s (measured ~6e-10 rad, 2e-9, 2e-11 s)."""
+    gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
+    ctl = FB.TemplateController(gait)
+    for da, db in ((0.0, 0.0), (0.08, -0.06), (-0.1, 0.1)):
+        args = (gait.speed, gait.alpha + da, gait.beta + db, 0.3)
+        ctl.fast_plan = True
+        fast = ctl._stance(*args)
+        ctl.fast_plan = False
+        ref = ctl._stance(*args)
+        assert fast is not None and ref is not None
+        assert fast.duration == pytest.approx(ref.duration, abs=1e-9)
+        assert np.max(np.abs(fast.x_lo - ref.x_lo)) < 1e-8
+        t = np.linspace(0.3, 0.3 + ref.duration, 501)
+        assert np.max(np.abs(fast.hip(t)[0] - ref.hip(t)[0])) < 1e-8
+    # a stance that leaves the fixed grid's trust (a rate above MAX_RATE at once) is not planned on it
+    x_bad = np.asarray(gait.touchdown_state, dtype=float).copy()
+    x_bad[load("rslip").rates] = 1e9
+    assert FB.plan_stance(gait.model, gait.params, ROBOT, x_bad, gait.beta) is None
+
+
+def test_fast_deadbeat_matches_the_full_table_search():
+    """The robot's deadbeat in a few engine calls about the target against
+    :func:`rslip.control.choose` over the whole β table: the same root to 1e-11 rad where it
+    decides, and None (the full search) where the target is out of reach."""
+    from rslip import control as C
+    gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
+    ctl = FB.TemplateController(gait)
+    z0, decided = ctl.target.height, 0
+    for z, xd, zd in ((z0, 1.5, 0.25), (1.02 * z0, 1.47, 0.3), (0.98 * z0, 1.53, 0.2), (z0, 1.5, 0.0)):
+        full = C.choose(ctl.map_model, ctl.map_prm, ctl.map_target, ctl.policy, np.array([[z, xd, zd, 0.0]]),
+                        engine=ctl.map_engine)
+        fast = ctl._deadbeat((z, xd, zd))
+        if fast is not None:
+            decided += 1
+            assert fast == pytest.approx(float(full.beta[0]), abs=1e-11)
+        else:
+            assert not bool(full.reached[0]) or abs(float(full.beta[0]) - gait.beta) > FB.DEADBEAT_WINDOW - 0.02
+    assert decided >= 3
+
+
 def test_cli_control_hexapod_json_reports_both_runs(capsys):
     import json
     code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--duration", "0.6", "--terrain", "0.002",
