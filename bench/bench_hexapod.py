@@ -3,9 +3,9 @@
 The run of issue 17: the rslip gait at 1.5 m/s, α = 10° (``export_gait(..., cycles=2)``), 20 s
 of simulated time, open loop (``rslip.feedback.simulate_open_loop``, as ``rslip control-hexapod``
 runs it), on the flat floor and (``--terrain H --seed S``) on a rough floor; with ``--closed``
-also the closed loop (deadbeat); ``--all`` runs every row (open and closed loop, flat and ±4 mm).
-Each code runs in its own worker process (PYTHONPATH = its
-checkout), the two interleaved round by round (best of ``--rounds``: on a loaded machine the
+also the closed loop (deadbeat); ``--all`` runs every row (open and closed loop, flat and ±4 mm)
+and says for each whether it reaches REAL_TIME_GOAL. Each code runs in its own worker process
+(PYTHONPATH = its checkout), the two interleaved round by round (best of ``--rounds``: on a loaded machine the
 best is the run least disturbed). The time is the worker's CPU time of the simulation alone
 (one core: the simulator is single-threaded), so the real-time factor is simulated time / CPU
 time; the wall time is printed beside it.
