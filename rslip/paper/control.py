@@ -11,12 +11,14 @@ from __future__ import annotations
 import math
 from collections import Counter
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 
 from rslip import control as C
 from rslip import feedback as FB
+from rslip import sweep
 from rslip.model import load
 from rslip.paper.constants import PAPER_FLIGHT_SHARE, ROBOT, RSLIP
 from rslip.paper.report import Row, Section
@@ -115,7 +117,8 @@ def transition_figure(run, targets, *, title: str = ""):
 
 def hexapod_figure(runs: dict, *, title: str = ""):
     """Hexapod runs: body height and forward speed against time, one line per run
-    (``runs``: label → :class:`rslip.hexapod.simulate.HexapodRun`)."""
+    (``runs``: label → a :class:`rslip.hexapod.simulate.HexapodRun`, or anything with its ``t``,
+    ``pos`` and ``vel``)."""
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True)
     for label, r in runs.items():
         ax1.plot(r.t, r.pos[:, 2], lw=0.8, label=label)
@@ -205,32 +208,58 @@ def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
                                                             "open loop vs deadbeat"), out / "control_convergence")
 
 
+def _terrain_chunk(model_name: str, robot_name: str, speed: float, alpha: float, trials: int, strides: int,
+                   h: float, seed: int, policy: str, terrain: str) -> dict:
+    """One survival run of :func:`_terrain_rows` as a sweep chunk: the template on the batched
+    engine's plant over ``C.rough_ground(trials, strides, h, seed=seed)`` under the open loop
+    (``policy="open"``) or the engine's deadbeat (``"deadbeat"``); its survival and each trial's
+    status code."""
+    model = load(model_name)
+    rob = Params.from_robot(model, robot(robot_name))
+    t = C.target_gait(model, rob, speed, alpha)
+    pol = C.Policy("open") if policy == "open" else C.Policy("deadbeat", accurate=False)
+    G = C.rough_ground(trials, strides, h, seed=seed)
+    r = C.run(model, rob, t, pol, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+    return {"survival": np.asarray(r.survival), "status": np.array([int(x) for x in r.status])}
+
+
 def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
     d = TERRAIN
     t = C.target_gait(model, rob, d["speed"], math.radians(d["alpha"]))
     trials, strides = d["quick"] if quick else d["full"]
-    fast = C.Policy("deadbeat", accurate=False)
+    runs = [("open", "seen"), ("deadbeat", "seen"), ("deadbeat", "blind")]
+    hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
+    jobs = list(dict.fromkeys([(d["h"], *r) for r in runs] + [(h, *r) for h in hs for r in runs]))
+    # the independent runs in worker processes on every core (the bisection below is sequential)
+    res = sweep.run([sweep.Chunk(i, _terrain_chunk, (model.name, ROBOT, d["speed"], math.radians(d["alpha"]),
+                                                      trials, strides, h, d["seed"], pol, terrain))
+                     for i, (h, pol, terrain) in enumerate(jobs)], progress=False, desc="terrain runs")
+    by = {job: r for job, r in zip(jobs, res)}
 
     def survival(h, policy, terrain="seen"):
-        G = C.rough_ground(trials, strides, h, seed=d["seed"])
-        return C.run(model, rob, t, policy, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+        return float(by[(h, policy, terrain)]["survival"])
 
-    op, seen, blind = survival(d["h"], C.Policy("open")), survival(d["h"], fast), survival(d["h"], fast, "blind")
+    op_status = [str(Status(int(c))) for c in by[(d["h"], "open", "seen")]["status"]]
+    seen, blind, op = survival(d["h"], "deadbeat"), survival(d["h"], "deadbeat", "blind"), survival(d["h"], "open")
     sec.rows.append(Row(f"{d['speed']:g} m/s, α* = {d['alpha']:g}°, h = {100 * d['h']:g} cm, {trials} trials of "
                         f"{strides} strides: closed-loop survival (next foothold perceived)",
-                        f"≥ {d['survival']:g} (issue 11)", f"{seen.survival:.2f}", "",
-                        seen.survival >= d["survival"] and seen.survival > op.survival,
-                        f"open loop {op.survival:.2f} ({dict(Counter(str(s) for s in op.status))}); blind closed loop "
-                        f"{blind.survival:.2f}"))
-    h_half = _half_survival(lambda h: survival(h, C.Policy("open")).survival, 0.0, d["h"], 6 if quick else 9)
+                        f"≥ {d['survival']:g} (issue 11)", f"{seen:.2f}", "",
+                        seen >= d["survival"] and seen > op,
+                        f"open loop {op:.2f} ({dict(Counter(op_status))}); blind closed loop {blind:.2f}"))
+
+    def open_survival(h):
+        G = C.rough_ground(trials, strides, h, seed=d["seed"])
+        return C.run(model, rob, t, C.Policy("open"), strides=strides, trials=trials, ground=G,
+                     plant="engine").survival
+
+    h_half = _half_survival(open_survival, 0.0, d["h"], 6 if quick else 9)
     apex = (t.v * math.sin(t.alpha)) ** 2 / (2 * rob.gravity)
     sec.rows.append(Row("terrain height where the open loop survives half the trials", "", f"{1000 * h_half:.2f}",
                         "mm", None, f"bisection, seed {d['seed']}; the gait's flight apex is {1000 * apex:.1f} mm "
                                     "above its touchdown height"))
-    hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
-    curves = {"open loop (β = β*)": [survival(h, C.Policy("open")).survival for h in hs],
-              "closed loop, foothold perceived": [survival(h, fast).survival for h in hs],
-              "closed loop, blind": [survival(h, fast, "blind").survival for h in hs]}
+    curves = {"open loop (β = β*)": [survival(h, "open") for h in hs],
+              "closed loop, foothold perceived": [survival(h, "deadbeat") for h in hs],
+              "closed loop, blind": [survival(h, "deadbeat", "blind") for h in hs]}
     sec.figures += save(survival_figure([1000 * h for h in hs], curves, title=f"{d['speed']:g} m/s, α* = "
                                         f"{d['alpha']:g}°: {trials} trials of {strides} strides"),
                         out / "control_survival")
@@ -262,14 +291,44 @@ def _transition_rows(sec: Section, out: Path, model) -> None:
                                           f"{d['running']:g}°"), out / "control_transition")
 
 
+#: summary keys of a hexapod run carried back from a worker (:func:`_hexapod_chunk`)
+_RUN_KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "mean_speed", "model_speed", "speed_ratio",
+             "flight_share", "model_flight_share", "pitch_std_deg", "roll_std_deg")
+
+
+def _hexapod_chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, terrain: float,
+                   seed: int, trace: bool) -> dict:
+    """One :func:`rslip.feedback.run_pair` (open loop and closed loop on one floor) as a sweep chunk:
+    each run's summary numbers (``open_<key>``, ``closed_<key>``, 0-d arrays) and with ``trace``
+    its time, body position and velocity (``<loop>_t``, ``_pos``, ``_vel``; s, m, m/s)."""
+    pair = FB.run_pair(load(model_name), robot(robot_name), speed, alpha, duration=duration, terrain=terrain,
+                       seed=seed)
+    assert pair.open_loop is not None  # run_pair runs the open loop by default
+    out = {}
+    for k, run in (("open", pair.open_loop), ("closed", pair.closed_loop.run)):
+        out.update({f"{k}_{key}": np.asarray(float(run.summary[key])) for key in _RUN_KEYS})
+        if trace:
+            out.update({f"{k}_t": run.t, f"{k}_pos": run.pos, f"{k}_vel": run.vel})
+    return out
+
+
+def _summary_of(res: dict, loop: str) -> dict:
+    s: dict[str, Any] = {key: float(res[f"{loop}_{key}"]) for key in _RUN_KEYS}
+    s["fell"], s["left_floor"] = bool(s["fell"]), bool(s["left_floor"])
+    return s
+
+
 def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
     d = HEXAPOD
-    rob = robot(ROBOT)
     dur = d["quick_duration"] if quick else d["duration"]
     gait = (d["speed"], math.radians(d["alpha"]))
-    flat = FB.run_pair(model, rob, *gait, duration=dur)
-    assert flat.open_loop is not None  # run_pair runs the open loop by default
-    c, o = flat.closed_loop.run.summary, flat.open_loop.summary
+    seeds = d["quick_seeds"] if quick else d["seeds"]
+    # the flat pair and one pair per seed, independent: in worker processes on every core
+    chunks = [sweep.Chunk(0, _hexapod_chunk, (model.name, ROBOT, *gait, dur, 0.0, 0, False))]
+    chunks += [sweep.Chunk(1 + i, _hexapod_chunk, (model.name, ROBOT, *gait, dur, d["h"], sd, i == 0))
+               for i, sd in enumerate(seeds)]
+    res = sweep.run(chunks, progress=False, desc="hexapod runs")
+    c, o = _summary_of(res[0], "closed"), _summary_of(res[0], "open")
     share, share_std = PAPER_FLIGHT_SHARE["robot"]
     sec.rows.append(Row(f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, flat floor, {dur:g} s: closed loop "
                         "runs without a fall", "yes", "no" if c["fell"] else "yes", "", not c["fell"],
@@ -281,17 +340,16 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"{c['mean_speed']:.3f} m/s (model {c['model_speed']:.3f}), model share "
                         f"{c['model_flight_share']:.3f}; open loop {o['mean_speed']:.3f} m/s, {o['flight_share']:.3f}; "
                         f"pitch/roll std {c['pitch_std_deg']:.2f}°/{c['roll_std_deg']:.2f}°"))
-    seeds = d["quick_seeds"] if quick else d["seeds"]
     ends: dict[str, list[str | None]] = {"open": [], "closed": []}   # None: ran the whole run on the floor
-    shown = None
-    for sd in seeds:
-        pair = FB.run_pair(model, rob, *gait, duration=dur, terrain=d["h"], seed=sd)
-        assert pair.open_loop is not None  # run_pair runs the open loop by default
-        for k, s in (("open", pair.open_loop.summary), ("closed", pair.closed_loop.run.summary)):
+    for r in res[1:]:
+        for k in ("open", "closed"):
+            s = _summary_of(r, k)
             ends[k].append(f"{s['fall_time']:.1f} s" if s["fell"] else
                            f"left the floor at {s['left_floor_time']:.1f} s" if s["left_floor"] else None)
-        if shown is None:
-            shown = {f"open loop, seed {sd}": pair.open_loop, f"closed loop, seed {sd}": pair.closed_loop.run}
+    first = res[1]
+    shown = {f"{label}, seed {seeds[0]}": SimpleNamespace(t=first[f"{k}_t"], pos=first[f"{k}_pos"],
+                                                          vel=first[f"{k}_vel"])
+             for k, label in (("open", "open loop"), ("closed", "closed loop"))}
     fmt = lambda xs: ", ".join("—" if x is None else x for x in xs)  # noqa: E731
     n_o, n_c = (sum(x is None for x in ends[k]) for k in ("open", "closed"))
     only_closed = [sd for sd, a, b in zip(seeds, ends["open"], ends["closed"]) if a is not None and b is None]
@@ -303,7 +361,6 @@ def _hexapod_rows(sec: Section, out: Path, model, quick: bool) -> None:
                         f"falls per seed, closed: {fmt(ends['closed'])}; open: {fmt(ends['open'])} (— no fall); "
                         f"the closed loop survives where the export falls on seeds {only_closed or 'none'}; "
                         f"runs that left the floor: {left}"))
-    assert shown is not None  # at least one seed
     sec.figures += save(hexapod_figure(shown, title=f"hexapod {d['speed']:g} m/s, α = {d['alpha']:g}°, floor "
                                                     f"±{1000 * d['h']:g} mm"), out / "control_hexapod")
 
