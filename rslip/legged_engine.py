@@ -162,7 +162,10 @@ class LeggedEngine:
             raise ValueError(f"section {section}: give its coordinates ({', '.join(first.coordinates)}) per cell, "
                              f"got shape {s.shape}")
         n = s.shape[0]
-        energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()
+        energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()  # None: NaN
+        if first.free and not np.all(np.isnan(energy)):
+            raise ValueError(f"energy: the model {m.name} is non-conservative, its section state is free "
+                             f"({', '.join(first.coordinates)}): give no energy (None)")
         plist = [params] * n if isinstance(params, Params) else list(params)
         if len(plist) != n:
             raise ValueError(f"params: give one parameter set or one per cell ({n}), got {len(plist)}")
@@ -212,8 +215,8 @@ class LeggedEngine:
             cur = s[c].copy()
             for k in range(cap):
                 try:
-                    st = section_map(m, plist[c], section, cur, float(energy[c]), stride=stride, crossings=crossings,
-                                     rtol=self.rtol, atol=self.atol)
+                    st = section_map(m, plist[c], section, cur, None if math.isnan(energy[c]) else float(energy[c]),
+                                     stride=stride, crossings=crossings, rtol=self.rtol, atol=self.atol)
                 except ValueError:  # no section state at this energy
                     status[c] = UNREACHABLE
                     if k == 0:

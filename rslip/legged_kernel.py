@@ -63,7 +63,7 @@ END_STALL, END_TIME = -2, -3
 COUNTERS = ("trial_steps", "accepted_steps", "rhs_evaluations", "crossings_located")
 #: function name prefixes of a legged model's contract that the kernel does not call (parameters'
 #: helpers and the figures' leg geometry)
-_NOT_CALLED = ("leg_", "scales", "relations", "groups", "solve_")
+_NOT_CALLED = ("leg_", "scales", "relations", "groups", "solve_", "power_")
 _F64 = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
 _I64 = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
 _LL = ctypes.c_longlong
@@ -91,8 +91,14 @@ def _signature(m: LeggedModel) -> dict[str, tuple[tuple[tuple[str, int], ...], t
         out[f"ode_{mode.name}"] = (xp, (nx,))
         out[f"energy_{mode.name}"] = (xp, (1, 1, 1))
     for leg in m.legs:
-        out[f"liftoff_{leg.name}"] = (xp, (1, 1))
+        # a conservative leg's lift-off (guard, rate); a non-conservative one's (guard, its two
+        # components), their rates per mode in liftoff_rates_<mode>
+        out[f"liftoff_{leg.name}"] = (xp, (1, 1) if m.conservative else (1, 2))
         out[f"touchdown_{leg.name}"] = (xp, (1, 1, 1))
+    if not m.conservative:
+        for mode in m.modes:
+            if mode.legs:
+                out[f"liftoff_rates_{mode.name}"] = (xp, (2 * len(mode.legs), 2 * len(mode.legs)))
     out["fall"] = (xp, (1,))
     for s in m.sections:
         ns = len(s.coordinates)
@@ -112,8 +118,11 @@ def unsupported(m: LeggedModel) -> str | None:
 def _unsupported(m: LeggedModel) -> str | None:
     if not isinstance(m, LeggedModel):
         return f"model {m.name} is not a legged model"
-    if not m.conservative:
-        return f"model {m.name} is not conservative (its energy balance needs the work of its forces)"
+    if not m.conservative and "W" not in m.state_names:
+        return f"model {m.name} is not conservative but has no work W in its hybrid state"
+    for leg, i in m.clocks:
+        if not (0 <= leg < len(m.legs) and 2 * m.nq + len(m.legs) <= i < m.nx and m.state_names[i] != "W"):
+            return f"model {m.name}: the clock of leg {leg} is not a state entry after the feet (index {i})"
     masks = {sum(1 << i for i in mode.legs) for mode in m.modes}
     if masks != set(range(1 << len(m.legs))):
         return f"model {m.name}: every set of legs in stance must be a contact mode"
@@ -148,10 +157,17 @@ def _reduced(m: LeggedModel) -> list[tuple[str, str, ca.Function]]:
         out.append((f"ode_m{k}", f"ode_{mode.name}", F(f"ode_m{k}", [x, p], [m.fn[f"ode_{mode.name}"](x, p)])))
         energy = m.fn[f"energy_{mode.name}"](x, p)[0]
         out.append((f"en_m{k}", f"energy_{mode.name}: E", F(f"en_m{k}", [x, p], [energy])))
+    if not m.conservative:  # the touchdown checks per component: (guards, rates) of each mode's stance legs
+        for k, mode in enumerate(m.modes):
+            if mode.legs:
+                g, r = m.fn[f"liftoff_rates_{mode.name}"](x, p)
+                out.append((f"lc_m{k}", f"liftoff_rates_{mode.name}: guards, rates",
+                            F(f"lc_m{k}", [x, p], [ca.vertcat(g, r)])))
     for i, leg in enumerate(m.legs):
         g, r = m.fn[f"liftoff_{leg.name}"](x, p)
         out.append((f"lg_{i}", f"liftoff_{leg.name}: guard", F(f"lg_{i}", [x, p], [g])))
-        out.append((f"lr_{i}", f"liftoff_{leg.name}: rate", F(f"lr_{i}", [x, p], [r])))
+        if m.conservative:
+            out.append((f"lr_{i}", f"liftoff_{leg.name}: rate", F(f"lr_{i}", [x, p], [r])))
         g, _, foot = m.fn[f"touchdown_{leg.name}"](x, p)
         out.append((f"tg_{i}", f"touchdown_{leg.name}: guard", F(f"tg_{i}", [x, p], [g])))
         out.append((f"tf_{i}", f"touchdown_{leg.name}: foot", F(f"tf_{i}", [x, p], [foot])))
@@ -193,8 +209,14 @@ def _dispatch(m: LeggedModel) -> str:
     assert len(cases) == 2 * nl + ns + 1
     guard = _switch(f"/* guard ids: G_LIFTOFF + leg, G_TOUCHDOWN + leg, G_SECTION + instance, G_FALL */\n"
                     f"static double guard_value(int which, const double* x, {H})", cases, "return NAN;")
-    rate = _switch(f"static double liftoff_rate(int which, const double* x, {H})",
-                   [f"{{ double r; lr_{i}(x, p, hc->c_lr_{i}, &r); return r; }}" for i in range(nl)], "return NAN;")
+    if m.conservative:
+        rate = _switch(f"static double liftoff_rate(int which, const double* x, {H})",
+                       [f"{{ double r; lr_{i}(x, p, hc->c_lr_{i}, &r); return r; }}" for i in range(nl)],
+                       "return NAN;")
+    else:  # per mode: its stance legs' guard components (2 per leg), then their rates
+        rate = _switch(f"static void liftoff_components(int which, const double* x, {H}, double* out)",
+                       [f"lc_m{k}(x, p, hc->c_lc_m{k}, out); return;  /* {mode.name} */" if mode.legs else "return;"
+                        for k, mode in enumerate(m.modes)], "return;")
     foot = _switch(f"static double touchdown_foot(int which, const double* x, {H})",
                    [f"{{ double f; tf_{i}(x, p, hc->c_tf_{i}, &f); return f; }}" for i in range(nl)], "return NAN;")
     state = _switch(f"static void section_state(int which, const double* s, double e, {H}, double* x)",
@@ -233,7 +255,9 @@ def source(m: LeggedModel) -> str:
         "NMODE": len(m.modes), "NS_MAX": max(len(s.coordinates) for s in m.sections), "NGMAX": ngmax,
         "REC": RECORDED, "ST_UNREACHABLE": UNREACHABLE, **{k: codes[k] for k in
                                                            ("ST_OK", "ST_TENSION", "ST_SINGULAR", "ST_NO_LIFTOFF",
-                                                            "ST_BACKWARD")},
+                                                            "ST_BACKWARD", "ST_GROUND")},
+        "NONCONS": int(not m.conservative), "WORK": -1 if m.work is None else m.work,
+        "CLOCK": _c_array(np.array([-1 if m.clock(i) is None else m.clock(i) for i in range(nl)])),
         "LEG_EPS": repr(LEG_GUARD_EPS), "TENSION_EPS": repr(TENSION_EPS), "AT_ZERO": repr(AT_ZERO),
         "MIN_STEP": repr(MIN_STEP), "MAX_TIME": repr(float(MAX_STANCE_TIME)), "MAX_EVENTS": MAX_EVENTS,
         "PRIORITY": ", ".join(map(str, pri)),
