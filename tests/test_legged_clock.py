@@ -86,3 +86,29 @@ def test_a_clock_driven_gait_by_shooting_and_by_collocation(clock):
     assert col.success and col.phases == gait.phases
     np.testing.assert_allclose(col.state, gait.state, atol=1e-9)
     np.testing.assert_allclose(np.sort_complex(col.eigenvalues), np.sort_complex(gait.eigenvalues), atol=1e-6)
+
+
+def test_the_legged_engine_runs_the_clock_biped_as_the_accurate_stride(clock, rng):
+    """The engine (rslip/legged_kernel.c.in) on the clock-driven biped: each leg's clock restarted
+    at its touchdown, a VLO coordinate of its own. Over 20 random section states (z, ż, ẋ, the
+    stance leg's clock) the same status and phase ends as the accurate stride, the next section
+    state -- the new stance leg's clock included -- to 1e-11, the energy balance to 1e-9."""
+    from rslip.compiled import compiler
+    from rslip.legged_engine import LeggedEngine
+    if compiler() is None:
+        pytest.skip("the legged kernel needs a C compiler")
+    m = clock
+    p = Params.of(m, **SI, tau_0=2.0, tau_1=3.0, omega=math.pi / 0.47)
+    S = np.c_[rng.uniform(0.95, 1.0, 20), rng.uniform(-0.3, 0.3, 20), rng.uniform(0.8, 1.4, 20),
+              rng.uniform(0.0, 0.3, 20)]
+    r = LeggedEngine(m).section_maps(p, "vlo", S, None)
+    acc = [sections.section_map(m, p, "vlo", s, None) for s in S]
+    assert sum(a.ok for a in acc) >= 8 and len({a.status for a in acc}) >= 2
+    for i, a in enumerate(acc):
+        assert r.first_status[i] == int(a.status) and r.ended_by[i] == tuple(ph.ended_by for ph in a.run.phases)
+        if a.ok:
+            assert r.end[i] == a.end.name
+            np.testing.assert_allclose(r.s_next[i], a.s_next, rtol=0, atol=1e-11)
+            assert 0 < r.energy_rel_error[i] < 1e-9
+            # the new stance leg's clock: its time since touchdown, not the time since the start
+            assert r.s_next[i][3] < r.period[i] - 0.01
