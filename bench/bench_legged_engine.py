@@ -2,8 +2,10 @@
 multi-phase stride, in one run.
 
 The grid: the bipedal SLIP walking (k = 20 kN/m, m = 80 kg, l0 = 1 m, E = 820 J; issue 16's
-example) over VLO height z × angle of attack α0 at ż = 0, cap 24 steps -- and the bounding
-quadruped's apex (k̃ = 20, d = 0.85, J̃ = 0.8, E = 2.2) over pitch rate × angle of attack. Both
+example) over VLO height z × angle of attack α0 at ż = 0, cap 24 steps; the damped and torqued
+bipedal SLIP walking (the same legs with c = 50 N s/m and τ_h = 4 N m; a free VLO, no energy)
+over the same axes at ż = 0.025 m/s, ẋ = 1.11 m/s (near its gait); and the bounding
+quadruped's apex (k̃ = 20, d = 0.85, J̃ = 0.8, E = 2.2) over pitch rate × angle of attack. All
 through :func:`rslip.section_grids.steps_to_fall` on one worker: the engine (``workers=1``, its
 chunks on one thread) on the whole grid, the accurate stride (``accurate=True``) on every
 ``--every``-th cell of it (the same cells). The script checks that the steps and reasons agree on
@@ -11,8 +13,9 @@ the common cells and prints each path's CPU time per cell and their ratio (cells
 engine / accurate), best of ``--rounds`` for the engine.
 
 Then the accuracy of single section maps: ``--cells`` random section states per setting (the
-walking biped's VLO, the running biped's apex at k̃ = 25, E = 2 m g l0, the quadruped's apex; the
-ranges of tests/test_legged_engine.py), each on the engine and on the accurate stride: the share
+walking biped's VLO, the running biped's apex at k̃ = 25, E = 2 m g l0, the quadruped's apex, the
+damped walking biped's free VLO; the ranges of tests/test_legged_engine.py and
+tests/test_legged_engine_forces.py), each on the engine and on the accurate stride: the share
 with the same status and the same phase ends, and the largest difference of the next section
 state (in length scales, speed scales and rad) and of the period (relative); the engine at
 ``--tol`` (default its own, rtol = atol = 1e-12). With ``--steps-cells N``, also steps-to-fall
@@ -38,10 +41,14 @@ from rslip.params import Params
 def settings():
     b = legged.load("bipedal_slip")
     q = legged.load("bounding_quadruped")
+    d = legged.load("damped_bipedal_slip")
     return {
         "bipedal_slip walking (vlo: z x beta)": (
             b, Params.of(b, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69)), "vlo", 820.0,
             {"z": np.linspace(0.95, 1.0, 26), "beta": np.linspace(66.0, 72.0, 7)}, {"z_dot": 0.0}),
+        "damped_bipedal_slip walking (free vlo: z x beta)": (
+            d, Params.of(d, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69), c=50.0, tau_h=4.0), "vlo", None,
+            {"z": np.linspace(0.95, 1.0, 26), "beta": np.linspace(66.0, 72.0, 7)}, {"z_dot": 0.025, "x_dot": 1.11}),
         "bounding_quadruped (apex: pitch_dot x beta)": (
             q, Params.dimensionless(q, k_tilde=20.0, d=0.85, J_tilde=0.8, alpha_hind=math.radians(72.0546),
                                     alpha_front=math.radians(72.0546)), "apex", 2.2,
@@ -83,6 +90,7 @@ def bench(name, model, params, section, energy, axes, state, every: int, rounds:
 def random_settings():
     b = legged.load("bipedal_slip")
     q = legged.load("bounding_quadruped")
+    d = legged.load("damped_bipedal_slip")
     a = math.radians(72.0546)
     return {
         "walking biped (vlo)": (b, Params.of(b, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69)), "vlo", 820.0,
@@ -92,6 +100,9 @@ def random_settings():
         "bounding quadruped (apex)": (
             q, Params.dimensionless(q, k_tilde=20.0, d=0.85, J_tilde=0.8, alpha_hind=a, alpha_front=a), "apex", 2.2,
             lambda rng, n: np.c_[rng.uniform(0.95, 1.1, n), rng.uniform(-0.1, 0.1, n), rng.uniform(-0.8, 0.0, n)]),
+        "damped walking biped (free vlo)": (
+            d, Params.of(d, m=80, g=9.81, l0=1, k=2e4, alpha0=math.radians(69), c=50.0, tau_h=4.0), "vlo", None,
+            lambda rng, n: np.c_[rng.uniform(0.95, 1.0, n), rng.uniform(-0.3, 0.3, n), rng.uniform(-0.6, 1.4, n)]),
     }
 
 
@@ -147,8 +158,8 @@ def main(argv=None) -> None:
     for a in acc:
         print(f"{a['setting']}: {a['cells']} random section states ({a['ok']} maps succeed): same status "
               f"{a['same_status']}, same phase ends {a['same_phases']}; next section state within "
-              f"{a['max_state_error']:.1e}, period within {a['max_period_rel_error']:.1e} (relative); energy error "
-              f"at most {a['max_energy_rel_error']:.1e} m g l (engine tolerance {a['tol']:g})")
+              f"{a['max_state_error']:.1e}, period within {a['max_period_rel_error']:.1e} (relative); energy "
+              f"balance error at most {a['max_energy_rel_error']:.1e} m g l (engine tolerance {a['tol']:g})")
         if "steps_cells" in a:
             print(f"  steps-to-fall (cap 24) from {a['steps_cells']} of them: same steps {a['same_steps']}, same "
                   f"reason {a['same_steps_reason']}")

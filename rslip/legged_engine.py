@@ -12,7 +12,10 @@ that share one queue of cells and release the GIL.
 Agreement with the accurate stride, measured in tests/test_legged_engine.py over random section
 states of the bipedal SLIP (walking and running) and the bounding quadruped: the same status
 and phase sequence, and the next section state within 4e-14 at the same tolerance
-(:data:`MAP_TOL`, the accurate stride's 1e-12: the two follow one step sequence up to round-off).
+(:data:`MAP_TOL`, the accurate stride's 1e-12: the two follow one step sequence up to round-off);
+likewise on non-conservative models (tests/test_legged_engine_forces.py: the damped and torqued
+bipedal SLIP walking and running, within 5e-14; tests/test_legged_clock.py: a clock-driven biped),
+whose free sections take no energy (None) and whose energy error is the balance with the work W.
 
 Without a C compiler (or with ``compiled=False``) each cell runs on the accurate stride
 (:func:`rslip.sections.section_map` at the engine's tolerances), one cell at a time. A model the
@@ -60,7 +63,8 @@ class SectionBatch:
         end: the section instance the first map reached (its name), or None.
         period: the first map's time from section to section (NaN where it could not start).
         step_length: the body's horizontal travel over the first map.
-        energy_rel_error: the first map's largest |E − E0| / (m g ℓ) at its events and end.
+        energy_rel_error: the first map's largest |E − E0 − (W − W0)| / (m g ℓ) at its events and end
+            (W, the work of a non-conservative model's forces; 0 for a conservative one).
         ended_by: the first map's phase ends (``HybridRun.phases[k].ended_by``: ``touchdown_<leg>``,
             ``liftoff_<leg>``, ``section_<instance>``, ``fall``, ``stall``, ``time``), a tuple per cell;
             at most :data:`rslip.legged_kernel.RECORDED` from the compiled kernel (``n_phases`` counts
@@ -145,7 +149,8 @@ class LeggedEngine:
                 and stops at any instance of a symmetric section (unless ``stride``), as
                 :func:`rslip.sections.section_map`.
             s: section coordinates, shape (n, ns) (or (ns,) for one cell).
-            energy: the system energy E, a number or shape (n,).
+            energy: the system energy E, a number or shape (n,); None (or NaN) for a free section
+                (a non-conservative model: ValueError otherwise).
             cap: the most maps per cell; stride, crossings: as :func:`rslip.sections.section_map`.
         """
         m = self.model

@@ -2,7 +2,8 @@
 
 :func:`source` writes the kernel's C for a legged model (:mod:`rslip.legged`): each generated
 function the multi-phase stride calls -- ``ode_<mode>`` and ``energy_<mode>`` per contact mode,
-``liftoff_<leg>`` and ``touchdown_<leg>`` per leg, ``fall``, and ``section_<instance>``,
+``liftoff_<leg>`` and ``touchdown_<leg>`` per leg (a non-conservative model's
+``liftoff_rates_<mode>`` per mode with a stance leg), ``fall``, and ``section_<instance>``,
 ``section_<instance>_state`` and ``section_<instance>_coords`` per section instance -- translated
 by :mod:`rslip.csource` (parameter-only subexpressions hoisted, computed once per cell), small
 C dispatchers over modes, legs and sections, the guard plan of each mode
@@ -14,9 +15,16 @@ compiler (cached by content hash in :func:`rslip.compiled.cache_dir`) and return
 
 The kernel supports the contract of today's legged models exactly: every function with the
 inputs (x, p) (``section_<instance>_state``: (s, E, p)) and the outputs the stride reads, every
-subset of the legs a contact mode, energy conserved. :func:`unsupported` names what a model
-declares beyond that (e.g. a function the kernel does not know, an ODE with another input),
-and :func:`source` refuses such a model with that message rather than compute something else.
+subset of the legs a contact mode; conservative, or non-conservative (legs with dampers,
+actuators, hip torques, clock-driven forces: derive/legs.py) with, as
+:func:`rslip.phases.simulate`, the work W in the hybrid state (the energy balance E − E0 =
+W − W0 instead of conservation; a damped leg's spring energy at its lift-off taken from W),
+each touchdown checked per component of the landing leg's lift-off guard from
+``liftoff_rates_<mode>`` (the axial force: ``spring_tension``, then the vertical ground force:
+``ground_pull``), each clock-driven leg's clock restarted at its touchdown, and free sections (the
+energy input unused). :func:`unsupported` names what a model declares beyond that (e.g. a function
+the kernel does not know, an ODE with another input, a non-conservative model without W), and
+:func:`source` refuses such a model with that message rather than compute something else.
 
 No ``-ffast-math`` and no contraction into fused multiply-adds: every operation is IEEE double
 arithmetic in the order written.
