@@ -147,7 +147,7 @@ def main(argv=None) -> None:
     acc = ([accuracy(name, *s, n=args.cells, tol=args.tol, steps_cells=args.steps_cells)
             for name, s in random_settings().items()] if args.cells > 0 else [])
     if args.json:
-        print(json.dumps({"grids": rows, "accuracy": acc}, indent=2))
+        print(json.dumps({"grids": rows, "accuracy": acc}, indent=2, default=lambda v: v.item()))  # numpy scalars
         return
     for r in rows:
         print(f"{r['grid']}: engine {r['cells_engine']} cells in {r['engine_cpu_s']:.3f} s CPU "
