@@ -175,7 +175,10 @@ def test_a_non_conservative_model_without_its_work_is_refused_by_name():
 @pytest.mark.parametrize("name", list(SETTINGS))
 def test_many_cells_and_their_steps_to_fall(name):
     """400 random cells: the same status on ≥ 99 % of the first maps; steps-to-fall (cap 24) from
-    100 of them: the same steps on ≥ 99, the same reason on ≥ 97."""
+    100 of them: the same steps on ≥ 99, the same reason on ≥ 97. (Measured: walking 398/400 --
+    both apart a backward flight that starts with the swing foot below the ground, whose brief
+    clearance one integrator's step sees and the other's passes over (docs/numerics.md) --
+    steps and reasons 100/100; running 400/400, 100/100.)"""
     rng = np.random.default_rng(16)
     m, p, section, cells = SETTINGS[name]()
     S = cells(rng, 400)
