@@ -12,7 +12,10 @@ that share one queue of cells and release the GIL.
 Agreement with the accurate stride, measured in tests/test_legged_engine.py over random section
 states of the bipedal SLIP (walking and running) and the bounding quadruped: the same status
 and phase sequence, and the next section state within 4e-14 at the same tolerance
-(:data:`MAP_TOL`, the accurate stride's 1e-12: the two follow one step sequence up to round-off).
+(:data:`MAP_TOL`, the accurate stride's 1e-12: the two follow one step sequence up to round-off);
+likewise on non-conservative models (tests/test_legged_engine_forces.py: the damped and torqued
+bipedal SLIP walking and running, within 5e-14; tests/test_legged_clock.py: a clock-driven biped),
+whose free sections take no energy (None) and whose energy error is the balance with the work W.
 
 Without a C compiler (or with ``compiled=False``) each cell runs on the accurate stride
 (:func:`rslip.sections.section_map` at the engine's tolerances), one cell at a time. A model the
@@ -60,7 +63,8 @@ class SectionBatch:
         end: the section instance the first map reached (its name), or None.
         period: the first map's time from section to section (NaN where it could not start).
         step_length: the body's horizontal travel over the first map.
-        energy_rel_error: the first map's largest |E − E0| / (m g ℓ) at its events and end.
+        energy_rel_error: the first map's largest |E − E0 − (W − W0)| / (m g ℓ) at its events and end
+            (W, the work of a non-conservative model's forces; 0 for a conservative one).
         ended_by: the first map's phase ends (``HybridRun.phases[k].ended_by``: ``touchdown_<leg>``,
             ``liftoff_<leg>``, ``section_<instance>``, ``fall``, ``stall``, ``time``), a tuple per cell;
             at most :data:`rslip.legged_kernel.RECORDED` from the compiled kernel (``n_phases`` counts
@@ -145,7 +149,8 @@ class LeggedEngine:
                 and stops at any instance of a symmetric section (unless ``stride``), as
                 :func:`rslip.sections.section_map`.
             s: section coordinates, shape (n, ns) (or (ns,) for one cell).
-            energy: the system energy E, a number or shape (n,).
+            energy: the system energy E, a number or shape (n,); None (or NaN) for a free section
+                (a non-conservative model: ValueError otherwise).
             cap: the most maps per cell; stride, crossings: as :func:`rslip.sections.section_map`.
         """
         m = self.model
@@ -162,7 +167,10 @@ class LeggedEngine:
             raise ValueError(f"section {section}: give its coordinates ({', '.join(first.coordinates)}) per cell, "
                              f"got shape {s.shape}")
         n = s.shape[0]
-        energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()
+        energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()  # None: NaN
+        if first.free and not np.all(np.isnan(energy)):
+            raise ValueError(f"energy: the model {m.name} is non-conservative, its section state is free "
+                             f"({', '.join(first.coordinates)}): give no energy (None)")
         plist = [params] * n if isinstance(params, Params) else list(params)
         if len(plist) != n:
             raise ValueError(f"params: give one parameter set or one per cell ({n}), got {len(plist)}")
@@ -212,8 +220,8 @@ class LeggedEngine:
             cur = s[c].copy()
             for k in range(cap):
                 try:
-                    st = section_map(m, plist[c], section, cur, float(energy[c]), stride=stride, crossings=crossings,
-                                     rtol=self.rtol, atol=self.atol)
+                    st = section_map(m, plist[c], section, cur, None if math.isnan(energy[c]) else float(energy[c]),
+                                     stride=stride, crossings=crossings, rtol=self.rtol, atol=self.atol)
                 except ValueError:  # no section state at this energy
                     status[c] = UNREACHABLE
                     if k == 0:
