@@ -225,7 +225,7 @@ def check_free(nominal: Params, free: Sequence[str]) -> tuple[str, ...]:
 
 def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Strides | None = None,
         sigma_alpha: float = SIGMA_ALPHA, sigma_v: float = SIGMA_V, rounds: int = 2,
-        shape: tuple[int, int] = SHAPE) -> Identified:
+        shape: tuple[int, int] = SHAPE, start: Params | None = None) -> Identified:
     """Fit the parameters ``free`` of ``nominal``'s model so that its stride map matches ``strides``.
 
     Args:
@@ -238,6 +238,9 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         rounds: solves; after the first, every stride's mesh is moved onto its accurate stance at
             the parameters found and the NLP is solved again from there.
         shape: (intervals, degree) of every stance mesh.
+        start: where the fit starts (default ``nominal``): the same model, the free parameters
+            at their first guesses and the others as in ``nominal`` (a gain whose nominal value
+            is zero, with which the other free parameters have no effect, needs a start off zero).
 
     Returns:
         the :class:`Identified` template, with the accurate stride's errors.
@@ -248,12 +251,19 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         raise ValueError(f"strides: {len(strides)} strides cannot fit {len(free)} parameters")
     p0 = nominal.vector()
     idx = [model.param_names.index(n) for n in free]
+    if start is None:
+        start = nominal
+    if start.model.name != model.name:
+        raise ValueError(f"start: parameters of model {start.model.name}, not {model.name}")
+    p_start = start.vector()
+    if any(p_start[i] != p0[i] for i in range(p0.size) if i not in idx):
+        raise ValueError("start: only the free parameters may differ from the nominal ones")
     scale = np.array([abs(p0[i]) if p0[i] != 0 else
                       unit_scale(model.params[i].unit, nominal) for i in idx])
     lb = np.array([(1e-9 if model.params[i].bound == "positive" else 0.0)
                    if model.params[i].bound in ("positive", "nonnegative") else -np.inf for i in idx])
-    theta = p0[idx] / scale
-    current, status, iterations, excluded, history = nominal, "not solved", 0, 0, []
+    theta = p_start[idx] / scale
+    current, status, iterations, excluded, history = start, "not solved", 0, 0, []
     keep = np.ones(len(strides), dtype=bool)
     for rnd in range(max(1, rounds)):
         guesses = []

@@ -11,12 +11,19 @@ stance feet, body velocity); a stride is the pair of consecutive decisions i, i+
   template's stride map compares touchdowns at one β, as :func:`rslip.accurate.stride` does).
 
 Strides next to a fallback decision (the controller played the nominal stride) and the first
-``settle`` decisions (the start from the template's state) are left out. Units SI (m/s, rad).
+``settle`` decisions (the start from the template's state) are left out. A stride whose landing
+tripod touches the floor more than :data:`STRIKE_MARGIN` before its predicted touchdown is
+**struck**: its re-planned swing (a quintic from a leg already near its touchdown angle and
+still turning fast) overshot the touchdown angle and put the rim on the floor early, at another
+landing angle and time than the stride's β (about 5 % of the strides at β* ± 1°; each loses 6–9 %
+of its speed). A struck stride is not a stride of the map (its β is not the one it landed at);
+:class:`RobotFit` keeps it out of the fit and reports the held-out errors with and without the
+struck ones (docs/control.md). Units SI (m/s, rad, s).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -33,6 +40,9 @@ from rslip.robot import Robot
 AMPLITUDE = math.radians(1.0)
 #: decisions left out at the start of each run
 SETTLE = 3
+#: a landing tripod's first floor contact this much before its predicted touchdown makes the stride
+#: struck, s (the measured struck strides touch 38-56 ms early, every other stride within 4 ms)
+STRIKE_MARGIN = 0.010
 
 
 class ProbeController(F.TemplateController):
@@ -49,19 +59,41 @@ class ProbeController(F.TemplateController):
 
 @dataclass(frozen=True)
 class ProbeRun:
-    """One probing run: its seed, whether the robot fell (and when, s) and the strides it gave."""
+    """One probing run: its seed, whether the robot fell (and when, s), the strides it gave and
+    which of them were struck (bool, one per stride; see the module docstring)."""
 
     seed: int
     fell: bool
     fall_time: float
     strides: Strides | None
+    struck: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
 
 
-def strides_of(decisions: list[dict], model: Model, params: Params, *, settle: int = SETTLE) -> Strides | None:
-    """The strides of a run's decisions (see the module docstring), or None when there are none."""
+def touchdown_lead(decisions: list[dict], t: np.ndarray, contact: np.ndarray) -> np.ndarray:
+    """Per decision, how long before its predicted touchdown the landing tripod first touched the
+    floor, s (negative: after it; NaN without a prediction or a contact in the run): ``t`` the
+    run's sample times, s, shape (N,), ``contact`` its legs' floor contacts, bool (N, 6) in
+    :data:`rslip.gaitfile.JOINTS` order."""
+    out = np.full(len(decisions), np.nan)
+    for i, d in enumerate(decisions):
+        if d.get("flight_time") is None:
+            continue
+        k = int(np.searchsorted(t, d["t"], side="left"))
+        on = np.flatnonzero(contact[k:, F.TRIPOD_INDEX[d["tripod"]]].any(axis=1))
+        if on.size:
+            out[i] = d["t"] + d["flight_time"] - t[k + on[0]]
+    return out
+
+
+def strides_of(decisions: list[dict], model: Model, params: Params, *, settle: int = SETTLE,
+               lead: np.ndarray | None = None, margin: float = STRIKE_MARGIN) -> tuple[Strides | None, np.ndarray]:
+    """The strides of a run's decisions (see the module docstring), or None when there are none,
+    and which are struck (bool, one per stride): the landing tripod's ``lead`` (s, one per
+    decision, :func:`touchdown_lead`; None: none struck) above ``margin`` s."""
     g = params.gravity
-    rows = []
-    for a, b in zip(decisions[settle:-1], decisions[settle + 1:]):
+    rows, struck = [], []
+    for i in range(settle, len(decisions) - 1):
+        a, b = decisions[i], decisions[i + 1]
         if a["fallback"] or b["fallback"] or a["beta_deg"] is None:
             continue
         beta = math.radians(a["beta_deg"])
@@ -70,7 +102,8 @@ def strides_of(decisions: list[dict], model: Model, params: Params, *, settle: i
         ok2, v2, a2 = C.descending_crossing(g, b["z"], b["xd"], b["zd"], 0.0, h)
         if ok1 and ok2:
             rows.append((float(v1), float(a1), beta, float(v2), float(a2)))
-    return Strides(*np.array(rows).T) if rows else None
+            struck.append(bool(lead is not None and lead[i] > margin))
+    return (Strides(*np.array(rows).T) if rows else None), np.array(struck, dtype=bool)
 
 
 def probe(gait: Gait, *, duration: float, amplitude: float = AMPLITUDE, seed: int = 0,
@@ -78,10 +111,12 @@ def probe(gait: Gait, *, duration: float, amplitude: float = AMPLITUDE, seed: in
     """One probing run of ``duration`` s on a flat floor; strides read with ``template``'s
     touchdown heights (default: the gait's own template)."""
     ctl = ProbeController(gait, amplitude, seed)
-    run = F.simulate_with(gait, duration, ctl).run
+    run = F.simulate_with(gait, duration, ctl, log_every=1).run
     model, params = template or (gait.model, gait.params)
     s = run.summary
-    return ProbeRun(seed, bool(s["fell"]), float(s["fall_time"]), strides_of(ctl.decisions, model, params))
+    lead = touchdown_lead(ctl.decisions, run.t, run.contact)
+    strides, struck = strides_of(ctl.decisions, model, params, lead=lead)
+    return ProbeRun(seed, bool(s["fell"]), float(s["fall_time"]), strides, struck)
 
 
 def measure(gait: Gait, *, template: tuple[Model, Params], runs: int = 3, duration: float = 20.0,
@@ -106,38 +141,98 @@ def concatenate(parts: list[Strides]) -> Strides:
 @dataclass(frozen=True)
 class RobotFit:
     """A template identified from the hexapod: the fit, the gait the robot ran, the probing runs,
-    all their strides and which of them were held out of the fit (every third one)."""
+    all their strides, which of them were held out of the fit (every third one) and which were
+    struck (module docstring; kept out of the fit and of ``fit.held_out``).
+
+    Attributes beyond those: ``held_out_all``: the held-out errors with the struck strides
+    counted; ``affine``: the yardstick's held-out errors (:func:`rslip.identify.affine_errors` on
+    the same split, struck strides out); ``target``: the identified template's gait at the
+    gait's α (:func:`rslip.control.target_gait` from the robot's median touchdown speed; None
+    when it has none), whose speed and β the policy's map targets."""
 
     fit: Identified
     gait: Gait
     runs: list[ProbeRun]
     strides: Strides
     held: np.ndarray
+    struck: np.ndarray
+    held_out_all: identify.Errors
+    affine: identify.Errors
+    target: C.Target | None
+
+    @property
+    def map_speed(self) -> float:
+        """The touchdown speed the policy's map targets, m/s: the identified gait's, else the
+        robot's median touchdown speed over the strides."""
+        return float(self.target.v) if self.target is not None else float(np.median(self.strides.v))
 
 
 def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
                    runs: int = 2, duration: float = 10.0, amplitude: float = AMPLITUDE, seed: int = 0,
-                   progress=None) -> RobotFit:
+                   start: dict[str, float] | None = None, progress=None) -> RobotFit:
     """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad) and fit the
-    parameters ``free`` of ``template`` (from the robot's nominal ones) to its strides; every third
-    stride is held out. ``progress(message)`` is called with a line per stage."""
+    parameters ``free`` of ``template`` (from the robot's nominal ones; ``start``: first guesses of
+    some of them, SI) to its strides; every third stride is held out, struck strides are left out.
+    ``progress(message)`` is called with a line per stage."""
     nominal = Params.from_robot(template, robot)
     say = progress or (lambda _m: None)
+    start = dict(start or {})
+    bad = [n for n in start if n not in free]
+    if bad:
+        raise ValueError(f"start: {', '.join(bad)} not among the free parameters {', '.join(free)}")
+    first = Params.of(template, **{**nominal.as_dict(), **start}) if start else nominal
 
     def each(i, r):
         n = 0 if r.strides is None else len(r.strides)
         fell = f"fell at {r.fall_time:.2f} s" if r.fell else "no fall"
-        say(f"probe run {i + 1}/{runs} (seed {r.seed}): {n} strides, {fell}")
+        say(f"probe run {i + 1}/{runs} (seed {r.seed}): {n} strides ({int(r.struck.sum())} struck), {fell}")
 
     gait = export_gait(model, robot, speed, alpha, cycles=2)
     F.check_map(gait, template, nominal)
     probes = measure(gait, template=(template, nominal), runs=runs, duration=duration, amplitude=amplitude,
                      seed=seed, progress=each)
-    parts = [r.strides for r in probes if r.strides is not None]
+    parts = [r for r in probes if r.strides is not None]
     if not parts:
         raise ValueError("the probing runs gave no strides")
-    strides = concatenate(parts)
+    strides = concatenate([r.strides for r in parts])
+    struck = np.concatenate([r.struck for r in parts])
     held = np.arange(len(strides)) % 3 == 2
-    say(f"fitting {', '.join(free)} of {template.name} on {int((~held).sum())} strides ({int(held.sum())} held out)")
-    fit = identify.fit(nominal, strides.take(~held), free, held_out=strides.take(held))
-    return RobotFit(fit, gait, probes, strides, held)
+    train, test = strides.take(~held & ~struck), strides.take(held & ~struck)
+    say(f"fitting {', '.join(free)} of {template.name} on {len(train)} strides ({len(test)} held out, "
+        f"{int(struck.sum())} struck left out)")
+    fit = identify.fit(nominal, train, free, held_out=test, start=first)
+    held_all = identify.errors(fit.params, strides.take(held))
+    affine = identify.affine_errors(train, test)
+    try:
+        target = C.target_gait(template, fit.params, float(np.median(strides.v)), alpha, beta_guess=gait.beta)
+    except ValueError:
+        target = None
+    return RobotFit(fit, gait, probes, strides, held, struck, held_all, affine, target)
+
+
+def read_map(path, robot_name: str) -> F.StrideMap:
+    """The :class:`~rslip.feedback.StrideMap` of an identified template file written by ``rslip
+    identify --out`` (template, robot, params SI, touchdown_speed m/s); ValueError naming the
+    file and the field when it is not one, or was identified on another robot."""
+    import json
+    from pathlib import Path
+
+    from rslip.model import available, load
+    try:
+        d = json.loads(Path(path).read_text())
+    except OSError as e:
+        raise ValueError(f"{path}: {e.strerror or e}") from None
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{path}: not JSON ({e.msg}, line {e.lineno})") from None
+    if not isinstance(d, dict) or not isinstance(d.get("params"), dict) or d.get("template") not in available():
+        raise ValueError(f"{path}: expected the JSON of `rslip identify --out` (template, params)")
+    if d.get("robot") != robot_name:
+        raise ValueError(f"{path}: identified on robot {d.get('robot')!r}, not {robot_name!r}")
+    speed = d.get("touchdown_speed")
+    if not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
+        raise ValueError(f"{path}: touchdown_speed must be a positive number (m/s)")
+    model = load(d["template"])
+    try:
+        return F.StrideMap(model, Params.of(model, **d["params"]), float(speed))
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{path}: params: {e}") from None

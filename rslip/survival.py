@@ -7,9 +7,10 @@ a run that reaches the floor's edge is counted apart (``left_floor``), never as 
 
 Controllers are entries of :data:`CONTROLLERS`, name → :class:`Controller`, whose ``run(gait,
 floor, duration)`` returns the run's summary (:data:`rslip.feedback.KEYS` and more). A new
-controller is one more entry: the closed loop on an identified map registers ``NAME-identified``
-(e.g. ``deadbeat-identified``), which ``rslip survival-hexapod --map identified`` selects for each
-closed-loop NAME. The
+controller is one more entry. The closed loops on an identified map (a template fitted to the
+robot's own strides, ``rslip identify --out FILE``) are the entries ``NAME-identified`` (e.g.
+``deadbeat-identified``), which ``rslip survival-hexapod --map identified --identified FILE``
+selects for each closed-loop NAME; their ``run`` takes the map as ``stride_map``. The
 runs are independent chunks of :func:`rslip.sweep.run` (processes over the cores, a progress
 bar). Units: SI (m, s, m/s); angles rad in the library, ``_deg`` keys in degrees.
 """
@@ -37,6 +38,8 @@ class Controller:
 
     run: Callable[..., dict]
     description: str
+    #: the controller inverts an identified stride map (``run(..., stride_map=...)``)
+    identified: bool = False
 
 
 def _export(gait, floor, duration) -> dict:
@@ -45,11 +48,12 @@ def _export(gait, floor, duration) -> dict:
 
 
 def _closed(kind: str, max_hip_rate: float | None = None, perceive: bool = False) -> Callable[..., dict]:
-    def run(gait, floor, duration) -> dict:
+    def run(gait, floor, duration, stride_map=None) -> dict:
         from rslip import control as C
         from rslip import feedback as FB
         cl = FB.simulate_closed_loop(gait, duration, floor=floor, policy=C.Policy(kind, accurate=False),
-                                     max_hip_rate=max_hip_rate, perceive=perceive and floor is not None)
+                                     max_hip_rate=max_hip_rate, perceive=perceive and floor is not None,
+                                     map=stride_map)
         s = dict(cl.run.summary)
         s.update(decisions=len(cl.decisions), fallbacks=sum(d["fallback"] for d in cl.decisions),
                  swing_limited=sum(d.get("swing_limited", False) for d in cl.decisions),
@@ -72,18 +76,33 @@ CONTROLLERS: dict[str, Controller] = {
     "linear": Controller(_closed("linear"), "closed loop, linear policy on the template's map, swings rate-limited"),
     "fixed-beta": Controller(_closed("open"), "closed loop, β = β* (only the touchdown timing and the stance "
                                               "re-planned), swings rate-limited"),
+    "deadbeat-identified": Controller(_closed("deadbeat"), "closed loop, deadbeat on the identified map, swings "
+                                                           "rate-limited", identified=True),
+    "linear-identified": Controller(_closed("linear"), "closed loop, linear policy on the identified map, swings "
+                                                       "rate-limited", identified=True),
+    "fixed-beta-identified": Controller(_closed("open"), "closed loop, β = the identified map's β* (the touchdown "
+                                                         "timing and the stance re-planned), swings rate-limited",
+                                        identified=True),
 }
 
 
 def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, controller: str,
-           h: float, seed: int, floor_width: float | None = None) -> dict:
-    """One run (a picklable sweep chunk): the summary's :data:`RUN_KEYS` as 0-d float arrays."""
+           h: float, seed: int, floor_width: float | None = None, identified: str | None = None) -> dict:
+    """One run (a picklable sweep chunk): the summary's :data:`RUN_KEYS` as 0-d float arrays;
+    ``identified``: the identified map's file, for the entries that invert it."""
     from rslip import feedback as FB
     from rslip.export import export_gait
     from rslip.model import load
     from rslip.robot import robot
     gait = export_gait(load(model_name), robot(robot_name), speed, alpha, cycles=2)
-    s = CONTROLLERS[controller].run(gait, FB.floor_for(h, seed, speed, duration, floor_width), duration)
+    entry = CONTROLLERS[controller]
+    floor = FB.floor_for(h, seed, speed, duration, floor_width)
+    if entry.identified:
+        from rslip.robot_map import read_map
+        assert identified is not None  # checked by survival()
+        s = entry.run(gait, floor, duration, stride_map=read_map(identified, robot_name))
+    else:
+        s = entry.run(gait, floor, duration)
     return {k: np.array(float(s[k]) if s.get(k) is not None else math.nan) for k in RUN_KEYS}
 
 
@@ -159,15 +178,16 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
              alpha: float = math.radians(10), duration: float = 20.0,
              controllers: Sequence[str] = ("export", "deadbeat"),
              robot: str = "rhex2014", workers: int | None = None, progress: bool = True, parts=None,
-             resume: bool = False, floor_width: float | None = None) -> Survival:
+             resume: bool = False, floor_width: float | None = None, identified=None) -> Survival:
     """Run every controller on every (height, seed) of the template ``model`` (a model name with a
     hip map, e.g. the R-SLIP's): ``heights`` m (≥ 0), ``seeds`` of
     :func:`rslip.hexapod.terrain.rough_floor`, the gait at ``speed`` m/s and ``alpha`` rad,
     ``duration`` s per run; ``workers`` processes (default every core). ``parts``: a path whose
     ``<parts>.parts/`` folder keeps each finished run (:class:`rslip.sweep.PartStore`;
     ``resume=True`` reuses them). ``floor_width``: the rough floor's width, m (default that of
-    :func:`rslip.feedback.floor_for`; another width is another floor for each seed). ValueError
-    names a bad argument."""
+    :func:`rslip.feedback.floor_for`; another width is another floor for each seed).
+    ``identified``: the file of an identified template (``rslip identify --out``), needed by the
+    ``*-identified`` controllers. ValueError names a bad argument."""
     hs = np.asarray([float(h) for h in heights])
     if hs.size == 0 or not np.all(np.isfinite(hs)) or np.any(hs < 0):
         raise ValueError(f"heights must be one or more non-negative numbers (m), got {list(heights)!r}")
@@ -179,16 +199,26 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
         raise ValueError(f"controllers must be among {', '.join(CONTROLLERS)}, got {list(controllers)!r}")
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be positive (s), got {duration!r}")
+    map_params = None
+    if any(CONTROLLERS[c].identified for c in controllers):
+        if identified is None:
+            raise ValueError("identified: the *-identified controllers need the identified template's file")
+        from rslip.robot_map import read_map
+        smap = read_map(identified, robot)   # checked once here, read again in every chunk
+        map_params = {"template": smap.model.name, "params": smap.params.as_dict(), "speed": smap.speed}
+        identified = str(identified)
+    else:
+        identified = None
     # the flat floor (h = 0) is the same for every seed: one run stands for all of them
     jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
     chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s,
-                                      floor_width))
+                                      floor_width, identified if CONTROLLERS[c].identified else None))
               for k, (c, h, s) in enumerate(jobs)]
     store = None
     if parts is not None:
-        store = sweep.PartStore(parts, sweep.sweep_key({"jobs": jobs, "model": model, "robot": robot, "speed": speed,
-                                                        "alpha": alpha, "duration": duration,
-                                                        "floor_width": floor_width}))
+        key = {"jobs": jobs, "model": model, "robot": robot, "speed": speed, "alpha": alpha, "duration": duration,
+               "floor_width": floor_width, **({"map": map_params} if map_params is not None else {})}
+        store = sweep.PartStore(parts, sweep.sweep_key(key))
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, progress=progress, desc="hexapod runs")
     runs = {c: {k: np.full((hs.size, sd.size), np.nan) for k in RUN_KEYS} for c in controllers}
     for (c, h, s), r in zip(jobs, res):
@@ -198,4 +228,4 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
             runs[c][k][i, j] = float(r[k])
     return Survival(hs, sd, tuple(controllers), runs,
                     {"model": model, "robot": robot, "speed": float(speed), "alpha_deg": math.degrees(alpha),
-                     "duration": float(duration), "floor_width": floor_width})
+                     "duration": float(duration), "floor_width": floor_width, "map": map_params})

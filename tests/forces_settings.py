@@ -11,7 +11,8 @@ inside the unit circle. Written by a search of the (v, alpha) section map (tests
 re-finds every one); re-found when lift-off became the first zero of the leg force or of the
 vertical ground force (every gait moved: the damped R-SLIP's six with tau0_tilde >= 0.6 from
 v* = 1.46-2.26 to 0.78-0.93 and by 9.3-17.1 deg in alpha*, its others by at most 0.11 in v* and
-2.6 deg, the clock-torqued SLIP's by at most 0.011 in v* and 0.53 deg).
+2.6 deg, the clock-torqued SLIP's by at most 0.011 in v* and 0.53 deg). The energy-regulated R-SLIP's
+two gaits (issue 17 item 4, one setting with a stable and an unstable gait) were found the same way.
 """
 
 SETTINGS = [
@@ -120,6 +121,12 @@ SETTINGS = [
      {'k_tilde': 25, 'c_tilde': 0.1, 'kp_tilde': 0.3,
       'kd_tilde': 0.0, 'omega_tilde': 2.0, 'psi_c0': 1.3089969389957472},
      1.1344640137963142),
+    ('regulated_rslip',
+     {'k10_tilde': 20, 'ct_tilde': 0.1, 'kappa_tilde': 1.0, 'E_ref_tilde': 2.6},
+     0.8726646259971648),
+    ('regulated_rslip',
+     {'k10_tilde': 20, 'ct_tilde': 0.1, 'kappa_tilde': 1.0, 'E_ref_tilde': 2.6},
+     0.8726646259971648),
 ]
 
 GAITS = [
@@ -183,4 +190,8 @@ GAITS = [
      ((1.7052661713149622+0j), (0.9243711054661209+0j))),
     (1.9361960768413051, 0.6581650946398293,
      ((1.8865762622980367+0j), (0.9264298476068026+0j))),
+    (1.7934397591808275, 0.4800122438049182,
+     ((0.8101097470978553+0j), (0.07000278376978775+0j))),
+    (1.7203356356768973, 0.9121138460362327,
+     ((1.1590184707832143+0j), (0.12388951615490962+0j))),
 ]

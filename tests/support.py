@@ -10,7 +10,7 @@ def dimensionless(name: str, k=None, **given) -> Params:
 
 
 #: the leg damper of each damped zoo model: (its parameter, the rate it damps); D = ½ c rate²
-DAMPERS = {"damped_rslip": ("c_t", "phi_dot"), "clock_slip": ("c", "L_dot")}
+DAMPERS = {"damped_rslip": ("c_t", "phi_dot"), "regulated_rslip": ("c_t", "phi_dot"), "clock_slip": ("c", "L_dot")}
 
 
 def damper_work(model, params, r, nodes: int = 8) -> float:

@@ -139,7 +139,7 @@ def test_every_model_with_a_hip_map_exports():
 def test_a_model_without_a_hip_map_is_refused_naming_those_with_one():
     plain = dataclasses.replace(SLIP, name="plain", hip_map=None)
     with pytest.raises(ExportError, match="model plain declares no hip map.*models with both: "
-                                          "clock_slip, damped_rslip, rslip, slip") as e:
+                                          "clock_slip, damped_rslip, regulated_rslip, rslip, slip") as e:
         export_gait(plain, ROBOT, 1.5, 0.2)
     assert e.value.argument == "model" and "\n" not in str(e.value)
 

@@ -227,7 +227,7 @@ def test_models_says_which_models_are_non_conservative(capsys):
     from rslip.cli import main
     assert main(["models", "--json"]) == 0
     entries = {e["name"]: e for e in json.loads(capsys.readouterr().out)["models"]}
-    assert {n for n, e in entries.items() if not e["conservative"]} == {"damped_rslip", "clock_slip"}
+    assert {n for n, e in entries.items() if not e["conservative"]} == {"damped_rslip", "regulated_rslip", "clock_slip"}
     assert [s["name"] for s in entries["damped_rslip"]["states"]][-2:] == ["t", "W"]
 
 

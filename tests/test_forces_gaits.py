@@ -21,7 +21,8 @@ from support import damper_work
 
 d = math.radians
 CASES = list(zip(SETTINGS, GAITS))
-TORQUE = {"damped_rslip": ("tau_0", "tau_1"), "clock_slip": ("k_p", "k_d")}
+TORQUE = {"damped_rslip": ("tau_0", "tau_1"), "regulated_rslip": ("tau_0", "tau_1", "kappa"),
+          "clock_slip": ("k_p", "k_d")}
 IDS = [f"{name}-{i}" for i, ((name, _, _), _) in enumerate(CASES)]
 
 

@@ -8,6 +8,7 @@ from rslip import identify as idf
 from rslip.accurate import stride
 from rslip.model import load
 from rslip.params import Params
+from rslip.robot import Robot
 
 
 @pytest.fixture(scope="module")
@@ -164,3 +165,44 @@ def test_a_map_with_another_landing_angle_is_refused(capsys, tmp_path):
     code = main(["identify", "--speed", "1.5", "--alpha", "10", "--template", "clock_slip", "--free", "k"])
     err = capsys.readouterr().err
     assert code == 2 and "--template: model clock_slip" in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_struck_stride_is_the_one_whose_tripod_lands_early():
+    """touchdown_lead: the landing tripod's first contact against the predicted touchdown; a stride
+    whose tripod lands more than STRIKE_MARGIN early is struck, the others are not."""
+    from rslip import robot_map as RM
+    from rslip.gaitfile import JOINTS, TRIPODS
+    t = np.arange(0.0, 1.0, 1e-3)
+    contact = np.zeros((t.size, 6), dtype=bool)
+    b_legs = [JOINTS.index(j) for j in TRIPODS["B"]]
+    a_legs = [JOINTS.index(j) for j in TRIPODS["A"]]
+    contact[np.ix_((t >= 0.180) & (t < 0.3), b_legs)] = True
+    contact[(t >= 0.140) & (t < 0.3), b_legs[1]] = True      # one leg of B down 40 ms before the others
+    contact[np.ix_((t >= 0.452) & (t < 0.6), a_legs)] = True  # A lands 2 ms late
+    decisions = [{"t": 0.1, "tripod": "B", "flight_time": 0.08}, {"t": 0.4, "tripod": "A", "flight_time": 0.05},
+                 {"t": 0.7, "tripod": "B", "flight_time": None}]
+    lead = RM.touchdown_lead(decisions, t, contact)
+    assert lead[0] == pytest.approx(0.040, abs=1e-9) and lead[1] == pytest.approx(-0.002, abs=1e-9)
+    assert np.isnan(lead[2])
+    # the same decisions as strides (a flat flight each): only the first is struck
+    m = load("rslip")
+    p = Params.from_robot(m, Robot.preset("rhex2014"))
+    rows = [dict(d, z=0.137, xd=1.5, zd=0.1, beta_deg=49.0, fallback=False) for d in decisions]
+    s, struck = RM.strides_of(rows, m, p, settle=0, lead=lead)
+    assert len(s) == 2 and struck.tolist() == [True, False]
+    s2, struck2 = RM.strides_of(rows, m, p, settle=0)
+    assert len(s2) == 2 and not struck2.any()
+
+
+def test_the_fit_starts_where_it_is_told_and_refuses_a_foreign_start(strides):
+    true, s = strides
+    nominal = true.replace(c_t=0.0)
+    # from a zero damper the fit still finds it when started off zero
+    start = nominal.replace(c_t=0.5 * true.c_t)
+    got = idf.fit(nominal, s.take(slice(0, 2)), ["c_t"], rounds=1, start=start)
+    assert got.success and got.params.c_t == pytest.approx(true.c_t, rel=1e-7)
+    assert got.nominal.c_t == 0.0 and got.history[0]["c_t"] == got.params.c_t
+    with pytest.raises(ValueError, match="start: only the free parameters"):
+        idf.fit(nominal, s, ["k_t"], start=start)
+    with pytest.raises(ValueError, match="start: parameters of model rslip"):
+        idf.fit(nominal, s, ["k_t"], start=Params.from_robot(load("rslip"), Robot.preset("rhex2014")))

@@ -71,6 +71,8 @@ def test_cli_survival_hexapod_json(capsys, tmp_path):
     (("--heights", "0", "--seeds", "3-1"), "--seeds"),
     (("--heights", "0", "--controllers", "export,nope"), "--controllers"),
     (("--heights", "0", "--map", "identified"), "--map"),
+    (("--heights", "0", "--map", "identified", "--identified", "/nonexistent/map.json"), "--identified"),
+    (("--heights", "0", "--identified", "/nonexistent/map.json"), "--identified"),
     (("--heights", "0", "--resume"), "--resume"),
 ])
 def test_cli_survival_hexapod_errors(capsys, argv, flag):
@@ -89,3 +91,35 @@ def test_survival_sweep_full():
     r = S.survival([0.005, 0.01], range(20), model="rslip", controllers=("export", "deadbeat", "deadbeat-unlimited"))
     assert r.fraction("export")[0] == 1.0
     assert np.all(r.fraction("deadbeat") >= r.fraction("deadbeat-unlimited"))
+
+
+def _own_map(tmp_path):
+    """An identified-map file whose template is the gait's own R-SLIP at the gait's speed."""
+    from rslip.params import Params
+    m = load("rslip")
+    path = tmp_path / "map.json"
+    path.write_text(json.dumps({"template": "rslip", "robot": "rhex2014", "touchdown_speed": 1.5,
+                                "params": Params.from_robot(m, robot("rhex2014")).as_dict()}))
+    return path
+
+
+def test_the_identified_entries_run_on_the_map_of_their_file(tmp_path):
+    """deadbeat-identified on a map that is the gait's own template decides as the deadbeat does."""
+    path = _own_map(tmp_path)
+    r = S.survival([0.0], [0], model="rslip", duration=0.4, controllers=("deadbeat", "deadbeat-identified"),
+                   workers=1, progress=False, identified=path)
+    a, b = r.runs["deadbeat"], r.runs["deadbeat-identified"]
+    assert r.settings["map"]["template"] == "rslip" and r.settings["map"]["speed"] == 1.5
+    for k in ("mean_speed", "flight_share", "decisions", "fallbacks"):
+        assert a[k][0, 0] == pytest.approx(b[k][0, 0], rel=1e-6, abs=1e-9), k
+    with pytest.raises(ValueError, match="identified"):
+        S.survival([0.0], [0], model="rslip", duration=0.4, controllers=("deadbeat-identified",), workers=1,
+                   progress=False)
+
+
+def test_cli_survival_hexapod_map_identified_selects_the_identified_entries(capsys, tmp_path):
+    path = _own_map(tmp_path)
+    code = main(["survival-hexapod", "--heights", "0", "--seeds", "0", "--duration", "0.3", "--controllers",
+                 "export,fixed-beta", "--map", "identified", "--identified", str(path), "--workers", "1", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, None) and set(out["controllers"]) == {"export", "fixed-beta-identified"}

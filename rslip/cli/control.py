@@ -235,6 +235,15 @@ def cmd_survival_hexapod(args) -> None:
                            "(the identified template's entries, issue 17 item 5)")
     if bad or not ctl:
         raise CliError(f"--controllers: each must be one of {', '.join(S.CONTROLLERS)}, got {args.controllers!r}")
+    needs_map = any(S.CONTROLLERS[c].identified for c in ctl)
+    if needs_map and args.identified is None:
+        raise CliError("--map identified: give the identified template's file with --identified FILE.json "
+                       "(`rslip identify --out`)")
+    if args.identified is not None:
+        if not needs_map:
+            raise CliError("--identified needs --map identified (or a *-identified controller)")
+        from rslip.cli.identify import read_identified
+        read_identified(args.identified, args.robot)
     plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
     target = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
     if args.resume and target is None:
@@ -242,7 +251,7 @@ def cmd_survival_hexapod(args) -> None:
     try:
         res = S.survival(args.heights, args.seeds, model=args.model, speed=args.speed, alpha=math.radians(args.alpha),
                          duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json,
-                         parts=target, resume=args.resume)
+                         parts=target, resume=args.resume, identified=args.identified, robot=args.robot)
     except ValueError as e:   # a part folder of another sweep, or one without --resume
         raise CliError(str(e)) from None
     out = res.to_dict()
@@ -277,7 +286,7 @@ def _identified_map(args, model, rob):
     ``rslip identify`` at this gait, with progress on stderr)."""
     import sys
 
-    from rslip.cli.identify import DEFAULT_FREE, read_identified
+    from rslip.cli.identify import DEFAULT_FREE, DEFAULT_START, DEFAULT_TEMPLATE, parse_start, read_identified
     from rslip.feedback import StrideMap
     from rslip.model import load
     from rslip.robot_map import identify_robot
@@ -293,10 +302,12 @@ def _identified_map(args, model, rob):
         except ValueError as e:
             raise CliError(f"--identified: {args.identified}: {e}") from None
         return smap
-    template = load("damped_rslip")
-    rf = identify_robot(model, rob, args.speed, math.radians(args.alpha), template, tuple(DEFAULT_FREE.split(",")),
+    template = load(DEFAULT_TEMPLATE)
+    free = tuple(DEFAULT_FREE.split(","))
+    rf = identify_robot(model, rob, args.speed, math.radians(args.alpha), template, free,
+                        start=parse_start(DEFAULT_START, free),
                         progress=lambda msg: print(msg, file=sys.stderr, flush=True))
-    return StrideMap(template, rf.fit.params, float(np.median(rf.strides.v)))
+    return StrideMap(template, rf.fit.params, rf.map_speed)
 
 
 def register(sub) -> None:
@@ -352,9 +363,10 @@ def register(sub) -> None:
                    help="the controller knows the floor height under the next footholds (terrain map)")
     p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
     p.add_argument("--map", choices=("template", "identified"), default="template",
-                   help="the stride map the policy inverts: the gait's template (default) or a damped R-SLIP "
-                        "identified from the robot's own strides (`rslip identify`; identified here unless "
-                        "--identified gives its file); the stances are planned on the template either way")
+                   help="the stride map the policy inverts: the gait's template (default) or a template "
+                        "(the energy-regulated R-SLIP) identified from the robot's own strides (`rslip identify`; "
+                        "identified here unless --identified gives its file); the stances are planned on the "
+                        "template either way")
     p.add_argument("--identified", metavar="FILE.json",
                    help="with --map identified: the identified template written by `rslip identify --out`")
     p.add_argument("--max-hip-rate", type=_rate, metavar="DEG_PER_S",
@@ -368,6 +380,8 @@ def register(sub) -> None:
     desc = ("survival of the simulated hexapod over a run against the rough floor's height, per controller "
             "(the open-loop export and the closed loops), over seeded floors; runs in parallel")
     p = sub.add_parser("survival-hexapod", help=desc, description=desc)
+    p.add_argument("--robot", default="rhex2014", choices=ROBOTS, metavar="NAME",
+                   help=f"robot preset: {', '.join(ROBOTS)}")
     p.add_argument("--model", "--template", dest="model", default="rslip", metavar="NAME",
                    help="the template: a model with a hip map and a robot mapping (default rslip)")
     p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), default=1.5, metavar="M_PER_S",
@@ -385,7 +399,10 @@ def register(sub) -> None:
                    help="comma-separated: export, deadbeat, deadbeat-perceive (the next footholds known), "
                         "deadbeat-unlimited (no swing rate limit), linear, fixed-beta (default export,deadbeat)")
     p.add_argument("--map", choices=("template", "identified"), default="template",
-                   help="the closed loop's return map (default template; identified: issue 17 item 5)")
+                   help="the closed loop's return map (default template; identified: each closed loop NAME runs as "
+                        "NAME-identified on the map of --identified)")
+    p.add_argument("--identified", metavar="FILE.json",
+                   help="the identified template written by `rslip identify --out` (with --map identified)")
     p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the survival share against h, one line per controller")
     p.add_argument("--out", metavar="FILE.json", help="write the result there; each finished run is kept in "

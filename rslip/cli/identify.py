@@ -4,8 +4,10 @@ The hexapod runs the gait of ``--model`` (the exported template, default rslip) 
 probing landing angle (β* ± ``--amplitude``, :mod:`rslip.robot_map`); its strides (touchdown
 speed, α, β → next speed, α) are split into a fit set and a held-out set (every third stride),
 and the parameters ``--free`` of ``--template`` (default the damped R-SLIP with a hip torque)
-are fitted by least squares on the collocated stride map (:mod:`rslip.identify`). SI units
-(m/s, kg, m, N m); angles in degrees here.
+are fitted by least squares on the collocated stride map (:mod:`rslip.identify`), starting from
+the nominal ones with ``--start`` on top. Struck strides (the landing tripod on the floor early:
+:mod:`rslip.robot_map`) are left out of the fit; the held-out errors are given without and with
+them. SI units (m/s, kg, m, N m, J); angles in degrees here.
 """
 from __future__ import annotations
 
@@ -21,11 +23,34 @@ from rslip.model import available, load
 from rslip.robot import ROBOTS, robot
 
 MAX_RUNS, MAX_DURATION, MAX_SPEED = 50, 120.0, 20.0
-DEFAULT_FREE = "k_t,c_t,tau_0"
+DEFAULT_TEMPLATE = "regulated_rslip"
+DEFAULT_FREE = "k_t,c_t,kappa,E_ref"
+#: first guesses (SI): the regulator on (its nominal gain is zero, with which E_ref does nothing)
+DEFAULT_START = "kappa=0.05"
 
 
 def _free(text: str) -> tuple[str, ...]:
     return tuple(n.strip() for n in text.split(",") if n.strip())
+
+
+def parse_start(text: str, free: tuple[str, ...]) -> dict[str, float]:
+    """``NAME=VALUE,...`` of ``--start``: first guesses of free parameters (SI); CliError naming the flag."""
+    out: dict[str, float] = {}
+    for item in (t.strip() for t in text.split(",")):
+        if not item:
+            continue
+        name, eq, value = item.partition("=")
+        name = name.strip()
+        try:
+            x = float(value)
+        except ValueError:
+            x = math.nan
+        if not eq or not math.isfinite(x):
+            raise CliError(f"--start: expected NAME=VALUE with a finite number, got {item!r}")
+        if name not in free:
+            raise CliError(f"--start: {name} is not among the free parameters ({', '.join(free)})")
+        out[name] = x
+    return out
 
 
 def cmd_identify(args) -> None:
@@ -55,13 +80,18 @@ def cmd_identify(args) -> None:
         idf.check_free(nominal, free)
     except ValueError as e:
         raise CliError(f"--free: {str(e).removeprefix('free: ')}") from None
+    start = parse_start(args.start, free)
+    try:
+        Params.of(template, **{**nominal.as_dict(), **start})
+    except ValueError as e:
+        raise CliError(f"--start: {e}") from None
     out = output_path(args.out, "--out", suffixes=(".json",)) if args.out else None
 
     say = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     try:
         rf = RM.identify_robot(model, rob, args.speed, math.radians(args.alpha), template, free, runs=args.runs,
                                duration=args.duration, amplitude=math.radians(args.amplitude), seed=args.seed,
-                               progress=say)
+                               start=start, progress=say)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
     except ValueError as e:
@@ -69,17 +99,23 @@ def cmd_identify(args) -> None:
             raise CliError(f"--template: {e}") from None
         raise
     fit, gait, runs, strides, held = rf.fit, rf.gait, rf.runs, rf.strides, rf.held
-    base = idf.affine_errors(strides.take(~held), strides.take(held))
+    base = rf.affine
+    tg = rf.target
     data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
             "beta_star_deg": math.degrees(gait.beta), "probe": {
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
-                "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum())},
-            "touchdown_speed": float(np.median(strides.v)), **fit.to_dict(),
+                "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum()),
+                "struck": int(rf.struck.sum()), "struck_held_out": int((rf.struck & held).sum())},
+            "start": start, "touchdown_speed": rf.map_speed, "median_touchdown_speed": float(np.median(strides.v)),
+            "identified_gait": None if tg is None else {
+                "speed": tg.v, "alpha_deg": math.degrees(tg.alpha), "beta_deg": math.degrees(tg.beta),
+                "eigenvalues": [[float(np.real(e)), float(np.imag(e))] for e in tg.eigenvalues]},
+            **fit.to_dict(), "held_out_errors_with_struck": rf.held_out_all.to_dict(),
             "affine_held_out_errors": base.to_dict(),
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
-        write_identified(out, fit, rob.name, float(np.median(strides.v)))
+        write_identified(out, fit, rob.name, rf.map_speed)
         data["out"] = str(out)
     e_fit, e_held = fit.fit, fit.held_out
     assert e_held is not None
@@ -87,12 +123,17 @@ def cmd_identify(args) -> None:
              f"alpha {args.alpha:g} deg; solver: {fit.status})"]
     for n in free:
         lines.append(f"  {n} = {fit.params.as_dict()[n]:.6g} (nominal {nominal.as_dict()[n]:.6g})")
-    for name, err in (("fit", e_fit), ("held out", e_held)):
+    for name, err in (("fit", e_fit), ("held out", e_held), ("held out, struck strides in", rf.held_out_all)):
         lines.append(f"  {name}: next alpha rms {err.alpha_rms_deg:.3f} deg (max {err.alpha_max_deg:.3f}), "
                      f"next speed rms {100 * err.v_rms_rel:.2f} % (max {100 * err.v_max_rel:.2f} %), "
                      f"{err.failed} of {err.n} strides failed")
     lines.append(f"  yardstick, an affine map of (v, alpha, beta) on the same split: held-out next alpha rms "
                  f"{base.alpha_rms_deg:.3f} deg, next speed rms {100 * base.v_rms_rel:.2f} %")
+    if tg is not None:
+        lines.append(f"  identified gait at alpha {args.alpha:g} deg: beta* {math.degrees(tg.beta):.3f} deg, touchdown "
+                     f"speed {tg.v:.4f} m/s")
+    lines.append(f"  {int(rf.struck.sum())} of {len(strides)} strides struck (landing tripod on the floor early), "
+                 "left out of the fit")
     if fit.excluded:
         lines.append(f"  {fit.excluded} fit strides left out: the template could not take them")
     emit(args, data, "\n".join(lines))
@@ -105,10 +146,12 @@ def register(sub) -> None:
     p.add_argument("--robot", default="rhex2014", metavar="NAME", help=f"robot preset: {', '.join(ROBOTS)}")
     p.add_argument("--model", default="rslip", metavar="NAME",
                    help="the exported template the hexapod runs (a model with a hip map; default rslip)")
-    p.add_argument("--template", default="damped_rslip", metavar="NAME",
-                   help="the template to fit (a model with a robot mapping; default damped_rslip)")
+    p.add_argument("--template", default=DEFAULT_TEMPLATE, metavar="NAME",
+                   help=f"the template to fit (a model with a robot mapping; default {DEFAULT_TEMPLATE})")
     p.add_argument("--free", default=DEFAULT_FREE, metavar="NAMES",
                    help=f"comma-separated parameters to fit, in SI (default {DEFAULT_FREE})")
+    p.add_argument("--start", default=DEFAULT_START, metavar="NAME=VALUE,...",
+                   help=f"first guesses of free parameters, SI (default {DEFAULT_START}; '' for the nominal ones)")
     p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), required=True, metavar="M_PER_S",
                    help="gait touchdown speed, m/s")
     p.add_argument("--alpha", type=bounded(0.0, 90.0, unit="degrees"), required=True, metavar="DEG",
@@ -137,24 +180,10 @@ def write_identified(path, fit, robot_name: str, speed: float) -> None:
 
 def read_identified(path, robot_name: str):
     """The :class:`~rslip.feedback.StrideMap` of an identified template file written by ``rslip
-    identify --out``; CliError naming ``--identified`` and the field when it is not one."""
-    from rslip.feedback import StrideMap
-    from rslip.params import Params
+    identify --out`` (:func:`rslip.robot_map.read_map`); CliError naming ``--identified`` and the
+    field when it is not one."""
+    from rslip.robot_map import read_map
     try:
-        d = json.loads(Path(path).read_text())
-    except OSError as e:
-        raise CliError(f"--identified: {path}: {e.strerror or e}") from None
-    except json.JSONDecodeError as e:
-        raise CliError(f"--identified: {path}: not JSON ({e.msg}, line {e.lineno})") from None
-    if not isinstance(d, dict) or not isinstance(d.get("params"), dict) or d.get("template") not in available():
-        raise CliError(f"--identified: {path}: expected the JSON of `rslip identify --out` (template, params)")
-    if d.get("robot") != robot_name:
-        raise CliError(f"--identified: {path}: identified on robot {d.get('robot')!r}, not {robot_name!r}")
-    speed = d.get("touchdown_speed")
-    if not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
-        raise CliError(f"--identified: {path}: touchdown_speed must be a positive number (m/s)")
-    model = load(d["template"])
-    try:
-        return StrideMap(model, Params.of(model, **d["params"]), float(speed))
-    except (TypeError, ValueError) as e:
-        raise CliError(f"--identified: {path}: params: {e}") from None
+        return read_map(path, robot_name)
+    except ValueError as e:
+        raise CliError(f"--identified: {e}") from None
