@@ -44,6 +44,12 @@ SIGMA_V = 0.01
 SHAPE = (24, 4)
 IPOPT: dict[str, Any] = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-9, "ipopt.max_iter": 300, "ipopt.mu_strategy": "adaptive"}
+#: options for many measured strides: IPOPT's exact Hessian of the misfit is indefinite there (it
+#: regularised it by ~1e5 and crawled: 6 hexapod strides of the energy-regulated R-SLIP took 293
+#: iterations on a 24 x 4 mesh); a limited-memory Hessian reaches the same parameters (to 1e-6
+#: relative) in about 100 iterations, to a looser tolerance
+LIMITED_MEMORY: dict[str, Any] = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-9,
+                                  "ipopt.acceptable_tol": 1e-6, "ipopt.max_iter": 1000}
 
 
 @dataclass(frozen=True)
@@ -225,7 +231,8 @@ def check_free(nominal: Params, free: Sequence[str]) -> tuple[str, ...]:
 
 def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Strides | None = None,
         sigma_alpha: float = SIGMA_ALPHA, sigma_v: float = SIGMA_V, rounds: int = 2,
-        shape: tuple[int, int] = SHAPE, start: Params | None = None) -> Identified:
+        shape: tuple[int, int] = SHAPE, start: Params | None = None,
+        options: dict[str, Any] | None = None) -> Identified:
     """Fit the parameters ``free`` of ``nominal``'s model so that its stride map matches ``strides``.
 
     Args:
@@ -241,6 +248,7 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         start: where the fit starts (default ``nominal``): the same model, the free parameters
             at their first guesses and the others as in ``nominal`` (a gain whose nominal value
             is zero, with which the other free parameters have no effect, needs a start off zero).
+        options: IPOPT options on top of :data:`IPOPT` (e.g. :data:`LIMITED_MEMORY`).
 
     Returns:
         the :class:`Identified` template, with the accurate stride's errors.
@@ -278,7 +286,8 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         used = strides.take(keep)
         if len(used) < len(free):
             raise ValueError(f"strides: only {len(used)} strides can be taken by the template")
-        theta, st, it = _solve(model, p0, idx, scale, lb, theta, used, guesses, shape, sigma_alpha, sigma_v)
+        theta, st, it = _solve(model, p0, idx, scale, lb, theta, used, guesses, shape, sigma_alpha, sigma_v,
+                               {**IPOPT, **(options or {})})
         status, iterations = st, iterations + it
         pv = p0.copy()
         pv[idx] = theta * scale
@@ -303,7 +312,7 @@ def _touchdown_rule(model, W, p, n: int):
     return ca.vec(TENSION_EPS - g)   # round-off is not tension (a component at rest is exactly zero)
 
 
-def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v):
+def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v, options):
     """One IPOPT solve of the fit: (θ, status, iterations)."""
     prob = col._problem(model, *shape)
     n, k = len(strides), len(idx)
@@ -326,7 +335,7 @@ def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, 
     f = ca.sumsqr(ra) + ca.sumsqr(rv)
     x = ca.vertcat(th, ca.vec(W))
     g = ca.vertcat(ca.vec(G), ca.vec(Hq))
-    solver = ca.nlpsol("identify", "ipopt", {"x": x, "f": f, "g": g}, IPOPT)
+    solver = ca.nlpsol("identify", "ipopt", {"x": x, "f": f, "g": g}, options)
     n_eq, n_in = G.numel(), Hq.numel()
     x0 = np.concatenate([theta0, np.column_stack([w for w, _ in guesses]).ravel(order="F")])
     lbx = np.full(x0.size, -np.inf)

@@ -40,21 +40,27 @@ from rslip.robot import Robot
 AMPLITUDE = math.radians(1.0)
 #: decisions left out at the start of each run
 SETTLE = 3
+#: the fit's stance mesh (intervals, degree) and IPOPT options for the robot's strides (the 24 x 4
+#: default mesh gave the same parameters to 1e-5 relative at 12 times the cost per iteration)
+FIT_SHAPE = (12, 3)
+FIT_OPTIONS = identify.LIMITED_MEMORY
 #: a landing tripod's first floor contact this much before its predicted touchdown makes the stride
 #: struck, s (the measured struck strides touch 38-56 ms early, every other stride within 4 ms)
 STRIKE_MARGIN = 0.010
 
 
 class ProbeController(F.TemplateController):
-    """The feedback controller with β = β* + U(−amplitude, amplitude) at every decision (seeded)."""
+    """The feedback controller with β = centre + U(−amplitude, amplitude) at every decision (seeded);
+    the centre defaults to the gait's β*."""
 
-    def __init__(self, gait: Gait, amplitude: float, seed: int, **kw):
+    def __init__(self, gait: Gait, amplitude: float, seed: int, *, center: float | None = None, **kw):
         super().__init__(gait, C.Policy("open"), **kw)
         self.amplitude = float(amplitude)
+        self.center = gait.beta if center is None else float(center)
         self.rng = np.random.default_rng(seed)
 
     def _choose(self, flight) -> float:
-        return self.gait.beta + float(self.rng.uniform(-self.amplitude, self.amplitude))
+        return self.center + float(self.rng.uniform(-self.amplitude, self.amplitude))
 
 
 @dataclass(frozen=True)
@@ -107,10 +113,11 @@ def strides_of(decisions: list[dict], model: Model, params: Params, *, settle: i
 
 
 def probe(gait: Gait, *, duration: float, amplitude: float = AMPLITUDE, seed: int = 0,
-          template: tuple[Model, Params] | None = None) -> ProbeRun:
-    """One probing run of ``duration`` s on a flat floor; strides read with ``template``'s
-    touchdown heights (default: the gait's own template)."""
-    ctl = ProbeController(gait, amplitude, seed)
+          template: tuple[Model, Params] | None = None, center: float | None = None) -> ProbeRun:
+    """One probing run of ``duration`` s on a flat floor around the landing angle ``center`` (rad,
+    default the gait's β*); strides read with ``template``'s touchdown heights (default: the gait's
+    own template)."""
+    ctl = ProbeController(gait, amplitude, seed, center=center)
     run = F.simulate_with(gait, duration, ctl, log_every=1).run
     model, params = template or (gait.model, gait.params)
     s = run.summary
@@ -120,12 +127,12 @@ def probe(gait: Gait, *, duration: float, amplitude: float = AMPLITUDE, seed: in
 
 
 def measure(gait: Gait, *, template: tuple[Model, Params], runs: int = 3, duration: float = 20.0,
-            amplitude: float = AMPLITUDE, seed: int = 0, progress=None) -> list[ProbeRun]:
-    """Probing runs of ``gait`` (an exported gait), seeds ``seed`` … ``seed + runs − 1``.
-    ``progress(i, run)`` is called after each run."""
+            amplitude: float = AMPLITUDE, seed: int = 0, center: float | None = None, progress=None) -> list[ProbeRun]:
+    """Probing runs of ``gait`` (an exported gait) around ``center`` (rad, default β*), seeds
+    ``seed`` … ``seed + runs − 1``. ``progress(i, run)`` is called after each run."""
     out = []
     for i in range(runs):
-        r = probe(gait, duration=duration, amplitude=amplitude, seed=seed + i, template=template)
+        r = probe(gait, duration=duration, amplitude=amplitude, seed=seed + i, template=template, center=center)
         out.append(r)
         if progress is not None:
             progress(i, r)
@@ -169,8 +176,10 @@ class RobotFit:
 
 def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
                    runs: int = 2, duration: float = 10.0, amplitude: float = AMPLITUDE, seed: int = 0,
-                   start: dict[str, float] | None = None, progress=None) -> RobotFit:
-    """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad) and fit the
+                   start: dict[str, float] | None = None, center: float | None = None,
+                   progress=None) -> RobotFit:
+    """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad), β around ``center``
+    (rad; default the gait's β*, e.g. the β* of a first identification), and fit the
     parameters ``free`` of ``template`` (from the robot's nominal ones; ``start``: first guesses of
     some of them, SI) to its strides; every third stride is held out, struck strides are left out.
     ``progress(message)`` is called with a line per stage."""
@@ -190,7 +199,7 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
     gait = export_gait(model, robot, speed, alpha, cycles=2)
     F.check_map(gait, template, nominal)
     probes = measure(gait, template=(template, nominal), runs=runs, duration=duration, amplitude=amplitude,
-                     seed=seed, progress=each)
+                     seed=seed, center=center, progress=each)
     parts = [r for r in probes if r.strides is not None]
     if not parts:
         raise ValueError("the probing runs gave no strides")
@@ -200,7 +209,7 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
     train, test = strides.take(~held & ~struck), strides.take(held & ~struck)
     say(f"fitting {', '.join(free)} of {template.name} on {len(train)} strides ({len(test)} held out, "
         f"{int(struck.sum())} struck left out)")
-    fit = identify.fit(nominal, train, free, held_out=test, start=first)
+    fit = identify.fit(nominal, train, free, held_out=test, start=first, shape=FIT_SHAPE, options=FIT_OPTIONS)
     held_all = identify.errors(fit.params, strides.take(held))
     affine = identify.affine_errors(train, test)
     try:

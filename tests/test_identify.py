@@ -62,8 +62,12 @@ def test_unit_scales_are_those_of_the_dimensionless_analysis():
 
 
 @pytest.mark.parametrize("argv, flag", [
-    (["--free", "k_t,spring"], "--free: model damped_rslip has no parameter spring"),
-    (["--template", "slip"], "--free: model slip has no parameter k_t, c_t, tau_0"),
+    (["--free", "k_t,spring"], "--free: model regulated_rslip has no parameter spring"),
+    (["--template", "slip"], "--free: model slip has no parameter k_t, c_t, kappa, E_ref"),
+    (["--start", "kappa"], "--start: expected NAME=VALUE"),
+    (["--start", "kappa=abc"], "--start: expected NAME=VALUE"),
+    (["--free", "k_t", "--start", "kappa=0.1"], "--start: kappa is not among the free parameters"),
+    (["--start", "kappa=-1"], "--start: "),
     (["--template", "segmented_slip"], "--template: model segmented_slip declares no robot mapping"),
     (["--template", "nope"], "--template: unknown model 'nope'"),
     (["--out", "fit.txt"], "--out: fit.txt: the file name must end in .json"),
@@ -92,7 +96,7 @@ def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
     # the fitted template predicts the strides it was fitted on better than the nominal one
     assert d["fit_errors"]["alpha_rms_deg"] < d["nominal_fit_errors"]["alpha_rms_deg"]
     saved = json.loads((tmp_path / "id.json").read_text())
-    assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "damped_rslip"
+    assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "regulated_rslip"
 
 
 def test_the_target_at_a_speed_of_a_conservative_map_is_its_fixed_point():

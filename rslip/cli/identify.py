@@ -33,8 +33,9 @@ def _free(text: str) -> tuple[str, ...]:
     return tuple(n.strip() for n in text.split(",") if n.strip())
 
 
-def parse_start(text: str, free: tuple[str, ...]) -> dict[str, float]:
-    """``NAME=VALUE,...`` of ``--start``: first guesses of free parameters (SI); CliError naming the flag."""
+def parse_start(text: str, free: tuple[str, ...], *, strict: bool = True) -> dict[str, float]:
+    """``NAME=VALUE,...`` of ``--start``: first guesses of free parameters (SI); CliError naming the flag
+    (``strict=False``: names that are not free are skipped, as for the default when ``--free`` omits them)."""
     out: dict[str, float] = {}
     for item in (t.strip() for t in text.split(",")):
         if not item:
@@ -48,6 +49,8 @@ def parse_start(text: str, free: tuple[str, ...]) -> dict[str, float]:
         if not eq or not math.isfinite(x):
             raise CliError(f"--start: expected NAME=VALUE with a finite number, got {item!r}")
         if name not in free:
+            if not strict:
+                continue
             raise CliError(f"--start: {name} is not among the free parameters ({', '.join(free)})")
         out[name] = x
     return out
@@ -80,7 +83,7 @@ def cmd_identify(args) -> None:
         idf.check_free(nominal, free)
     except ValueError as e:
         raise CliError(f"--free: {str(e).removeprefix('free: ')}") from None
-    start = parse_start(args.start, free)
+    start = parse_start(args.start, free, strict=args.start != DEFAULT_START)
     try:
         Params.of(template, **{**nominal.as_dict(), **start})
     except ValueError as e:
@@ -91,7 +94,8 @@ def cmd_identify(args) -> None:
     try:
         rf = RM.identify_robot(model, rob, args.speed, math.radians(args.alpha), template, free, runs=args.runs,
                                duration=args.duration, amplitude=math.radians(args.amplitude), seed=args.seed,
-                               start=start, progress=say)
+                               start=start, center=None if args.probe_beta is None else math.radians(args.probe_beta),
+                               progress=say)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
     except ValueError as e:
@@ -104,6 +108,7 @@ def cmd_identify(args) -> None:
     data = {"robot": rob.name, "model": model.name, "speed": args.speed, "alpha_deg": args.alpha,
             "beta_star_deg": math.degrees(gait.beta), "probe": {
                 "runs": args.runs, "duration": args.duration, "amplitude_deg": args.amplitude, "seed": args.seed,
+                "center_deg": math.degrees(gait.beta) if args.probe_beta is None else args.probe_beta,
                 "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum()),
                 "struck": int(rf.struck.sum()), "struck_held_out": int((rf.struck & held).sum())},
             "start": start, "touchdown_speed": rf.map_speed, "median_touchdown_speed": float(np.median(strides.v)),
@@ -161,7 +166,10 @@ def register(sub) -> None:
     p.add_argument("--duration", type=bounded(0.0, MAX_DURATION, unit="s"), default=10.0, metavar="S",
                    help="simulated time per run, s (default 10: about 50 strides)")
     p.add_argument("--amplitude", type=bounded(0.0, 10.0, unit="degrees"), default=1.0, metavar="DEG",
-                   help="probe: beta uniform in beta* +- this, degrees (default 1)")
+                   help="probe: beta uniform in the centre +- this, degrees (default 1)")
+    p.add_argument("--probe-beta", type=bounded(0.0, 90.0, unit="degrees"), metavar="DEG",
+                   help="probe centre, degrees (default the gait's beta*; e.g. the beta* a first identification "
+                        "found, to probe where the robot runs at alpha)")
     p.add_argument("--seed", type=count(2**32 - 1, lo=0), default=0, metavar="S", help="first probe seed (default 0)")
     p.add_argument("--out", metavar="FILE.json", help="write the identified template's parameters here")
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
