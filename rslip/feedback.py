@@ -27,6 +27,7 @@ the key says ``_deg``.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import tempfile
 from collections.abc import Callable
@@ -71,6 +72,11 @@ KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_
 SWING_RATE_FACTOR = 1.5
 #: samples of a planned swing checked against the hip rate limit
 SWING_SAMPLES = 64
+#: on an identified map the deadbeat searches β within this of the map's β*, rad: the map is
+#: fitted on strides within a degree or two of it, and beyond the fitted region its strides may
+#: fail where the robot's do not (the identified template refused every β from 30° to 55° at a
+#: low-energy start, and the full table's only root, β = 16°, felled the robot at once)
+MAP_BETA_SPAN = math.radians(8.0)
 
 
 def peak_hip_rate(gait: Gait) -> float:
@@ -129,7 +135,9 @@ class TemplateController:
             limit (the controller before issue 17 item 6, whose swings reached 110,000°/s).
         map: the stride map the policy inverts (:class:`StrideMap`, e.g. a template identified
             from the robot, :mod:`rslip.identify`); default the gait's own template and its gait.
-            The stances are still planned on the gait's template.
+            The stances are still planned on the gait's template. On such a map the deadbeat
+            searches β within :data:`MAP_BETA_SPAN` of the map's β* (no root there: the nominal
+            stride).
     """
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
@@ -150,6 +158,9 @@ class TemplateController:
             self.map_model, self.map_prm = map.model, map.params
             self.map_target = C.target_at_speed(map.model, map.params, map.speed, gait.alpha, gait.beta)
             self.map_engine = C.BatchEngine(map.model, map.params)
+            b = self.map_target.beta   # the deadbeat's table near the map's β* (MAP_BETA_SPAN)
+            near = policy.table[np.abs(policy.table - b) <= MAP_BETA_SPAN]
+            self.policy = dataclasses.replace(policy, table=np.unique(np.concatenate([near, [b]])))
         T, Ts = gait.period, gait.stance_time
         # per tripod: list of (start time, fn(t) -> (q, qd, qdd)); the last one started applies
         self.plan = {"A": [(-math.inf, lambda t: gait.leg(t, acceleration=True))],

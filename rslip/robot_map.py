@@ -177,13 +177,19 @@ class RobotFit:
 def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, template: Model, free, *,
                    runs: int = 2, duration: float = 10.0, amplitude: float = AMPLITUDE, seed: int = 0,
                    start: dict[str, float] | None = None, center: float | None = None,
-                   progress=None) -> RobotFit:
+                   fixed: dict[str, float] | None = None, progress=None) -> RobotFit:
     """Probe the hexapod around the gait of ``model`` at (speed m/s, alpha rad), β around ``center``
     (rad; default the gait's β*, e.g. the β* of a first identification), and fit the
     parameters ``free`` of ``template`` (from the robot's nominal ones; ``start``: first guesses of
     some of them, SI) to its strides; every third stride is held out, struck strides are left out.
+    ``fixed``: parameters of the template set (SI) on top of the robot's nominal ones and not fitted.
     ``progress(message)`` is called with a line per stage."""
     nominal = Params.from_robot(template, robot)
+    if fixed:
+        bad = [n for n in fixed if n in free]
+        if bad:
+            raise ValueError(f"fixed: {', '.join(bad)} also free")
+        nominal = Params.of(template, **{**nominal.as_dict(), **fixed})
     say = progress or (lambda _m: None)
     start = dict(start or {})
     bad = [n for n in start if n not in free]
@@ -200,11 +206,11 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
     F.check_map(gait, template, nominal)
     probes = measure(gait, template=(template, nominal), runs=runs, duration=duration, amplitude=amplitude,
                      seed=seed, center=center, progress=each)
-    parts = [r for r in probes if r.strides is not None]
+    parts = [(r.strides, r.struck) for r in probes if r.strides is not None]
     if not parts:
         raise ValueError("the probing runs gave no strides")
-    strides = concatenate([r.strides for r in parts])
-    struck = np.concatenate([r.struck for r in parts])
+    strides = concatenate([s for s, _ in parts])
+    struck = np.concatenate([k for _, k in parts])
     held = np.arange(len(strides)) % 3 == 2
     train, test = strides.take(~held & ~struck), strides.take(held & ~struck)
     say(f"fitting {', '.join(free)} of {template.name} on {len(train)} strides ({len(test)} held out, "

@@ -142,6 +142,11 @@ def test_a_controller_on_its_own_templates_map_has_the_gaits_target():
     mapped = TemplateController(gait, map=StrideMap(gait.model, gait.params, gait.speed))
     assert mapped.map_target.beta == pytest.approx(own.target.beta, abs=1e-10)
     assert mapped.map_target.alpha == own.target.alpha and mapped.map_target.v == own.target.v
+    # on a map the deadbeat searches only near the map's beta*, which the table holds exactly
+    from rslip.feedback import MAP_BETA_SPAN
+    table = mapped.policy.table
+    assert np.all(np.abs(table - mapped.map_target.beta) <= MAP_BETA_SPAN) and mapped.map_target.beta in table
+    assert table.size >= 10 and own.policy.table.size > 80
 
 
 def test_the_affine_yardstick_is_exact_on_an_affine_map():

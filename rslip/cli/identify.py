@@ -33,7 +33,7 @@ def _free(text: str) -> tuple[str, ...]:
     return tuple(n.strip() for n in text.split(",") if n.strip())
 
 
-def parse_start(text: str, free: tuple[str, ...], *, strict: bool = True) -> dict[str, float]:
+def parse_start(text: str, free: tuple[str, ...], *, strict: bool = True, flag: str = "--start") -> dict[str, float]:
     """``NAME=VALUE,...`` of ``--start``: first guesses of free parameters (SI); CliError naming the flag
     (``strict=False``: names that are not free are skipped, as for the default when ``--free`` omits them)."""
     out: dict[str, float] = {}
@@ -47,11 +47,12 @@ def parse_start(text: str, free: tuple[str, ...], *, strict: bool = True) -> dic
         except ValueError:
             x = math.nan
         if not eq or not math.isfinite(x):
-            raise CliError(f"--start: expected NAME=VALUE with a finite number, got {item!r}")
+            raise CliError(f"{flag}: expected NAME=VALUE with a finite number, got {item!r}")
         if name not in free:
             if not strict:
                 continue
-            raise CliError(f"--start: {name} is not among the free parameters ({', '.join(free)})")
+            raise CliError(f"{flag}: {name} is not among the {'free ' if flag == '--start' else ''}parameters "
+                           f"({', '.join(free)})")
         out[name] = x
     return out
 
@@ -77,8 +78,15 @@ def cmd_identify(args) -> None:
         raise CliError(f"--model: {e}") from None
     if not template.has_robot:
         raise CliError(f"--template: model {template.name} declares no robot mapping")
-    nominal = Params.from_robot(template, rob)
     free = _free(args.free)
+    fixed = parse_start(args.set, tuple(template.param_names), flag="--set") if args.set else {}
+    clash = [n for n in fixed if n in free]
+    if clash:
+        raise CliError(f"--set: {', '.join(clash)} is also in --free")
+    try:
+        nominal = Params.of(template, **{**Params.from_robot(template, rob).as_dict(), **fixed})
+    except ValueError as e:
+        raise CliError(f"--set: {e}") from None
     try:
         idf.check_free(nominal, free)
     except ValueError as e:
@@ -94,7 +102,8 @@ def cmd_identify(args) -> None:
     try:
         rf = RM.identify_robot(model, rob, args.speed, math.radians(args.alpha), template, free, runs=args.runs,
                                duration=args.duration, amplitude=math.radians(args.amplitude), seed=args.seed,
-                               start=start, center=None if args.probe_beta is None else math.radians(args.probe_beta),
+                               start=start, fixed=fixed,
+                               center=None if args.probe_beta is None else math.radians(args.probe_beta),
                                progress=say)
     except ExportError as e:
         raise CliError(f"--speed/--alpha: {e}") from None
@@ -111,7 +120,8 @@ def cmd_identify(args) -> None:
                 "center_deg": math.degrees(gait.beta) if args.probe_beta is None else args.probe_beta,
                 "falls": sum(r.fell for r in runs), "strides": len(strides), "held_out": int(held.sum()),
                 "struck": int(rf.struck.sum()), "struck_held_out": int((rf.struck & held).sum())},
-            "start": start, "touchdown_speed": rf.map_speed, "median_touchdown_speed": float(np.median(strides.v)),
+            "start": start, "set": fixed, "touchdown_speed": rf.map_speed,
+            "median_touchdown_speed": float(np.median(strides.v)),
             "identified_gait": None if tg is None else {
                 "speed": tg.v, "alpha_deg": math.degrees(tg.alpha), "beta_deg": math.degrees(tg.beta),
                 "eigenvalues": [[float(np.real(e)), float(np.imag(e))] for e in tg.eigenvalues]},
@@ -155,6 +165,8 @@ def register(sub) -> None:
                    help=f"the template to fit (a model with a robot mapping; default {DEFAULT_TEMPLATE})")
     p.add_argument("--free", default=DEFAULT_FREE, metavar="NAMES",
                    help=f"comma-separated parameters to fit, in SI (default {DEFAULT_FREE})")
+    p.add_argument("--set", default="", metavar="NAME=VALUE,...",
+                   help="template parameters held at these values (SI) instead of the robot's nominal ones, not fitted")
     p.add_argument("--start", default=DEFAULT_START, metavar="NAME=VALUE,...",
                    help=f"first guesses of free parameters, SI (default {DEFAULT_START}; '' for the nominal ones)")
     p.add_argument("--speed", type=bounded(0.0, MAX_SPEED, unit="m/s"), required=True, metavar="M_PER_S",
