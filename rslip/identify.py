@@ -44,6 +44,12 @@ SIGMA_V = 0.01
 SHAPE = (24, 4)
 IPOPT: dict[str, Any] = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12,
          "ipopt.acceptable_tol": 1e-9, "ipopt.max_iter": 300, "ipopt.mu_strategy": "adaptive"}
+#: options for many measured strides: IPOPT's exact Hessian of the misfit is indefinite there (it
+#: regularised it by ~1e5 and crawled: 6 hexapod strides of the energy-regulated R-SLIP took 293
+#: iterations on a 24 x 4 mesh); a limited-memory Hessian reaches the same parameters (to 1e-6
+#: relative) in about 100 iterations, to a looser tolerance
+LIMITED_MEMORY: dict[str, Any] = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-9,
+                                  "ipopt.acceptable_tol": 1e-6, "ipopt.max_iter": 1000}
 
 
 @dataclass(frozen=True)
@@ -225,7 +231,8 @@ def check_free(nominal: Params, free: Sequence[str]) -> tuple[str, ...]:
 
 def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Strides | None = None,
         sigma_alpha: float = SIGMA_ALPHA, sigma_v: float = SIGMA_V, rounds: int = 2,
-        shape: tuple[int, int] = SHAPE) -> Identified:
+        shape: tuple[int, int] = SHAPE, start: Params | None = None,
+        options: dict[str, Any] | None = None) -> Identified:
     """Fit the parameters ``free`` of ``nominal``'s model so that its stride map matches ``strides``.
 
     Args:
@@ -238,6 +245,10 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         rounds: solves; after the first, every stride's mesh is moved onto its accurate stance at
             the parameters found and the NLP is solved again from there.
         shape: (intervals, degree) of every stance mesh.
+        start: where the fit starts (default ``nominal``): the same model, the free parameters
+            at their first guesses and the others as in ``nominal`` (a gain whose nominal value
+            is zero, with which the other free parameters have no effect, needs a start off zero).
+        options: IPOPT options on top of :data:`IPOPT` (e.g. :data:`LIMITED_MEMORY`).
 
     Returns:
         the :class:`Identified` template, with the accurate stride's errors.
@@ -248,12 +259,19 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         raise ValueError(f"strides: {len(strides)} strides cannot fit {len(free)} parameters")
     p0 = nominal.vector()
     idx = [model.param_names.index(n) for n in free]
+    if start is None:
+        start = nominal
+    if start.model.name != model.name:
+        raise ValueError(f"start: parameters of model {start.model.name}, not {model.name}")
+    p_start = start.vector()
+    if any(p_start[i] != p0[i] for i in range(p0.size) if i not in idx):
+        raise ValueError("start: only the free parameters may differ from the nominal ones")
     scale = np.array([abs(p0[i]) if p0[i] != 0 else
                       unit_scale(model.params[i].unit, nominal) for i in idx])
     lb = np.array([(1e-9 if model.params[i].bound == "positive" else 0.0)
                    if model.params[i].bound in ("positive", "nonnegative") else -np.inf for i in idx])
-    theta = p0[idx] / scale
-    current, status, iterations, excluded, history = nominal, "not solved", 0, 0, []
+    theta = p_start[idx] / scale
+    current, status, iterations, excluded, history = start, "not solved", 0, 0, []
     keep = np.ones(len(strides), dtype=bool)
     for rnd in range(max(1, rounds)):
         guesses = []
@@ -268,7 +286,8 @@ def fit(nominal: Params, strides: Strides, free: Sequence[str], *, held_out: Str
         used = strides.take(keep)
         if len(used) < len(free):
             raise ValueError(f"strides: only {len(used)} strides can be taken by the template")
-        theta, st, it = _solve(model, p0, idx, scale, lb, theta, used, guesses, shape, sigma_alpha, sigma_v)
+        theta, st, it = _solve(model, p0, idx, scale, lb, theta, used, guesses, shape, sigma_alpha, sigma_v,
+                               {**IPOPT, **(options or {})})
         status, iterations = st, iterations + it
         pv = p0.copy()
         pv[idx] = theta * scale
@@ -293,7 +312,7 @@ def _touchdown_rule(model, W, p, n: int):
     return ca.vec(TENSION_EPS - g)   # round-off is not tension (a component at rest is exactly zero)
 
 
-def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v):
+def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, sigma_alpha, sigma_v, options):
     """One IPOPT solve of the fit: (θ, status, iterations)."""
     prob = col._problem(model, *shape)
     n, k = len(strides), len(idx)
@@ -316,7 +335,7 @@ def _solve(model, p0, idx, scale, lb, theta0, strides: Strides, guesses, shape, 
     f = ca.sumsqr(ra) + ca.sumsqr(rv)
     x = ca.vertcat(th, ca.vec(W))
     g = ca.vertcat(ca.vec(G), ca.vec(Hq))
-    solver = ca.nlpsol("identify", "ipopt", {"x": x, "f": f, "g": g}, IPOPT)
+    solver = ca.nlpsol("identify", "ipopt", {"x": x, "f": f, "g": g}, options)
     n_eq, n_in = G.numel(), Hq.numel()
     x0 = np.concatenate([theta0, np.column_stack([w for w, _ in guesses]).ravel(order="F")])
     lbx = np.full(x0.size, -np.inf)

@@ -8,6 +8,7 @@ from rslip import identify as idf
 from rslip.accurate import stride
 from rslip.model import load
 from rslip.params import Params
+from rslip.robot import Robot
 
 
 @pytest.fixture(scope="module")
@@ -61,8 +62,12 @@ def test_unit_scales_are_those_of_the_dimensionless_analysis():
 
 
 @pytest.mark.parametrize("argv, flag", [
-    (["--free", "k_t,spring"], "--free: model damped_rslip has no parameter spring"),
-    (["--template", "slip"], "--free: model slip has no parameter k_t, c_t, tau_0"),
+    (["--free", "k_t,spring"], "--free: model regulated_rslip has no parameter spring"),
+    (["--template", "slip"], "--free: model slip has no parameter k_t, c_t, kappa, E_ref"),
+    (["--start", "kappa"], "--start: expected NAME=VALUE"),
+    (["--start", "kappa=abc"], "--start: expected NAME=VALUE"),
+    (["--free", "k_t", "--start", "kappa=0.1"], "--start: kappa is not among the free parameters"),
+    (["--start", "kappa=-1"], "--start: "),
     (["--template", "segmented_slip"], "--template: model segmented_slip declares no robot mapping"),
     (["--template", "nope"], "--template: unknown model 'nope'"),
     (["--out", "fit.txt"], "--out: fit.txt: the file name must end in .json"),
@@ -91,7 +96,7 @@ def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
     # the fitted template predicts the strides it was fitted on better than the nominal one
     assert d["fit_errors"]["alpha_rms_deg"] < d["nominal_fit_errors"]["alpha_rms_deg"]
     saved = json.loads((tmp_path / "id.json").read_text())
-    assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "damped_rslip"
+    assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "regulated_rslip"
 
 
 def test_the_target_at_a_speed_of_a_conservative_map_is_its_fixed_point():
@@ -137,6 +142,11 @@ def test_a_controller_on_its_own_templates_map_has_the_gaits_target():
     mapped = TemplateController(gait, map=StrideMap(gait.model, gait.params, gait.speed))
     assert mapped.map_target.beta == pytest.approx(own.target.beta, abs=1e-10)
     assert mapped.map_target.alpha == own.target.alpha and mapped.map_target.v == own.target.v
+    # on a map the deadbeat searches only near the map's beta*, which the table holds exactly
+    from rslip.feedback import MAP_BETA_SPAN
+    table = mapped.policy.table
+    assert np.all(np.abs(table - mapped.map_target.beta) <= MAP_BETA_SPAN) and mapped.map_target.beta in table
+    assert table.size >= 10 and own.policy.table.size > 80
 
 
 def test_the_affine_yardstick_is_exact_on_an_affine_map():
@@ -164,3 +174,44 @@ def test_a_map_with_another_landing_angle_is_refused(capsys, tmp_path):
     code = main(["identify", "--speed", "1.5", "--alpha", "10", "--template", "clock_slip", "--free", "k"])
     err = capsys.readouterr().err
     assert code == 2 and "--template: model clock_slip" in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_struck_stride_is_the_one_whose_tripod_lands_early():
+    """touchdown_lead: the landing tripod's first contact against the predicted touchdown; a stride
+    whose tripod lands more than STRIKE_MARGIN early is struck, the others are not."""
+    from rslip import robot_map as RM
+    from rslip.gaitfile import JOINTS, TRIPODS
+    t = np.arange(0.0, 1.0, 1e-3)
+    contact = np.zeros((t.size, 6), dtype=bool)
+    b_legs = [JOINTS.index(j) for j in TRIPODS["B"]]
+    a_legs = [JOINTS.index(j) for j in TRIPODS["A"]]
+    contact[np.ix_((t >= 0.180) & (t < 0.3), b_legs)] = True
+    contact[(t >= 0.140) & (t < 0.3), b_legs[1]] = True      # one leg of B down 40 ms before the others
+    contact[np.ix_((t >= 0.452) & (t < 0.6), a_legs)] = True  # A lands 2 ms late
+    decisions = [{"t": 0.1, "tripod": "B", "flight_time": 0.08}, {"t": 0.4, "tripod": "A", "flight_time": 0.05},
+                 {"t": 0.7, "tripod": "B", "flight_time": None}]
+    lead = RM.touchdown_lead(decisions, t, contact)
+    assert lead[0] == pytest.approx(0.040, abs=1e-9) and lead[1] == pytest.approx(-0.002, abs=1e-9)
+    assert np.isnan(lead[2])
+    # the same decisions as strides (a flat flight each): only the first is struck
+    m = load("rslip")
+    p = Params.from_robot(m, Robot.preset("rhex2014"))
+    rows = [dict(d, z=0.137, xd=1.5, zd=0.1, beta_deg=49.0, fallback=False) for d in decisions]
+    s, struck = RM.strides_of(rows, m, p, settle=0, lead=lead)
+    assert len(s) == 2 and struck.tolist() == [True, False]
+    s2, struck2 = RM.strides_of(rows, m, p, settle=0)
+    assert len(s2) == 2 and not struck2.any()
+
+
+def test_the_fit_starts_where_it_is_told_and_refuses_a_foreign_start(strides):
+    true, s = strides
+    nominal = true.replace(c_t=0.0)
+    # from a zero damper the fit still finds it when started off zero
+    start = nominal.replace(c_t=0.5 * true.c_t)
+    got = idf.fit(nominal, s.take(slice(0, 2)), ["c_t"], rounds=1, start=start)
+    assert got.success and got.params.c_t == pytest.approx(true.c_t, rel=1e-7)
+    assert got.nominal.c_t == 0.0 and got.history[0]["c_t"] == got.params.c_t
+    with pytest.raises(ValueError, match="start: only the free parameters"):
+        idf.fit(nominal, s, ["k_t"], start=start)
+    with pytest.raises(ValueError, match="start: parameters of model rslip"):
+        idf.fit(nominal, s, ["k_t"], start=Params.from_robot(load("rslip"), Robot.preset("rhex2014")))
