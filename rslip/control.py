@@ -65,6 +65,8 @@ from rslip.status import Status
 BETA_TABLE = np.radians(np.arange(1.0, 90.0, 1.0))
 #: the deadbeat's tolerance on the next observed α, rad
 DEADBEAT_TOL = 1e-12
+#: a windowed deadbeat (:attr:`Policy.window`) evaluates its β table within this of its guess first, rad
+DEADBEAT_WINDOW = math.radians(6.0)
 #: a deadbeat whose predicted next α is this close to the target (rad) reached it
 REACHED_TOL = 1e-9
 #: caps of the simulation helpers
@@ -486,18 +488,24 @@ class Policy:
     ``gain``: the linear policy's K (dimensionless, dβ/dα); None means the deadbeat gain.
     ``accurate``: the deadbeat finishes with Newton on the accurate stride (else the engine's root).
     ``table``: the deadbeat's β table, rad.
+    ``window``: the deadbeat searches the table within this many rad of its guess first, and the
+    whole table only for the flights the window cannot decide (:func:`deadbeat`; the same β);
+    None: the whole table for every flight. A windowed search reports no reachable hull.
     """
 
     kind: str = "deadbeat"
     gain: float | None = None
     accurate: bool = True
     table: np.ndarray = field(default_factory=lambda: BETA_TABLE, repr=False)
+    window: float | None = None
 
     def __post_init__(self):
         if self.kind not in ("open", "deadbeat", "linear"):
             raise ValueError(f"policy must be 'open', 'deadbeat' or 'linear', got {self.kind!r}")
         if self.gain is not None and not math.isfinite(self.gain):
             raise ValueError(f"gain must be finite, got {self.gain!r}")
+        if self.window is not None and not (math.isfinite(self.window) and self.window > 0):
+            raise ValueError(f"window must be a positive angle in rad, got {self.window!r}")
 
 
 @dataclass(frozen=True)
@@ -507,7 +515,8 @@ class Choice:
     beta: rad. predicted: the next observed α on flat ground (rad; NaN if the stride fails).
     reached: the deadbeat reached its target (|predicted − α*| ≤ tol). reach_lo, reach_hi: the
     smallest and largest next α over the β table's successful strides (the one-stride reachable
-    set's hull, rad; NaN for the other policies).
+    set's hull, rad; NaN for the other policies and for a windowed deadbeat, which does not
+    evaluate the whole table).
     """
 
     beta: np.ndarray
@@ -539,14 +548,50 @@ def _next_alpha_engine(eng: BatchEngine, g, z, xd, zd, tmin, beta, height_beta, 
     return out
 
 
+def table_window(table: np.ndarray, guess: float, window: float) -> tuple[int, int] | None:
+    """The index range (i0, i1) of the entries of ``table`` (rad, ascending) within ``window`` of
+    ``guess`` (rad), when they are at least two consecutive entries; otherwise None."""
+    near = np.flatnonzero(np.abs(table - guess) <= window)
+    if near.size < 2 or np.any(np.diff(near) != 1):
+        return None
+    return int(near[0]), int(near[-1])
+
+
+def nearest_bracket(table: np.ndarray, r: np.ndarray, guess: float, i0: int = 0) -> int | None:
+    """The deadbeat's bracket among residuals ``r`` of the table entries ``i0 … i0 + r.size − 1``:
+    the index j of the sign change r_j r_{j+1} ≤ 0 (both finite) whose midpoint is nearest
+    ``guess`` (rad; the first on ties), which is the whole table's when no sign change outside
+    those entries can be as near. None when there is no sign change, or when one left out (the
+    pairs across the entries' ends and beyond) might be nearer: the whole table decides then."""
+    fin = np.isfinite(r)
+    br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0)) + i0
+    if not br.size:
+        return None
+    dist = np.abs(0.5 * (table[br] + table[br + 1]) - guess)
+    k = int(np.argmin(dist))
+    i1 = i0 + r.size - 1
+    outside = [abs(0.5 * (table[i0 - 1] + table[i0]) - guess)] if i0 > 0 else []
+    outside += [abs(0.5 * (table[i1] + table[i1 + 1]) - guess)] if i1 + 1 < table.size else []
+    if outside and not dist[k] < min(outside):
+        return None
+    return int(br[k])
+
+
 def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, *, guess=None,
-             accurate: bool = True, table: np.ndarray = BETA_TABLE, engine: BatchEngine | None = None) -> Choice:
+             accurate: bool = True, table: np.ndarray = BETA_TABLE, engine: BatchEngine | None = None,
+             window: float | None = None) -> Choice:
     """Deadbeat landing angles for flights (shape (n, 4): z, xd, zd above the current ground,
     t_min the earliest admissible touchdown time, −inf for a flight given by its state there).
 
     The next observed α (at ``target.height`` on flat ground) equals ``target.alpha`` to
     :data:`DEADBEAT_TOL` where reachable; otherwise the table's β nearest the target is taken.
     ``guess``: β per flight (rad) whose bracket is preferred (default β*).
+
+    ``window`` (rad): the table is first evaluated within ``window`` of each flight's guess
+    (:func:`table_window`); a flight whose bracket there is the whole table's
+    (:func:`nearest_bracket`) is refined from it, and the whole table is evaluated only for the
+    others. The brackets, and so the β, are those of the whole-table search; ``reach_lo`` and
+    ``reach_hi`` are then NaN (the whole table is not evaluated).
     """
     eng = engine or BatchEngine(model, params)
     F = np.atleast_2d(np.asarray(flights, dtype=float))
@@ -554,26 +599,52 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
     g = params.gravity
     guess = np.full(n, target.beta) if guess is None else np.broadcast_to(np.asarray(guess, dtype=float), (n,))
     hb = touchdown_heights(model, params, table)
-    rep = lambda col: np.repeat(F[:, col], m)  # noqa: E731
-    A = _next_alpha_engine(eng, g, rep(0), rep(1), rep(2), rep(3), np.tile(table, n), np.tile(hb, n),
-                           target.height).reshape(n, m)
-    R = A - target.alpha
     beta = np.full(n, np.nan)
     lo_b, hi_b, r_lo, r_hi = (np.full(n, np.nan) for _ in range(4))
     reached = np.zeros(n, dtype=bool)
-    with np.errstate(invalid="ignore"):
-        reach_lo, reach_hi = np.nanmin(np.where(np.isfinite(A), A, np.inf), axis=1), np.nanmax(
-            np.where(np.isfinite(A), A, -np.inf), axis=1)
-    reach_lo[~np.isfinite(reach_lo)] = np.nan
-    reach_hi[~np.isfinite(reach_hi)] = np.nan
-    for i in range(n):
+
+    def take(i, j, r):                  # flight i's bracket: table entries j, j + 1 (residuals r of the table)
+        lo_b[i], hi_b[i], r_lo[i], r_hi[i] = table[j], table[j + 1], r[j], r[j + 1]
+        reached[i] = True
+
+    full = np.arange(n)
+    if window is not None:
+        wins = [table_window(table, float(guess[i]), window) for i in range(n)]
+        inw = np.flatnonzero([w is not None for w in wins])
+        if inw.size:
+            rows = np.concatenate([np.full(wins[i][1] - wins[i][0] + 1, i) for i in inw])
+            cols = np.concatenate([np.arange(wins[i][0], wins[i][1] + 1) for i in inw])
+            Aw = np.full((n, m), np.nan)
+            Aw[rows, cols] = _next_alpha_engine(eng, g, F[rows, 0], F[rows, 1], F[rows, 2], F[rows, 3], table[cols],
+                                                hb[cols], target.height)
+            Rw = Aw - target.alpha
+            decided = np.zeros(n, dtype=bool)
+            for i in inw:
+                i0, i1 = wins[i]
+                j = nearest_bracket(table, Rw[i, i0:i1 + 1], float(guess[i]), i0)
+                if j is not None:
+                    take(i, j, Rw[i])
+                    decided[i] = True
+            full = np.flatnonzero(~decided)
+    A = np.full((n, m), np.nan)
+    if full.size:
+        rep = lambda col: np.repeat(F[full, col], m)  # noqa: E731
+        A[full] = _next_alpha_engine(eng, g, rep(0), rep(1), rep(2), rep(3), np.tile(table, full.size),
+                                     np.tile(hb, full.size), target.height).reshape(full.size, m)
+    R = A - target.alpha
+    reach_lo, reach_hi = np.full(n, np.nan), np.full(n, np.nan)
+    if window is None:
+        with np.errstate(invalid="ignore"):
+            reach_lo, reach_hi = np.nanmin(np.where(np.isfinite(A), A, np.inf), axis=1), np.nanmax(
+                np.where(np.isfinite(A), A, -np.inf), axis=1)
+        reach_lo[~np.isfinite(reach_lo)] = np.nan
+        reach_hi[~np.isfinite(reach_hi)] = np.nan
+    for i in full:
         r = R[i]
         fin = np.isfinite(r)
         br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
         if br.size:
-            j = br[np.argmin(np.abs(0.5 * (table[br] + table[br + 1]) - guess[i]))]
-            lo_b[i], hi_b[i], r_lo[i], r_hi[i] = table[j], table[j + 1], r[j], r[j + 1]
-            reached[i] = True
+            take(i, br[np.argmin(np.abs(0.5 * (table[br] + table[br + 1]) - guess[i]))], r)
         elif fin.any():
             beta[i] = table[np.nanargmin(np.abs(r))]
     # Illinois regula falsi on the engine, all bracketed flights at once
@@ -598,15 +669,14 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
                 break
         b_cur[act] = x
     pred = np.full(n, np.nan)
-    for i in range(n):
-        if not np.isfinite(b_cur[i]):
-            continue
-        if accurate and reached[i]:
-            b_cur[i], pred[i] = _newton_accurate(model, params, target, F[i], b_cur[i], lo_b[i], hi_b[i])
-        else:
-            bi = b_cur[i:i + 1]
-            pred[i] = _next_alpha_engine(eng, g, F[i:i + 1, 0], F[i:i + 1, 1], F[i:i + 1, 2], F[i:i + 1, 3],
-                                         bi, touchdown_heights(model, params, bi), target.height)[0]
+    newton = np.isfinite(b_cur) & reached & accurate
+    for i in np.flatnonzero(newton):
+        b_cur[i], pred[i] = _newton_accurate(model, params, target, F[i], b_cur[i], lo_b[i], hi_b[i])
+    eng_pred = np.flatnonzero(np.isfinite(b_cur) & ~newton)   # the others' prediction on the engine, at once
+    if eng_pred.size:
+        bi = b_cur[eng_pred]
+        pred[eng_pred] = _next_alpha_engine(eng, g, F[eng_pred, 0], F[eng_pred, 1], F[eng_pred, 2], F[eng_pred, 3],
+                                            bi, touchdown_heights(model, params, bi), target.height)
     reached &= np.abs(pred - target.alpha) <= REACHED_TOL
     return Choice(b_cur, pred, reached, reach_lo, reach_hi)
 
@@ -659,7 +729,7 @@ def choose(model: Model, params: Params, target: Target, policy: Policy, flights
     nan = np.full(n, np.nan)
     if policy.kind == "deadbeat":
         return deadbeat(model, params, target, F, guess=guess, accurate=policy.accurate, table=policy.table,
-                        engine=engine)
+                        engine=engine, window=policy.window)
     if policy.kind == "open":
         return Choice(np.full(n, target.beta), nan, np.zeros(n, dtype=bool), nan, nan)
     ok, v, a = descending_crossing(params.gravity, F[:, 0], F[:, 1], F[:, 2], F[:, 3], target.height)

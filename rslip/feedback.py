@@ -64,7 +64,7 @@ STANCE_TOL = 1e-10
 #: sample spacing of a planned stance's hip angle, s
 STANCE_SAMPLE = 2.5e-4
 #: the robot's deadbeat evaluates its β table within this of the target's β first, rad
-DEADBEAT_WINDOW = math.radians(6.0)
+DEADBEAT_WINDOW = C.DEADBEAT_WINDOW
 #: points inside the table's bracket at which the robot's deadbeat evaluates its map (one engine call)
 DEADBEAT_FINE = 15
 #: offsets (fractions of the bracket) of the robot's deadbeat's refinement points about its estimate
@@ -465,25 +465,18 @@ class TemplateController:
         bracket, or more than one sign change in it: None."""
         t, table = self.map_target, np.asarray(self.policy.table, dtype=float)
         guess = t.beta
-        near = np.flatnonzero(np.abs(table - guess) <= DEADBEAT_WINDOW)
-        if near.size < 2 or np.any(np.diff(near) != 1):
+        span = C.table_window(table, guess, DEADBEAT_WINDOW)
+        if span is None:
             return None
-        i0, i1 = int(near[0]), int(near[-1])
+        i0, i1 = span
         win = table[i0:i1 + 1]
         if self._window is None or self._window[0] is not self.policy.table:
             self._window = (self.policy.table, C.touchdown_heights(self.map_model, self.map_prm, win))
         r = self._next_alpha(flight, win, self._window[1]) - t.alpha
-        fin = np.isfinite(r)
-        br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
-        if not br.size:
+        jt = C.nearest_bracket(table, r, guess, i0)     # the whole table's bracket, or None
+        if jt is None:
             return None
-        mid = 0.5 * (win[br] + win[br + 1])
-        j = int(br[np.argmin(np.abs(mid - guess))])
-        d = abs(0.5 * (win[j] + win[j + 1]) - guess)
-        outside = [abs(0.5 * (table[i0 - 1] + table[i0]) - guess)] if i0 > 0 else []
-        outside += [abs(0.5 * (table[i1] + table[i1 + 1]) - guess)] if i1 + 1 < table.size else []
-        if outside and not d < min(outside):
-            return None
+        j = jt - i0
         a, b, fa, fb = float(win[j]), float(win[j + 1]), float(r[j]), float(r[j + 1])
         for x, fx in ((a, fa), (b, fb)):
             if abs(fx) <= C.DEADBEAT_TOL:

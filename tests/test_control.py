@@ -82,6 +82,85 @@ def test_unreachable_target_reports_the_reachable_set(gait20):
     assert ch.predicted[0] == pytest.approx(ch.reach_lo[0], abs=1e-9)
 
 
+@pytest.fixture(scope="module")
+def gait15():
+    """The robot's 1.5 m/s, α = 10° gait (the report's rough-terrain gait)."""
+    return C.target_gait(MODEL, ROBOT, 1.5, math.radians(10))
+
+
+def _disturbed_flights(t, n, seed):
+    """Flights crossing the target height ±12 mm off (rough ground), at 2–30° and 0.8–1.2 v*."""
+    rng = np.random.default_rng(seed)
+    dz, a, v = rng.uniform(-0.012, 0.012, n), np.radians(rng.uniform(2, 30, n)), t.v * rng.uniform(0.8, 1.2, n)
+    return np.column_stack([t.height + dz, v * np.cos(a), -v * np.sin(a), np.full(n, -np.inf)])
+
+
+def test_windowed_deadbeat_is_the_full_table_search(gait15):
+    t = gait15
+    F = _disturbed_flights(t, 40, seed=3)
+    full = C.deadbeat(MODEL, ROBOT, t, F, accurate=False)
+    narrow = math.radians(2.0)
+    for w in (C.DEADBEAT_WINDOW, narrow):
+        win = C.deadbeat(MODEL, ROBOT, t, F, accurate=False, window=w)
+        # the same β, prediction and verdict, to the last bit
+        assert np.array_equal(full.beta, win.beta, equal_nan=True)
+        assert np.array_equal(full.predicted, win.predicted, equal_nan=True)
+        assert np.array_equal(full.reached, win.reached)
+        assert np.all(np.isnan(win.reach_lo) & np.isnan(win.reach_hi))
+    # the states cover every way: roots inside the narrow window, roots beyond it (the whole table
+    # decides) and unreachable targets (the table's nearest β)
+    off = np.abs(full.beta - t.beta)
+    assert np.any(full.reached & (off < narrow - math.radians(1)))
+    assert np.any(full.reached & (off > narrow + math.radians(1)))
+    assert np.any(~full.reached)
+    assert np.all(np.isfinite(full.reach_lo))
+    # with Newton on the accurate stride after it, on a few of them
+    few = F[np.flatnonzero(full.reached)[:3]]
+    a, b = (C.deadbeat(MODEL, ROBOT, t, few, window=w) for w in (None, C.DEADBEAT_WINDOW))
+    assert np.array_equal(a.beta, b.beta) and np.array_equal(a.predicted, b.predicted)
+
+
+def test_windowed_deadbeat_run_on_rough_ground(gait15):
+    t = gait15
+    G = C.rough_ground(8, 30, 0.01, seed=1)
+    runs = [C.run(MODEL, ROBOT, t, C.Policy("deadbeat", accurate=False, window=w), strides=30, trials=8, ground=G,
+                  plant="engine") for w in (None, C.DEADBEAT_WINDOW)]
+    for key in ("beta", "alpha_td", "observed"):
+        assert np.array_equal(getattr(runs[0], key), getattr(runs[1], key), equal_nan=True)
+    assert runs[0].status == runs[1].status and np.array_equal(runs[0].steps, runs[1].steps)
+
+
+def test_nearest_bracket_leaves_undecidable_windows_to_the_table():
+    table = np.radians(np.arange(1.0, 90.0, 1.0))
+    guess = table[40]                                   # 41°
+    r = np.ones(table.size)
+    r[45:] = -1.0                                       # one sign change: entries 44, 45 (45.5° mid)
+    assert C.nearest_bracket(table, r, guess) == 44
+    i0, i1 = C.table_window(table, guess, math.radians(6.5))
+    assert (i0, i1) == (34, 46)
+    assert C.nearest_bracket(table, r[i0:i1 + 1], guess, i0) == 44
+    # a window whose only sign change is farther than the pairs it leaves out: the table decides
+    i0, i1 = C.table_window(table, guess, math.radians(4.5))
+    assert (i0, i1) == (36, 44)
+    r2 = np.ones(table.size)
+    r2[44:] = -1.0                                      # the sign change 43, 44 (44.5°): 3.5° away
+    r2[30] = -1.0                                       # and 29–30, 30–31 outside (10.5° away, 9.5°)
+    assert C.nearest_bracket(table, r2[i0:i1 + 1], guess, i0) == 43
+    r3 = np.ones(table.size)
+    r3[35:] = -1.0                                      # the sign change 34, 35 just outside (35.5°: 5.5°)
+    r3[44:] = 1.0                                       # and 43, 44 inside (44.5°: 3.5°)
+    assert C.nearest_bracket(table, r3[i0:i1 + 1], guess, i0) == 43
+    # an uneven table: the window's only sign change (44.98°–44.99°) lies farther from the guess (40°)
+    # than a pair it leaves out (34.9°–35.5°, 4.8° away), which the whole table may take instead
+    uneven = np.radians([34.9, 35.5, 40.0, 44.98, 44.99, 50.0])
+    assert C.table_window(uneven, math.radians(40.0), math.radians(5.0)) == (1, 4)
+    r4 = np.array([1.0, -1.0, -1.0, -1.0, 1.0, 1.0])
+    assert C.nearest_bracket(uneven, r4[1:5], math.radians(40.0), 1) is None
+    assert C.nearest_bracket(uneven, r4, math.radians(40.0)) == 0
+    assert C.nearest_bracket(table, np.ones(table.size)[i0:i1 + 1], guess, i0) is None
+    assert C.table_window(table, math.radians(200.0), math.radians(6.0)) is None
+
+
 def test_exact_derivatives_against_finite_differences(gait20):
     t = gait20
     h = 1e-5

@@ -212,12 +212,13 @@ def _terrain_chunk(model_name: str, robot_name: str, speed: float, alpha: float,
                    h: float, seed: int, policy: str, terrain: str) -> dict:
     """One survival run of :func:`_terrain_rows` as a sweep chunk: the template on the batched
     engine's plant over ``C.rough_ground(trials, strides, h, seed=seed)`` under the open loop
-    (``policy="open"``) or the engine's deadbeat (``"deadbeat"``); its survival and each trial's
-    status code."""
+    (``policy="open"``) or the engine's deadbeat (``"deadbeat"``; its table searched within
+    :data:`rslip.control.DEADBEAT_WINDOW` of β* first, the whole table's β); its survival and each
+    trial's status code."""
     model = load(model_name)
     rob = Params.from_robot(model, robot(robot_name))
     t = C.target_gait(model, rob, speed, alpha)
-    pol = C.Policy("open") if policy == "open" else C.Policy("deadbeat", accurate=False)
+    pol = C.Policy("open") if policy == "open" else C.Policy("deadbeat", accurate=False, window=C.DEADBEAT_WINDOW)
     G = C.rough_ground(trials, strides, h, seed=seed)
     r = C.run(model, rob, t, pol, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
     return {"survival": np.asarray(r.survival), "status": np.array([int(x) for x in r.status])}
