@@ -65,7 +65,9 @@ class _Interpreted:
 class Native:
     """A casadi.Function compiled to a shared object and called through ctypes.
 
-    Work buffers are per thread, so one object may be shared by threads.
+    Work buffers are per thread, so one object may be shared by threads: each thread's inputs
+    are copied into its own fixed buffers, whose addresses are set up once, and its outputs
+    copied out of them (a call allocates only the arrays it returns).
     Call with one array per input (any shape with the right number of elements, column-major
     as CasADi); returns a list of float64 arrays shaped like the outputs.
     """
@@ -87,29 +89,30 @@ class Native:
         if b is None:
             f = self.f
             iw, w = np.zeros(max(f.sz_iw(), 1), dtype=np.int64), np.zeros(max(f.sz_w(), 1))
-            b = ((ctypes.c_void_p * max(f.sz_arg(), 1))(), (ctypes.c_void_p * max(f.sz_res(), 1))(), iw, w,
-                 ctypes.c_void_p(iw.ctypes.data), ctypes.c_void_p(w.ctypes.data))
+            ins = [np.zeros(n) for n in self.in_sizes]
+            outs = [np.zeros(s[0] * s[1]) for s in self.shapes]
+            arg, res = (ctypes.c_void_p * max(f.sz_arg(), 1))(), (ctypes.c_void_p * max(f.sz_res(), 1))()
+            for i, a in enumerate(ins):
+                arg[i] = a.ctypes.data
+            for i, o in enumerate(outs):
+                res[i] = o.ctypes.data
+            b = (arg, res, ctypes.c_void_p(iw.ctypes.data), ctypes.c_void_p(w.ctypes.data), ins, outs, iw, w)
             self._local.buffers = b
         return b
 
     def __call__(self, *args):
         if len(args) != self.n_in:
             raise ValueError(f"{self.f.name()} takes {self.n_in} inputs, got {len(args)}")
-        arg, res, _, _, c_iw, c_w = self._buffers()
-        keep = []
+        arg, res, c_iw, c_w, ins, outs, _, _ = self._buffers()
         for i, a in enumerate(args):
-            a = np.asarray(a, dtype=float).ravel(order="F")  # no copy for vectors and (n, N).T views
+            a = np.asarray(a, dtype=float)
             if a.size != self.in_sizes[i]:
                 raise ValueError(f"{self.f.name()}: input {self.f.name_in(i)} needs {self.in_sizes[i]} values, "
                                  f"got {a.size}")
-            keep.append(a)
-            arg[i] = a.ctypes.data
-        outs = [np.empty(s[0] * s[1]) for s in self.shapes]
-        for i, o in enumerate(outs):
-            res[i] = o.ctypes.data
+            ins[i][:] = a.ravel(order="F")  # column-major, as CasADi
         if self.fn(arg, res, c_iw, c_w, 0) != 0:
             raise RuntimeError(f"native {self.f.name()} failed")
-        return [o.reshape(s, order="F") for o, s in zip(outs, self.shapes)]
+        return [o.reshape(s, order="F").copy(order="F") for o, s in zip(outs, self.shapes)]
 
 
 def build_source(name: str, source: str, cc: str, *, flags=CFLAGS, libs=("-lm",), tag: str = "") -> Path:
