@@ -607,30 +607,33 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
         lo_b[i], hi_b[i], r_lo[i], r_hi[i] = table[j], table[j + 1], r[j], r[j + 1]
         reached[i] = True
 
-    full = np.arange(n)
+    A = np.full((n, m), np.nan)          # the next α of each flight (row) and table entry (column)
+    done = np.zeros((n, m), dtype=bool)   # entries evaluated
+    full = np.arange(n)                   # the flights the whole table decides
     if window is not None:
         wins = [table_window(table, float(guess[i]), window) for i in range(n)]
-        inw = np.flatnonzero([w is not None for w in wins])
-        if inw.size:
-            rows = np.concatenate([np.full(wins[i][1] - wins[i][0] + 1, i) for i in inw])
-            cols = np.concatenate([np.arange(wins[i][0], wins[i][1] + 1) for i in inw])
-            Aw = np.full((n, m), np.nan)
-            Aw[rows, cols] = _next_alpha_engine(eng, g, F[rows, 0], F[rows, 1], F[rows, 2], F[rows, 3], table[cols],
-                                                hb[cols], target.height)
-            Rw = Aw - target.alpha
-            decided = np.zeros(n, dtype=bool)
-            for i in inw:
-                i0, i1 = wins[i]
-                j = nearest_bracket(table, Rw[i, i0:i1 + 1], float(guess[i]), i0)
-                if j is not None:
-                    take(i, j, Rw[i])
-                    decided[i] = True
-            full = np.flatnonzero(~decided)
-    A = np.full((n, m), np.nan)
-    if full.size:
-        rep = lambda col: np.repeat(F[full, col], m)  # noqa: E731
-        A[full] = _next_alpha_engine(eng, g, rep(0), rep(1), rep(2), rep(3), np.tile(table, full.size),
-                                     np.tile(hb, full.size), target.height).reshape(full.size, m)
+        first = np.ones((n, m), dtype=bool)
+        for i, w in enumerate(wins):
+            if w is not None:
+                first[i, :w[0]] = first[i, w[1] + 1:] = False
+        rows, cols = np.nonzero(first)
+        A[rows, cols] = _next_alpha_engine(eng, g, F[rows, 0], F[rows, 1], F[rows, 2], F[rows, 3], table[cols],
+                                           hb[cols], target.height)
+        done |= first
+        R = A - target.alpha
+        decided = np.zeros(n, dtype=bool)
+        for i, w in enumerate(wins):
+            j = None if w is None else nearest_bracket(table, R[i, w[0]:w[1] + 1], float(guess[i]), w[0])
+            if j is not None:
+                take(i, j, R[i])
+                decided[i] = True
+        full = np.flatnonzero(~decided)
+    rest = ~done
+    rest[np.setdiff1d(np.arange(n), full)] = False
+    rows, cols = np.nonzero(rest)         # the rest of the table, for the flights it decides
+    if rows.size:
+        A[rows, cols] = _next_alpha_engine(eng, g, F[rows, 0], F[rows, 1], F[rows, 2], F[rows, 3], table[cols],
+                                           hb[cols], target.height)
     R = A - target.alpha
     reach_lo, reach_hi = np.full(n, np.nan), np.full(n, np.nan)
     if window is None:

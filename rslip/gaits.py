@@ -51,12 +51,26 @@ def fixed_point_curve(model: Model, params: Params, v: float, betas, alpha_step_
             n, deg = p.mesh if p.mesh else (0, 0)
             rows.append((p.beta, p.alpha, p.slope, p.residual, p.stance_time, p.flight_time, n, deg,
                          p.refinements, float(shoot)))
-    keys = ("beta", "alpha", "slope", "residual", "stance_time", "flight_time", "intervals", "degree", "refinements",
-            "method")
-    arr = np.array(rows, dtype=float).reshape(-1, len(keys))
-    out = {k: arr[:, i] for i, k in enumerate(keys)}
+    arr = np.array(rows, dtype=float).reshape(-1, len(CURVE_KEYS))
+    out = {k: arr[:, i] for i, k in enumerate(CURVE_KEYS)}
     out.update({k: np.array([n]) for k, n in counts.items()})
     out["seconds"], out["refine_seconds"] = np.array([secs[0]]), np.array([secs[1]])
+    return out
+
+
+#: the keys of :func:`fixed_point_curve`'s result with one entry per fixed point (the others are
+#: one-element counts and times)
+CURVE_KEYS = ("beta", "alpha", "slope", "residual", "stance_time", "flight_time", "intervals", "degree", "refinements",
+              "method")
+
+
+def merge_curves(parts: list[dict]) -> dict:
+    """The :func:`fixed_point_curve` results of consecutive blocks of one β range as one result:
+    the fixed points concatenated in the blocks' order, the counts and the times summed. Each β
+    is solved on its own, so the merge equals the curve computed over the whole range at once
+    (apart from its times)."""
+    out = {k: np.concatenate([p[k] for p in parts]) for k in CURVE_KEYS}
+    out.update({k: np.array([sum(p[k][0] for p in parts)]) for k in parts[0] if k not in CURVE_KEYS})
     return out
 
 

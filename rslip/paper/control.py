@@ -208,20 +208,34 @@ def _deadbeat_rows(sec: Section, out: Path, model, rob) -> None:
                                                             "open loop vs deadbeat"), out / "control_convergence")
 
 
-def _terrain_chunk(model_name: str, robot_name: str, speed: float, alpha: float, trials: int, strides: int,
-                   h: float, seed: int, policy: str, terrain: str) -> dict:
+def _terrain_chunk(model_name: str, robot_name: str, target: C.Target, trials: int, strides: int, h: float,
+                   seed: int, policy: str, terrain: str) -> dict:
     """One survival run of :func:`_terrain_rows` as a sweep chunk: the template on the batched
-    engine's plant over ``C.rough_ground(trials, strides, h, seed=seed)`` under the open loop
-    (``policy="open"``) or the engine's deadbeat (``"deadbeat"``; its table searched within
-    :data:`rslip.control.DEADBEAT_WINDOW` of β* first, the whole table's β); its survival and each
-    trial's status code."""
+    engine's plant about ``target`` over ``C.rough_ground(trials, strides, h, seed=seed)`` under
+    the open loop (``policy="open"``) or the engine's deadbeat (``"deadbeat"``; its table
+    searched within :data:`rslip.control.DEADBEAT_WINDOW` of β* first, the whole table's β); its
+    survival and each trial's status code."""
     model = load(model_name)
     rob = Params.from_robot(model, robot(robot_name))
-    t = C.target_gait(model, rob, speed, alpha)
     pol = C.Policy("open") if policy == "open" else C.Policy("deadbeat", accurate=False, window=C.DEADBEAT_WINDOW)
     G = C.rough_ground(trials, strides, h, seed=seed)
-    r = C.run(model, rob, t, pol, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
+    r = C.run(model, rob, target, pol, strides=strides, trials=trials, ground=G, terrain=terrain, plant="engine")
     return {"survival": np.asarray(r.survival), "status": np.array([int(x) for x in r.status])}
+
+
+def _half_chunk(model_name: str, robot_name: str, target: C.Target, trials: int, strides: int, h_max: float,
+                seed: int, iterations: int) -> dict:
+    """The bisection of :func:`_terrain_rows` as a sweep chunk (sequential in itself, beside the
+    other runs): the terrain height in [0, ``h_max``] where the open loop survives half the trials."""
+    model = load(model_name)
+    rob = Params.from_robot(model, robot(robot_name))
+
+    def open_survival(h):
+        G = C.rough_ground(trials, strides, h, seed=seed)
+        return C.run(model, rob, target, C.Policy("open"), strides=strides, trials=trials, ground=G,
+                     plant="engine").survival
+
+    return {"h_half": np.asarray(_half_survival(open_survival, 0.0, h_max, iterations))}
 
 
 def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
@@ -231,11 +245,15 @@ def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
     runs = [("open", "seen"), ("deadbeat", "seen"), ("deadbeat", "blind")]
     hs = [0.002, 0.005, 0.01] if quick else [0.001, 0.002, 0.003, 0.005, 0.01, 0.015]
     jobs = list(dict.fromkeys([(d["h"], *r) for r in runs] + [(h, *r) for h in hs for r in runs]))
-    # the independent runs in worker processes on every core (the bisection below is sequential)
-    res = sweep.run([sweep.Chunk(i, _terrain_chunk, (model.name, ROBOT, d["speed"], math.radians(d["alpha"]),
-                                                      trials, strides, h, d["seed"], pol, terrain))
-                     for i, (h, pol, terrain) in enumerate(jobs)], progress=False, desc="terrain runs")
-    by = {job: r for job, r in zip(jobs, res)}
+    # the independent runs and the (sequential) bisection in worker processes on every core,
+    # about the target gait computed once here
+    chunks = [sweep.Chunk(0, _half_chunk, (model.name, ROBOT, t, trials, strides, d["h"], d["seed"],
+                                           6 if quick else 9))]
+    chunks += [sweep.Chunk(1 + i, _terrain_chunk, (model.name, ROBOT, t, trials, strides, h, d["seed"], pol, terrain))
+               for i, (h, pol, terrain) in enumerate(jobs)]
+    res = sweep.run(chunks, progress=False, desc="terrain runs")
+    h_half = float(res[0]["h_half"])
+    by = {job: r for job, r in zip(jobs, res[1:])}
 
     def survival(h, policy, terrain="seen"):
         return float(by[(h, policy, terrain)]["survival"])
@@ -248,12 +266,6 @@ def _terrain_rows(sec: Section, out: Path, model, rob, quick: bool) -> None:
                         seen >= d["survival"] and seen > op,
                         f"open loop {op:.2f} ({dict(Counter(op_status))}); blind closed loop {blind:.2f}"))
 
-    def open_survival(h):
-        G = C.rough_ground(trials, strides, h, seed=d["seed"])
-        return C.run(model, rob, t, C.Policy("open"), strides=strides, trials=trials, ground=G,
-                     plant="engine").survival
-
-    h_half = _half_survival(open_survival, 0.0, d["h"], 6 if quick else 9)
     apex = (t.v * math.sin(t.alpha)) ** 2 / (2 * rob.gravity)
     sec.rows.append(Row("terrain height where the open loop survives half the trials", "", f"{1000 * h_half:.2f}",
                         "mm", None, f"bisection, seed {d['seed']}; the gait's flight apex is {1000 * apex:.1f} mm "

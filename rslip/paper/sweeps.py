@@ -32,16 +32,31 @@ def landing_angles(model: str, betas_rslip):
     return beta_slip_from_rslip(betas_rslip) if model == SLIP else np.asarray(betas_rslip)
 
 
+#: fixed-point curves are computed in this many consecutive blocks of their landing angles, each
+#: its own sweep chunk (so that the cores stay busy to the end; :func:`curves`)
+CURVE_BLOCKS = 4
+
+
+def curves(cells, *, blocks: int = CURVE_BLOCKS, workers=None, scheduler=None, progress=True,
+           desc: str = "fixed points") -> list[dict]:
+    """:func:`rslip.gaits.fixed_point_curve` of each cell ``(model, params, v, betas, alpha_step_deg)``,
+    computed in ``blocks`` consecutive blocks of its β as sweep chunks and merged
+    (:func:`rslip.gaits.merge_curves`: the same curves), so that the last chunks to finish are small."""
+    parts = [(i, b) for i, c in enumerate(cells) for b in np.array_split(np.asarray(c[3]), min(blocks, len(c[3])))]
+    chunks = [sweep.Chunk(j, gaits.fixed_point_curve, (*cells[i][:3], b, *cells[i][4:]))
+              for j, (i, b) in enumerate(parts)]
+    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc=desc)
+    return [gaits.merge_curves([r for (i, _), r in zip(parts, res) if i == n]) for n in range(len(cells))]
+
+
 def figure7_data(*, beta_step_deg: float = 1.0, alpha_step_deg: float = 1.0, workers=None, scheduler=None,
                  progress=True, settings=None):
     """Fixed points of both models for ṽ = 1, 2, 3 and k̃ = 5…30: (settings, one curve per setting)."""
     settings = settings or [(m, k, v) for m in (SLIP, RSLIP) for v in FIG7_V for k in FIG7_K]
     b_r = np.radians(np.arange(beta_step_deg, 90.0, beta_step_deg))
-    chunks = [sweep.Chunk(i, gaits.fixed_point_curve, (load(m), dimensionless(m, k), v, landing_angles(m, b_r),
-                                                       alpha_step_deg))
-              for i, (m, k, v) in enumerate(settings)]
-    res = sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress, desc="figure 7 fixed points")
-    return settings, res
+    cells = [(load(m), dimensionless(m, k), v, landing_angles(m, b_r), alpha_step_deg) for m, k, v in settings]
+    return settings, curves(cells, workers=workers, scheduler=scheduler, progress=progress,
+                            desc="figure 7 fixed points")
 
 
 def figure9_data(*, step_deg: float = 2.0, workers=None, scheduler=None, progress=True, ks=FIG9_K, vs=FIG9_V):
@@ -67,9 +82,8 @@ def figure11_data(robot: Robot, *, speeds=FIG11_SPEEDS, beta_step_deg: float = 1
     model = load(RSLIP)
     params = Params.from_robot(model, robot)
     betas = np.radians(np.arange(beta_step_deg, 90.0, beta_step_deg))
-    chunks = [sweep.Chunk(i, gaits.fixed_point_curve, (model, params, s, betas, 1.0)) for i, s in enumerate(speeds)]
-    return list(speeds), sweep.run(chunks, workers=workers, scheduler=scheduler, progress=progress,
-                                   desc="figure 11 fixed points")
+    return list(speeds), curves([(model, params, s, betas, 1.0) for s in speeds], workers=workers,
+                                scheduler=scheduler, progress=progress, desc="figure 11 fixed points")
 
 
 def robot_gait(robot: Robot, speed: float, alpha_deg: float, *, model: str = RSLIP) -> list[co.Solution]:
