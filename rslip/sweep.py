@@ -15,6 +15,10 @@ Executors: ``workers=N`` local workers (default: every core) — processes, or t
 engine; no process start-up cost) — or ``scheduler=ADDRESS`` for a ``dask.distributed`` cluster
 (``tcp://host:8786``, or a ``distributed.Client``).
 
+Inside ``with shared_pool():`` every local process sweep (``workers`` left at its default) runs
+on one pool of worker processes, started once: a run of many sweeps (``rslip reproduce``) then
+starts, imports and warms its workers (compiled kernels, cached NLP solvers) once, not per sweep.
+
 For tests: with the environment variable ``RSLIP_TEST_HOLD_AFTER=N`` a sweep holds after it has
 written its N-th part (and its ``sweep.json``) until a signal ends it — Ctrl-C then raises
 :class:`Interrupted` as usual — so a test can interrupt a sweep at a known point however loaded
@@ -22,6 +26,8 @@ the machine is. The hold gives up after 10 minutes and the sweep goes on.
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import hashlib
 import io
 import json
@@ -160,6 +166,25 @@ def _call(fn, args):
     return fn(*args)
 
 
+#: the pool of :func:`shared_pool` in effect, or None
+_SHARED: contextvars.ContextVar[ProcessPoolExecutor | None] = contextvars.ContextVar("rslip_sweep_pool", default=None)
+
+
+@contextlib.contextmanager
+def shared_pool(workers: int | None = None):
+    """A block in which local process sweeps share one pool of ``workers`` worker processes
+    (default: every core), started once and shut down at the block's end. Sweeps that ask for
+    threads, a Dask scheduler or their own ``workers`` keep their own executors. Yields the pool."""
+    n = workers or default_workers()
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"))
+    token = _SHARED.set(pool)
+    try:
+        yield pool
+    finally:
+        _SHARED.reset(token)
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
 def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = False, workers: int | None = None,
         scheduler=None, progress: bool = True, desc: str = "chunks", threads: bool = False) -> list[dict]:
     """Execute ``chunks``; returns their results in chunk order (see the module docstring)."""
@@ -185,18 +210,24 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
             _run_dask(todo, scheduler, finish)
         else:
             n = workers or default_workers()
+            shared = _SHARED.get() if workers is None and not threads else None
             if n <= 1 or len(todo) <= 1:
                 for c in todo:
                     finish(c.index, c.fn(*c.args))
             else:
-                pool = (ThreadPoolExecutor(max_workers=n) if threads else
-                        ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")))
+                pool = shared or (ThreadPoolExecutor(max_workers=n) if threads else
+                                  ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")))
+                futs = {}
                 try:
                     futs = {pool.submit(_call, c.fn, c.args): c.index for c in todo}
                     for f in as_completed(futs):
                         finish(futs[f], f.result())
                 finally:
-                    pool.shutdown(wait=True, cancel_futures=True)
+                    if shared is None:
+                        pool.shutdown(wait=True, cancel_futures=True)
+                    else:        # the shared pool lives on: this sweep's queued chunks end here
+                        for f in futs:
+                            f.cancel()
     except KeyboardInterrupt:
         raise Interrupted(None if store is None else store.dir, len(results), len(chunks)) from None
     finally:

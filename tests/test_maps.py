@@ -11,6 +11,7 @@ import pytest
 import xarray as xr
 
 from rslip import maps
+from rslip import sweep as S
 from rslip.params import Setting
 
 from support import dimensionless
@@ -194,3 +195,18 @@ def test_the_hold_hook_stops_a_sweep_at_its_nth_part(tmp_path):
     assert proc.poll() is None and len(list((tmp_path / "y.nc.parts").glob("chunk-*.npz"))) == 2
     proc.send_signal(signal.SIGINT)
     assert proc.communicate(timeout=300)[1].count("--resume") == 1 and proc.returncode == 130
+
+
+def test_sweeps_in_a_shared_pool_run_on_its_workers():
+    """Inside sweep.shared_pool every process sweep runs on the same worker processes (started
+    once), and gets its results in chunk order; threads keep their own executor."""
+    chunks = [S.Chunk(i, os.getpid, ()) for i in range(6)]
+    with S.shared_pool(2) as pool:
+        a = S.run(chunks, progress=False)
+        b = S.run(chunks, progress=False)
+        workers = set(pool._processes)          # the pool's worker pids
+        c = S.run(chunks, progress=False, threads=True)
+    assert len(a) == len(b) == 6
+    assert set(a) | set(b) <= workers and len(workers) <= 2 and os.getpid() not in workers
+    assert set(c) == {os.getpid()}              # threads run in this process
+    assert S._SHARED.get() is None              # the block's pool is gone after it
