@@ -5,7 +5,8 @@ that the SLIP lacks. In their stances the rim first rolls *backward* while the t
 compresses (the mass keeps moving forward), then the mass's momentum rolls it forward again.
 
 :func:`rolling_back` finds such a gait: the fixed points (α given β) of a β range by
-collocation (:func:`rslip.gaits.fixed_point_curve`), keeps the stable ones with α and β above
+collocation (:func:`rslip.gaits.fixed_point_curve`, in blocks of β on every core:
+:func:`rslip.paper.sweeps.curves`), keeps the stable ones with α and β above
 the given thresholds, samples each stance with the accurate stride and measures how far the
 contact point travels backward; the gait with the largest backward travel is the figure's.
 :func:`figure` draws (a) the stance sequence — rim, spring point on the rim, torsion spring,
@@ -25,10 +26,9 @@ import numpy as np
 
 from rslip.accurate import Trajectory, trajectory
 from rslip.compiled import mapped
-from rslip.gaits import fixed_point_curve
 from rslip.model import Model, load
 from rslip.paper.constants import RSLIP
-from rslip.paper.sweeps import dimensionless
+from rslip.paper.sweeps import curves, dimensionless
 from rslip.params import Params
 from rslip.plots import plt
 
@@ -93,7 +93,7 @@ def rolling_back(params: Params | None = None, v: float = V, *, beta_step_deg: f
     m = load(model)
     params = params or dimensionless(model, K10)
     betas = np.radians(np.arange(beta_min_deg, 90.0, beta_step_deg))
-    fp = fixed_point_curve(m, params, v, betas)
+    fp = curves([(m, params, v, betas, 1.0)], progress=False)[0]   # blocks of β on every core
     keep = (np.abs(fp["slope"]) < 1) & (fp["alpha"] >= math.radians(alpha_min_deg))
     cands, best = [], None
     for a, b, s in zip(fp["alpha"][keep], fp["beta"][keep], fp["slope"][keep]):
