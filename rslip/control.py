@@ -642,7 +642,7 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
                 np.where(np.isfinite(A), A, -np.inf), axis=1)
         reach_lo[~np.isfinite(reach_lo)] = np.nan
         reach_hi[~np.isfinite(reach_hi)] = np.nan
-    for i in full:
+    for i in full.tolist():
         r = R[i]
         fin = np.isfinite(r)
         br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
@@ -673,7 +673,7 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
         b_cur[act] = x
     pred = np.full(n, np.nan)
     newton = np.isfinite(b_cur) & reached & accurate
-    for i in np.flatnonzero(newton):
+    for i in np.flatnonzero(newton).tolist():
         b_cur[i], pred[i] = _newton_accurate(model, params, target, F[i], b_cur[i], lo_b[i], hi_b[i])
     eng_pred = np.flatnonzero(np.isfinite(b_cur) & ~newton)   # the others' prediction on the engine, at once
     if eng_pred.size:
