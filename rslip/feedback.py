@@ -325,8 +325,8 @@ class TemplateController:
         map: the stride map the policy inverts (:class:`StrideMap`, e.g. a template identified
             from the robot, :mod:`rslip.identify`); default the gait's own template and its gait.
             The stances are still planned on the gait's template. On such a map the deadbeat
-            searches β within :data:`MAP_BETA_SPAN` of the map's β* (no root there: the nominal
-            stride).
+            searches β within :data:`MAP_BETA_SPAN` of the map's β* (no root there: the β whose
+            α' is nearest the target; every β there failing: the nominal stride).
     """
 
     fast_plan: bool = True

@@ -168,6 +168,8 @@ class LeggedEngine:
                              f"got shape {s.shape}")
         n = s.shape[0]
         energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()  # None: NaN
+        if not first.free and np.isnan(energy).any():
+            raise ValueError(f"energy: the model {m.name} is conservative: give the system energy of every cell")
         if first.free and not np.all(np.isnan(energy)):
             raise ValueError(f"energy: the model {m.name} is non-conservative, its section state is free "
                              f"({', '.join(first.coordinates)}): give no energy (None)")

@@ -128,7 +128,10 @@ def _cells(model, params, section, energy, axes: list[Axis], state: dict, speed:
             changes.update({n: math.radians(vals["beta"]) for n in model.landing_angles})
         s = [vals[c] if c in on_axis else float(state[c]) for c in coords]
         if speed is not None:
-            e: float | None = energy_at_speed(model, _params(params, changes), start, s, float(speed))
+            try:
+                e: float | None = energy_at_speed(model, _params(params, changes), start, s, float(speed))
+            except ValueError:   # the cell's parameters are invalid: unreachable, as with an energy
+                e = math.nan
         else:
             e = vals.get("energy", None if energy is None else float(energy))
         out.append((changes, e, s))

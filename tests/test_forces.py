@@ -306,7 +306,7 @@ def test_the_ground_never_pulls_in_the_gaits_of_the_table():
         r = stride(model, params, v, alpha, beta, dense=True)
         assert r.ok and abs(r.alpha_next - alpha) < 1e-9, (name, kw)
         end = _liftoff_on_the_ground_force(model, params, r)
-        assert end == "fz" or name == "regulated_rslip", (name, kw)
+        assert end == ("leg" if name == "regulated_rslip" else "fz"), (name, kw)
 
 
 @pytest.mark.parametrize("name", TORQUED)

@@ -195,7 +195,8 @@ def add_model_args(ap, *, speed: bool = True) -> None:
         g.add_argument("--speed", type=bounded(0.0, 1e3, unit="m/s"), metavar="M_PER_S",
                        help="touchdown speed in m/s (with --robot); a legged model: the forward speed on its "
                             "section in the parameters' unit (m/s with SI parameters), the setting instead of "
-                            "--energy (a non-conservative one: the first guess of its free forward rate)")
+                            "--energy (a non-conservative one: fixed-points and continue take it as the first guess "
+                            "of its free forward rate; the other commands refuse it)")
 
 
 _SHORTHANDS = (("--kt-tilde", "kt_tilde"), ("--l-over-r", "l_over_r"))

@@ -241,7 +241,8 @@ def cmd_survival_hexapod(args) -> None:
                        "(`rslip identify --out`)")
     if args.identified is not None:
         if not needs_map:
-            raise CliError("--identified needs --map identified (or a *-identified controller)")
+            raise CliError("--identified needs a closed-loop controller on the identified map (--map identified "
+                           "with a controller other than export, or a *-identified controller)")
         from rslip.cli.identify import read_identified
         read_identified(args.identified, args.robot)
     plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None

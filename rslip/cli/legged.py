@@ -102,7 +102,8 @@ def resolve(args, *, speed_seed: bool = False) -> tuple[Setting, str, float | No
         if energy is not None or (speed is not None and not speed_seed):
             flag = "--energy" if energy is not None else "--speed"
             raise CliError(f"{flag}: the legged model {model.name} is non-conservative: its section state is free "
-                           f"(give {fixes} with the other coordinates: --state or --seed NAME=VALUE)")
+                           f"(give {fixes} with the other coordinates: "
+                           f"{'--seed NAME=VALUE' if speed_seed else '--state NAME=VALUE'})")
         return Setting(params, math.nan), section, None, None if speed is None else float(speed)
     if energy is None and speed is None:
         raise CliError(f"--energy/--speed: the legged model {model.name} needs the system energy (--energy, its energy "
