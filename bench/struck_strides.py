@@ -1,8 +1,8 @@
 """Struck strides of the hexapod's closed loop: the re-planned swing's overshoot and first contact.
 
 One probing run (rslip.robot_map.ProbeController: β = β* + U(±1°) at each decision, flat floor,
-1.5 m/s, α = 10°) per swing planner, the same seed: the quintic re-plan (the controller before the
-fix, ``monotone_swing = False``) and the monotone re-plan (the default). Per run: the strides, how
+1.5 m/s, α = 10°) per placeholder timing, the same seed: the nominal timing (the controller
+before the fix, ``retime_placeholder = False``) and the re-timed one (the default). Per run: the strides, how
 many are struck (first contact more than robot_map.STRIKE_MARGIN before the predicted touchdown),
 the largest swing overshoot past the touchdown angle, and per struck or overshooting decision its
 hip angle at the decision, its touchdown angle, the overshoot and the contact lead.
@@ -24,9 +24,9 @@ from rslip.model import load
 from rslip.robot import robot
 
 
-def run(gait, duration: float, seed: int, monotone: bool, retime: bool) -> dict:
+def run(gait, duration: float, seed: int, retime: bool) -> dict:
     ctl = RM.ProbeController(gait, RM.AMPLITUDE, seed)
-    ctl.monotone_swing, ctl.retime_placeholder = monotone, retime
+    ctl.retime_placeholder = retime
     r = F.simulate_with(gait, duration, ctl, log_every=1).run
     lead = RM.touchdown_lead(ctl.decisions, r.t, r.contact)
     strides, struck = RM.strides_of(ctl.decisions, gait.model, gait.params, lead=lead)
@@ -37,7 +37,7 @@ def run(gait, duration: float, seed: int, monotone: bool, retime: bool) -> dict:
                          "flight_time_ms": None if d.get("flight_time") is None else 1e3 * d["flight_time"],
                          "overshoot_deg": d["swing_overshoot_deg"], "lead_ms": 1e3 * float(lead[i])})
     ok = lead[np.isfinite(lead)]
-    return {"monotone_swing": monotone, "retime_placeholder": retime, "fell": bool(r.summary["fell"]), "decisions": len(ctl.decisions),
+    return {"retime_placeholder": retime, "fell": bool(r.summary["fell"]), "decisions": len(ctl.decisions),
             "strides": 0 if strides is None else len(strides), "struck": int(struck.sum()),
             "early_contacts": int(np.sum(ok > RM.STRIKE_MARGIN)),
             "max_lead_ms": 1e3 * float(np.max(ok)) if ok.size else None,
@@ -45,8 +45,8 @@ def run(gait, duration: float, seed: int, monotone: bool, retime: bool) -> dict:
             "mean_speed": float(r.summary["mean_speed"]), "events": rows}
 
 
-#: (monotone_swing, retime_placeholder): the controller before the fix, each part, both (the default)
-VARIANTS = ((False, False), (True, False), (False, True), (True, True))
+#: retime_placeholder: the controller before the fix (False), the default (True)
+VARIANTS = (False, True)
 
 
 def main() -> None:
@@ -56,12 +56,13 @@ def main() -> None:
     ap.add_argument("--json", action="store_true", help="print JSON")
     a = ap.parse_args()
     gait = export_gait(load("rslip"), robot("rhex2014"), 1.5, math.radians(10.0), cycles=2)
-    out = [run(gait, a.duration, a.seed, m, r) for m, r in VARIANTS]
+    out = [run(gait, a.duration, a.seed, r) for r in VARIANTS]
     if a.json:
         print(json.dumps(out, indent=1))
         return
     for o in out:
-        print(f"{'monotone' if o['monotone_swing'] else 'quintic '} {'retimed' if o['retime_placeholder'] else 'nominal'}: {o['strides']} strides, {o['struck']} struck, "
+        name = "re-timed placeholder" if o["retime_placeholder"] else "nominal placeholder "
+        print(f"{name}: {o['strides']} strides, {o['struck']} struck, "
               f"{o['early_contacts']} early contacts (max lead {o['max_lead_ms']:.1f} ms), max overshoot "
               f"{o['max_overshoot_deg']:.2f} deg, mean speed {o['mean_speed']:.4f} m/s, fell {o['fell']}")
         for e in o["events"]:

@@ -101,65 +101,12 @@ def peak_hip_rate(gait: Gait) -> float:
     return float(np.max(np.abs(gait.leg(t, acceleration=True)[1])))
 
 
-#: a re-planned swing passing beyond its touchdown angle by more than this is replaced, rad
-SWING_OVERSHOOT_TOL = math.radians(0.05)
-
-
 def swing_overshoot(q: np.ndarray, start, end) -> float:
     """How far a swing's angles ``q`` (rad) pass beyond its end angle ``end[0]`` in the leg's
     direction of turning (the sign of the end rate ``end[1]``, else of end − start), rad (0 if
     never). ``start``/``end``: (angle rad, rate rad/s, acceleration rad/s²)."""
     s = math.copysign(1.0, end[1]) if end[1] != 0 else math.copysign(1.0, end[0] - start[0])
     return max(0.0, float(np.max(s * (np.asarray(q, dtype=float) - end[0]))))
-
-
-def monotone_swing(t0: float, t1: float, y0, y1):
-    """A swing on [t0, t1] (s) from (angle, rate) y0 to y1 that turns one way only and does not
-    pass y1's angle: its rate is piecewise linear, one constant deceleration from y0's rate to a
-    lowest rate w_c ≥ 0 and one constant acceleration to y1's rate (a V), or, where even w_c = 0
-    turns too far, a deceleration to rest, a dwell and an acceleration to y1's rate, both at
-    A = (w0² + w1²)/(2 d) for the distance d. Its rates stay within [0, max(w0, w1)] (in the
-    turning direction): it respects any rate limit the quintic's ends respect. Angle and rate are
-    continuous (the acceleration jumps: the hips are position and rate servos).
-
-    Returns ``f(t) -> (q, q̇, q̈)`` like :func:`rslip.export.quintic`, or None where no such swing
-    exists (the leg turning away from the angle, already past it, or the V's lowest rate above
-    both ends': then the quintic does not overshoot)."""
-    s = math.copysign(1.0, y1[1]) if y1[1] != 0 else math.copysign(1.0, y1[0] - y0[0])
-    d, w0, w1, T = s * (y1[0] - y0[0]), s * y0[1], s * y1[1], t1 - t0
-    if not (d > 0 and w0 >= 0 and w1 >= 0 and T > 0 and w0 + w1 > 0):
-        return None
-    d0 = (w0 * w0 + w1 * w1) * T / (2 * (w0 + w1))   # the distance of the V through rest
-    if d <= d0:   # rest, dwell, accelerate
-        A = (w0 * w0 + w1 * w1) / (2 * d)
-        ta, tb = w0 / A, T - w1 / A
-        wc = 0.0
-    else:   # the V: (w0² + w1² − 2 wc²) T = 2 d (w0 + w1 − 2 wc), the root below min(w0, w1)
-        # 2 T wc² − 4 d wc + 2 d (w0 + w1) − T (w0² + w1²) = 0
-        a, b, c = 2 * T, -4 * d, 2 * d * (w0 + w1) - T * (w0 * w0 + w1 * w1)
-        disc = b * b - 4 * a * c
-        if disc < 0:
-            return None
-        wc = (-b - math.sqrt(disc)) / (2 * a)
-        if not 0 <= wc <= min(w0, w1):
-            return None
-        A = (w0 + w1 - 2 * wc) / T
-        if A <= 0:
-            return None
-        ta = tb = (w0 - wc) / A
-    da = 0.5 * (w0 + wc) * ta           # distance at the end of the deceleration
-    db = da + wc * (tb - ta)            # ... at the start of the acceleration
-
-    def fn(t):
-        u = np.clip(np.asarray(t, dtype=float) - t0, 0.0, T)
-        dec, mid, acc = u < ta, (u >= ta) & (u < tb), u >= tb
-        v = np.where(dec, w0 - A * u, np.where(mid, wc, wc + A * (u - tb)))
-        x = np.where(dec, w0 * u - 0.5 * A * u * u,
-                     np.where(mid, da + wc * (u - ta), db + wc * (u - tb) + 0.5 * A * (u - tb) ** 2))
-        acc_ = np.where(dec, -A, np.where(mid, 0.0, A))
-        return y0[0] + s * x, s * v, s * acc_
-
-    return fn
 
 
 @dataclass
@@ -392,9 +339,6 @@ class TemplateController:
 
     fast_plan: bool = True
     fast_deadbeat: bool = True
-    #: re-planned swings that would pass beyond the touchdown angle are replaced by
-    #: :func:`monotone_swing` (False: the quintic always, the controller before the fix)
-    monotone_swing: bool = True
     #: each tripod's placeholder swing is re-timed at its lift-off to the touchdown then expected
     #: (False: the nominal timing, the controller before the fix)
     retime_placeholder: bool = True
@@ -683,23 +627,15 @@ class TemplateController:
         return [(t_end, after), (t_next, hold)]
 
     def _swing(self, Y: str, t_lo: float, stance: _Stance, off: float):
-        """Y's swing from its command at ``t_lo`` to the stance's first hip state and its peak hip
-        rate, rad/s. The swing is the quintic, unless that passes beyond the touchdown angle
-        (more than :data:`SWING_OVERSHOOT_TOL`) and ``monotone_swing`` is set: then
-        :func:`monotone_swing` (the leg slows and arrives at the angle and rate without passing it).
-        ``self.last_overshoot``: the chosen swing's overshoot past the touchdown angle, rad."""
+        """Y's swing from its command at ``t_lo`` to the stance's first hip state (the quintic) and
+        its peak hip rate, rad/s; ``self.last_overshoot``: how far it passes beyond the touchdown
+        angle, rad (:func:`swing_overshoot`)."""
         q_td = tuple(float(a[0]) for a in stance.hip(np.array([stance.t0])))
         start, end = self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:])
         swing = quintic(t_lo, stance.t0, start, end)
-        ts = np.linspace(t_lo, stance.t0, SWING_SAMPLES)
-        over = swing_overshoot(swing(ts)[0], start, end)
-        if self.monotone_swing and over > SWING_OVERSHOOT_TOL:
-            alt = monotone_swing(t_lo, stance.t0, start, end)
-            if alt is not None:
-                swing, over = alt, swing_overshoot(alt(ts)[0], start, end)
-        self.last_overshoot = over
-        rate = float(np.max(np.abs(swing(ts)[1])))
-        return swing, rate
+        q, qd, _ = swing(np.linspace(t_lo, stance.t0, SWING_SAMPLES))
+        self.last_overshoot = swing_overshoot(q, start, end)
+        return swing, float(np.max(np.abs(qd)))
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
         x_td = self.model.native("touchdown")(v, alpha, beta, self.p)[0].ravel()
