@@ -15,7 +15,11 @@ Here the hip commands are planned stride by stride instead (:class:`TemplateCont
    quintic, as in the export); its stance is the template's stance from the predicted touchdown
    state (the model's hip map of the accurate stride's dense stance, sampled every
    :data:`STANCE_SAMPLE` s and interpolated by cubic Hermite), and after it a placeholder swing
-   to the nominal next touchdown, re-planned at the next decision. The stance is planned at the
+   to the nominal next touchdown, re-planned at the next decision. At this decision the tripod
+   that has just lifted off gets its own placeholder re-timed to reach the nominal touchdown one
+   predicted flight after the other tripod's planned lift-off (timed for the template's flight,
+   the robot's longer flights brought the leg near its touchdown angle too early, and the late
+   re-plan overshot it and struck the floor early: docs/control.md, "Struck strides"). The stance is planned at the
    target's energy: planned at the measured speed, the hips fed the speed back and the robot ran
    away (to 1.7 m/s at a 1.5 m/s gait).
 
