@@ -605,12 +605,12 @@ class TemplateController:
                         + self._placeholder(t_end, start, off, t_next))
         # X has just lifted off: its placeholder swing is re-timed to the touchdown now expected, one
         # flight (the one just predicted) after Y's planned lift-off (the nominal timing assumes the
-        # template's stance and flight; the robot's flights run up to ~30 ms longer, and a swing
+        # template's stance and flight; the robot's flights run up to ~35 ms longer, and a swing
         # timed for the nominal one arrives near its touchdown angle too early)
         if self.retime_placeholder and self._lo.get(X) is not None and self._lo[X][0] <= t_lo:
             t0x, startx, offx = self._lo[X]
-            t_f = rec.get("flight_time", self.gait.flight_time) if not rec["fallback"] else self.gait.flight_time
-            t_nx = max(t_end + float(t_f), t0x + 1e-3)
+            t_f = self.gait.flight_time if rec["fallback"] else float(rec.get("flight_time", self.gait.flight_time))  # type: ignore[arg-type]
+            t_nx = max(t_end + t_f, t0x + 1e-3)
             rec["placeholder_shift"] = t_nx - (t0x + self.gait.stance_time + 2 * self.gait.flight_time)
             self.plan[X] = [p for p in self.plan[X] if p[0] < t0x] + self._placeholder(t0x, startx, offx, t_nx)
         self.next_event = (Y, t_end)
