@@ -37,21 +37,33 @@ def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
         S.survival([-0.01], [0], model="rslip")
 
 
+def _closed(gait, floor, *, retime: bool, max_hip_rate=None):
+    ctl = FB.TemplateController(gait, max_hip_rate=max_hip_rate)
+    ctl.retime_placeholder = retime
+    return FB.simulate_with(gait, 2.0, ctl, floor=floor)
+
+
 def test_rate_limit_keeps_replanned_swings_within_reach():
-    """On this ±1 cm floor, the closed loop without the limit re-plans a swing at 20,000 deg/s
-    (ten times the export's peak) and its hips push hundreds of N m; with it, every swing it
-    plans stays under the limit and the hip torque stays that of a trot."""
+    """On this ±1 cm floor, the closed loop without the limit (and with the placeholder swings at
+    the nominal timing, as before their re-timing) re-plans a swing at 20,000 deg/s (ten times the
+    export's peak) and its hips push hundreds of N m; with the limit, every swing it plans stays
+    under it and the hip torque stays that of a trot. With the placeholders re-timed (the default)
+    the unlimited closed loop plans no swing above the limit here: the extreme swings came from
+    legs that had reached their touchdown angle too early (docs/control.md, "Struck strides")."""
     gait = export_gait(load("rslip"), robot("rhex2014"), 1.5, math.radians(10), cycles=2)
     floor = FB.floor_for(0.01, 0, 1.5, 2.0)
     peak = FB.peak_hip_rate(gait)
-    free = FB.simulate_closed_loop(gait, 2.0, floor=floor, max_hip_rate=math.inf)
-    lim = FB.simulate_closed_loop(gait, 2.0, floor=floor)
+    free = _closed(gait, floor, retime=False, max_hip_rate=math.inf)
+    lim = _closed(gait, floor, retime=False)
     assert max(d["swing_peak_rate_deg_s"] for d in free.decisions) > 5 * math.degrees(peak)
     assert not any(d["swing_limited"] for d in free.decisions)
     limit = math.degrees(FB.SWING_RATE_FACTOR * peak)
     assert any(d["swing_limited"] for d in lim.decisions)
     assert all(d["swing_peak_rate_deg_s"] <= limit for d in lim.decisions if not d["fallback"])
     assert lim.run.summary["hip_torque_max"] < free.run.summary["hip_torque_max"] / 5
+    retimed = _closed(gait, floor, retime=True, max_hip_rate=math.inf)
+    assert max(d["swing_peak_rate_deg_s"] for d in retimed.decisions) < limit
+    assert retimed.run.summary["hip_torque_max"] < free.run.summary["hip_torque_max"] / 5
 
 
 def test_cli_survival_hexapod_json(capsys, tmp_path):
