@@ -18,7 +18,10 @@ still turning fast) overshot the touchdown angle and put the rim on the floor ea
 landing angle and time than the stride's β (about 5 % of the strides at β* ± 1°; each loses 6–9 %
 of its speed). A struck stride is not a stride of the map (its β is not the one it landed at);
 :class:`RobotFit` keeps it out of the fit and reports the held-out errors with and without the
-struck ones (docs/control.md). Units SI (m/s, rad, s).
+struck ones (docs/control.md). The cause, the placeholder swing timed for the template's
+flight rather than the robot's, is fixed in :class:`rslip.feedback.TemplateController`
+(``retime_placeholder``): the probing runs measured since have no struck stride (docs/control.md,
+"Struck strides"). Units SI (m/s, rad, s).
 """
 from __future__ import annotations
 
