@@ -20,7 +20,7 @@ of its speed). A struck stride is not a stride of the map (its β is not the one
 :class:`RobotFit` keeps it out of the fit and reports the held-out errors with and without the
 struck ones (docs/control.md). The cause, the placeholder swing timed for the template's
 flight rather than the robot's, is fixed in :class:`rslip.feedback.TemplateController`
-(``retime_placeholder``): the probing runs measured since have no struck stride (docs/control.md,
+(``retime_placeholder``): four 20 s probing runs measured with it have no struck stride (docs/control.md,
 "Struck strides"). Units SI (m/s, rad, s).
 """
 from __future__ import annotations
