@@ -15,7 +15,11 @@ Here the hip commands are planned stride by stride instead (:class:`TemplateCont
    quintic, as in the export); its stance is the template's stance from the predicted touchdown
    state (the model's hip map of the accurate stride's dense stance, sampled every
    :data:`STANCE_SAMPLE` s and interpolated by cubic Hermite), and after it a placeholder swing
-   to the nominal next touchdown, re-planned at the next decision. The stance is planned at the
+   to the nominal next touchdown, re-planned at the next decision. At this decision the tripod
+   that has just lifted off gets its own placeholder re-timed to reach the nominal touchdown one
+   predicted flight after the other tripod's planned lift-off (timed for the template's flight,
+   the robot's longer flights brought the leg near its touchdown angle too early, and the late
+   re-plan overshot it and struck the floor early: docs/control.md, "Struck strides"). The stance is planned at the
    target's energy: planned at the measured speed, the hips fed the speed back and the robot ran
    away (to 1.7 m/s at a 1.5 m/s gait).
 
@@ -99,6 +103,14 @@ def peak_hip_rate(gait: Gait) -> float:
     """The export's fastest hip rate over one leg cycle, rad/s (its swing's peak)."""
     t = np.linspace(0.0, 2 * gait.period, 2001)
     return float(np.max(np.abs(gait.leg(t, acceleration=True)[1])))
+
+
+def swing_overshoot(q: np.ndarray, start, end) -> float:
+    """How far a swing's angles ``q`` (rad) pass beyond its end angle ``end[0]`` in the leg's
+    direction of turning (the sign of the end rate ``end[1]``, else of end − start), rad (0 if
+    never). ``start``/``end``: (angle rad, rate rad/s, acceleration rad/s²)."""
+    s = math.copysign(1.0, end[1]) if end[1] != 0 else math.copysign(1.0, end[0] - start[0])
+    return max(0.0, float(np.max(s * (np.asarray(q, dtype=float) - end[0]))))
 
 
 @dataclass
@@ -331,6 +343,10 @@ class TemplateController:
 
     fast_plan: bool = True
     fast_deadbeat: bool = True
+    #: each tripod's placeholder swing is re-timed at its lift-off to the touchdown then expected
+    #: (False: the nominal timing, the controller before the fix)
+    retime_placeholder: bool = True
+    last_overshoot: float = 0.0
 
     def __init__(self, gait: Gait, policy: C.Policy = ROBOT_POLICY, spec: HexapodSpec = HexapodSpec(),
                  terrain_map: HeightField | None = None, max_hip_rate: float | None = None,
@@ -365,6 +381,7 @@ class TemplateController:
         self.decisions: list[dict] = []
         self._window: tuple | None = None   # (the policy's table, its window's touchdown heights)
         self._ids: dict[str, tuple[int, int]] = {}
+        self._lo: dict[str, tuple] = {}   # per tripod: its planned lift-off (s), hip state there, offset
         cx, cz = rim_center(self.robot)
         self._center_local = np.array([cx, 0.0, cz])
 
@@ -563,6 +580,7 @@ class TemplateController:
             assert stance is not None
             swing, rate = self._swing(Y, t_lo, stance, off)
             rec["swing_peak_rate_deg_s"] = math.degrees(rate)
+        rec["swing_overshoot_deg"] = math.degrees(self.last_overshoot)
         self.decisions.append(rec)
         self.cycles[Y] += 1
         t_end = stance.t0 + stance.duration
@@ -573,27 +591,48 @@ class TemplateController:
 
         # after the stance: a placeholder swing to the nominal next touchdown (re-planned later)
         q_lo = tuple(float(a[0]) for a in stance.hip(np.array([t_end])))
-        nominal = self._nominal
+        start = (q_lo[0] + off, *q_lo[1:])
         t_next = t_end + self.gait.stance_time + 2 * self.gait.flight_time
+        self._lo[Y] = (t_end, start, off)
+        self.plan[Y] = ([p for p in self.plan[Y] if p[0] < t_lo] + [(t_lo, swing), (stance.t0, stance_fn)]
+                        + self._placeholder(t_end, start, off, t_next))
+        # X has just lifted off: its placeholder swing is re-timed to the touchdown now expected, one
+        # flight (the one just predicted) after Y's planned lift-off (the nominal timing assumes the
+        # template's stance and flight; the robot's flights run up to ~35 ms longer, and a swing
+        # timed for the nominal one arrives near its touchdown angle too early)
+        if self.retime_placeholder and self._lo.get(X) is not None and self._lo[X][0] <= t_lo:
+            t0x, startx, offx = self._lo[X]
+            t_f = self.gait.flight_time if rec["fallback"] else float(rec.get("flight_time", self.gait.flight_time))  # type: ignore[arg-type]
+            t_nx = max(t_end + t_f, t0x + 1e-3)
+            rec["placeholder_shift"] = t_nx - (t0x + self.gait.stance_time + 2 * self.gait.flight_time)
+            self.plan[X] = [p for p in self.plan[X] if p[0] < t0x] + self._placeholder(t0x, startx, offx, t_nx)
+        self.next_event = (Y, t_end)
+
+    def _placeholder(self, t_end: float, start, off: float, t_next: float) -> list:
+        """The placeholder swing from a stance's end (time s, hip state ``start`` with the cycle
+        offset ``off``) to the nominal touchdown at ``t_next`` (s), then turning on at its rate: the
+        plan's pieces [(start time, fn)]."""
+        nominal = self._nominal
         q_next = nominal[0] + off - 2 * math.pi
-        after = quintic(t_end, t_next, (q_lo[0] + off, *q_lo[1:]), (q_next, nominal[1], nominal[2]))
+        after = quintic(t_end, t_next, start, (q_next, nominal[1], nominal[2]))
         hold_rate = nominal[1]
 
         def hold(t):
             t = np.asarray(t, dtype=float)
             return q_next + hold_rate * (t - t_next), np.full(t.shape, hold_rate), np.zeros(t.shape)
 
-        self.plan[Y] = [p for p in self.plan[Y] if p[0] < t_lo] + [(t_lo, swing), (stance.t0, stance_fn),
-                                                                    (t_end, after), (t_next, hold)]
-        self.next_event = (Y, t_end)
+        return [(t_end, after), (t_next, hold)]
 
     def _swing(self, Y: str, t_lo: float, stance: _Stance, off: float):
         """Y's swing from its command at ``t_lo`` to the stance's first hip state (the quintic) and
-        its peak hip rate, rad/s."""
+        its peak hip rate, rad/s; ``self.last_overshoot``: how far it passes beyond the touchdown
+        angle, rad (:func:`swing_overshoot`)."""
         q_td = tuple(float(a[0]) for a in stance.hip(np.array([stance.t0])))
-        swing = quintic(t_lo, stance.t0, self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:]))
-        rate = float(np.max(np.abs(swing(np.linspace(t_lo, stance.t0, SWING_SAMPLES))[1])))
-        return swing, rate
+        start, end = self._eval(Y, t_lo), (q_td[0] + off, *q_td[1:])
+        swing = quintic(t_lo, stance.t0, start, end)
+        q, qd, _ = swing(np.linspace(t_lo, stance.t0, SWING_SAMPLES))
+        self.last_overshoot = swing_overshoot(q, start, end)
+        return swing, float(np.max(np.abs(qd)))
 
     def _stance(self, v, alpha, beta, t0) -> _Stance | None:
         x_td = self.model.native("touchdown")(v, alpha, beta, self.p)[0].ravel()

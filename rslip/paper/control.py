@@ -430,12 +430,11 @@ def section_control(out: Path, quick: bool) -> Section:
                 "1 m floor of before was left near 14 s, which counted as falls). With it, neither the closed loop "
                 "nor the export falls at ±4 mm, so the rough-floor row's acceptance (the closed loop survives where "
                 "the export falls) cannot be shown there. The robot's own α at β* differs from the template's "
-                "(13.22° against 10° on a flat floor), so each one-stride correction acts on a mismatched map "
-                "(docs/control.md). The survival rows run 4 seeds; the 20-seed sweep (docs/control.md, "
-                "\"Survival against the floor's height\") puts the export's h½ near 15.6 mm, where the deadbeat "
-                "on the template's map survives 1 of 20 against the export's 11; the closed loop's re-planned swing "
-                "is rate-limited (without the limit it whipped the legs at up to 110,000°/s and fell on every "
-                "±1 cm seed).")
+                "(the flat-floor row above), so each one-stride correction acts on a mismatched map "
+                "(docs/control.md). The survival rows run 4 seeds; the 20-seed sweeps and the export's h½ are in "
+                "docs/control.md (\"Survival against the floor's height\", \"Struck strides\"); the closed loop's "
+                "re-planned swing is rate-limited and its placeholder swing timed to the robot's predicted flight "
+                "(without the limit it whipped the legs at up to 110,000°/s and fell on every ±1 cm seed).")
     return sec
 
 
