@@ -15,6 +15,12 @@ step, the hip command set from Python before every physics step) unpacked in a t
 folder, or ``--baseline DIR``. Both codes get the same rough floor (the same seed and a 6 m
 width: the baseline's default floor was 1 m wide, which its robot stepped off near 14 s).
 
+The closed loop's controller changed after the speed-up (issue 17: the placeholder swing re-timed
+to the robot's predicted flight, ``TemplateController.retime_placeholder``, docs/control.md
+"Struck strides"): the summary against the baseline is checked on today's code with the old
+timing (``new``: the same controller, faster), and today's default controller (``retimed``) is
+timed beside it; a closed-loop row reaches the goal when both do.
+
 Tolerance (stated in docs/control.md): the summary is unchanged when the fall verdict is the
 same, the mean speed is within 1 % and the flight share within 0.02 (absolute; table 4's
 robots: 0.242 ± 0.073).
@@ -49,7 +55,8 @@ from rslip.export import export_gait
 from rslip.hexapod.terrain import rough_floor
 from rslip.model import load
 from rslip.robot import robot
-dur, h, seed, loop = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+dur, h, seed, loop, retime = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
+FB.TemplateController.retime_placeholder = retime == "1"   # an unused attribute on the baseline's code
 gait = export_gait(load("rslip"), robot("rhex2014"), 1.5, math.radians(10), cycles=2)
 floor = rough_floor(h, seed=seed, length=max(40.0, 2.5 * 1.5 * dur), width=6.0) if h > 0 else None
 c0, w0 = time.process_time(), time.perf_counter()
@@ -75,9 +82,10 @@ def _baseline(args) -> tuple[Path, tempfile.TemporaryDirectory | None]:
     return Path(tmp.name), tmp
 
 
-def _work(checkout: Path, args, loop: str, terrain: float) -> dict:
+def _work(checkout: Path, args, loop: str, terrain: float, retime: bool = False) -> dict:
     env = {**os.environ, "PYTHONPATH": str(checkout), "OMP_NUM_THREADS": "1"}
-    r = subprocess.run([sys.executable, "-c", WORKER, str(args.duration), str(terrain), str(args.seed), loop],
+    r = subprocess.run([sys.executable, "-c", WORKER, str(args.duration), str(terrain), str(args.seed), loop,
+                        "1" if retime else "0"],
                        env=env, capture_output=True, text=True, cwd=tempfile.gettempdir())
     if r.returncode:
         raise SystemExit(f"worker ({checkout}) failed:\n{r.stderr[-2000:]}")
@@ -96,16 +104,17 @@ def _same(old: dict, new: dict) -> bool:
 def _row(args, base: Path, terrain: float, loop: str) -> dict:
     """One row: the baseline and today's code interleaved round by round, the best CPU time of each."""
     best: dict = {}
+    runs = [("baseline", base, False), ("new", ROOT, False)] + ([("retimed", ROOT, True)] if loop == "closed" else [])
     for _ in range(args.rounds):
-        for name, checkout in (("baseline", base), ("new", ROOT)):
-            r = _work(checkout, args, loop, terrain)
+        for name, checkout, retime in runs:
+            r = _work(checkout, args, loop, terrain, retime)
             if name not in best or r["cpu"] < best[name]["cpu"]:
                 best[name] = r
     for r in best.values():
         r["real_time_factor"] = r["duration"] / r["cpu"]
     best["speedup"] = best["baseline"]["cpu"] / best["new"]["cpu"]
     best["within_tolerance"] = _same(best["baseline"], best["new"])
-    best["real_time_goal"] = best["new"]["real_time_factor"] >= REAL_TIME_GOAL
+    best["real_time_goal"] = all(best[n]["real_time_factor"] >= REAL_TIME_GOAL for n, _, _ in runs if n != "baseline")
     return best
 
 
@@ -146,7 +155,9 @@ def main(argv=None) -> int:
         floor = "flat" if not best["terrain"] else f"±{best['terrain']:g} m, seed {args.seed}"
         print(f"{best['loop']} loop, floor {floor}:")
         print(f"  {'':10s} {'cpu s':>7s} {'wall s':>7s} {'x real':>7s} " + " ".join(f"{k:>14s}" for k in KEYS))
-        for name in ("baseline", "new"):
+        for name in ("baseline", "new", "retimed"):
+            if name not in best:
+                continue
             r = best[name]
             vals = " ".join(f"{'-' if r[k] is None else (f'{r[k]:.4f}' if isinstance(r[k], float) else str(r[k])):>14}"
                             for k in KEYS)
