@@ -68,10 +68,11 @@ def test_rate_limit_keeps_replanned_swings_within_reach():
 
 def test_cli_survival_hexapod_json(capsys, tmp_path):
     argv = ["survival-hexapod", "--heights", "0", "--seeds", "0-1", "--duration", "0.4", "--controllers", "export",
-            "--workers", "1", "--json", "--out", str(tmp_path / "s.json")]
+            "--workers", "1", "--floor-width", "8", "--json", "--out", str(tmp_path / "s.json")]
     code = main(argv)
     out = json.loads(capsys.readouterr().out)
     assert code in (0, None)
+    assert out["floor_width"] == 8.0
     assert out["seeds"] == [0, 1] and out["controllers"]["export"]["rows"][0]["survived"] == 2
     assert json.loads((tmp_path / "s.json").read_text())["controllers"] == out["controllers"]
     assert main(argv + ["--resume"]) in (0, None)             # the kept run is reused
@@ -86,6 +87,7 @@ def test_cli_survival_hexapod_json(capsys, tmp_path):
     (("--heights", "0", "--map", "identified", "--identified", "/nonexistent/map.json"), "--identified"),
     (("--heights", "0", "--identified", "/nonexistent/map.json"), "--identified"),
     (("--heights", "0", "--resume"), "--resume"),
+    (("--heights", "0", "--floor-width", "0.5"), "--floor-width"),
 ])
 def test_cli_survival_hexapod_errors(capsys, argv, flag):
     try:

@@ -252,7 +252,8 @@ def cmd_survival_hexapod(args) -> None:
     try:
         res = S.survival(args.heights, args.seeds, model=args.model, speed=args.speed, alpha=math.radians(args.alpha),
                          duration=args.duration, controllers=ctl, workers=args.workers, progress=not args.json,
-                         parts=target, resume=args.resume, identified=args.identified, robot=args.robot)
+                         parts=target, resume=args.resume, identified=args.identified, robot=args.robot,
+                         floor_width=args.floor_width)
     except ValueError as e:   # a part folder of another sweep, or one without --resume
         raise CliError(str(e)) from None
     out = res.to_dict()
@@ -404,6 +405,9 @@ def register(sub) -> None:
                         "NAME-identified on the map of --identified)")
     p.add_argument("--identified", metavar="FILE.json",
                    help="the identified template written by `rslip identify --out` (with --map identified)")
+    p.add_argument("--floor-width", type=bounded(1.0, 200.0, unit="m"), metavar="M",
+                   help="the rough floor's width, m (default 6 m or a fifth of the run's distance, whichever is "
+                        "more); a run that reaches its edge counts as left_floor, not survived")
     p.add_argument("--workers", type=count(256), metavar="N", help="worker processes (default: every core)")
     p.add_argument("--plot", metavar="FILE.png", help="draw the survival share against h, one line per controller")
     p.add_argument("--out", metavar="FILE.json", help="write the result there; each finished run is kept in "
