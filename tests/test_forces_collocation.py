@@ -111,7 +111,7 @@ def test_collocation_agrees_with_shooting_on_the_gaits(i):
 @pytest.mark.slow
 def test_collocation_agrees_with_shooting_on_every_setting():
     assert len(DAMPED) >= 10 and len(CLOCK) >= 10
-    stable = {name: 0 for name in ("damped_rslip", "clock_slip")}
+    stable = {name: 0 for name, _, _ in SETTINGS}
     for i in range(len(SETTINGS)):
         fp = _check_setting(i)
         stable[SETTINGS[i][0]] += co.stable(load(SETTINGS[i][0]), fp)
