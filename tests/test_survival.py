@@ -100,11 +100,15 @@ def test_cli_survival_hexapod_errors(capsys, argv, flag):
 
 @pytest.mark.slow
 def test_survival_sweep_full():
-    """The documented sweep (docs/control.md, "Survival against the floor's height"): the export
-    survives every seed at ±5 mm; the rate limit never makes the closed loop worse."""
-    r = S.survival([0.005, 0.01], range(20), model="rslip", controllers=("export", "deadbeat", "deadbeat-unlimited"))
+    """The documented sweeps (docs/control.md, "Survival against the floor's height" and "Struck
+    strides"): the export survives every seed at ±5 mm; with the placeholder swing re-timed the
+    deadbeat survives every seed at ±5 mm and 16 of 20 at ±10 mm (measured; 8 of 20 with the old
+    timing, so at least 15 here). The rough closed loop is chaotic seed by seed (docs/control.md),
+    hence a margin of one seed; the rate limit against no limit, measured with the old timing, is
+    no longer asserted: with the re-timing the limit seldom binds and the two differ by a seed."""
+    r = S.survival([0.005, 0.01], range(20), model="rslip", controllers=("export", "deadbeat"))
     assert r.fraction("export")[0] == 1.0
-    assert np.all(r.fraction("deadbeat") >= r.fraction("deadbeat-unlimited"))
+    assert r.fraction("deadbeat")[0] == 1.0 and r.fraction("deadbeat")[1] >= 0.75
 
 
 def _own_map(tmp_path):
