@@ -297,3 +297,27 @@ def batched(f: ca.Function):
         driver = _DRIVER.format(name=f.name(), sz_arg=max(f.sz_arg(), 1), sz_res=max(f.sz_res(), 1),
                                 n_in=f.n_in(), n_out=f.n_out())
         return _load(f, NativeBatch, _InterpretedBatch, driver)
+
+
+def on_threads(work, threads: int) -> None:
+    """Run ``work(t)`` for t = 0 … threads − 1, each on its own thread (one call in this thread
+    when ``threads`` ≤ 1); the first exception of any thread is re-raised here, after all have
+    finished. For compiled calls that release the GIL (each ``t`` owns its buffers and counters)."""
+    if threads <= 1:
+        work(0)
+        return
+    errors: list[Exception] = []
+
+    def guarded(t):
+        try:
+            work(t)
+        except Exception as e:  # re-raised below, in the caller's thread
+            errors.append(e)
+
+    pool = [threading.Thread(target=guarded, args=(t,)) for t in range(threads)]
+    for th in pool:
+        th.start()
+    for th in pool:
+        th.join()
+    if errors:
+        raise errors[0]

@@ -23,7 +23,6 @@ import logging
 import platform
 import re
 import subprocess
-import threading
 from pathlib import Path
 
 import casadi as ca
@@ -243,24 +242,7 @@ class Kernel:
             if rc:
                 raise RuntimeError(f"{self.model.name} stance kernel failed ({rc})")
 
-        if threads <= 1:
-            work(0)
-        else:
-            errors = []
-
-            def guarded(t):
-                try:
-                    work(t)
-                except Exception as e:  # re-raised below, in the caller's thread
-                    errors.append(e)
-
-            pool = [threading.Thread(target=guarded, args=(t,)) for t in range(threads)]
-            for th in pool:
-                th.start()
-            for th in pool:
-                th.join()
-            if errors:
-                raise errors[0]
+        compiled.on_threads(work, threads)
         out["counters"] = dict(zip(COUNTERS, (int(c) for c in counters.sum(axis=0))))
         return out
 

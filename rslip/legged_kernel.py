@@ -36,7 +36,6 @@ import importlib.resources
 import logging
 import re
 import subprocess
-import threading
 
 import casadi as ca
 import numpy as np
@@ -341,24 +340,7 @@ class LeggedKernel:
             if rc:
                 raise RuntimeError(f"{self.model.name} legged kernel failed ({rc})")
 
-        if threads <= 1:
-            work(0)
-        else:
-            errors: list[Exception] = []
-
-            def guarded(t):
-                try:
-                    work(t)
-                except Exception as e:  # re-raised below, in the caller's thread
-                    errors.append(e)
-
-            pool = [threading.Thread(target=guarded, args=(t,)) for t in range(threads)]
-            for th in pool:
-                th.start()
-            for th in pool:
-                th.join()
-            if errors:
-                raise errors[0]
+        compiled.on_threads(work, threads)
         return {**i64, **f64, "s1": s1[:, :ns], "s_last": s_last[:, :ns], "ends1": ends,
                 "counters": dict(zip(COUNTERS, (int(c) for c in counters.sum(axis=0))))}
 
