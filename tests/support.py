@@ -37,3 +37,21 @@ def vertical_ground_force(model, params, r, n: int = 400):
     X = r.stance(np.linspace(0.0, r.stance_time, n))
     p = params.vector()
     return np.array([float(np.asarray(model.fn.grf(X[:, j], p)).ravel()[1]) for j in range(n)])
+
+
+def assert_legged_engine_agrees(m, p, section, S, energy) -> None:
+    """The batched legged engine against the accurate stride on the section states ``S`` (n, ns):
+    the same first-map status on ≥ 99 % of them, and on the first 100 the same steps-to-fall
+    (cap 24) on ≥ 99 and the same reason on ≥ 97."""
+    from rslip import sections
+    from rslip.legged_engine import LeggedEngine
+    from rslip.status import Status
+    r = LeggedEngine(m).section_maps(p, section, S, energy)
+    same = sum(int(sections.section_map(m, p, section, s, energy).status) == r.first_status[i]
+               for i, s in enumerate(S))
+    assert same >= 0.99 * len(S)
+    T = S[:100]
+    st = LeggedEngine(m).steps_to_fall(p, section, T, energy, cap=24)
+    ref = [sections.steps_to_fall(m, p, section, s, energy, cap=24) for s in T]
+    assert sum(a.steps == st.steps[i] for i, a in enumerate(ref)) >= 99
+    assert sum(int(a.reason or Status.OK) == st.status[i] for i, a in enumerate(ref)) >= 97

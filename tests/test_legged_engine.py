@@ -17,6 +17,8 @@ from rslip.legged_engine import UNREACHABLE, LeggedEngine, Unsupported
 from rslip.params import Params
 from rslip.status import Status
 
+from support import assert_legged_engine_agrees
+
 ALPHA_BOUND = math.radians(72.0546)
 
 
@@ -209,12 +211,4 @@ def test_engine_and_accurate_stride_agree_on_many_cells_and_their_steps_to_fall(
     rng = np.random.default_rng(16)
     m, p, section, energy, cells = SETTINGS[name]()
     S = cells(rng, 400)
-    r = LeggedEngine(m).section_maps(p, section, S, energy)
-    same = sum(int(sections.section_map(m, p, section, s, energy).status) == r.first_status[i]
-               for i, s in enumerate(S))
-    assert same >= 0.99 * len(S)
-    T = S[:100]
-    st = LeggedEngine(m).steps_to_fall(p, section, T, energy, cap=24)
-    ref = [sections.steps_to_fall(m, p, section, s, energy, cap=24) for s in T]
-    assert sum(a.steps == st.steps[i] for i, a in enumerate(ref)) >= 99
-    assert sum(int(a.reason or Status.OK) == st.status[i] for i, a in enumerate(ref)) >= 97
+    assert_legged_engine_agrees(m, p, section, S, energy)

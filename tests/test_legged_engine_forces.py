@@ -20,6 +20,8 @@ from rslip.legged_engine import LeggedEngine
 from rslip.params import Params
 from rslip.status import Status
 
+from support import assert_legged_engine_agrees
+
 pytestmark = pytest.mark.skipif(compiler() is None, reason="the legged kernel needs a C compiler")
 
 SI = dict(m=80.0, g=9.81, l0=1.0, k=2e4, alpha0=math.radians(69), c=50.0, tau_h=4.0)
@@ -182,12 +184,4 @@ def test_many_cells_and_their_steps_to_fall(name):
     rng = np.random.default_rng(16)
     m, p, section, cells = SETTINGS[name]()
     S = cells(rng, 400)
-    r = LeggedEngine(m).section_maps(p, section, S, None)
-    same = sum(int(sections.section_map(m, p, section, s, None).status) == r.first_status[i]
-               for i, s in enumerate(S))
-    assert same >= 0.99 * len(S)
-    T = S[:100]
-    st = LeggedEngine(m).steps_to_fall(p, section, T, None, cap=24)
-    ref = [sections.steps_to_fall(m, p, section, s, None, cap=24) for s in T]
-    assert sum(a.steps == st.steps[i] for i, a in enumerate(ref)) >= 99
-    assert sum(int(a.reason or Status.OK) == st.status[i] for i, a in enumerate(ref)) >= 97
+    assert_legged_engine_agrees(m, p, section, S, None)
