@@ -82,9 +82,9 @@ HEIGHTS_LANES = 16
 #: fixed RK4 steps (of STANCE_SAMPLE each) per call of the compiled stance planner
 PLAN_CHUNK = 200
 #: keys of a run's summary reported by :func:`compare`
-KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "model_speed", "speed_ratio",
-        "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift", "yaw_end_deg", "pitch_std_deg",
-        "roll_std_deg", "wall_time", "real_time_factor")
+KEYS = ("fell", "fall_time", "fall_cause", "fall_tilt_deg", "left_floor", "left_floor_time", "duration", "mean_speed",
+        "model_speed", "speed_ratio", "flight_share", "model_flight_share", "periods_with_flight", "lateral_drift",
+        "yaw_end_deg", "pitch_std_deg", "roll_std_deg", "wall_time", "real_time_factor")
 
 
 #: a re-planned swing may command at most this multiple of the export's peak hip rate (see
@@ -780,6 +780,9 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
     return out
 
 
+_CAUSE = {"body_contact": "the body touched the floor", "tilted": "the body tilted past 45°"}
+
+
 def summary_text(out: dict) -> str:
     """A few lines of :func:`compare`'s result."""
     lines = [f"hexapod {out['robot']} at {out['speed']:g} m/s, alpha {out['alpha_deg']:g}°, floor "
@@ -787,7 +790,8 @@ def summary_text(out: dict) -> str:
     for k in ("open_loop", "closed_loop"):
         if k in out:
             s = out[k]
-            end = (f"fell at {s['fall_time']:.2f} s" if s["fell"] else
+            end = (f"fell at {s['fall_time']:.2f} s ({_CAUSE.get(s.get('fall_cause'), 'fell')}, tilted "
+                   f"{s['fall_tilt_deg']:.1f}°)" if s["fell"] else
                    f"left the floor at {s['left_floor_time']:.2f} s" if s["left_floor"] else "no fall")
             lines.append(f"  {k.replace('_', ' ')}: {end}, speed {s['mean_speed']:.3f} m/s (model "
                          f"{s['model_speed']:.3f}), flight share {s['flight_share']:.3f} (model "

@@ -26,9 +26,9 @@ import numpy as np
 from rslip import sweep
 
 #: per-run quantities kept by the sweep (all floats; booleans as 0/1)
-RUN_KEYS = ("fell", "fall_time", "left_floor", "left_floor_time", "duration", "mean_speed", "flight_share",
-            "lateral_drift", "yaw_end_deg", "hip_torque_max", "decisions", "fallbacks", "swing_limited",
-            "swing_peak_rate_deg_s", "wall_time")
+RUN_KEYS = ("fell", "fall_time", "fell_body_contact", "fall_tilt_deg", "left_floor", "left_floor_time", "duration",
+            "mean_speed", "flight_share", "lateral_drift", "yaw_end_deg", "hip_torque_max", "decisions", "fallbacks",
+            "swing_limited", "swing_peak_rate_deg_s", "wall_time")
 
 
 @dataclass(frozen=True)
@@ -103,6 +103,7 @@ def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duratio
         s = entry.run(gait, floor, duration, stride_map=read_map(identified, robot_name))
     else:
         s = entry.run(gait, floor, duration)
+    s["fell_body_contact"] = s.get("fall_cause") == "body_contact"   # a fall at a touch of the body, not a tip-over
     return {k: np.array(float(s[k]) if s.get(k) is not None else math.nan) for k in RUN_KEYS}
 
 
@@ -149,6 +150,8 @@ class Survival:
                              "fraction": float(ok[i].mean()), "fell": int(fell.sum()),
                              "left_floor": int((r["left_floor"][i] > 0).sum()),
                              "fall_times": [round(float(t), 3) for t in r["fall_time"][i][fell]],
+                             "body_contact_falls": int((r["fell_body_contact"][i] > 0).sum()),
+                             "fall_tilts_deg": [round(float(t), 1) for t in r["fall_tilt_deg"][i][fell]],
                              "fallen_seeds": [int(s) for s in self.seeds[fell]],
                              "median_fall_time": float(np.median(r["fall_time"][i][fell])) if fell.any() else None,
                              "mean_speed": float(np.nanmean(r["mean_speed"][i])),
@@ -224,8 +227,8 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
     for (c, h, s), r in zip(jobs, res):
         i = int(np.flatnonzero(hs == h)[0])
         j = slice(None) if h == 0 else int(np.flatnonzero(sd == s)[0])
-        for k in RUN_KEYS:
-            runs[c][k][i, j] = float(r[k])
+        for k in RUN_KEYS:   # (a part kept by an older sweep may lack a key: NaN)
+            runs[c][k][i, j] = float(r[k]) if k in r else math.nan
     return Survival(hs, sd, tuple(controllers), runs,
                     {"model": model, "robot": robot, "speed": float(speed), "alpha_deg": math.degrees(alpha),
                      "duration": float(duration), "floor_width": floor_width, "map": map_params})

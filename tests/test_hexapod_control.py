@@ -64,6 +64,25 @@ def test_a_run_that_reaches_the_floors_edge_is_left_floor_not_a_fall(tmp_path):
     assert not s["left_floor"] and not s["fell"] and s["duration"] == pytest.approx(1.0)
 
 
+def test_a_fall_says_whether_the_body_touched_the_floor_or_tipped_over(tmp_path, monkeypatch):
+    """On a ±25 mm floor the export's body touches a bump within a second, barely tilted (a
+    ``body_contact`` fall at a few degrees of tilt); with the tilt threshold lowered to 1° the same
+    run is a ``tilted`` fall first, at a tilt past 1°, and earlier."""
+    from rslip.export import write_gait
+    from rslip.hexapod import simulate as S
+    gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
+    write_gait(gait, tmp_path / "g.csv")
+    floor = FB.floor_for(0.025, 13, 1.5, 20.0, 16.0)
+    s = S.simulate(tmp_path / "g.csv", 1.5, floor=floor, log_every=1).summary
+    assert s["fell"] and s["fall_cause"] == "body_contact" and 0 < s["fall_tilt_deg"] < 20
+    assert s["fall_time"] < 1.5
+    monkeypatch.setattr(S, "_COS_FALL", math.cos(math.radians(1.0)))
+    t = S.simulate(tmp_path / "g.csv", 1.5, floor=floor, log_every=1).summary
+    assert t["fell"] and t["fall_cause"] == "tilted" and t["fall_tilt_deg"] > 1.0 and t["fall_time"] < s["fall_time"]
+    flat = S.simulate(tmp_path / "g.csv", 0.5, log_every=5).summary
+    assert not flat["fell"] and flat["fall_cause"] is None and math.isnan(flat["fall_tilt_deg"])
+
+
 def test_feedback_command_runs_and_decides_each_stride():
     gait = export_gait(load("rslip"), ROBOT, 1.5, math.radians(10), cycles=2)
     res = FB.simulate_closed_loop(gait, 1.0)

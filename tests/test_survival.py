@@ -37,6 +37,16 @@ def test_sweep_on_the_flat_floor_survives_and_reports_every_run():
         S.survival([-0.01], [0], model="rslip")
 
 
+def test_sweep_counts_the_falls_at_a_touch_of_the_body_and_their_tilt():
+    """±30 mm, seed 1, a 16 m floor for a run of 1 s: the export's body touches a bump within half a
+    second, barely tilted; the row counts it among the falls as a body contact, with its tilt."""
+    r = S.survival([0.03], [1], model="rslip", duration=1.0, controllers=("export",), workers=1, progress=False,
+                   floor_width=16.0)
+    row = r.to_dict()["controllers"]["export"]["rows"][0]
+    assert row["fell"] == row["body_contact_falls"] == 1 and len(row["fall_tilts_deg"]) == 1
+    assert 0 < row["fall_tilts_deg"][0] < 20
+
+
 def _closed(gait, floor, *, retime: bool, max_hip_rate=None):
     ctl = FB.TemplateController(gait, max_hip_rate=max_hip_rate)
     ctl.retime_placeholder = retime

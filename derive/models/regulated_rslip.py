@@ -13,14 +13,21 @@ The mechanism is the R-SLIP's::
                    '.__.'
                  ------*------- ground
 
-The hip torque is the damped R-SLIP's clock-driven torque plus an energy regulator,
+The hip torque is the damped R-SLIP's clock-driven torque plus an energy regulator that acts
+through the loaded leg,
 
-    tau_h = tau_0 + tau_1 sin(omega_h t) - kappa (E_ref - E) theta_dot
+    tau_h = tau_0 + tau_1 sin(omega_h t) - kappa (E_ref - E) theta_dot lambda,
+    lambda = k_t (phi0 - phi) / (m g l0)
 
 (E: the mechanical energy, kinetic + gravity + spring, gravity from the ground; t: time since
-touchdown). The regulator's power kappa (E_ref - E) theta_dot^2 fills the stance up to E_ref when
-it has less and drains it when it has more, at a rate set by kappa: a stance that lands faster or
-slower than the reference's speed is pulled towards the reference stance. This is what the
+touchdown; lambda: the spring's torque over m g l0, the leg's load, zero at touchdown and at the
+spring's lift-off). The regulator's power kappa (E_ref - E) theta_dot^2 lambda fills the stance up
+to E_ref when it has less and drains it when it has more, at a rate set by kappa: a stance that
+lands faster or slower than the reference's speed is pulled towards the reference stance. The
+load factor lambda is what a hip can push on the ground through a compliant leg: without it the
+regulator's torque at the unloaded touchdown makes the ground pull on the rim, and every touchdown
+below E_ref fails (``ground_pull``; the hexapod's identified map refused every touchdown slower
+than its gait's, docs/control.md). This is what the
 simulated hexapod's position-servoed hips do: they play stances planned at the gait's energy,
 whatever the touchdown speed (docs/control.md, "A template identified from the robot").
 Forces beyond the spring: the Rayleigh dissipation D = c_t phi_dot^2 / 2 and the generalized force
@@ -42,7 +49,8 @@ rs = base.base
 m, g, theta_dot, l0, time_unit = rs.m, rs.g, rs.theta_dot, base.l0, base.time_unit
 
 energy = rs.T + rs.V
-tau_h = base.tau_h - kappa * (E_ref - energy) * theta_dot
+load = rs.k_t * (rs.phi0 - rs.phi) / (m * g * l0)   # the leg's load: the spring's torque over m g l0
+tau_h = base.tau_h - kappa * (E_ref - energy) * theta_dot * load
 
 robot = base.MODEL.robot
 assert robot is not None  # the base model maps a robot

@@ -37,6 +37,8 @@ MAX_DURATION = 60.0
 COMMAND_CHUNK = 10_000
 #: the body tilted past this angle from upright is a fall, deg
 FALL_TILT_DEG = 45.0
+#: the causes of a fall (``fall_cause``): the body tilted past FALL_TILT_DEG, or it touched the floor
+FALLS = ("tilted", "body_contact")
 
 
 @dataclass
@@ -277,11 +279,14 @@ class _Ends:
             self.inner = (x0 + rad, x1 - rad, y0 + rad, y1 - rad)
 
     def __call__(self) -> str | None:
-        """``"fell"``, ``"left_floor"`` or None (``mj_rnePostConstraint`` must have run)."""
+        """A fall (``"tilted"``, ``"body_contact"``), ``"left_floor"`` or None
+        (``mj_rnePostConstraint`` must have run)."""
         q, f = self.qpos, self.cfrc
         x, y = float(q[4]), float(q[5])
-        if 1 - 2 * (x * x + y * y) < _COS_FALL or f[3] != 0 or f[4] != 0 or f[5] != 0:
-            return "fell"
+        if 1 - 2 * (x * x + y * y) < _COS_FALL:
+            return "tilted"
+        if f[3] != 0 or f[4] != 0 or f[5] != 0:
+            return "body_contact"
         if self.floor is None:
             return None
         px, py = float(self.xpos[0]), float(self.xpos[1])
@@ -316,8 +321,8 @@ def _steps(model, data, ids: _Ids, gait: gaitfile.GaitFile, n_steps: int, log_ev
     one at the constant rate of the period (the velocity actuator's target), inside MuJoCo
     (``mj_step`` with ``nstep``; no Python per physics step). ``q0``: the command at t = 0.
 
-    Returns (why it stopped early: ``"fell"``, ``"left_floor"`` or None; the time of that [s] or
-    NaN; wall time of the physics and logging [s]; render time [s]).
+    Returns (why it stopped early: a fall, ``"tilted"`` or ``"body_contact"``, ``"left_floor"`` or
+    None; the time of that [s] or NaN; wall time of the physics and logging [s]; render time [s]).
     """
     dt = model.opt.timestep
     T = control_steps * dt
@@ -388,6 +393,9 @@ def simulate(gait_csv, duration: float, *, spec: HexapodSpec = HexapodSpec(), se
             initial state.
 
     Summary keys: ``fell`` (the body touched the floor or tilted past 45°), ``fall_time``,
+    ``fall_cause`` (``"body_contact"`` or ``"tilted"``; None without a fall), ``fall_tilt_deg``
+    (the body's tilt from upright at the fall: a body that touched a bump of a rough floor
+    tilted by a few degrees, where a tip-over is at 45°),
     ``left_floor`` (the robot reached the edge of the height field: a corner of its footprint,
     :func:`rslip.hexapod.design.footprint`, beyond it; the run stops there and is not a fall),
     ``left_floor_time``, ``lateral_drift`` (m, sideways from the start) and ``yaw_end_deg``,
@@ -450,7 +458,12 @@ def _summary(run: HexapodRun, meta: dict, spec: HexapodSpec, settle_periods: int
     g = meta["gait"]
     a0, a1 = spec.arc_deg
     lo, hi, off_arc = arc_contacts
-    s = {"fell": end == "fell", "fall_time": t_end if end == "fell" else math.nan,
+    fell = end in FALLS
+    tilt = math.nan
+    if fell and run.t.size:   # the body's tilt from upright at the fall (its last sample)
+        tilt = math.degrees(math.acos(min(1.0, math.cos(run.pitch[-1]) * math.cos(run.roll[-1]))))
+    s = {"fell": fell, "fall_time": t_end if fell else math.nan, "fall_cause": end if fell else None,
+         "fall_tilt_deg": tilt,
          "left_floor": end == "left_floor", "left_floor_time": t_end if end == "left_floor" else math.nan,
          "duration": float(run.t[-1]) if run.t.size else 0.0, "requested_duration": duration,
          "template": g["template"], "speed_command": g["speed"], "alpha_deg": g["alpha_deg"], "beta_deg": g["beta_deg"],
