@@ -94,8 +94,9 @@ SWING_RATE_FACTOR = 1.5
 SWING_SAMPLES = 64
 #: on an identified map the deadbeat searches β within this of the map's β*, rad: the map is
 #: fitted on strides within a degree or two of it, and beyond the fitted region its strides may
-#: fail where the robot's do not (the identified template refused every β from 30° to 55° at a
-#: low-energy start, and the full table's only root, β = 16°, felled the robot at once)
+#: fail where the robot's do not (the first identified template, of the regulator's first law,
+#: refused every β from 30° to 55° at a low-energy start, and the full table's only root, β = 16°,
+#: felled the robot at once)
 MAP_BETA_SPAN = math.radians(8.0)
 
 
@@ -790,7 +791,7 @@ def summary_text(out: dict) -> str:
     for k in ("open_loop", "closed_loop"):
         if k in out:
             s = out[k]
-            end = (f"fell at {s['fall_time']:.2f} s ({_CAUSE.get(s.get('fall_cause'), 'fell')}, tilted "
+            end = (f"fell at {s['fall_time']:.2f} s ({_CAUSE.get(s.get('fall_cause'), 'cause unknown')}, tilted "
                    f"{s['fall_tilt_deg']:.1f}°)" if s["fell"] else
                    f"left the floor at {s['left_floor_time']:.2f} s" if s["left_floor"] else "no fall")
             lines.append(f"  {k.replace('_', ' ')}: {end}, speed {s['mean_speed']:.3f} m/s (model "

@@ -230,8 +230,9 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
 
 def read_map(path, robot_name: str) -> F.StrideMap:
     """The :class:`~rslip.feedback.StrideMap` of an identified template file written by ``rslip
-    identify --out`` (template, robot, params SI, touchdown_speed m/s); ValueError naming the
-    file and the field when it is not one, or was identified on another robot."""
+    identify --out`` (template, source, robot, params SI, touchdown_speed m/s); ValueError naming
+    the file and the field when it is not one, was identified on another robot, or on another
+    version of the template's equations (``source``, the SHA-256 of its generated file)."""
     import json
     from pathlib import Path
 
@@ -250,6 +251,12 @@ def read_map(path, robot_name: str) -> F.StrideMap:
     if not isinstance(speed, (int, float)) or not math.isfinite(speed) or speed <= 0:
         raise ValueError(f"{path}: touchdown_speed must be a positive number (m/s)")
     model = load(d["template"])
+    if d.get("source") != model.source:   # the template's equations changed since (or an unversioned file)
+        got = d.get("source")
+        raise ValueError(f"{path}: field 'source': identified on "
+                         + (f"another version of model {model.name} (SHA-256 {str(got)[:12]}…)" if got else
+                            "a model file of unknown version")
+                         + f", not today's generated/{model.name}.py ({model.source[:12]}…): identify it again")
     try:
         return F.StrideMap(model, Params.of(model, **d["params"]), float(speed))
     except (TypeError, ValueError) as e:

@@ -208,7 +208,8 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
             raise ValueError("identified: the *-identified controllers need the identified template's file")
         from rslip.robot_map import read_map
         smap = read_map(identified, robot)   # checked once here, read again in every chunk
-        map_params = {"template": smap.model.name, "params": smap.params.as_dict(), "speed": smap.speed}
+        map_params = {"template": smap.model.name, "source": smap.model.source, "params": smap.params.as_dict(),
+                      "speed": smap.speed}
         identified = str(identified)
     else:
         identified = None
@@ -219,16 +220,17 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
               for k, (c, h, s) in enumerate(jobs)]
     store = None
     if parts is not None:
-        key = {"jobs": jobs, "model": model, "robot": robot, "speed": speed, "alpha": alpha, "duration": duration,
-               "floor_width": floor_width, **({"map": map_params} if map_params is not None else {})}
+        key = {"jobs": jobs, "keys": RUN_KEYS, "model": model, "robot": robot, "speed": speed, "alpha": alpha,
+               "duration": duration, "floor_width": floor_width,
+               **({"map": map_params} if map_params is not None else {})}
         store = sweep.PartStore(parts, sweep.sweep_key(key))
     res = sweep.run(chunks, store=store, resume=resume, workers=workers, progress=progress, desc="hexapod runs")
     runs = {c: {k: np.full((hs.size, sd.size), np.nan) for k in RUN_KEYS} for c in controllers}
     for (c, h, s), r in zip(jobs, res):
         i = int(np.flatnonzero(hs == h)[0])
         j = slice(None) if h == 0 else int(np.flatnonzero(sd == s)[0])
-        for k in RUN_KEYS:   # (a part kept by an older sweep may lack a key: NaN)
-            runs[c][k][i, j] = float(r[k]) if k in r else math.nan
+        for k in RUN_KEYS:
+            runs[c][k][i, j] = float(r[k])
     return Survival(hs, sd, tuple(controllers), runs,
                     {"model": model, "robot": robot, "speed": float(speed), "alpha_deg": math.degrees(alpha),
                      "duration": float(duration), "floor_width": floor_width, "map": map_params})

@@ -12,7 +12,9 @@ re-finds every one); re-found when lift-off became the first zero of the leg for
 vertical ground force (every gait moved: the damped R-SLIP's six with tau0_tilde >= 0.6 from
 v* = 1.46-2.26 to 0.78-0.93 and by 9.3-17.1 deg in alpha*, its others by at most 0.11 in v* and
 2.6 deg, the clock-torqued SLIP's by at most 0.011 in v* and 0.53 deg). The energy-regulated R-SLIP's
-two gaits (issue 17 item 4, one setting with a stable and an unstable gait) were found the same way.
+two gaits (issue 17 item 4, one setting with a stable and an unstable gait) were found the same way,
+and re-found at kappa_tilde = 3 when its regulator came to act through the loaded leg (the first
+law's gaits were at kappa_tilde = 1).
 """
 
 SETTINGS = [

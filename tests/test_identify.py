@@ -1,4 +1,5 @@
 """Identification: a template fitted on strides of a known template recovers its parameters."""
+import json
 import math
 
 import numpy as np
@@ -97,6 +98,7 @@ def test_the_identify_command_fits_the_hexapods_strides(capsys, tmp_path):
     assert d["fit_errors"]["alpha_rms_deg"] < d["nominal_fit_errors"]["alpha_rms_deg"]
     saved = json.loads((tmp_path / "id.json").read_text())
     assert saved["params"]["k_t"] == d["params"]["k_t"] and saved["template"] == "regulated_rslip"
+    assert saved["source"] == load("regulated_rslip").source and saved["solver_status"] == d["status"]
 
 
 def test_the_target_at_a_speed_of_a_conservative_map_is_its_fixed_point():
@@ -114,13 +116,21 @@ def test_the_target_at_a_speed_of_a_conservative_map_is_its_fixed_point():
         C.target_at_speed(m, p, 1.5, a, fp.beta + math.radians(5), span=math.radians(1))
 
 
+SOURCE = load("damped_rslip").source
+
+
 @pytest.mark.parametrize("content, message", [
     ("{", "not JSON"),
     ('{"template": "damped_rslip", "robot": "other", "params": {}}', "identified on robot 'other'"),
-    ('{"template": "damped_rslip", "robot": "rhex2014", "params": {"k_t": 1}, "touchdown_speed": 1.5}',
-     "params: model damped_rslip: give parameter"),
+    (json.dumps({"template": "damped_rslip", "source": SOURCE, "robot": "rhex2014", "params": {"k_t": 1},
+                 "touchdown_speed": 1.5}), "params: model damped_rslip: give parameter"),
     ('{"template": "damped_rslip", "robot": "rhex2014", "params": {}, "touchdown_speed": -1}',
      "touchdown_speed must be a positive number"),
+    # a map of the template's equations before a change (or of unknown version) is another template
+    ('{"template": "damped_rslip", "source": "0123456789abcdef", "robot": "rhex2014", "params": {}, '
+     '"touchdown_speed": 1.5}', "field 'source': identified on another version of model damped_rslip (SHA-256 0123"),
+    ('{"template": "damped_rslip", "robot": "rhex2014", "params": {}, "touchdown_speed": 1.5}',
+     "field 'source': identified on a model file of unknown version"),
 ])
 def test_control_hexapod_refuses_a_bad_identified_file_in_one_line(capsys, tmp_path, content, message):
     from rslip.cli import main
@@ -166,8 +176,8 @@ def test_a_map_with_another_landing_angle_is_refused(capsys, tmp_path):
     from rslip.robot import robot
     p = Params.from_robot(load("clock_slip"), robot("rhex2014"))
     f = tmp_path / "slip.json"
-    f.write_text(json.dumps({"template": "clock_slip", "robot": "rhex2014", "params": p.as_dict(),
-                             "touchdown_speed": 1.57}))
+    f.write_text(json.dumps({"template": "clock_slip", "source": p.model.source, "robot": "rhex2014",
+                             "params": p.as_dict(), "touchdown_speed": 1.57}))
     code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--map", "identified", "--identified", str(f)])
     err = capsys.readouterr().err
     assert code == 2 and "--identified" in err and "its landing angle is not the gait's" in err, err

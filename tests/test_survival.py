@@ -126,7 +126,7 @@ def _own_map(tmp_path):
     from rslip.params import Params
     m = load("rslip")
     path = tmp_path / "map.json"
-    path.write_text(json.dumps({"template": "rslip", "robot": "rhex2014", "touchdown_speed": 1.5,
+    path.write_text(json.dumps({"template": "rslip", "source": m.source, "robot": "rhex2014", "touchdown_speed": 1.5,
                                 "params": Params.from_robot(m, robot("rhex2014")).as_dict()}))
     return path
 

@@ -20,16 +20,16 @@ through the loaded leg,
     lambda = k_t (phi0 - phi) / (m g l0)
 
 (E: the mechanical energy, kinetic + gravity + spring, gravity from the ground; t: time since
-touchdown; lambda: the spring's torque over m g l0, the leg's load, zero at touchdown and at the
-spring's lift-off). The regulator's power kappa (E_ref - E) theta_dot^2 lambda fills the stance up
-to E_ref when it has less and drains it when it has more, at a rate set by kappa: a stance that
-lands faster or slower than the reference's speed is pulled towards the reference stance. The
-load factor lambda is what a hip can push on the ground through a compliant leg: without it the
+touchdown; lambda: the spring's torque over m g l0, the leg's load, zero at touchdown). The
+regulator's power kappa (E_ref - E) theta_dot^2 lambda fills the stance up to E_ref when it has
+less and drains it when it has more, at a rate set by kappa: a stance that lands faster or slower
+than the reference's speed is pulled towards the reference stance. This is what the simulated
+hexapod's position-servoed hips do: they play stances planned at the gait's energy, whatever the
+touchdown speed (docs/control.md, "A template identified from the robot"). The load factor lambda
+is what a hip can push on the ground through a compliant leg: without it (the first law) the
 regulator's torque at the unloaded touchdown makes the ground pull on the rim, and every touchdown
 below E_ref fails (``ground_pull``; the hexapod's identified map refused every touchdown slower
-than its gait's, docs/control.md). This is what the
-simulated hexapod's position-servoed hips do: they play stances planned at the gait's energy,
-whatever the touchdown speed (docs/control.md, "A template identified from the robot").
+than its gait's, docs/control.md, "The regulator through the loaded leg").
 Forces beyond the spring: the Rayleigh dissipation D = c_t phi_dot^2 / 2 and the generalized force
 Q = (-tau_h, 0) on (theta, phi).
 

@@ -259,7 +259,9 @@ def cmd_survival_hexapod(args) -> None:
     out = res.to_dict()
     if target is not None:
         import json
-        target.write_text(json.dumps(out, indent=1))
+
+        from rslip.results import jsonable
+        target.write_text(json.dumps(jsonable(out), indent=1))
         out["out"] = str(target)
     lines = [f"hexapod at {args.speed:g} m/s, alpha {args.alpha:g}°, {args.duration:g} s, seeds "
              f"{args.seeds[0]}–{args.seeds[-1]} ({len(args.seeds)}): runs surviving per floor height ±h"]

@@ -190,11 +190,15 @@ def register(sub) -> None:
 
 
 def write_identified(path, fit, robot_name: str, speed: float) -> None:
-    """The identified template as JSON: its model, the robot, the fitted names, every parameter (SI)
-    and the robot's median touchdown speed over the strides (m/s, the policy's target speed)."""
-    Path(path).write_text(json.dumps(jsonable({"template": fit.params.model.name, "robot": robot_name,
+    """The identified template as JSON: its model and the SHA-256 of its generated file (``source``:
+    the same name with other equations is another template), the robot, the fitted names, every
+    parameter (SI), the robot's median touchdown speed over the strides (m/s, the policy's target
+    speed) and IPOPT's status of the fit."""
+    model = fit.params.model
+    Path(path).write_text(json.dumps(jsonable({"template": model.name, "source": model.source, "robot": robot_name,
                                                "free": list(fit.free), "params": fit.params.as_dict(),
-                                               "touchdown_speed": speed, "units": "SI (kg, m, s, rad)"}),
+                                               "touchdown_speed": speed, "solver_status": fit.status,
+                                               "units": "SI (kg, m, s, rad)"}),
                                      indent=2) + "\n")
 
 

@@ -112,7 +112,8 @@ def cmd_export(args) -> None:
 
 # --- hexapod --------------------------------------------------------------------------------------
 
-SUMMARY_TEXT = (("fell", "fell", "{}"), ("left_floor", "left the floor", "{}"),
+SUMMARY_TEXT = (("fell", "fell", "{}"), ("fall_cause", "fall: its cause", "{}"),
+                ("fall_tilt_deg", "fall: the body's tilt", "{:.1f}°"), ("left_floor", "left the floor", "{}"),
                 ("mean_speed", "mean speed", "{:.3f} m/s"),
                 ("model_speed", "model speed", "{:.3f} m/s"), ("flight_share", "flight share", "{:.3f}"),
                 ("model_flight_share", "model flight share", "{:.3f}"),
