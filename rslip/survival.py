@@ -137,6 +137,18 @@ class Survival:
         measured (None if it never does; the first height if it starts there)."""
         return half_height(self.heights, self.fraction(controller))
 
+    def _paired(self, controller: str, i: int) -> dict:
+        """Row i's seeds on which ``controller`` and the export part ways (the same floor, one
+        survives): ``survived_only_here`` and ``survived_only_export`` (empty for the export, or
+        without it in the sweep). Counts of 20 seeds at a height where some fall are samples of a
+        chaotic closed loop (docs/control.md); the seeds where two controllers differ say how much
+        of a count's difference is the floor and how much the controller."""
+        if controller == "export" or "export" not in self.runs:
+            return {}
+        here, ex = self.survived(controller)[i], self.survived("export")[i]
+        return {"survived_only_here": [int(s) for s in self.seeds[here & ~ex]],
+                "survived_only_export": [int(s) for s in self.seeds[ex & ~here]]}
+
     def to_dict(self) -> dict:
         """JSON-ready: settings, and per controller the survivors, fall times and drifts per height."""
         out: dict[str, Any] = {**self.settings, "heights": [float(h) for h in self.heights],
@@ -153,6 +165,7 @@ class Survival:
                              "body_contact_falls": int((r["fell_body_contact"][i] > 0).sum()),
                              "fall_tilts_deg": [round(float(t), 1) for t in r["fall_tilt_deg"][i][fell]],
                              "fallen_seeds": [int(s) for s in self.seeds[fell]],
+                             **self._paired(c, i),
                              "median_fall_time": float(np.median(r["fall_time"][i][fell])) if fell.any() else None,
                              "mean_speed": float(np.nanmean(r["mean_speed"][i])),
                              "max_abs_lateral_drift": float(np.nanmax(np.abs(r["lateral_drift"][i]))),

@@ -45,6 +45,24 @@ def test_sweep_counts_the_falls_at_a_touch_of_the_body_and_their_tilt():
     row = r.to_dict()["controllers"]["export"]["rows"][0]
     assert row["fell"] == row["body_contact_falls"] == 1 and len(row["fall_tilts_deg"]) == 1
     assert 0 < row["fall_tilts_deg"][0] < 20
+    assert "survived_only_export" not in row   # the export is not paired with itself
+
+
+def test_rows_pair_each_closed_loop_with_the_export_seed_by_seed():
+    """On the same floors, the seeds only one of the two survives: here the export falls on seeds
+    1 and 2, the deadbeat on 2 and 3, and seed 4 reaches the floor's edge under the deadbeat."""
+    seeds = np.arange(5)
+    def runs(fell, left=()):
+        r = {k: np.zeros((1, 5)) for k in S.RUN_KEYS}
+        r["fell"][0, list(fell)] = 1
+        r["left_floor"][0, list(left)] = 1
+        return r
+    res = S.Survival(np.array([0.01]), seeds, ("export", "deadbeat"),
+                     {"export": runs((1, 2)), "deadbeat": runs((2, 3), left=(4,))}, {})
+    rows = {c: v["rows"][0] for c, v in res.to_dict()["controllers"].items()}
+    assert rows["deadbeat"]["survived_only_here"] == [1] and rows["deadbeat"]["survived_only_export"] == [3, 4]
+    assert "survived_only_here" not in rows["export"]
+    assert rows["export"]["survived"] == 3 and rows["deadbeat"]["survived"] == 2
 
 
 def _closed(gait, floor, *, retime: bool, max_hip_rate=None):
