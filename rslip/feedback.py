@@ -728,14 +728,16 @@ def floor_for(terrain: float, seed: int, speed: float, duration: float,
 
 def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
              seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
-             perceive: bool = False, max_hip_rate: float | None = None, map: StrideMap | None = None) -> Pair:
+             perceive: bool = False, max_hip_rate: float | None = None, map: StrideMap | None = None,
+             floor_width: float | None = None) -> Pair:
     """The open-loop export and the closed loop of the gait at (speed m/s, alpha rad) on a flat
     (terrain = 0) or rough floor (node heights uniform in ±terrain m on a 0.1 m grid,
     :func:`rslip.hexapod.terrain.rough_floor` with ``seed``, 2.5 times the run's distance long and
-    :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the distance wide, whichever is more:
-    the robot drifted sideways by up to 7 % of its distance on ±4 mm floors), ``duration`` s each."""
+    ``floor_width`` m wide, default :data:`~rslip.hexapod.terrain.FLOOR_WIDTH` or a fifth of the
+    distance, whichever is more: the robot drifted sideways by up to 7 % of its distance on ±4 mm
+    floors, and by up to 7.75 m in 20 s on ±17.5 mm floors; :func:`floor_for`), ``duration`` s each."""
     gait = export_gait(model, robot, speed, alpha, cycles=2)
-    floor = floor_for(terrain, seed, speed, duration)
+    floor = floor_for(terrain, seed, speed, duration, floor_width)
     op = simulate_open_loop(gait, duration, floor=floor) if open_loop else None
     cl = simulate_closed_loop(gait, duration, floor=floor, policy=policy, perceive=perceive, max_hip_rate=max_hip_rate,
                               map=map)
@@ -745,13 +747,13 @@ def run_pair(model: Model, robot: Robot, speed: float, alpha: float, *, duration
 def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration: float = 20.0, terrain: float = 0.0,
             seed: int = 0, open_loop: bool = True, policy: C.Policy = ROBOT_POLICY,
             perceive: bool = False, max_hip_rate: float | None = None, map: StrideMap | None = None,
-            pair: Pair | None = None) -> dict:
+            floor_width: float | None = None, pair: Pair | None = None) -> dict:
     """:func:`run_pair` as a JSON-ready dict (speed m/s, angles deg, times s); ``pair``: the
     runs already made (the other arguments must be theirs); ``map`` (the policy's stride map,
     default the template's) is reported with its target gait."""
     pair = pair or run_pair(model, robot, speed, alpha, duration=duration, terrain=terrain, seed=seed,
                             open_loop=open_loop, policy=policy, perceive=perceive, max_hip_rate=max_hip_rate,
-                            map=map)
+                            map=map, floor_width=floor_width)
     out: dict[str, Any]
     out = {"model": model.name, "robot": robot.name, "speed": speed, "alpha_deg": math.degrees(alpha),
            "beta_deg": math.degrees(pair.gait.beta), "duration": duration, "policy": policy.kind,

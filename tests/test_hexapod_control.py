@@ -150,6 +150,11 @@ def test_cli_control_hexapod_json_reports_both_runs(capsys):
         assert run["fell"] is False and run["left_floor"] is False and abs(run["lateral_drift"]) < 0.05
     x0, x1, y0, y1 = out["terrain"]["bounds"]
     assert y0 <= -3 and y1 >= 3 and x1 > 1.5 * 0.6 * 2
+    assert {"fall_cause", "fall_tilt_deg"} <= set(out["closed_loop"]) and out["closed_loop"]["fall_cause"] is None
+    code = main(["control-hexapod", "--speed", "1.5", "--alpha", "10", "--duration", "0.3", "--terrain", "0.002",
+                 "--floor-width", "16", "--closed-only", "--json"])
+    wide = json.loads(capsys.readouterr().out)
+    assert code in (0, None) and wide["terrain"]["bounds"][2:] == [-8.0, 8.0]
 
 
 @pytest.mark.parametrize("argv, flag", [
@@ -159,6 +164,8 @@ def test_cli_control_hexapod_json_reports_both_runs(capsys):
     (("--robot", "nope"), "--robot"),
     (("--model", "nope"), "--model"),
     (("--alpha", "90"), "--alpha"),
+    (("--floor-width", "16"), "--floor-width"),
+    (("--terrain", "0.01", "--floor-width", "0.5"), "--floor-width"),
 ])
 def test_cli_control_hexapod_errors(capsys, argv, flag):
     try:

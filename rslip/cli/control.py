@@ -144,6 +144,8 @@ def cmd_control_hexapod(args) -> None:
     plot = output_path(args.plot, "--plot", suffixes=PLOT_SUFFIXES) if args.plot else None
     if args.perceive and args.terrain == 0:
         raise CliError("--perceive needs --terrain (a flat floor has nothing to perceive)")
+    if args.floor_width is not None and args.terrain == 0:
+        raise CliError("--floor-width needs --terrain (the flat floor is a plane without edges)")
     if not args.alpha < 90:
         raise CliError(f"--alpha: must be below 90 degrees, got {args.alpha:g}")
     model = model_of(args)
@@ -163,7 +165,8 @@ def cmd_control_hexapod(args) -> None:
         policy = C.Policy(HEXAPOD_POLICIES[args.policy], accurate=False)   # the engine's deadbeat root (feedback)
         rate = None if args.max_hip_rate is None else math.radians(args.max_hip_rate)
         kw = dict(duration=args.duration, terrain=args.terrain, seed=args.seed, open_loop=not args.closed_only,
-                  policy=policy, perceive=args.perceive, max_hip_rate=rate, map=stride_map)
+                  policy=policy, perceive=args.perceive, max_hip_rate=rate, map=stride_map,
+                  floor_width=args.floor_width)
         pair = run_pair(model, rob, args.speed, math.radians(args.alpha), **kw)
         out = compare(model, rob, args.speed, math.radians(args.alpha), pair=pair, **kw)
     except ExportError as e:
@@ -363,6 +366,10 @@ def register(sub) -> None:
                    help=f"rough floor: node heights uniform in ±H m on a 0.1 m grid (default 0: flat; at most "
                         f"{MAX_FLOOR:g})")
     p.add_argument("--seed", type=count(2**32 - 1, lo=0), default=0, metavar="S", help="floor seed (default 0)")
+    p.add_argument("--floor-width", type=bounded(1.0, 200.0, unit="m"), metavar="M",
+                   help="the rough floor's width, m (default 6 m or a fifth of the run's distance, whichever is "
+                        "more; another width is another floor for each seed); a run that reaches its edge reports "
+                        "left_floor")
     p.add_argument("--perceive", action="store_true",
                    help="the controller knows the floor height under the next footholds (terrain map)")
     p.add_argument("--closed-only", action="store_true", help="skip the open-loop run")
