@@ -299,6 +299,12 @@ def batched(f: ca.Function):
         return _load(f, NativeBatch, _InterpretedBatch, driver)
 
 
+def cores() -> int:
+    """The cores this process may run on (its CPU affinity, else the machine's count): the default
+    number of threads of the batched engines."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
 def on_threads(work, threads: int) -> None:
     """Run ``work(t)`` for t = 0 … threads − 1, each on its own thread (one call in this thread
     when ``threads`` ≤ 1); the first exception of any thread is re-raised here, after all have

@@ -20,7 +20,6 @@ its counters count stances and lift-offs only (the step counters are the kernel'
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,6 +27,7 @@ import numpy as np
 from rslip import kernel as kn
 from rslip.accurate import STRIDE_CAP, energy_scale, stride_from_state, touchdown_state
 from rslip.compat import deprecated
+from rslip.compiled import cores
 from rslip.model import Model
 from rslip.params import Params
 from rslip.rules import kernel_settings, touchdown_status
@@ -88,10 +88,6 @@ class BatchResult:
         return Status(int(self.status[i]))
 
 
-def _cores() -> int:
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-
-
 class BatchEngine:
     """Advance many strides of one model and parameter set at once.
 
@@ -150,7 +146,7 @@ class BatchEngine:
         v, alpha, beta = (np.ravel(a).astype(float) for a in np.broadcast_arrays(v, alpha, beta))
         n = v.size
         if self.kernel is not None:
-            threads = self.threads or _cores()
+            threads = self.threads or cores()
             threads = max(1, min(threads, -(-n // kn.LANES)))
             out = self.kernel.run(v, alpha, beta, self.p, self.cfg(int(cap)), int(cap), threads=threads)
         else:

@@ -27,13 +27,13 @@ Units are the parameters' (dimensionless, or SI); times in the parameters' time 
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from rslip import legged_kernel as lk
+from rslip.compiled import cores
 from rslip.legged import LeggedModel
 from rslip.legged_kernel import END_STALL, END_TIME, RECORDED, UNREACHABLE, Unsupported
 from rslip.params import Params
@@ -91,10 +91,6 @@ class SectionBatch:
     def reason(self, i: int) -> Status | None:
         """The :class:`rslip.status.Status` that ended cell ``i``'s run, or None where it was unreachable."""
         return None if int(self.status[i]) == UNREACHABLE else Status(int(self.status[i]))
-
-
-def _cores() -> int:
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
 class LeggedEngine:
@@ -185,7 +181,7 @@ class LeggedEngine:
         scales = np.array([(q.time_scale, q.length_scale, q.mass * q.gravity * q.length_scale) for q in plist],
                           dtype=float).reshape(n, 3)
         stop = np.array([sec in stops for sec in m.sections], dtype=np.int64)
-        threads = max(1, min(self.threads or _cores(), -(-n // 16)))
+        threads = max(1, min(self.threads or cores(), -(-n // 16)))
         out = self.kernel.run(s, energy, P, scales, first=m.sections.index(first), stop=stop, crossings=crossings,
                               cap=int(cap), rtol=self.rtol, atol=self.atol, threads=threads)
         names = self._end_names()

@@ -228,6 +228,23 @@ def identify_robot(model: Model, robot: Robot, speed: float, alpha: float, templ
     return RobotFit(fit, gait, probes, strides, held, struck, held_all, affine, target)
 
 
+def write_map(path, fit: Identified, robot_name: str, speed: float) -> None:
+    """The identified template as the JSON :func:`read_map` reads: its model and the SHA-256 of its
+    generated file (``source``: the same name with other equations is another template), the
+    robot, the fitted names, every parameter (SI), the robot's median touchdown speed over the
+    strides (m/s, the policy's target speed) and IPOPT's status of the fit."""
+    import json
+    from pathlib import Path
+
+    from rslip.results import jsonable
+    model = fit.params.model
+    Path(path).write_text(json.dumps(jsonable({"template": model.name, "source": model.source, "robot": robot_name,
+                                               "free": list(fit.free), "params": fit.params.as_dict(),
+                                               "touchdown_speed": speed, "solver_status": fit.status,
+                                               "units": "SI (kg, m, s, rad)"}),
+                                     indent=2) + "\n")
+
+
 def read_map(path, robot_name: str) -> F.StrideMap:
     """The :class:`~rslip.feedback.StrideMap` of an identified template file written by ``rslip
     identify --out`` (template, source, robot, params SI, touchdown_speed m/s); ValueError naming

@@ -11,14 +11,12 @@ them. SI units (m/s, kg, m, N m, J); angles in degrees here.
 """
 from __future__ import annotations
 
-import json
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 
-from rslip.cli.common import CliError, add_json, bounded, count, emit, jsonable, output_path
+from rslip.cli.common import CliError, add_json, bounded, count, emit, output_path
 from rslip.model import available, load
 from rslip.robot import ROBOTS, robot
 
@@ -130,7 +128,7 @@ def cmd_identify(args) -> None:
             "units": {"speed": "m/s", "angles": "degree", "params": "SI (kg, m, s, rad)",
                       "errors": "alpha in degrees, v relative"}}
     if out is not None:
-        write_identified(out, fit, rob.name, rf.map_speed)
+        RM.write_map(out, fit, rob.name, rf.map_speed)
         data["out"] = str(out)
     e_fit, e_held = fit.fit, fit.held_out
     assert e_held is not None
@@ -187,19 +185,6 @@ def register(sub) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     add_json(p)
     p.set_defaults(fn=cmd_identify)
-
-
-def write_identified(path, fit, robot_name: str, speed: float) -> None:
-    """The identified template as JSON: its model and the SHA-256 of its generated file (``source``:
-    the same name with other equations is another template), the robot, the fitted names, every
-    parameter (SI), the robot's median touchdown speed over the strides (m/s, the policy's target
-    speed) and IPOPT's status of the fit."""
-    model = fit.params.model
-    Path(path).write_text(json.dumps(jsonable({"template": model.name, "source": model.source, "robot": robot_name,
-                                               "free": list(fit.free), "params": fit.params.as_dict(),
-                                               "touchdown_speed": speed, "solver_status": fit.status,
-                                               "units": "SI (kg, m, s, rad)"}),
-                                     indent=2) + "\n")
 
 
 def read_identified(path, robot_name: str):
