@@ -87,9 +87,10 @@ CONTROLLERS: dict[str, Controller] = {
 
 
 def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duration: float, controller: str,
-           h: float, seed: int, floor_width: float | None = None, identified: str | None = None) -> dict:
+           h: float, seed: int, floor_width: float | None = None, stride_map=None) -> dict:
     """One run (a picklable sweep chunk): the summary's :data:`RUN_KEYS` as 0-d float arrays;
-    ``identified``: the identified map's file, for the entries that invert it."""
+    ``stride_map``: the identified map (:class:`rslip.feedback.StrideMap`), for the entries that
+    invert it."""
     from rslip import feedback as FB
     from rslip.export import export_gait
     from rslip.model import load
@@ -98,9 +99,8 @@ def _chunk(model_name: str, robot_name: str, speed: float, alpha: float, duratio
     entry = CONTROLLERS[controller]
     floor = FB.floor_for(h, seed, speed, duration, floor_width)
     if entry.identified:
-        from rslip.robot_map import read_map
-        assert identified is not None  # checked by survival()
-        s = entry.run(gait, floor, duration, stride_map=read_map(identified, robot_name))
+        assert stride_map is not None  # checked by survival()
+        s = entry.run(gait, floor, duration, stride_map=stride_map)
     else:
         s = entry.run(gait, floor, duration)
     s["fell_body_contact"] = s.get("fall_cause") == "body_contact"   # a fall at a touch of the body, not a tip-over
@@ -137,15 +137,15 @@ class Survival:
         measured (None if it never does; the first height if it starts there)."""
         return half_height(self.heights, self.fraction(controller))
 
-    def _paired(self, controller: str, i: int) -> dict:
-        """Row i's seeds on which ``controller`` and the export part ways (the same floor, one
-        survives): ``survived_only_here`` and ``survived_only_export`` (empty for the export, or
-        without it in the sweep). Counts of 20 seeds at a height where some fall are samples of a
+    def _paired(self, controller: str, here: np.ndarray, ex: np.ndarray | None) -> dict:
+        """The seeds of a row on which ``controller`` and the export part ways (the same floor, one
+        survives; ``here``, ``ex``: their survivors, bool (S,), ``ex`` None without the export in
+        the sweep): ``survived_only_here`` and ``survived_only_export`` (nothing for the export
+        itself, or without it). Counts of 20 seeds at a height where some fall are samples of a
         chaotic closed loop (docs/control.md); the seeds where two controllers differ say how much
         of a count's difference is the floor and how much the controller."""
-        if controller == "export" or "export" not in self.runs:
+        if controller == "export" or ex is None:
             return {}
-        here, ex = self.survived(controller)[i], self.survived("export")[i]
         return {"survived_only_here": [int(s) for s in self.seeds[here & ~ex]],
                 "survived_only_export": [int(s) for s in self.seeds[ex & ~here]]}
 
@@ -153,6 +153,7 @@ class Survival:
         """JSON-ready: settings, and per controller the survivors, fall times and drifts per height."""
         out: dict[str, Any] = {**self.settings, "heights": [float(h) for h in self.heights],
                                "seeds": [int(s) for s in self.seeds], "unit": "m", "controllers": {}}
+        ex = self.survived("export") if "export" in self.runs else None
         for c in self.controllers:
             r, ok = self.runs[c], self.survived(c)
             rows = []
@@ -165,7 +166,7 @@ class Survival:
                              "body_contact_falls": int((r["fell_body_contact"][i] > 0).sum()),
                              "fall_tilts_deg": [round(float(t), 1) for t in r["fall_tilt_deg"][i][fell]],
                              "fallen_seeds": [int(s) for s in self.seeds[fell]],
-                             **self._paired(c, i),
+                             **self._paired(c, ok[i], None if ex is None else ex[i]),
                              "median_fall_time": float(np.median(r["fall_time"][i][fell])) if fell.any() else None,
                              "mean_speed": float(np.nanmean(r["mean_speed"][i])),
                              "max_abs_lateral_drift": float(np.nanmax(np.abs(r["lateral_drift"][i]))),
@@ -220,16 +221,15 @@ def survival(heights: Sequence[float], seeds: Sequence[int], *, model: str, spee
         if identified is None:
             raise ValueError("identified: the *-identified controllers need the identified template's file")
         from rslip.robot_map import read_map
-        smap = read_map(identified, robot)   # checked once here, read again in every chunk
+        smap = read_map(identified, robot)   # read and checked once, handed to the chunks
         map_params = {"template": smap.model.name, "source": smap.model.source, "params": smap.params.as_dict(),
                       "speed": smap.speed}
-        identified = str(identified)
     else:
-        identified = None
+        smap = None
     # the flat floor (h = 0) is the same for every seed: one run stands for all of them
     jobs = [(c, float(h), int(s)) for c in controllers for h in hs for s in (sd[:1] if h == 0 else sd)]
     chunks = [sweep.Chunk(k, _chunk, (model, robot, float(speed), float(alpha), float(duration), c, h, s,
-                                      floor_width, identified if CONTROLLERS[c].identified else None))
+                                      floor_width, smap if CONTROLLERS[c].identified else None))
               for k, (c, h, s) in enumerate(jobs)]
     store = None
     if parts is not None:

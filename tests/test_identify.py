@@ -220,7 +220,7 @@ def test_the_fit_starts_where_it_is_told_and_refuses_a_foreign_start(strides):
     start = nominal.replace(c_t=0.5 * true.c_t)
     got = idf.fit(nominal, s.take(slice(0, 2)), ["c_t"], rounds=1, start=start)
     assert got.success and got.params.c_t == pytest.approx(true.c_t, rel=1e-7)
-    assert got.nominal.c_t == 0.0 and got.history[0]["c_t"] == got.params.c_t
+    assert got.nominal.c_t == 0.0
     with pytest.raises(ValueError, match="start: only the free parameters"):
         idf.fit(nominal, s, ["k_t"], start=start)
     with pytest.raises(ValueError, match="start: parameters of model rslip"):

@@ -227,13 +227,9 @@ def _half_chunk(model_name: str, robot_name: str, target: C.Target, trials: int,
                 seed: int, iterations: int) -> dict:
     """The bisection of :func:`_terrain_rows` as a sweep chunk (sequential in itself, beside the
     other runs): the terrain height in [0, ``h_max``] where the open loop survives half the trials."""
-    model = load(model_name)
-    rob = Params.from_robot(model, robot(robot_name))
-
-    def open_survival(h):
-        G = C.rough_ground(trials, strides, h, seed=seed)
-        return C.run(model, rob, target, C.Policy("open"), strides=strides, trials=trials, ground=G,
-                     plant="engine").survival
+    def open_survival(h):   # the open loop's run of _terrain_chunk (it observes nothing: "seen" is C.run's default)
+        run = _terrain_chunk(model_name, robot_name, target, trials, strides, h, seed, "open", "seen")
+        return float(run["survival"])
 
     return {"h_half": np.asarray(_half_survival(open_survival, 0.0, h_max, iterations))}
 
