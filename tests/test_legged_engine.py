@@ -106,7 +106,7 @@ def test_steps_to_fall_grid_on_the_engine_equals_the_accurate_grid():
     assert fast.steps.values.max() == 6 and fast.steps.values.min() < 6  # the gait walks the cap, others fall
     low = section_grids.steps_to_fall(m, p, "vlo", 700.0, axes={"z": [0.978]}, state={"z_dot": 0.0}, cap=2,
                                       workers=1, progress=False)
-    assert low.reason.values[0] == section_grids.UNREACHABLE == UNREACHABLE and low.steps.values[0] == 0
+    assert low.reason.values[0] == UNREACHABLE and low.steps.values[0] == 0
 
 
 def test_return_map_grid_on_the_engine_equals_the_accurate_grid():
