@@ -20,6 +20,9 @@ from rslip.status import Status
 from support import assert_legged_engine_agrees
 
 ALPHA_BOUND = math.radians(72.0546)
+#: the tests that compare the compiled kernel with the accurate stride: without a C compiler the engine
+#: is the accurate stride itself, and they would compare it with itself
+needs_compiler = pytest.mark.skipif(compiler() is None, reason="the legged kernel needs a C compiler")
 
 
 def _walk():
@@ -54,6 +57,7 @@ def _compare(name, n, rng):
     return m, p, S, r, acc
 
 
+@needs_compiler
 @pytest.mark.parametrize("name", list(SETTINGS))
 def test_engine_follows_the_accurate_stride_over_random_section_states(name, rng):
     """Same status and phase ends on every cell; the next section state to 1e-11 (length scales, speed
@@ -79,6 +83,7 @@ def test_engine_follows_the_accurate_stride_over_random_section_states(name, rng
             assert r.end[i] is None and np.all(np.isnan(r.s_next[i]))
 
 
+@needs_compiler
 @pytest.mark.parametrize("name", list(SETTINGS))
 def test_energy_is_held_over_every_map(name, rng):
     """The engine's largest |E − E0| / (m g ℓ) at the events of each successful map is below 1e-9 and
@@ -91,6 +96,7 @@ def test_energy_is_held_over_every_map(name, rng):
         assert r.energy_rel_error[i] == pytest.approx(acc[i].run.energy_rel_error, abs=1e-12)
 
 
+@needs_compiler
 def test_steps_to_fall_grid_on_the_engine_equals_the_accurate_grid():
     """A VLO height × angle of attack grid around the walking gait (cap 6): identical steps and reasons
     on the engine and cell by cell on the accurate stride, the unreachable cell marked in both."""
@@ -109,6 +115,7 @@ def test_steps_to_fall_grid_on_the_engine_equals_the_accurate_grid():
     assert low.reason.values[0] == UNREACHABLE and low.steps.values[0] == 0
 
 
+@needs_compiler
 def test_return_map_grid_on_the_engine_equals_the_accurate_grid():
     m, p, *_ = _bound()
     kw = dict(axes={"pitch_dot": np.linspace(-0.6, -0.3, 4)}, state={"z": 1.0, "pitch": 0.0}, workers=1,
@@ -121,6 +128,7 @@ def test_return_map_grid_on_the_engine_equals_the_accurate_grid():
         np.testing.assert_allclose(fast[c].values, ref[c].values, rtol=0, atol=1e-11)
 
 
+@needs_compiler
 def test_steps_to_fall_carries_each_state_on_as_the_accurate_stride(rng):
     """Steps-to-fall from cells near the walking gait (cap 24), with per-cell energies and parameters:
     the same steps and last section state as rslip.sections.steps_to_fall on every cell, the same
@@ -143,6 +151,7 @@ def test_steps_to_fall_carries_each_state_on_as_the_accurate_stride(rng):
     assert r.steps.min() < 24 and r.steps.max() > 10  # off the unstable gait, cells fall after a while
 
 
+@needs_compiler
 def test_the_fallback_without_a_compiler_gives_the_kernels_outputs(rng):
     m, p, section, energy, cells = _walk()
     S = cells(rng, 4)
@@ -201,6 +210,7 @@ def test_grids_run_on_the_accurate_stride_without_a_compiler(tmp_path):
     assert steps == r.steps.tolist() and reason == r.status.tolist() and steps[1] == 3
 
 
+@needs_compiler
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(SETTINGS))
 def test_engine_and_accurate_stride_agree_on_many_cells_and_their_steps_to_fall(name):
