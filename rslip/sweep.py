@@ -8,7 +8,8 @@ checking that they belong to the same sweep), so no chunk is lost or computed tw
 sweep's metadata ``sweep.json`` (written atomically) holds the SHA-256 of every part: a part
 that is missing, unreadable or altered is recomputed, never merged. Without ``resume`` an
 existing part folder is refused rather than deleted. Ctrl-C ends a run with
-:class:`Interrupted`, its finished parts kept.
+:class:`Interrupted`, its finished parts kept; so does a worker process that dies (killed, out of
+memory, a crash in compiled code), with :class:`WorkerDied` instead of the pool's own error.
 
 Executors: ``workers=N`` local workers (default: every core) — processes, or threads with
 ``threads=True`` for chunks whose work runs in compiled code that releases the GIL (the batched
@@ -38,7 +39,7 @@ import shutil
 import tempfile
 import time
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
+from concurrent.futures import BrokenExecutor, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -69,6 +70,17 @@ class Interrupted(KeyboardInterrupt):
 
     def __init__(self, parts: Path | None, done: int, total: int):
         super().__init__(f"interrupted after {done} of {total} chunks")
+        self.parts, self.done, self.total = parts, done, total
+
+
+class WorkerDied(RuntimeError):
+    """A worker process of a sweep died (killed, out of memory, a crash in compiled code), so its pool
+    can run nothing more; ``parts`` is the folder holding the finished chunks (or None)."""
+
+    def __init__(self, parts: Path | None, done: int, total: int):
+        kept = f"; finished parts kept in {parts} (rerun with --resume)" if parts is not None else ""
+        super().__init__(f"a worker process died (killed, out of memory or crashed) after {done} of {total} "
+                         f"chunks{kept}")
         self.parts, self.done, self.total = parts, done, total
 
 
@@ -230,6 +242,8 @@ def run(chunks: list[Chunk], *, store: PartStore | None = None, resume: bool = F
                             f.cancel()
     except KeyboardInterrupt:
         raise Interrupted(None if store is None else store.dir, len(results), len(chunks)) from None
+    except BrokenExecutor:   # the pool is unusable: the shared one too, for every later sweep of its block
+        raise WorkerDied(None if store is None else store.dir, len(results), len(chunks)) from None
     finally:
         bar.close()
     return [results[c.index] for c in chunks]

@@ -1,4 +1,5 @@
 """Maps at scale: self-describing files, resume after a kill, Dask, return-map crossings."""
+import contextlib
 import json
 import os
 import signal
@@ -210,3 +211,18 @@ def test_sweeps_in_a_shared_pool_run_on_its_workers():
     assert set(a) | set(b) <= workers and len(workers) <= 2 and os.getpid() not in workers
     assert set(c) == {os.getpid()}              # threads run in this process
     assert S._SHARED.get() is None              # the block's pool is gone after it
+
+
+@pytest.mark.parametrize("shared", [False, True])
+def test_a_worker_that_dies_ends_the_sweep_with_its_parts_named(tmp_path, shared):
+    """A worker process killed mid-sweep (here it exits at once) breaks its pool: the sweep ends with
+    sweep.WorkerDied naming the parts folder and --resume, not the pool's BrokenProcessPool; in a
+    shared pool the block's next sweep says so too, instead of hanging."""
+    store = S.PartStore(tmp_path / "x.nc", "k")
+    chunks = [S.Chunk(0, os._exit, (3,)), S.Chunk(1, os._exit, (3,))]
+    with S.shared_pool(2) if shared else contextlib.nullcontext():
+        with pytest.raises(S.WorkerDied, match=r"worker process died .* parts kept in .*x\.nc\.parts.*--resume"):
+            S.run(chunks, store=store, progress=False, workers=None if shared else 2)
+        if shared:
+            with pytest.raises(S.WorkerDied, match="worker process died"):
+                S.run(chunks, progress=False)

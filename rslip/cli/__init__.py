@@ -14,7 +14,7 @@ import argparse
 import os
 import sys
 
-from rslip import __version__
+from rslip import __version__, sweep
 from rslip.cli import control, gaits, identify, leg, maps, model, paper, robot
 from rslip.cli.common import Parser, fail
 
@@ -44,6 +44,8 @@ def main(argv=None) -> int:
         return fail(args.command, f"interrupted{kept}", 130)
     except ValueError as e:
         return fail(args.command, str(e), 2)
+    except sweep.WorkerDied as e:
+        return fail(args.command, str(e), 1)
     except MemoryError:
         return fail(args.command, "out of memory: use a coarser grid or fewer strides", 1)
     except OSError as e:
