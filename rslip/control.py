@@ -644,11 +644,10 @@ def deadbeat(model: Model, params: Params, target: Target, flights: np.ndarray, 
         reach_hi[~np.isfinite(reach_hi)] = np.nan
     for i in full.tolist():
         r = R[i]
-        fin = np.isfinite(r)
-        br = np.flatnonzero(fin[:-1] & fin[1:] & (r[:-1] * r[1:] <= 0))
-        if br.size:
-            take(i, br[np.argmin(np.abs(0.5 * (table[br] + table[br + 1]) - guess[i]))], r)
-        elif fin.any():
+        j = nearest_bracket(table, r, float(guess[i]))   # the whole table: no sign change is left out
+        if j is not None:
+            take(i, j, r)
+        elif np.isfinite(r).any():
             beta[i] = table[np.nanargmin(np.abs(r))]
     # Illinois regula falsi on the engine, all bracketed flights at once
     act = np.flatnonzero(reached)
