@@ -8,6 +8,13 @@ the identified map ``--identified``), where e_i [m] is the height of hip i above
 of time constant ``--tau`` and is zero for a leg off the floor. ``--const`` alone measures how
 much a hip-angle offset moves the body (the flat floor, ``--height 0``).
 
+``--scheduled S`` replaces the law by one scheduled on each leg's phase: the hip's height error is
+divided by the rigid leg's ∂h/∂q = S ρ cos β_i (ρ the hip's distance from its rim centre, β_i the
+hip's angle on it above the horizontal, seen along the body's heading: about 49° at touchdown, 90°
+at mid-stance), δq_i = −K e_i / (∂h/∂q), only where |∂h/∂q| ≥ ``--min-authority`` and at most
+``--clip`` in size; K is then the share of the error corrected. S = +1 levels the body on the flat
+floor (its pitch and roll spreads fall), S = −1 tilts it.
+
 Not a command of rslip: a script for the docs' numbers, run from the repository's root, e.g.
 
     python docs/experiments/attitude_reflex.py --height 0.0175 --seeds 0-19 --K -3
@@ -31,8 +38,10 @@ class Reflex:
     """A feedback command (``block(times, model, data)``, :func:`rslip.hexapod.simulate.simulate`)
     adding the stance legs' offsets to an inner command, one control period at a time."""
 
-    def __init__(self, inner, K: float, D: float, const: float, tau: float, period: float):
+    def __init__(self, inner, K: float, D: float, const: float, tau: float, period: float,
+                 scheduled: float = 0.0, min_authority: float = 0.0, clip: float = math.inf):
         self.inner, self.K, self.D, self.const = inner, K, D, const
+        self.scheduled, self.min_authority, self.clip = scheduled, min_authority, clip
         self.blend = min(1.0, period / tau) if tau > 0 else 1.0
         self.cache, self.i, self.off, self.ready = None, 0, np.zeros(6), False
 
@@ -48,6 +57,11 @@ class Reflex:
             parts = (model.geom(g).name or "").split("_")
             if parts[0] in ("rim", "arc") and len(parts) > 1 and parts[1] in index and model.geom_contype[g]:
                 self.leg_of[g] = index[parts[1]]
+        from rslip.hexapod.design import rim_center
+        from rslip.robot import robot
+        cx, cz = rim_center(robot("rhex2014"))
+        self.centre = np.array([cx, 0.0, cz])            # the rim centre in its arc body's frame
+        self.arcs = np.array([model.body(f"arc_{LEG_TAGS[j]}").id for j in JOINTS])
         self.ready = True
 
     def block(self, times, model, data) -> np.ndarray:
@@ -65,13 +79,24 @@ class Reflex:
             k = max(self.leg_of[data.contact[c].geom1], self.leg_of[data.contact[c].geom2])
             if k >= 0:
                 on[k] = True
-        target = np.where(on, self.const + self.K * e + self.D * e_rate, 0.0)
+        if self.scheduled:
+            ahead = R[:, 0] * [1.0, 1.0, 0.0]
+            ahead /= np.linalg.norm(ahead)                  # the body's heading, horizontal
+            d = data.xpos[self.legs] - np.array([data.xpos[a] + data.xmat[a].reshape(3, 3) @ self.centre
+                                                 for a in self.arcs])   # hip − rim centre, world
+            beta = np.arctan2(d[:, 2], -(d @ ahead))
+            J = self.scheduled * np.linalg.norm(d, axis=1) * np.cos(beta)   # ∂h/∂q, m/rad
+            ok = np.abs(J) >= self.min_authority
+            dq = np.clip(np.where(ok, -self.K * e / np.where(ok, J, 1.0), 0.0), -self.clip, self.clip)
+            target = np.where(on, dq, 0.0)
+        else:
+            target = np.where(on, self.const + self.K * e + self.D * e_rate, 0.0)
         self.off += (target - self.off) * self.blend
         return (q + self.off)[None]
 
 
 def one(job: tuple) -> dict:
-    controller, h, seed, K, D, const, tau, width, identified = job
+    controller, h, seed, K, D, const, tau, width, identified, sched = job
     from rslip import control as C
     from rslip import feedback as FB
     from rslip import gaitfile
@@ -96,7 +121,7 @@ def one(job: tuple) -> dict:
             inner = FB.TemplateController(gait, C.Policy(controller, accurate=False),
                                           map=read_map(identified, "rhex2014")).block
         run = simulate(path, 20.0, floor=floor, log_every=3,
-                       command=Reflex(inner, K, D, const, tau, HexapodSpec().control_period))
+                       command=Reflex(inner, K, D, const, tau, HexapodSpec().control_period, *sched))
     s, later = run.summary, slice(len(run.pos) // 5, None)
     return {"seed": seed, "fell": bool(s["fell"]), "left_floor": bool(s["left_floor"]),
             "mean_speed": s["mean_speed"], "flight_share": s["flight_share"],
@@ -114,6 +139,10 @@ def main(argv=None) -> int:
     ap.add_argument("--const", type=float, default=0.0, help="constant offset of every stance leg, rad")
     ap.add_argument("--tau", type=float, default=0.01, help="the offset's filter time constant, s")
     ap.add_argument("--floor-width", type=float, default=16.0, help="m")
+    ap.add_argument("--scheduled", type=float, default=0.0, choices=(-1.0, 0.0, 1.0),
+                    help="the phase-scheduled law with this sign of ∂h/∂q (0: the plain law)")
+    ap.add_argument("--min-authority", type=float, default=0.6, help="scheduled law: least |∂h/∂q|, mm/deg")
+    ap.add_argument("--clip", type=float, default=4.0, help="scheduled law: largest offset, deg")
     ap.add_argument("--identified", default="docs/data/identified.json", help="the closed loop's identified map")
     a = ap.parse_args(argv)
     try:
@@ -121,14 +150,17 @@ def main(argv=None) -> int:
     except ValueError:
         print(f"--seeds: expected A-B, got {a.seeds!r}", file=sys.stderr)
         return 2
-    jobs = [(a.controller, a.height, s, a.K, a.D, a.const, a.tau, a.floor_width, a.identified)
+    sched = (a.scheduled, a.min_authority * 1e-3 * 180 / math.pi, math.radians(a.clip))
+    jobs = [(a.controller, a.height, s, a.K, a.D, a.const, a.tau, a.floor_width, a.identified, sched)
             for s in range(lo, hi + 1)]
     with mp.get_context("fork").Pool(2) as pool:
         res = pool.map(one, jobs, chunksize=1)
     fell, left = sum(r["fell"] for r in res), sum(r["left_floor"] for r in res)
     mean = {k: float(np.mean([r[k] for r in res])) for k in ("mean_speed", "flight_share", "z_mean",
                                                              "pitch_std_deg", "roll_std_deg")}
-    print(f"{a.controller} ±{a.height * 1e3:g} mm K={a.K:g} rad/m D={a.D:g} rad s/m const={a.const:g} rad: "
+    law = (f"scheduled S={a.scheduled:+g} K={a.K:g} (min {a.min_authority:g} mm/deg, clip {a.clip:g}°)"
+           if a.scheduled else f"K={a.K:g} rad/m D={a.D:g} rad s/m const={a.const:g} rad")
+    print(f"{a.controller} ±{a.height * 1e3:g} mm {law}: "
           f"survived {len(res) - fell - left}/{len(res)} (fell {fell}, left the floor {left}); "
           f"speed {mean['mean_speed']:.3f} m/s, flight share {mean['flight_share']:.3f}, "
           f"body height {mean['z_mean']:.4f} m (lowest {min(r['z_min'] for r in res):.4f} m), "
