@@ -286,3 +286,14 @@ def test_the_stride_cap_is_cap_with_strides_as_its_old_name():
                            timeout=120)
         assert r.returncode == 0, r.stderr
         assert json.loads(r.stdout)["steps"] == 5
+
+
+@pytest.mark.parametrize("args", [["models"], ["--help"]])
+def test_a_bad_generated_folder_is_one_line_on_every_command(tmp_path, args):
+    """RSLIP_GENERATED naming a folder without generated models: one line naming the variable and
+    exit 2, before any command runs (the parser lists the models)."""
+    import os
+    r = subprocess.run([sys.executable, "-m", "rslip.cli", *args], capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "RSLIP_GENERATED": str(tmp_path)})
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith("rslip: error: RSLIP_GENERATED=")

@@ -32,7 +32,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+    try:
+        parser = build_parser()   # it lists the models: a bad RSLIP_GENERATED folder fails here
+    except ValueError as e:
+        print(f"rslip: error: {e}", file=sys.stderr)
+        return 2
+    args = parser.parse_args(argv)
     try:
         args.fn(args)
     except BrokenPipeError:  # the reader went away (`rslip ... | head`): no traceback, no more output
