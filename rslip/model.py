@@ -296,6 +296,8 @@ def available_legged() -> tuple[str, ...]:
 def _load(name: str, folder: Path | None) -> Model:
     models = tuple(_package(folder).MODELS)
     if name not in models:
+        if name in getattr(_package(folder), "LEGGED_MODELS", ()):
+            raise ValueError(f"{name!r} is a legged model: use rslip.load_legged({name!r})")
         raise ValueError(f"unknown model {name!r}; available: {', '.join(models)}")
     mod = _module(name, folder)
     missing = [f for f in CONTRACT if not hasattr(mod, f)] + [c for c in ("PARAMS", "GROUPS") if not hasattr(mod, c)]

@@ -103,6 +103,8 @@ def test_bad_physical_parameters_and_presets():
         robot("nope")
     with pytest.raises(ValueError, match="unknown model"):
         load("snail")
+    with pytest.raises(ValueError, match=r"'bipedal_slip' is a legged model: use rslip.load_legged"):
+        load("bipedal_slip")
     with pytest.raises(ValueError, match="kt_tilde"):
         dimensionless("slip", 10, kt_tilde=3.0)
 
