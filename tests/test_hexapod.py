@@ -247,6 +247,8 @@ def test_cli_hexapod_bad_file_names_the_file(gait_csv, bad_gait, tmp_path):
         _run(["hexapod", str(path), "--duration", "0.1"])
     with pytest.raises(CliError, match="none.csv: gait file does not exist"):
         _run(["hexapod", str(tmp_path / "none.csv")])
+    with pytest.raises(CliError, match=r"--settle: 1000 model periods \(.* s\) leave nothing of the 0.5 s run"):
+        _run(["hexapod", str(gait_csv), "--duration", "0.5", "--settle", "1000"])
 
 
 @pytest.mark.parametrize("argv", [["--duration", "1e300"], ["--duration", "nan"], ["--settle", "-1"],

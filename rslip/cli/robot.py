@@ -137,6 +137,7 @@ def summary_text(s: dict) -> str:
 
 def cmd_hexapod(args) -> None:
     """``rslip hexapod``: check the gait file and the options, simulate, report."""
+    from rslip import gaitfile
     from rslip.gaitfile import GaitFileError
     from rslip.hexapod.simulate import MAX_DURATION, simulate
     from rslip.hexapod.video import VideoError, check_video_path
@@ -153,6 +154,13 @@ def cmd_hexapod(args) -> None:
             check_video_path(args.video)
         except VideoError as e:
             raise CliError(f"--video: {e}") from None
+    try:
+        period = float(gaitfile.read(Path(args.gait)).field("gait.period"))
+    except GaitFileError as e:  # names the file and the row, column or field
+        raise CliError(str(e)) from None
+    if args.settle * period >= args.duration:
+        raise CliError(f"--settle: {args.settle} model periods ({args.settle * period:.4g} s) leave nothing of the "
+                       f"{args.duration:g} s run to summarise; give fewer or a longer --duration")
     try:
         run = simulate(Path(args.gait), args.duration, settle_periods=args.settle, video=args.video,
                        max_duration=cap)

@@ -62,13 +62,14 @@ def summary(run, *, period: float, settle_periods: int, min_flight: float, weigh
     ``pitch_mean_deg``, ``pitch_std_deg``, ``roll_mean_deg``, ``roll_std_deg``, ``yaw_end_deg``,
     ``lateral_drift`` [m], ``height_mean`` [m], ``mean_vertical_force_over_weight`` (``weight`` in
     N), ``hip_torque_max`` [N m], ``hip_tracking_error_max_deg``, ``spring_deflection_max_deg``,
-    ``settle_time`` [s]. A run shorter than the settling is summarised whole.
+    ``settle_time`` [s], the time left out. A run shorter than the settling is summarised whole
+    (``settle_time`` 0).
     """
     t = run.t
     t_settle = settle_periods * period
     sel = t >= t_settle
     if sel.sum() < 2:
-        sel = np.ones_like(t, dtype=bool)
+        sel, t_settle = np.ones_like(t, dtype=bool), 0.0
     ts, x = t[sel], run.pos[sel, 0]
     mean_speed = (x[-1] - x[0]) / (ts[-1] - ts[0]) if ts.size > 1 else math.nan
     with_flight, shares = flight_periods(run, period, settle_periods, min_flight)
