@@ -37,7 +37,7 @@ from rslip.compiled import cores
 from rslip.legged import LeggedModel
 from rslip.legged_kernel import END_STALL, END_TIME, RECORDED, UNREACHABLE, Unsupported
 from rslip.params import Params
-from rslip.sections import STEP_CAP, section_map
+from rslip.sections import STEP_CAP, check_height, section_map
 from rslip.status import Status
 
 __all__ = ["LeggedEngine", "SectionBatch", "MAP_TOL", "UNREACHABLE", "Unsupported"]
@@ -162,6 +162,7 @@ class LeggedEngine:
         if s.shape[1] != ns:
             raise ValueError(f"section {section}: give its coordinates ({', '.join(first.coordinates)}) per cell, "
                              f"got shape {s.shape}")
+        check_height(first, s)
         n = s.shape[0]
         energy = np.broadcast_to(np.asarray(energy, dtype=float), (n,)).copy()  # None: NaN
         if not first.free and np.isnan(energy).any():

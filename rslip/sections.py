@@ -113,6 +113,18 @@ def _first(model: LeggedModel, section: str) -> SectionSpec:
     return model.instances(section)[0]
 
 
+def check_height(instance: SectionSpec, s) -> None:
+    """ValueError when a section state's body height ``z`` (a coordinate of the section, the point
+    mass above the ground at z = 0) is not positive. ``s``: coordinates, shape (n,) or (cells, n)."""
+    if "z" not in instance.coordinates:
+        return
+    z = np.atleast_2d(np.asarray(s, dtype=float))[:, instance.coordinates.index("z")]
+    bad = z[~(z > 0)]
+    if bad.size:
+        raise ValueError(f"section {instance.section}: z = {float(bad[0]):g} puts the body on or below the ground "
+                         f"(the height z must be positive)")
+
+
 def section_state(model: LeggedModel, params: Params, instance: SectionSpec, s, energy: float | None) -> np.ndarray:
     """The hybrid state on the section instance from its coordinates s and the energy E, shape
     (nx,). ValueError when E cannot reach s (the fixed rate would be imaginary). A free section
@@ -121,6 +133,7 @@ def section_state(model: LeggedModel, params: Params, instance: SectionSpec, s, 
     if s.shape != (len(instance.coordinates),):
         raise ValueError(f"section {instance.section}: give its coordinates ({', '.join(instance.coordinates)}), "
                          f"got {s.size} values")
+    check_height(instance, s)
     if instance.free and energy is not None:
         raise ValueError(f"section {instance.section}: the model is non-conservative, its section state is free "
                          f"({', '.join(instance.coordinates)}): no energy or speed sets it")

@@ -190,6 +190,12 @@ def test_continue_a_walking_gait_in_energy_reports_its_branch(capsys):
     (("continue", *SETTING, "--energy", "820", "--beta", "69", "--param", "alpha0", "--to", "1.2"),
      "--param: .*continued as beta"),
     (("continue", "--model", "slip", "--k", "10", "--v", "2", "--beta", "60", "--to", "62"), "--alpha: the guess"),
+    (("steps-to-fall", *SETTING, "--energy", "820", "--beta", "69", "--grid", "z=-0.5,0.97", "--state", "z_dot=0"),
+     "--grid: section vlo: z = -0.5 puts the body on or below the ground"),
+    (("stride", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=-1", "--state", "z_dot=0"),
+     "--state.*z = -1 puts the body on or below the ground"),
+    (("steps", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0", "--state", "z_dot=0"),
+     "--state.*z = 0 puts the body on or below the ground"),
 ])
 def test_grid_and_branch_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
     import re
