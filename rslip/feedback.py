@@ -51,6 +51,7 @@ from rslip.gaitfile import JOINTS, TRIPODS
 from rslip.hexapod.command import hermite
 from rslip.hexapod.design import LEG_TAGS, HexapodSpec, rim_center
 from rslip.hexapod.simulate import HexapodRun, simulate
+from rslip.hexapod.stats import UNITS
 from rslip.hexapod.terrain import FLOOR_WIDTH, HeightField, floor_height, rough_floor
 from rslip.model import Model
 from rslip.params import Params
@@ -770,6 +771,7 @@ def compare(model: Model, robot: Robot, speed: float, alpha: float, *, duration:
                       "target_beta_deg": math.degrees(mt.beta),
                       "target_alpha_deg": math.degrees(mt.alpha), "target_speed": mt.v}
     out["closed_loop"] = {k: cl.run.summary.get(k) for k in KEYS}
+    out["units"] = UNITS
     betas = [d["beta_deg"] for d in cl.decisions if d["beta_deg"] is not None]
     late = [d["observed_alpha_deg"] for d in cl.decisions
             if d["t"] >= cl.run.summary["duration"] / 2 and d["observed_alpha_deg"] is not None]

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from rslip import sweep
+from rslip.hexapod.stats import UNITS
 
 #: per-run quantities kept by the sweep (all floats; booleans as 0/1)
 RUN_KEYS = ("fell", "fall_time", "fell_body_contact", "fall_tilt_deg", "left_floor", "left_floor_time", "duration",
@@ -152,7 +153,8 @@ class Survival:
     def to_dict(self) -> dict:
         """JSON-ready: settings, and per controller the survivors, fall times and drifts per height."""
         out: dict[str, Any] = {**self.settings, "heights": [float(h) for h in self.heights],
-                               "seeds": [int(s) for s in self.seeds], "unit": "m", "controllers": {}}
+                               "seeds": [int(s) for s in self.seeds], "unit": "m", "units": {**UNITS, "h": "m"},
+                               "controllers": {}}
         ex = self.survived("export") if "export" in self.runs else None
         for c in self.controllers:
             r, ok = self.runs[c], self.survived(c)

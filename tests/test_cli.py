@@ -76,6 +76,7 @@ def test_steps_json(capsys):
                        "--strides", "5", "--json")
     d = json.loads(out)
     assert d["steps"] == 5 and d["reason"] is None and len(d["alphas_deg"]) == 6
+    assert d["units"]["angle"] == "deg" and d["units"]["steps"] == "strides"
 
 
 def test_trajectory_writes_csv_and_plot(capsys, tmp_path):

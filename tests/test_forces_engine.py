@@ -191,6 +191,8 @@ def test_the_return_map_cli_carries_the_next_speed_for_a_non_conservative_model(
         assert set(c) == {"alpha_deg", "slope", "v_next"} and 1.5 < c["v_next"] < 1.8
     cons = _cli_json("return-map", "--model", "rslip", "--k", "20", "--v", "2", "--beta", "55", "--step", "10")
     assert set(cons["betas"][0]) == {"beta_deg", "alpha_deg", "alpha_next_deg", "fixed_points"}
+    assert damped["units"]["v_next"] == "sqrt(g l0)" and "v_next" not in cons["units"]
+    assert cons["units"]["angle"] == "deg"
 
 
 def test_the_steps_to_fall_grid_of_a_non_conservative_model_keeps_the_last_speed(tmp_path):

@@ -228,7 +228,8 @@ def _run(argv):
 
 def test_cli_hexapod_json(gait_csv, capsys):
     _run(["hexapod", str(gait_csv), "--duration", "0.4", "--settle", "0", "--json"])
-    assert KEYS <= set(json.loads(capsys.readouterr().out))
+    out = json.loads(capsys.readouterr().out)
+    assert KEYS <= set(out) and out["units"]["speed"] == "m/s" and out["units"]["length"] == "m"
 
 
 @pytest.mark.parametrize("argv, match", [

@@ -155,6 +155,7 @@ def test_cli_control_hexapod_json_reports_both_runs(capsys):
                  "--floor-width", "16", "--closed-only", "--json"])
     wide = json.loads(capsys.readouterr().out)
     assert code in (0, None) and wide["terrain"]["bounds"][2:] == [-8.0, 8.0]
+    assert out["units"]["speed"] == "m/s" and out["units"]["length"] == "m"
 
 
 @pytest.mark.parametrize("argv, flag", [

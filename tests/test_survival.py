@@ -100,7 +100,7 @@ def test_cli_survival_hexapod_json(capsys, tmp_path):
     code = main(argv)
     out = json.loads(capsys.readouterr().out)
     assert code in (0, None)
-    assert out["floor_width"] == 8.0
+    assert out["floor_width"] == 8.0 and out["units"]["h"] == "m" and out["units"]["speed"] == "m/s"
     assert out["seeds"] == [0, 1] and out["controllers"]["export"]["rows"][0]["survived"] == 2
     assert json.loads((tmp_path / "s.json").read_text())["controllers"] == out["controllers"]
     assert main(argv + ["--resume"]) in (0, None)             # the kept run is reused

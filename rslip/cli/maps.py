@@ -152,7 +152,9 @@ def cmd_return_map(args):
     if plot is not None:
         from rslip.plots import return_map_panels
         return_map_panels([ds]).savefig(plot, dpi=150)
-    emit(args, {"model": s.model.name, "betas": per_beta, "params": params_summary(s)}, "\n".join(lines))
+    units = {**s.units(), **({"v_next": s.units()["speed"]} if "v_next" in ds else {})}
+    emit(args, {"model": s.model.name, "betas": per_beta, "units": units, "params": params_summary(s)},
+         "\n".join(lines))
 
 
 def register(sub) -> None:

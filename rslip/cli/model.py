@@ -194,7 +194,8 @@ def cmd_steps(args):
     r = steps_to_fall(s.model, s.params, s.v, a, b, cap=args.strides)
     d = {"model": s.model.name, "steps": r.steps, "reason": None if r.reason is None else str(r.reason),
          "strides": args.strides,
-         "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s)}
+         "alphas_deg": [math.degrees(x) for x in r.alphas], "params": params_summary(s),
+         "units": {**s.units(), "steps": "strides"}}
     if not s.model.conservative:  # the speed each stride lands with
         d = {**d, "speeds": list(r.speeds)}
     fell = ", no fall" if r.reason is None else f", fell: {r.reason}"

@@ -140,6 +140,7 @@ def cmd_hexapod(args) -> None:
     from rslip import gaitfile
     from rslip.gaitfile import GaitFileError
     from rslip.hexapod.simulate import MAX_DURATION, simulate
+    from rslip.hexapod.stats import UNITS
     from rslip.hexapod.video import VideoError, check_video_path
     from rslip.hexapod.warn import MujocoWarning
     if str(args.gait).lower().endswith(".json"):
@@ -172,4 +173,4 @@ def cmd_hexapod(args) -> None:
         raise CliError(str(e)) from None
     except ValueError as e:  # the command does not continue past the file's end
         raise CliError(f"--duration: {e}") from None
-    emit(args, run.summary, summary_text(run.summary))
+    emit(args, {**run.summary, "units": UNITS}, summary_text(run.summary))

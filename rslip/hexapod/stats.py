@@ -9,6 +9,10 @@ import math
 
 import numpy as np
 
+#: the units of a run's summary (the ``units`` block of the hexapod commands' JSON)
+UNITS = {"time": "s", "length": "m", "speed": "m/s", "force": "N", "torque": "N m",
+         "angle": "deg (keys ending _deg)", "rate": "deg/s (keys ending _deg_s)", "shares": "1"}
+
 
 def euler(quat: np.ndarray):
     """(pitch nose-up, roll right-side-down, yaw left), rad, each shape (N,), from MuJoCo
