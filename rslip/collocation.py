@@ -697,8 +697,9 @@ class Branch:
         end: why it stopped: ``"completed"`` (the final value reached), the step cap, or the
             failed step (the branch leaves the feasible region).
         stability_changes: the parameter values where the stability changes (conservative:
-            |slope| crosses 1; non-conservative: an eigenvalue crosses the unit circle): the
-            midpoint of the two points around it, or the fold's value when a fold lies between them.
+            |slope| crosses 1; non-conservative: an eigenvalue crosses the unit circle): where the
+            margin (|slope| − 1, or the largest eigenvalue modulus − 1) is zero, linear between the
+            two points around it, or the fold's value when a fold lies between them.
         end_value: the last value reached when not completed, else None.
         folds: the turning points (the parameter's direction along the branch reverses; for a
             parameter at fixed β, slope = 1 there), each with its fixed point.
@@ -1179,16 +1180,35 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     if end != "completed" and cur is not first and not any(p.point is cur.point for p in points):
         points.append(BranchPoint(lam(cur), cur.point, cur.eigenvalues))   # where it ended
     # the stability changes between two points (conservative: |slope| crosses 1; else an
-    # eigenvalue crosses the unit circle): at their midpoint, or at the fold between them
+    # eigenvalue crosses the unit circle): where the margin is zero, linear between them, or at the
+    # fold between them
     changes, last, fold_between = [], None, None
     for p in points:
         if any(p is f for f in folds):
             fold_between = fold_between or p
             continue
         if last is not None and stable(model, last.point) != stable(model, p.point):
-            changes.append(fold_between.value if fold_between is not None else 0.5 * (last.value + p.value))
+            changes.append(fold_between.value if fold_between is not None else _crossing(model, last, p))
         last, fold_between = p, None
     return Branch(parameter, points, end, changes, end_value, folds, steps, path)
+
+
+def _margin(model: Model, p: BranchPoint) -> float:
+    """How far a branch point is from a stability change: |slope| − 1 (conservative) or the
+    largest eigenvalue modulus − 1; NaN without eigenvalues."""
+    if model.conservative:
+        return abs(p.point.slope) - 1
+    return max((abs(e) for e in p.eigenvalues), default=math.nan) - 1
+
+
+def _crossing(model: Model, a: BranchPoint, b: BranchPoint) -> float:
+    """The parameter value between two branch points of opposite stability where the margin
+    (:func:`_margin`) is zero, linear in the parameter; their midpoint if the margins do not
+    straddle zero (an eigenvalue that leaves the circle as another enters)."""
+    ma, mb = _margin(model, a), _margin(model, b)
+    if not (ma * mb <= 0 and ma != mb):
+        return 0.5 * (a.value + b.value)
+    return a.value + (b.value - a.value) * ma / (ma - mb)
 
 
 def _value(parameter, fp, v, params) -> float:

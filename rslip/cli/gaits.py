@@ -158,7 +158,8 @@ def cmd_continue(args):
                 "end_value": end_value, "stability_changes": changes, "steps": br.steps, "path": path,
                 "units": s.units(), "params": params_summary(s)},
          "\n".join(lines + [f"end: {end}"] + (fold_lines or [f"no fold on the branch followed ({br.steps} steps)"])
-                   + [f"stability changes near {param} = {changes}"]))
+                   + [f"stability changes near {param} = {', '.join(f'{c:.6g}' for c in changes)}" if changes
+                      else "no stability change on the branch followed"]))
 
 
 def register(sub) -> None:
