@@ -298,3 +298,8 @@ def test_a_bad_generated_folder_is_one_line_on_every_command(tmp_path, args):
                        env={**os.environ, "RSLIP_GENERATED": str(tmp_path)})
     assert r.returncode == 2 and r.stdout == ""
     assert r.stderr.count("\n") == 1 and r.stderr.startswith("rslip: error: RSLIP_GENERATED=")
+
+
+def test_an_unknown_flag_is_named_with_its_command(capsys):
+    code, out, err = run(capsys, "steps-to-fall", "--k", "20", "--v", "2", "--bogus", "1")
+    assert code == 2 and out == "" and err == "rslip steps-to-fall: error: unrecognized arguments: --bogus 1\n"

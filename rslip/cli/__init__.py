@@ -37,7 +37,9 @@ def main(argv=None) -> int:
     except ValueError as e:
         print(f"rslip: error: {e}", file=sys.stderr)
         return 2
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:   # named by the command they were given to (argparse's top-level parser says only "rslip")
+        return fail(args.command, f"unrecognized arguments: {' '.join(extra)}", 2)
     try:
         args.fn(args)
     except BrokenPipeError:  # the reader went away (`rslip ... | head`): no traceback, no more output
