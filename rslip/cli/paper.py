@@ -31,7 +31,8 @@ def cmd_figure(args):
     except ValueError as e:
         raise CliError(f"--step: {e}" if args.step is not None else str(e)) from None
     emit(args, {"figure": args.number, "files": res.files, "elapsed_s": res.seconds},
-         f"figure {args.number}: wrote {', '.join(res.files)} in {res.seconds:.1f} s")
+         f"figure {args.number}: computed in {res.seconds:.1f} s (plotting and start-up not counted); wrote "
+         f"{', '.join(res.files)}")
 
 
 def cmd_reproduce(args):

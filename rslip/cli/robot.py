@@ -121,7 +121,7 @@ SUMMARY_TEXT = (("fell", "fell", "{}"), ("fall_cause", "fall: its cause", "{}"),
                 ("pitch_mean_deg", "pitch mean", "{:+.2f}°"), ("pitch_std_deg", "pitch std", "{:.2f}°"),
                 ("roll_mean_deg", "roll mean", "{:+.2f}°"), ("roll_std_deg", "roll std", "{:.2f}°"),
                 ("lateral_drift", "lateral drift", "{:+.3f} m"), ("yaw_end_deg", "yaw at the end", "{:+.2f}°"),
-                ("wall_time", "wall time", "{:.1f} s"))
+                ("wall_time", "wall time of the physics", "{:.1f} s"))
 
 
 def summary_text(s: dict) -> str:
@@ -132,6 +132,9 @@ def summary_text(s: dict) -> str:
         v = s.get(key)
         missing = v is None or (isinstance(v, float) and math.isnan(v))
         lines.append(f"  {label:28s} " + ("-" if missing else fmt.format(v)))
+    if s.get("video"):
+        lines.append(f"  {'video written':28s} {s['video']} ({s['video_frames']} frames, rendered in "
+                     f"{s['render_time']:.1f} s)")
     return "\n".join(lines)
 
 
