@@ -125,6 +125,11 @@ def energy_scale(params: Params) -> float:
 
 
 def _model_and_p(model: Model, params: Params):
+    if not isinstance(model, Model):
+        raise TypeError(f"model must be a rslip.Model (rslip.load(name)), got {type(model).__name__}")
+    if not isinstance(params, Params):
+        raise TypeError(f"params must be a rslip.Params (rslip.Params.dimensionless(model, ...)), got "
+                        f"{type(params).__name__}")
     if params.model != model:
         raise ValueError(f"parameters are for the {params.model.name!r} model, not {model.name!r}")
     return model, params.vector()

@@ -39,12 +39,7 @@ def _setting(model: Model, params: Params, v: float) -> Setting:
 
 def _angle(name: str, value: float | None) -> float | None:
     """A given angle in radians, checked: [0, π/2] (a value in degrees is the usual mistake)."""
-    if value is None:
-        return None
-    try:
-        return check_angle(name, value)
-    except ValueError as e:
-        raise ValueError(f"{e} (angles are radians here: math.radians(degrees))") from None
+    return None if value is None else check_angle(name, value)
 
 
 def _axis(name: str, values) -> np.ndarray:

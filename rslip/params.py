@@ -48,7 +48,8 @@ def check_angle(name: str, value: float, *, degrees: bool = False) -> float:
     hi = 90.0 if degrees else math.pi / 2
     unit = "°" if degrees else " rad"
     if v < 0 or v > hi + 1e-12:
-        raise ValueError(f"{name} must lie in [0, {hi:g}]{unit}, got {value!r}")
+        hint = "" if degrees else " (angles are radians here: math.radians(degrees))"
+        raise ValueError(f"{name} must lie in [0, {hi:g}]{unit}, got {value!r}{hint}")
     return v
 
 

@@ -231,6 +231,11 @@ def test_the_analyses_refuse_degrees_and_wrong_types_naming_the_argument():
         rslip.steps_to_fall("rslip", p, 2.0, alpha_deg=10, beta_deg=55)
     with pytest.raises(TypeError, match="params must be a rslip.Params"):
         rslip.fixed_points(m, {"k10_tilde": 20}, 2.0, alpha=0.2)
+    # the stride too (it was an AttributeError on the string, and the hint was the fixed points' alone)
+    with pytest.raises(TypeError, match="model must be a rslip.Model"):
+        rslip.stride("rslip", p, 2.0, 0.2, 0.9)
+    with pytest.raises(ValueError, match=r"alpha must lie in \[0, 1.5708\] rad, got 10 .*math.radians"):
+        rslip.stride(m, p, 2.0, 10, 0.9)
 
 
 def test_complex_numbers_are_re_im_pairs_in_json():
