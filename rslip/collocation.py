@@ -697,9 +697,10 @@ class Branch:
         end: why it stopped: ``"completed"`` (the final value reached), the step cap, or the
             failed step (the branch leaves the feasible region).
         stability_changes: the parameter values where the stability changes (conservative:
-            |slope| crosses 1; non-conservative: an eigenvalue crosses the unit circle): where the
-            margin (|slope| − 1, or the largest eigenvalue modulus − 1) is zero, linear between the
-            two points around it, or the fold's value when a fold lies between them.
+            |slope| crosses 1; non-conservative: an eigenvalue crosses the unit circle): located
+            between the two points around it where the margin (|slope| − 1, or the largest
+            eigenvalue modulus − 1) is zero, to 1e-6 (:data:`MARGIN_TOL`), or the fold's value
+            when a fold lies between them.
         end_value: the last value reached when not completed, else None.
         folds: the turning points (the parameter's direction along the branch reverses; for a
             parameter at fixed β, slope = 1 there), each with its fixed point.
@@ -1093,6 +1094,7 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
     ds_max = max_step / tr.scale[ip]
     ds = ds_max
     points = [BranchPoint(lam0, first.point, first.eigenvalues)]
+    solved = {id(points[0]): first}       # each reported point's branch point (to locate between them)
     folds: list[BranchPoint] = []
     path = [points[0]]
     end, end_value, steps, halvings = "", None, 0, 0
@@ -1121,6 +1123,7 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
             if isinstance(q, str):
                 continue   # the step's end points stand; a value that does not solve is skipped
             points.append(BranchPoint(r, q.point, q.eigenvalues))
+            solved[id(points[-1])] = q
             if r == target:
                 return True
         return False
@@ -1179,36 +1182,70 @@ def continuation(model: Model, params: Params, v: float, start: Solution, *, par
             ds = min(ds * 1.5, ds_max)
     if end != "completed" and cur is not first and not any(p.point is cur.point for p in points):
         points.append(BranchPoint(lam(cur), cur.point, cur.eigenvalues))   # where it ended
+        solved[id(points[-1])] = cur
     # the stability changes between two points (conservative: |slope| crosses 1; else an
-    # eigenvalue crosses the unit circle): where the margin is zero, linear between them, or at the
-    # fold between them
+    # eigenvalue crosses the unit circle): located where the margin is zero, or at the fold
+    # between them
     changes, last, fold_between = [], None, None
     for p in points:
         if any(p is f for f in folds):
             fold_between = fold_between or p
             continue
         if last is not None and stable(model, last.point) != stable(model, p.point):
-            changes.append(fold_between.value if fold_between is not None else _crossing(model, last, p))
+            changes.append(fold_between.value if fold_between is not None else
+                           _crossing(model, tr, solved.get(id(last)), solved.get(id(p)), last, p))
         last, fold_between = p, None
     return Branch(parameter, points, end, changes, end_value, folds, steps, path)
 
 
-def _margin(model: Model, p: BranchPoint) -> float:
-    """How far a branch point is from a stability change: |slope| − 1 (conservative) or the
+#: a stability change is located to this margin (|slope| − 1, or the largest eigenvalue modulus − 1)
+MARGIN_TOL = 1e-6
+#: regula falsi steps that locate a stability change
+MAX_CROSSING_STEPS = 12
+
+
+def _margin(model: Model, point: FixedPoint, eigenvalues) -> float:
+    """How far a fixed point is from a stability change: |slope| − 1 (conservative) or the
     largest eigenvalue modulus − 1; NaN without eigenvalues."""
     if model.conservative:
-        return abs(p.point.slope) - 1
-    return max((abs(e) for e in p.eigenvalues), default=math.nan) - 1
+        return abs(point.slope) - 1
+    return max((abs(e) for e in eigenvalues), default=math.nan) - 1
 
 
-def _crossing(model: Model, a: BranchPoint, b: BranchPoint) -> float:
-    """The parameter value between two branch points of opposite stability where the margin
-    (:func:`_margin`) is zero, linear in the parameter; their midpoint if the margins do not
-    straddle zero (an eigenvalue that leaves the circle as another enters)."""
-    ma, mb = _margin(model, a), _margin(model, b)
-    if not (ma * mb <= 0 and ma != mb):
-        return 0.5 * (a.value + b.value)
-    return a.value + (b.value - a.value) * ma / (ma - mb)
+def _crossing(model: Model, tr: _Tracer, pa: _Point | None, pb: _Point | None, a: BranchPoint,
+              b: BranchPoint) -> float:
+    """The parameter value between two branch points of opposite stability (no fold between)
+    where the margin (:func:`_margin`) is zero: the Illinois variant of regula falsi in the
+    parameter, each iterate solved on the branch from the nearer point (``pa``, ``pb``), to
+    :data:`MARGIN_TOL`. Where an iterate does not solve, the last estimate (at first linear
+    between the two points); the midpoint if the margins do not straddle zero."""
+    lo, hi = a.value, b.value
+    f_lo, f_hi = _margin(model, a.point, a.eigenvalues), _margin(model, b.point, b.eigenvalues)
+    if not (f_lo * f_hi <= 0 and f_lo != f_hi):
+        return 0.5 * (lo + hi)
+    ya, yb = (None if q is None else q.y for q in (pa, pb))
+    side, r = 0, lo + (hi - lo) * f_lo / (f_lo - f_hi)
+    for _ in range(MAX_CROSSING_STEPS):
+        r = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+        f = (r - a.value) / (b.value - a.value)
+        near = pa if f <= 0.5 else pb
+        if near is None or ya is None or yb is None:
+            break
+        q = tr.at_value(near, r, (1 - f) * ya + f * yb)
+        if isinstance(q, str):
+            break
+        m = _margin(model, q.point, q.eigenvalues)
+        if not math.isfinite(m) or abs(m) <= MARGIN_TOL:
+            break
+        if m * f_lo < 0:
+            hi, f_hi = r, m
+            f_lo = f_lo / 2 if side == 1 else f_lo
+            side = 1
+        else:
+            lo, f_lo = r, m
+            f_hi = f_hi / 2 if side == -1 else f_hi
+            side = -1
+    return r
 
 
 def _value(parameter, fp, v, params) -> float:

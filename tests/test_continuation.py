@@ -86,7 +86,7 @@ def test_the_fold_agrees_with_a_direct_scan_and_the_branch_comes_back(rhex):
 
 def test_a_branch_without_folds_gives_the_natural_continuations_points():
     """β from 55° at k̃10% = 20, ṽ = 2: the points at each β are the fixed points solved there
-    directly (the old natural continuation's), to 1e-9 rad; |slope| passes 1 near β = 58.56°."""
+    directly (the old natural continuation's), to 1e-9 rad; |slope| passes 1 at β = 58.5719°."""
     m = load("rslip")
     prm = dimensionless("rslip", 20.0)
     start = co.solve(m, prm, 2.0, beta=d(55), guess_alpha=d(9.3))
@@ -97,7 +97,7 @@ def test_a_branch_without_folds_gives_the_natural_continuations_points():
     assert 58.5 < math.degrees(c) < 59.0
     at_c = co.solve(m, prm, 2.0, beta=c, guess_alpha=br.points[7].point.alpha).point
     at_mid = co.solve(m, prm, 2.0, beta=d(58.75), guess_alpha=br.points[7].point.alpha).point
-    assert abs(abs(at_c.slope) - 1) < 0.01 < abs(abs(at_mid.slope) - 1)   # measured: 0.007, the midpoint's 0.136
+    assert abs(abs(at_c.slope) - 1) < 1e-5 and abs(abs(at_mid.slope) - 1) > 0.1   # the midpoint's: 0.136
     for q, b in zip(br.points[1:], betas):
         assert q.value == b and abs(q.point.beta - b) < 1e-12
         direct = co.solve(m, prm, 2.0, beta=b, guess_alpha=q.point.alpha)

@@ -21,7 +21,7 @@ EXPECTED = {
     "steps_to_fall": [r"8281 cells, \d+ survive 24 strides", r"singular_leg: \d+ cells"],
     "fixed_points": [r"α\* = 9\.2377\d+° \(shooting 9\.2377\d+°\), slope \+0\.229\d, stable",
                      r"α\* = 63\.911\d+° \(shooting 63\.911\d+°\), slope \+1\.265\d, unstable",
-                     r"\|slope\| crosses 1 near β = 58\.56°"],
+                     r"\|slope\| crosses 1 near β = 58\.57°"],
     "control": [r"target: β\* = 56\.890°, slope \+1\.542 \(unstable open loop\)",
                 r"open: 7 strides, ended backward_liftoff",
                 r"deadbeat: 30 strides, ended ok; last touchdown α = 20\.000000°"],
