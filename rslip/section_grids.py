@@ -39,7 +39,7 @@ from rslip.crossings import crossings
 from rslip.legged import LeggedModel
 from rslip.legged_engine import LeggedEngine
 from rslip.params import Params
-from rslip.sections import STEP_CAP, energy_at_speed, landing_angle_params, section_map
+from rslip.sections import STEP_CAP, check_heights, energy_at_speed, landing_angle_params, section_map
 from rslip.status import Status
 
 #: the reason code of a cell whose section state the energy cannot reach (below the potential energy)
@@ -120,6 +120,16 @@ def _cells(model, params, section, energy, axes: list[Axis], state: dict, speed:
     both = sorted(on_axis & set(state))
     if both:
         raise ValueError(f"state: {', '.join(both)} is an axis already")
+    # before any work (the engine refuses a chunk, the accurate maps a cell): no grid has a body on
+    # or below the ground
+    if "z" in state:
+        try:
+            check_heights(section, state["z"])
+        except ValueError as e:
+            raise ValueError(f"state: {e}") from None
+    for a in axes:
+        if a.kind == "coordinate" and a.name == "z":
+            check_heights(section, a.values)
     out = []
     for idx in np.ndindex(*(a.values.size for a in axes)):
         vals = {a.name: float(a.values[i]) for a, i in zip(axes, idx)}

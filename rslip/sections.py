@@ -116,12 +116,16 @@ def _first(model: LeggedModel, section: str) -> SectionSpec:
 def check_height(instance: SectionSpec, s) -> None:
     """ValueError when a section state's body height ``z`` (a coordinate of the section, the point
     mass above the ground at z = 0) is not positive. ``s``: coordinates, shape (n,) or (cells, n)."""
-    if "z" not in instance.coordinates:
-        return
-    z = np.atleast_2d(np.asarray(s, dtype=float))[:, instance.coordinates.index("z")]
+    if "z" in instance.coordinates:
+        check_heights(instance.section, np.atleast_2d(np.asarray(s, dtype=float))[:, instance.coordinates.index("z")])
+
+
+def check_heights(section: str, z) -> None:
+    """ValueError naming the section when a body height of ``z`` (any shape) is not positive."""
+    z = np.asarray(z, dtype=float).ravel()
     bad = z[~(z > 0)]
     if bad.size:
-        raise ValueError(f"section {instance.section}: z = {float(bad[0]):g} puts the body on or below the ground "
+        raise ValueError(f"section {section}: z = {float(bad[0]):g} puts the body on or below the ground "
                          f"(the height z must be positive)")
 
 

@@ -196,6 +196,8 @@ def test_continue_a_walking_gait_in_energy_reports_its_branch(capsys):
      "--state.*z = -1 puts the body on or below the ground"),
     (("steps", *SETTING, "--energy", "820", "--beta", "69", "--state", "z=0", "--state", "z_dot=0"),
      "--state.*z = 0 puts the body on or below the ground"),
+    (("return-map", *SETTING, "--energy", "820", "--beta", "69", "--grid", "z_dot=0,0.1", "--state", "z=-1"),
+     "^rslip return-map: error: --state: section vlo: z = -1 puts the body on or below the ground"),
 ])
 def test_grid_and_branch_bad_input_is_one_line_naming_the_flag(capsys, argv, message):
     import re

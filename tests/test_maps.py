@@ -214,6 +214,8 @@ def test_sweeps_in_a_shared_pool_run_on_its_workers():
 
 
 @pytest.mark.parametrize("shared", [False, True])
+@pytest.mark.skipif(S.default_workers() < 2, reason="on one core a shared-pool sweep runs in this process, "
+                                                     "and the dying chunk would end the test run")
 def test_a_worker_that_dies_ends_the_sweep_with_its_parts_named(tmp_path, shared):
     """A worker process killed mid-sweep (here it exits at once) breaks its pool: the sweep ends with
     sweep.WorkerDied naming the parts folder and --resume, not the pool's BrokenProcessPool; in a

@@ -403,6 +403,8 @@ def _grid_setting(args, betas: list[float] | None):
 def _grid_error(e: ValueError) -> CliError:
     msg = str(e)
     flag = "--state" if msg.startswith("state") else "--out" if "--out" in msg or "parts" in msg else "--grid"
+    if msg.startswith("state: "):   # the library's name of the fixed coordinates: the flag says it
+        msg = msg[len("state: "):]
     return CliError(msg if msg.startswith("--") else f"{flag}: {msg}")
 
 
