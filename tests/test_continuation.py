@@ -120,6 +120,13 @@ def test_continue_cli_reports_the_fold_and_goes_past_it():
     assert out["stability_changes"] == [f["value"]] and out["end"].startswith("step cap (8 steps)")
 
 
+def test_continue_cli_text_lists_the_located_stability_change():
+    r = subprocess.run([sys.executable, "-m", "rslip.cli", "continue", "--model", "rslip", "--k", "20", "--v", "2",
+                        "--alpha", "10", "--beta", "55", "--param", "beta", "--to", "60", "--steps", "5"],
+                       capture_output=True, text=True, timeout=600, check=True)
+    assert r.stdout.rstrip().endswith("stability changes near beta = 58.5719")
+
+
 def test_a_fold_in_the_landing_angle_and_the_branch_back_to_the_other_fixed_point():
     """β from 55° down at k̃10% = 20, ṽ = 2: the low-α branch folds at β = 50.2234° (slope 1) and
     comes back to β = 55° as the other fixed point there, α* = 63.911°."""

@@ -129,6 +129,13 @@ def test_stats_helpers():
     assert intervals(np.array([0, 1, 1, 0, 0, 1, 0, 0, 1, 1], dtype=bool), t) == [(1.0, 2.0), (5.0, 5.0), (8.0, 9.0)]
 
 
+def test_a_run_shorter_than_its_settling_is_summarised_whole_and_says_so(gait_csv):
+    whole = simulate(gait_csv, 0.3, settle_periods=0).summary
+    settled = simulate(gait_csv, 0.3, settle_periods=50).summary
+    assert settled["settle_time"] == 0.0 and settled["mean_speed"] == whole["mean_speed"]
+    assert simulate(gait_csv, 0.3, settle_periods=1).summary["settle_time"] > 0
+
+
 def test_short_simulation_runs_and_reports(gait_csv, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     t0 = time.perf_counter()
