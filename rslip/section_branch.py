@@ -52,6 +52,10 @@ MIN_STEP = 1e-3
 TOL = 1e-11
 #: the most chord-Newton iterations of one corrector
 MAX_CORRECTOR = 12
+#: a stability change between two branch points is located to this |largest multiplier| − 1
+MULTIPLIER_TOL = 1e-8
+#: regula falsi steps that locate a stability change
+MAX_LOCATE = 12
 
 
 @dataclass(frozen=True)
@@ -70,8 +74,9 @@ class BranchPoint:
 @dataclass(frozen=True)
 class Crossing1:
     """A fold or a stability change between two branch points: the parameter's ``value`` and
-    the section state ``state`` there (linear interpolation), and for a stability change its
-    ``kind`` (``+1``, ``-1`` or ``complex``)."""
+    the section state ``state`` there (a fold's linear between the points; a stability change's
+    the located gait's, see :attr:`SectionBranch.stability_changes`), and for a stability change
+    its ``kind`` (``+1``, ``-1`` or ``complex``)."""
 
     value: float
     state: np.ndarray
@@ -86,7 +91,9 @@ class SectionBranch:
         parameter: the continued setting (``beta``, ``energy`` or a parameter name).
         points: the branch's gaits in order.
         folds: where the parameter's direction reverses.
-        stability_changes: where the largest multiplier's modulus crosses 1.
+        stability_changes: where the largest multiplier's modulus crosses 1: located on the
+            branch between the two points around it (to :data:`MULTIPLIER_TOL`), or linear
+            between them where a fold lies between them or the location fails.
         end: why it stopped: ``reached`` (at ``to``), ``feasible region ends`` (the step fell
             below its least length) or ``max steps``.
         steps: the continuation steps taken.
@@ -277,16 +284,48 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
         if mu < -1.0:  # turned back past the start as far again: followed far enough
             end = "turned back"
             break
+    def locate(a: BranchPoint, b: BranchPoint, f_lo: float, f_hi: float) -> Crossing1 | None:
+        """Where the largest multiplier's modulus is 1 between a and b (no fold between them): the
+        Illinois variant of regula falsi in μ, each iterate the gait at its μ from the state
+        interpolated between theirs, to :data:`MULTIPLIER_TOL`; None where an iterate does not
+        solve or leaves the two gaits' span (another branch)."""
+        mu_a, mu_b = (a.value - lam0) / span, (b.value - lam0) / span
+        lo, hi, side = mu_a, mu_b, 0
+        sa, sb = a.gait.state, b.gait.state
+        slack = 1e-6 * scale + 0.1 * np.abs(sb - sa)
+        found = None
+        for _ in range(MAX_LOCATE):
+            m = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+            w = (m - mu_a) / (mu_b - mu_a)
+            try:
+                g = gait_at(m, sa + w * (sb - sa))
+            except (ValueError, NoConvergence):
+                return None
+            if np.any(g.state < np.minimum(sa, sb) - slack) or np.any(g.state > np.maximum(sa, sb) + slack):
+                return None
+            f = float(np.max(g.multipliers)) - 1
+            found = Crossing1(lam(m), g.state, _kind(g.eigenvalues))
+            if abs(f) <= MULTIPLIER_TOL:
+                break
+            if f * f_lo < 0:
+                hi, f_hi = m, f
+                f_lo, side = (f_lo / 2 if side == 1 else f_lo), 1
+            else:
+                lo, f_lo = m, f
+                f_hi, side = (f_hi / 2 if side == -1 else f_hi), -1
+        return found
+
     folds, changes = [], []
     for a, b in zip(points, points[1:]):
         ta, tb = a.tangent_mu, b.tangent_mu
-        if math.isfinite(ta) and math.isfinite(tb) and ta * tb < 0:
+        fold = math.isfinite(ta) and math.isfinite(tb) and ta * tb < 0
+        if fold:
             w = ta / (ta - tb)
             folds.append(Crossing1(a.value + w * (b.value - a.value), a.gait.state + w * (b.gait.state - a.gait.state)))
-        ma, mb = float(a.gait.multipliers[0]), float(b.gait.multipliers[0])
+        ma, mb = float(np.max(a.gait.multipliers)), float(np.max(b.gait.multipliers))
         if (ma - 1) * (mb - 1) < 0:
             w = (ma - 1) / (ma - mb)
-            changes.append(Crossing1(a.value + w * (b.value - a.value),
-                                     a.gait.state + w * (b.gait.state - a.gait.state),
-                                     _kind(a.gait.eigenvalues if ma > mb else b.gait.eigenvalues)))
+            linear = Crossing1(a.value + w * (b.value - a.value), a.gait.state + w * (b.gait.state - a.gait.state),
+                               _kind(a.gait.eigenvalues if ma > mb else b.gait.eigenvalues))
+            changes.append((None if fold else locate(a, b, ma - 1, mb - 1)) or linear)
     return SectionBranch(parameter, tuple(points), tuple(folds), tuple(changes), end, taken)

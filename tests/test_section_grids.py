@@ -93,6 +93,10 @@ def test_continuation_in_the_angle_of_attack_finds_the_walking_gait_turning_stab
     after = [q for q in br.points if q.value > ch.value]
     assert all(not q.stable for q in before) and all(q.stable for q in after)
     assert math.radians(69) < ch.value < math.radians(72)
+    # located: the gait there has its complex pair on the unit circle (linear between the branch's
+    # points it was 1.8e-5 off, at 69.94662° against 69.94698°)
+    there = sections.fixed_point(m, p.replace(alpha0=ch.value), "vlo", ch.state, 830.0)
+    assert abs(float(max(there.multipliers)) - 1) < 1e-7
     # every point on the branch is a gait of its own setting
     for q in br.points[1:-1]:
         st = sections.section_map(m, p.replace(alpha0=q.value), "vlo", q.gait.state, 830.0)
