@@ -125,8 +125,8 @@ def _cells(model, params, section, energy, axes: list[Axis], state: dict, speed:
     if "z" in state:
         try:
             check_heights(section, state["z"])
-        except ValueError as e:
-            raise ValueError(f"state: {e}") from None
+        except ValueError as err:
+            raise ValueError(f"state: {err}") from None
     for a in axes:
         if a.kind == "coordinate" and a.name == "z":
             check_heights(section, a.values)
