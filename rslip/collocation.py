@@ -50,6 +50,7 @@ from rslip import flight as fl
 from rslip import shooting
 from rslip.accurate import LEG_GUARD_EPS, StrideResult, stride
 from rslip.compiled import built_once
+from rslip.crossings import illinois
 from rslip.model import Model
 from rslip.params import Params
 from rslip.results import jsonable
@@ -984,27 +985,11 @@ class _Tracer:
         """The point of the steps from ``a`` along ``t`` with s in (lo, hi) where h(point) = 0,
         by the Illinois variant of regula falsi on s (h = ``f_lo`` at lo and ``f_hi`` at hi, of
         opposite signs); the last iterate after :data:`MAX_LOCATE` steps."""
-        best, side = None, 0
-        for _ in range(MAX_LOCATE):
-            s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        def at(s: float):
             q = self.step(a, t, s)
-            if isinstance(q, str):
-                return q
-            f, best = h(q), q
-            if abs(f) <= tol:
-                break
-            if (f > 0) == (f_hi > 0):
-                hi, f_hi = s, f
-                if side == 1:
-                    f_lo /= 2
-                side = 1
-            else:
-                lo, f_lo = s, f
-                if side == -1:
-                    f_hi /= 2
-                side = -1
-        assert best is not None  # MAX_LOCATE >= 1
-        return best
+            return (None, q) if isinstance(q, str) else (h(q), q)
+
+        return illinois(at, lo, hi, f_lo, f_hi, tol=tol, steps=MAX_LOCATE)[1]
 
 
 #: continuation: the most regula-falsi steps that locate one fold or parameter value
@@ -1215,37 +1200,23 @@ def _margin(model: Model, point: FixedPoint, eigenvalues) -> float:
 def _crossing(model: Model, tr: _Tracer, pa: _Point | None, pb: _Point | None, a: BranchPoint,
               b: BranchPoint) -> float:
     """The parameter value between two branch points of opposite stability (no fold between)
-    where the margin (:func:`_margin`) is zero: the Illinois variant of regula falsi in the
-    parameter, each iterate solved on the branch from the nearer point (``pa``, ``pb``), to
-    :data:`MARGIN_TOL`. Where an iterate does not solve, the last estimate (at first linear
-    between the two points); the midpoint if the margins do not straddle zero."""
-    lo, hi = a.value, b.value
+    where the margin (:func:`_margin`) is zero: regula falsi in the parameter
+    (:func:`rslip.crossings.illinois`), each iterate solved on the branch from the nearer point
+    (``pa``, ``pb``), to :data:`MARGIN_TOL`. Where an iterate does not solve, that iterate (at
+    first linear between the two points); the midpoint if the margins do not straddle zero."""
     f_lo, f_hi = _margin(model, a.point, a.eigenvalues), _margin(model, b.point, b.eigenvalues)
     if not (f_lo * f_hi <= 0 and f_lo != f_hi):
-        return 0.5 * (lo + hi)
-    ya, yb = (None if q is None else q.y for q in (pa, pb))
-    side, r = 0, lo + (hi - lo) * f_lo / (f_lo - f_hi)
-    for _ in range(MAX_CROSSING_STEPS):
-        r = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+        return 0.5 * (a.value + b.value)
+
+    def at(r: float):
         f = (r - a.value) / (b.value - a.value)
         near = pa if f <= 0.5 else pb
-        if near is None or ya is None or yb is None:
-            break
-        q = tr.at_value(near, r, (1 - f) * ya + f * yb)
-        if isinstance(q, str):
-            break
-        m = _margin(model, q.point, q.eigenvalues)
-        if not math.isfinite(m) or abs(m) <= MARGIN_TOL:
-            break
-        if m * f_lo < 0:
-            hi, f_hi = r, m
-            f_lo = f_lo / 2 if side == 1 else f_lo
-            side = 1
-        else:
-            lo, f_lo = r, m
-            f_hi = f_hi / 2 if side == -1 else f_hi
-            side = -1
-    return r
+        if near is None or pa is None or pb is None:
+            return None, None
+        q = tr.at_value(near, r, (1 - f) * pa.y + f * pb.y)
+        return (None, q) if isinstance(q, str) else (_margin(model, q.point, q.eigenvalues), q)
+
+    return illinois(at, a.value, b.value, f_lo, f_hi, tol=MARGIN_TOL, steps=MAX_CROSSING_STEPS)[0]
 
 
 def _value(parameter, fp, v, params) -> float:

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rslip.crossings import illinois
 from rslip.legged import LeggedModel
 from rslip.params import Params
 from rslip.results import jsonable
@@ -285,35 +286,25 @@ def continuation(model: LeggedModel, params: Params, section: str, energy: float
             end = "turned back"
             break
     def locate(a: BranchPoint, b: BranchPoint, f_lo: float, f_hi: float) -> Crossing1 | None:
-        """Where the largest multiplier's modulus is 1 between a and b (no fold between them): the
-        Illinois variant of regula falsi in μ, each iterate the gait at its μ from the state
-        interpolated between theirs, to :data:`MULTIPLIER_TOL`; None where an iterate does not
-        solve or leaves the two gaits' span (another branch)."""
+        """Where the largest multiplier's modulus is 1 between a and b (no fold between them):
+        regula falsi in μ (:func:`rslip.crossings.illinois`), each iterate the gait at its μ from
+        the state interpolated between theirs, to :data:`MULTIPLIER_TOL`; None where an iterate
+        does not solve or leaves the two gaits' span (another branch)."""
         mu_a, mu_b = (a.value - lam0) / span, (b.value - lam0) / span
-        lo, hi, side = mu_a, mu_b, 0
         sa, sb = a.gait.state, b.gait.state
         slack = 1e-6 * scale + 0.1 * np.abs(sb - sa)
-        found = None
-        for _ in range(MAX_LOCATE):
-            m = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+
+        def at(m: float):
             w = (m - mu_a) / (mu_b - mu_a)
             try:
                 g = gait_at(m, sa + w * (sb - sa))
             except (ValueError, NoConvergence):
-                return None
+                return None, None
             if np.any(g.state < np.minimum(sa, sb) - slack) or np.any(g.state > np.maximum(sa, sb) + slack):
-                return None
-            f = float(np.max(g.multipliers)) - 1
-            found = Crossing1(lam(m), g.state, _kind(g.eigenvalues))
-            if abs(f) <= MULTIPLIER_TOL:
-                break
-            if f * f_lo < 0:
-                hi, f_hi = m, f
-                f_lo, side = (f_lo / 2 if side == 1 else f_lo), 1
-            else:
-                lo, f_lo = m, f
-                f_hi, side = (f_hi / 2 if side == -1 else f_hi), -1
-        return found
+                return None, None
+            return float(np.max(g.multipliers)) - 1, Crossing1(lam(m), g.state, _kind(g.eigenvalues))
+
+        return illinois(at, mu_a, mu_b, f_lo, f_hi, tol=MULTIPLIER_TOL, steps=MAX_LOCATE)[1]
 
     folds, changes = [], []
     for a, b in zip(points, points[1:]):
